@@ -1,0 +1,72 @@
+#include "hsm/core/config.h"
+
+#include "hsm/core/file.h"
+
+namespace hsm {
+
+Config::Config() : Config(YAML::Node(YAML::NodeType::Map), "(defaults)", "") {}
+
+Config::Config(YAML::Node node, std::string source, std::string path)
+    : node_(std::move(node)),
+      source_(std::move(source)),
+      path_(std::move(path)),
+      used_(std::make_shared<std::set<std::string>>()),
+      children_(std::make_shared<std::vector<Config>>()) {}
+
+Config Config::Parse(const std::string& text, const std::string& source) {
+  YAML::Node n;
+  try {
+    n = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source + ": not valid YAML: " + e.what());
+  }
+  if (n.IsNull()) n = YAML::Node(YAML::NodeType::Map);
+  HSM_CHECK(n.IsMap(), ConfigError, source, ": the top level must be a map of keys");
+  return Config(n, source, "");
+}
+
+Config Config::LoadFile(const std::string& path) {
+  try {
+    return Parse(ReadTextFile(path), path);
+  } catch (const IoError& e) {
+    throw ConfigError(e.what());
+  }
+}
+
+bool Config::Has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+
+std::string Config::Where(const std::string& key) const {
+  return source_ + ": " + (path_.empty() ? "" : path_ + ".") + key + ": ";
+}
+
+std::string Config::Dump(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+Config Config::Child(const std::string& key) const {
+  used_->insert(key);
+  YAML::Node n = Has(key) ? node_[key] : YAML::Node(YAML::NodeType::Map);
+  if (n.IsNull()) n = YAML::Node(YAML::NodeType::Map);
+  HSM_CHECK(n.IsMap(), ConfigError, Where(key), "must be a map of keys");
+  Config c(n, source_, path_.empty() ? key : path_ + "." + key);
+  children_->push_back(c);
+  return c;
+}
+
+void Config::Finish() const {
+  if (node_.IsMap()) {
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!used_->count(k)) {
+        std::string known;
+        for (const auto& u : *used_) known += (known.empty() ? "" : ", ") + u;
+        throw ConfigError(Where(k) + "unknown key (known here: " + known + ")");
+      }
+    }
+  }
+  for (const auto& c : *children_) c.Finish();
+}
+
+}  // namespace hsm

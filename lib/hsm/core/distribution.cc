@@ -1,0 +1,89 @@
+#include "hsm/core/distribution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hsm/core/error.h"
+
+namespace hsm {
+
+Distribution Uniform(int k) { return Distribution(k, 1.0 / k); }
+
+double Normalize(std::span<double> p) {
+  double s = 0;
+  for (double v : p) s += v;
+  if (!(s > 0) || !std::isfinite(s)) {
+    std::fill(p.begin(), p.end(), 1.0 / static_cast<double>(p.size()));
+    return s;
+  }
+  const double inv = 1.0 / s;
+  for (double& v : p) v *= inv;
+  return s;
+}
+
+void NormalizeLog(std::span<double> logp) {
+  double m = -std::numeric_limits<double>::infinity();
+  for (double v : logp) m = std::max(m, v);
+  if (!std::isfinite(m)) {
+    std::fill(logp.begin(), logp.end(), 1.0 / static_cast<double>(logp.size()));
+    return;
+  }
+  double s = 0;
+  for (double& v : logp) {
+    v = std::exp(v - m);
+    s += v;
+  }
+  const double inv = 1.0 / s;
+  for (double& v : logp) v *= inv;
+}
+
+double Entropy(std::span<const double> p) {
+  double h = 0;
+  for (double v : p)
+    if (v > 0) h -= v * std::log(v);
+  return h;
+}
+
+int Argmax(std::span<const double> p) {
+  return static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+}
+
+void ApplyFloor(std::span<double> p, double floor) {
+  if (floor <= 0) return;
+  bool changed = false;
+  for (double& v : p)
+    if (v < floor) {
+      v = floor;
+      changed = true;
+    }
+  if (changed) Normalize(p);
+}
+
+void CheckDistribution(std::span<const double> p, double tolerance, const std::string& context) {
+  double s = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    HSM_CHECK(std::isfinite(p[i]) && p[i] >= 0, DataError, context, "probability ", i, " is ",
+              p[i], " (must be finite and >= 0)");
+    s += p[i];
+  }
+  HSM_CHECK(std::abs(s - 1.0) <= tolerance, DataError, context, "probabilities sum to ", s,
+            ", not 1 (tolerance ", tolerance, ")");
+}
+
+int Rng::SampleIndex(std::span<const double> p) {
+  double total = 0;
+  for (double v : p) total += v;
+  const double u = Uniform01() * total;
+  double acc = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    acc += p[i];
+    if (u < acc) return static_cast<int>(i);
+  }
+  // Rounding: return the last category with positive weight.
+  for (size_t i = p.size(); i-- > 0;)
+    if (p[i] > 0) return static_cast<int>(i);
+  return 0;
+}
+
+}  // namespace hsm

@@ -1,0 +1,43 @@
+#pragma once
+// Categorical distributions over a label set, stored as plain arrays of K probabilities.
+#include <cstdint>
+#include <random>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace hsm {
+
+using Distribution = std::vector<double>;
+
+// Uniform distribution over k categories.
+Distribution Uniform(int k);
+// Scales p to sum 1. If the sum is zero or not finite, p becomes uniform; returns the old sum.
+double Normalize(std::span<double> p);
+// In place: p = exp(logp - logsumexp(logp)). Handles -inf entries; all -inf gives uniform.
+void NormalizeLog(std::span<double> logp);
+// Shannon entropy in nats (0 log 0 = 0).
+double Entropy(std::span<const double> p);
+int Argmax(std::span<const double> p);
+// Raises every entry to at least `floor` and renormalises (floor < 1/K).
+void ApplyFloor(std::span<double> p, double floor);
+// Throws DataError(context + reason) unless every entry is finite, >= 0, and they sum to 1
+// within `tolerance`.
+void CheckDistribution(std::span<const double> p, double tolerance, const std::string& context);
+
+// Deterministic random numbers: the same seed gives the same stream on every platform
+// (std::uniform_real_distribution is implementation-defined, so we do not use it).
+class Rng {
+ public:
+  explicit Rng(uint64_t seed) : engine_(seed) {}
+  // Uniform in [0, 1) with 53 random bits.
+  double Uniform01() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  // Index drawn from the (not necessarily normalised, non-negative) weights p.
+  int SampleIndex(std::span<const double> p);
+  uint64_t Next() { return engine_(); }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+}  // namespace hsm

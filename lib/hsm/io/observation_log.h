@@ -1,0 +1,107 @@
+#pragma once
+// hsm's observation log: JSON Lines, one record per observation (README "Observation log").
+//
+//   {"format": "hsm.observations", "version": 1, "labels": ["concentrating", ...]}   (optional
+//       first line; when present its labels must equal the replay's label set)
+//   {"t": 60.0, "robot": "r1", "place": "Kitchen",
+//    "evidence": [{"source": "S", "dist": [0.1, ...]}, {"source": "H", "value": 0.42}],
+//    "truth": "relaxed"}
+//   {"t": 61.0, "robot": "r1", "pose": {"x": 1.0, "y": 2.0, "theta": 0.5},
+//    "fov": {"angle": 1.2, "range": 4.0},
+//    "people": [{"id": "p3", "x": 2.5, "y": 2.2, "theta": 3.1,
+//                "evidence": [{"source": "S", "dist": [...]}], "truth": "social"}]}
+//
+// A record observes either one cell ("place": a named place or "ix,iy" grid cell, with per-cell
+// evidence) or, with a robot "pose" and "fov", every cell in the camera's field of view and line
+// of sight, with per-person evidence applied to the cells in each person's nearby region.
+// Timestamps are seconds and must not go backwards. Unknown keys are errors.
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hsm/core/distribution.h"
+#include "hsm/core/json.h"
+#include "hsm/core/labels.h"
+#include "hsm/geometry/pose.h"
+
+namespace hsm::io {
+
+struct EvidenceTerm {
+  std::string source;                 // evidence source name, e.g. "S", "H", "L.monitor"
+  std::optional<Distribution> dist;   // P(E | source), K values summing to 1
+  std::optional<double> value;        // scalar evidence C (turned into P(E|C) by eq. 2.5)
+};
+
+struct PersonObservation {
+  std::string id;                     // optional track id ("" when absent)
+  double x = 0, y = 0;                // metres, map frame
+  std::optional<double> theta;        // radians
+  std::vector<EvidenceTerm> evidence;
+  std::optional<std::string> truth;   // ground-truth context label
+};
+
+struct Observation {
+  double t = 0;                       // seconds
+  std::string robot;                  // "" when absent
+  std::optional<std::string> place;   // observed cell (named place or "ix,iy")
+  std::optional<geometry::Pose2> pose;  // robot/camera pose (map frame)
+  double fov_rad = 0;                 // horizontal field of view, radians (with pose)
+  double range_m = 0;                 // sensing range, metres (with pose)
+  std::vector<EvidenceTerm> evidence;   // per-cell evidence (with place)
+  std::vector<PersonObservation> people;  // per-person evidence (with pose)
+  std::optional<std::string> truth;   // ground truth of `place`
+  long line = 0;                      // 1-based line in the source file
+};
+
+struct ObservationLogOptions {
+  double sum_tolerance = 1e-3;  // |sum(dist) - 1| allowed for evidence distributions
+};
+
+// Streams records from a log; every error names the file and line. `labels` gives K and the
+// names that "truth" may take.
+class ObservationLogReader {
+ public:
+  ObservationLogReader(const std::string& path, const LabelSet& labels,
+                       ObservationLogOptions options = {});
+  // Reads the next record; false at the end of the file.
+  bool Next(Observation* out);
+  const std::string& path() const { return path_; }
+  // Labels named by the header line, if there was one.
+  const std::optional<std::vector<std::string>>& header_labels() const { return header_labels_; }
+
+ private:
+  Observation Parse(const Json& j, long line) const;
+  std::string path_;
+  LabelSet labels_;
+  ObservationLogOptions options_;
+  std::ifstream in_;
+  long line_ = 0;
+  double last_t_ = -1e300;
+  std::optional<std::vector<std::string>> header_labels_;
+};
+
+// Reads a whole log into memory.
+std::vector<Observation> ReadObservationLog(const std::string& path, const LabelSet& labels,
+                                            ObservationLogOptions options = {});
+
+// Record <-> JSON (the same schema the reader checks).
+Json ObservationToJson(const Observation& o);
+
+// Writes a log atomically: records go to a temporary file, renamed over `path` by Close().
+// Destroyed without Close() (an exception), the temporary file is removed and `path` untouched.
+class ObservationLogWriter {
+ public:
+  ObservationLogWriter(const std::string& path, const LabelSet& labels);
+  ~ObservationLogWriter();
+  void Write(const Observation& o);
+  void Close();
+
+ private:
+  std::string path_, tmp_;
+  std::ofstream out_;
+  bool closed_ = false;
+};
+
+}  // namespace hsm::io

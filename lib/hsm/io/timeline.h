@@ -1,0 +1,43 @@
+#pragma once
+// Activity timelines of the ECAI-2016 temporal-context benchmark (Coppola et al.), e.g.
+// ../shared/data/timelines/aruba: activity.min and location.min hold one integer per line, one
+// line per minute (1440 a day, line 0 = midnight of day 1); activity ids are 0-based indices into
+// activity.names, location values are 1-based indices into location.names. The activity "None"
+// means "no ground truth".
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hsm/core/labels.h"
+
+namespace hsm::io {
+
+struct Timeline {
+  std::string dir;
+  std::vector<std::string> activity_names;  // trimmed
+  std::vector<std::string> location_names;  // trimmed
+  std::vector<int> activity;                // per minute, 0-based id
+  std::vector<int> location;                // per minute, 0-based (file value - 1)
+  std::optional<int> none_activity;         // id of "None" when present
+  static constexpr int kMinutesPerDay = 1440;
+  long long minutes() const { return static_cast<long long>(activity.size()); }
+  int days() const { return static_cast<int>((activity.size() + kMinutesPerDay - 1) / kMinutesPerDay); }
+};
+
+// Loads and checks a timeline folder. Throws DataError naming file and line for: non-integer
+// lines, ids outside the names files, location value 0, files of different lengths, empty files.
+Timeline LoadTimeline(const std::string& dir);
+
+// A K x K row-stochastic matrix from a whitespace-separated text file (e.g. confusion.matrix);
+// rows are renormalised when they sum to 1 within `tolerance`, DataError otherwise.
+std::vector<std::vector<double>> LoadMatrix(const std::string& path, int k, double tolerance = 0.02);
+
+// A mapping of one label set onto another, from YAML `map: {from_label: to_label | null}`
+// (null / absent = excluded). Unknown names on either side are ConfigErrors.
+struct LabelMapping {
+  LabelSet to;
+  std::vector<int> index;  // per source label: target index or -1 (excluded)
+};
+LabelMapping LoadLabelMapping(const std::string& path, const std::vector<std::string>& from);
+
+}  // namespace hsm::io
