@@ -55,6 +55,23 @@ Config Config::Child(const std::string& key) const {
   return c;
 }
 
+std::vector<Config> Config::List(const std::string& key) const {
+  used_->insert(key);
+  std::vector<Config> out;
+  if (!Has(key)) return out;
+  const YAML::Node n = node_[key];
+  HSM_CHECK(n.IsSequence(), ConfigError, Where(key), "must be a list of maps");
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::string sub =
+        (path_.empty() ? key : path_ + "." + key) + "[" + std::to_string(i) + "]";
+    HSM_CHECK(n[i].IsMap(), ConfigError, source_, ": ", sub, ": must be a map of keys");
+    Config c(n[i], source_, sub);
+    children_->push_back(c);
+    out.push_back(c);
+  }
+  return out;
+}
+
 void Config::Finish() const {
   if (node_.IsMap()) {
     for (const auto& kv : node_) {

@@ -36,6 +36,8 @@ class Config {
   }
   // Sub-map `key` (empty when absent); throws if present and not a map.
   Config Child(const std::string& key) const;
+  // Sequence of maps `key` (empty when absent), each checked by Finish() like a Child().
+  std::vector<Config> List(const std::string& key) const;
   // Throws ConfigError listing keys of this map and of every Child() taken that no reader used.
   void Finish() const;
   const YAML::Node& node() const { return node_; }

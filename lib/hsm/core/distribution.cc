@@ -63,8 +63,8 @@ void ApplyFloor(std::span<double> p, double floor) {
 void CheckDistribution(std::span<const double> p, double tolerance, const std::string& context) {
   double s = 0;
   for (size_t i = 0; i < p.size(); ++i) {
-    HSM_CHECK(std::isfinite(p[i]) && p[i] >= 0, DataError, context, "probability ", i, " is ",
-              p[i], " (must be finite and >= 0)");
+    HSM_CHECK(std::isfinite(p[i]) && p[i] >= 0, DataError, context, "probability ", i, " is ", p[i],
+              " (must be finite and >= 0)");
     s += p[i];
   }
   HSM_CHECK(std::abs(s - 1.0) <= tolerance, DataError, context, "probabilities sum to ", s,

@@ -57,7 +57,7 @@ std::string Concat(const Args&... args) {
 }  // namespace hsm
 
 // HSM_CHECK(cond, ErrorType, message parts...): throws ErrorType(concat(parts)) if !cond.
-#define HSM_CHECK(cond, ErrorType, ...)                      \
-  do {                                                       \
+#define HSM_CHECK(cond, ErrorType, ...)                                 \
+  do {                                                                  \
     if (!(cond)) throw ErrorType(::hsm::internal::Concat(__VA_ARGS__)); \
   } while (false)

@@ -31,8 +31,7 @@ void Progress::Update(long long done) {
 void Progress::Finish() {
   if (!enabled_ || finished_) return;
   finished_ = true;
-  const double s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::fprintf(stderr, "\r%s: %lld done in %.1fs\033[K\n", label_.c_str(), total_, s);
 }
 

@@ -11,8 +11,8 @@ void PeriodicityOptions::Check() const {
   HSM_CHECK(!name.empty(), ConfigError, "periodicity: name is empty");
   HSM_CHECK(std::isfinite(period_s) && period_s > 0, ConfigError, "periodicity '", name,
             "': period_s must be > 0, got ", period_s);
-  HSM_CHECK(std::isfinite(slot_s) && slot_s > 0 && slot_s <= period_s, ConfigError,
-            "periodicity '", name, "': slot_s must be in (0, period_s], got ", slot_s);
+  HSM_CHECK(std::isfinite(slot_s) && slot_s > 0 && slot_s <= period_s, ConfigError, "periodicity '",
+            name, "': slot_s must be in (0, period_s], got ", slot_s);
   const double n = period_s / slot_s;
   HSM_CHECK(std::abs(n - std::round(n)) < 1e-9 * n, ConfigError, "periodicity '", name,
             "': period_s (", period_s, ") must be a whole number of slots of ", slot_s, " s");

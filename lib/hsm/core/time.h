@@ -10,7 +10,7 @@ constexpr double kSecondsPerDay = 86400.0;
 constexpr double kSecondsPerWeek = 7 * kSecondsPerDay;
 
 struct PeriodicityOptions {
-  std::string name = "day";  // label used in files and reports
+  std::string name = "day";          // label used in files and reports
   double period_s = kSecondsPerDay;  // period length, seconds
   double slot_s = 900.0;  // slot length, seconds (default 15 min); period_s / slot_s slots
   // Added to t before folding, seconds. With Unix timestamps (1970-01-01 was a Thursday) an

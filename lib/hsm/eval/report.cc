@@ -1,0 +1,105 @@
+#include "hsm/eval/report.h"
+
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "hsm/core/file.h"
+#include "hsm/core/json.h"
+
+namespace hsm::eval {
+
+std::string Fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string MarkdownTable(const std::vector<std::string>& header,
+                          const std::vector<std::vector<std::string>>& rows) {
+  std::string s = "|";
+  for (const auto& h : header) s += " " + h + " |";
+  s += "\n|";
+  for (size_t i = 0; i < header.size(); ++i) s += i == 0 ? " --- |" : " ---: |";
+  s += "\n";
+  for (const auto& r : rows) {
+    s += "|";
+    for (const auto& c : r) s += " " + c + " |";
+    s += "\n";
+  }
+  return s;
+}
+
+void WriteTimelineReport(const std::string& dir, const TimelineReportInfo& info,
+                         const std::vector<TimelineResult>& results) {
+  Json j = JsonHeader("timeline-report", 1);
+  j["protocol"] = "ECAI-2016 temporal-context benchmark (Coppola et al.), self-training";
+  j["dataset"] = info.dataset;
+  j["days"] = info.days;
+  j["labels"] = info.labels;
+  j["learn_from"] = info.learn_from;
+  j["classifier_mode"] = info.classifier_mode;
+  j["seed"] = info.seed;
+  Json rs = Json::array();
+  for (const auto& r : results) rs.push_back(r.ToJson());
+  j["results"] = rs;
+  WriteJsonFile(JoinPath(dir, "timeline-report.json"), j);
+
+  // Markdown: one row per variant, one column pair per classifier.
+  std::vector<std::string> clfs, vars;
+  std::map<std::pair<std::string, std::string>, const TimelineResult*> by;
+  for (const auto& r : results) {
+    if (std::find(clfs.begin(), clfs.end(), r.classifier) == clfs.end())
+      clfs.push_back(r.classifier);
+    if (std::find(vars.begin(), vars.end(), r.variant) == vars.end()) vars.push_back(r.variant);
+    by[{r.variant, r.classifier}] = &r;
+  }
+  std::vector<std::string> header = {"variant"};
+  for (const auto& c : clfs) {
+    header.push_back("C=" + c + " pooled");
+    header.push_back("C=" + c + " mean/day");
+  }
+  header.push_back("seconds (max)");
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& v : vars) {
+    std::vector<std::string> row = {v};
+    double secs = 0;
+    for (const auto& c : clfs) {
+      auto it = by.find({v, c});
+      if (it == by.end()) {
+        row.insert(row.end(), {"", ""});
+        continue;
+      }
+      row.push_back(Fixed(it->second->pooled_accuracy, 3));
+      row.push_back(Fixed(it->second->mean_day_accuracy, 3));
+      secs = std::max(secs, it->second->seconds);
+    }
+    row.push_back(Fixed(secs, 3));
+    rows.push_back(row);
+  }
+  long long scored = results.empty() ? 0 : results.front().scored;
+  std::string md = "# ECAI-2016 temporal-context benchmark\n\n";
+  md += "Dataset: `" + info.dataset + "`, " + std::to_string(info.days) + " days, " +
+        std::to_string(info.labels.size()) + " labels, " + std::to_string(scored) +
+        " scored minutes (true activity not None). Seed " + std::to_string(info.seed) + ".\n\n";
+  md += "Protocol: for every scored minute the simulated classifier's likelihood (" +
+        info.classifier_mode +
+        " mode) is fused with the maps' priors and, in `+T` variants, the temporal term of "
+        "eq. 2.18; the posterior is sampled to give the recognised label, which is scored; the "
+        "historical maps learn from the " +
+        info.learn_from +
+        " only, never from the ground truth. `pooled` = correct / scored minutes over all "
+        "days; `mean/day` = mean of the per-day accuracies.\n\n";
+  md +=
+      "Variants: `none` no prior; `T` transition term only (eq. 2.16); `day`, `day+week` "
+      "historical maps of eq. 2.17 (Bayes filter, Table 3-1); `dirichlet` hsm's forgetting "
+      "Dirichlet-count maps.\n\n";
+  md += MarkdownTable(header, rows);
+  md +=
+      "\nReference (the benchmark's own code on aruba, pooled over 112 days): weak (0.2) none "
+      "0.199, FreMEn-2 0.667, GMM-2 0.724; strong (0.8) none 0.800, FreMEn-2 0.945, GMM-2 "
+      "0.954; dataset matrix GMM-2 0.966.\n";
+  AtomicWriteFile(JoinPath(dir, "timeline-report.md"), md);
+}
+
+}  // namespace hsm::eval

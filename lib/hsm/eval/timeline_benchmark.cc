@@ -1,0 +1,109 @@
+#include "hsm/eval/timeline_benchmark.h"
+
+#include <chrono>
+
+#include "hsm/core/error.h"
+#include "hsm/mapping/context_mapper.h"
+
+namespace hsm::eval {
+
+std::vector<TimelineVariant> StandardVariants() {
+  return {{"none", {}, false, "bayes"},
+          {"T", {}, true, "bayes"},
+          {"day", {"day"}, false, "bayes"},
+          {"day+T", {"day"}, true, "bayes"},
+          {"day+week", {"day", "week"}, false, "bayes"},
+          {"day+week+T", {"day", "week"}, true, "bayes"},
+          {"dirichlet day+week", {"day", "week"}, false, "dirichlet"},
+          {"dirichlet day+week+T", {"day", "week"}, true, "dirichlet"}};
+}
+
+Json TimelineResult::ToJson() const {
+  return {{"variant", variant},
+          {"classifier", classifier},
+          {"scored", scored},
+          {"correct", correct},
+          {"pooled_accuracy", pooled_accuracy},
+          {"mean_day_accuracy", mean_day_accuracy},
+          {"day_accuracy", day_accuracy},
+          {"seconds", seconds}};
+}
+
+TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping* lm,
+                                  const mapping::SimulatedClassifier& classifier,
+                                  const std::string& classifier_name, const TimelineVariant& v,
+                                  const TimelineBenchmarkOptions& bo) {
+  const auto start = std::chrono::steady_clock::now();
+  mapping::MappingOptions o = bo.base;
+  o.labels = lm ? lm->to : LabelSet(tl.activity_names);
+  const int k = o.labels.size();
+  HSM_CHECK(static_cast<int>(classifier.confusion.size()) == k, ConfigError, "classifier has ",
+            classifier.confusion.size(), " classes, the labels ", k);
+  o.fusion.temporal_weight = v.temporal ? bo.base.fusion.temporal_weight : 0.0;
+  o.historical.method = v.method;
+  std::vector<PeriodicityOptions> per;
+  for (const auto& name : v.periodicities) {
+    bool found = false;
+    for (const auto& p : bo.base.periodicities)
+      if (p.name == name) {
+        per.push_back(p);
+        found = true;
+      }
+    HSM_CHECK(found, ConfigError, "variant ", v.name, " needs a periodicity named '", name,
+              "' in the mapping config");
+  }
+  o.periodicities = per;
+  o.fusion.periodic_weights.clear();
+  for (const auto& [name, w] : bo.base.fusion.periodic_weights)
+    for (const auto& p : per)
+      if (p.name == name) o.fusion.periodic_weights[name] = w;
+  HSM_CHECK(bo.learn_from == "recognition" || bo.learn_from == "posterior", ConfigError,
+            "learn_from must be recognition or posterior, got '", bo.learn_from, "'");
+  mapping::ContextMapper mapper(o);
+  mapping::SimulatedClassifier clf = classifier;
+  clf.mode = bo.classifier_mode;
+  Rng rng(bo.seed);
+  std::vector<double> lik(k), onehot(k, 0.0);
+  TimelineResult r;
+  r.variant = v.name;
+  r.classifier = classifier_name;
+  const long long n = tl.minutes();
+  long long day_scored = 0, day_correct = 0;
+  for (long long m = 0; m < n; ++m) {
+    int truth = tl.activity[m];
+    if (!(tl.none_activity && truth == *tl.none_activity)) {
+      if (lm) truth = lm->index[truth];
+      if (truth >= 0) {
+        const double t = m * kSecondsPerMinute;
+        clf.Likelihood(truth, rng, lik);
+        mapping::LikelihoodTerm term{1.0, lik};
+        std::span<const double> post =
+            mapper.Fuse(tl.location[m], t, std::span<const mapping::LikelihoodTerm>(&term, 1));
+        const int recognised = rng.SampleIndex(post);
+        if (bo.learn_from == "recognition") {
+          onehot[recognised] = 1.0;
+          mapper.Learn(tl.location[m], t, onehot);
+          onehot[recognised] = 0.0;
+        } else {
+          mapper.Learn(tl.location[m], t, post);
+        }
+        ++day_scored;
+        if (recognised == truth) ++day_correct;
+      }
+    }
+    if ((m + 1) % io::Timeline::kMinutesPerDay == 0 || m + 1 == n) {
+      if (day_scored > 0) r.day_accuracy.push_back(static_cast<double>(day_correct) / day_scored);
+      r.scored += day_scored;
+      r.correct += day_correct;
+      day_scored = day_correct = 0;
+    }
+  }
+  r.pooled_accuracy = r.scored ? static_cast<double>(r.correct) / r.scored : 0.0;
+  double s = 0;
+  for (double a : r.day_accuracy) s += a;
+  r.mean_day_accuracy = r.day_accuracy.empty() ? 0.0 : s / r.day_accuracy.size();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace hsm::eval

@@ -1,0 +1,185 @@
+#include "hsm/mapping/mapping_options.h"
+
+#include <cmath>
+
+#include "hsm/core/error.h"
+#include "hsm/core/file.h"
+
+namespace hsm::mapping {
+
+double FusionOptions::SourceWeight(const std::string& source) const {
+  auto it = source_weights.find(source);
+  return it == source_weights.end() ? default_source_weight : it->second;
+}
+
+double FusionOptions::PeriodicWeight(const std::string& name) const {
+  auto it = periodic_weights.find(name);
+  return it == periodic_weights.end() ? 1.0 : it->second;
+}
+
+void MappingOptions::Check() const {
+  const int k = labels.size();
+  HSM_CHECK(k >= 1, ConfigError, "mapping.labels: need at least one label");
+  transition.Check();
+  historical.Check(k);
+  HSM_CHECK(historical_update_from == "posterior" || historical_update_from == "evidence",
+            ConfigError, "historical.update_from must be posterior or evidence, got '",
+            historical_update_from, "'");
+  for (const auto& p : periodicities) p.Check();
+  for (size_t i = 0; i < periodicities.size(); ++i)
+    for (size_t j = i + 1; j < periodicities.size(); ++j)
+      HSM_CHECK(periodicities[i].name != periodicities[j].name, ConfigError,
+                "periodicities: name '", periodicities[i].name, "' appears twice");
+  HSM_CHECK(fusion.step_s > 0 && std::isfinite(fusion.step_s), ConfigError,
+            "fusion.step_s must be > 0, got ", fusion.step_s);
+  HSM_CHECK(fusion.temporal_weight >= 0, ConfigError, "fusion.temporal_weight must be >= 0");
+  HSM_CHECK(fusion.likelihood_floor > 0 && fusion.likelihood_floor < 1, ConfigError,
+            "fusion.likelihood_floor must be in (0, 1)");
+  for (const auto& [name, w] : fusion.periodic_weights) {
+    bool found = false;
+    for (const auto& p : periodicities) found |= p.name == name;
+    HSM_CHECK(found, ConfigError, "fusion.periodic_weights: no periodicity named '", name, "'");
+    HSM_CHECK(w >= 0, ConfigError, "fusion.periodic_weights.", name, " must be >= 0");
+  }
+  for (const auto& [name, w] : fusion.source_weights)
+    HSM_CHECK(w >= 0, ConfigError, "fusion.source_weights.", name, " must be >= 0");
+  HSM_CHECK(observation.nearby_radius_m > 0, ConfigError,
+            "observation.nearby_radius_m must be > 0");
+  if (observation.empty_cell)
+    CheckDistribution(*observation.empty_cell, 1e-6, "observation.empty_cell: ");
+}
+
+namespace {
+
+Distribution ReadLabelDistribution(const Config& c, const LabelSet& labels) {
+  Distribution d(labels.size(), 0.0);
+  for (const auto& kv : c.node()) {
+    const std::string name = kv.first.as<std::string>();
+    auto i = labels.Find(name);
+    HSM_CHECK(i.has_value(), ConfigError, c.Where(name), "not a label of the label set");
+    double v = 0;
+    c.Get(name, &v);
+    HSM_CHECK(v >= 0 && std::isfinite(v), ConfigError, c.Where(name), "must be >= 0");
+    d[*i] = v;
+  }
+  HSM_CHECK(Normalize(d) > 0, ConfigError, c.Where(""), "needs a positive weight");
+  return d;
+}
+
+}  // namespace
+
+MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir) {
+  MappingOptions o;
+  std::vector<std::string> labels;
+  if (c.Get("labels", &labels)) o.labels = LabelSet(labels);
+  const int k = o.labels.size();
+
+  Config t = c.Child("transition");
+  t.Get("stay_probability", &o.transition.stay_probability);
+  t.Get("boost", &o.transition.boost);
+  std::vector<std::vector<std::string>> edges;
+  if (t.Get("boost_edges", &edges)) {
+    o.transition.boost_edges.clear();
+    o.transition.edges_from_config = true;
+    for (const auto& e : edges) {
+      HSM_CHECK(e.size() == 2, ConfigError, t.Where("boost_edges"), "each edge is [from, to]");
+      o.transition.boost_edges.emplace_back(e[0], e[1]);
+    }
+  }
+
+  if (c.Has("periodicities")) {
+    o.periodicities.clear();
+    for (const Config& p : c.List("periodicities")) {
+      PeriodicityOptions po;
+      p.Get("name", &po.name);
+      p.Get("period_s", &po.period_s);
+      p.Get("slot_s", &po.slot_s);
+      p.Get("offset_s", &po.offset_s);
+      o.periodicities.push_back(po);
+    }
+  }
+
+  Config h = c.Child("historical");
+  h.Get("method", &o.historical.method);
+  h.Get("learning_rate", &o.historical.learning_rate);
+  h.Get("floor", &o.historical.floor);
+  h.Get("forgetting", &o.historical.forgetting);
+  h.Get("prior_count", &o.historical.prior_count);
+  h.Get("commit", &o.historical.commit);
+  h.Get("update_from", &o.historical_update_from);
+
+  Config f = c.Child("fusion");
+  f.Get("temporal_weight", &o.fusion.temporal_weight);
+  f.Get("default_source_weight", &o.fusion.default_source_weight);
+  f.Get("source_weights", &o.fusion.source_weights);
+  f.Get("periodic_weights", &o.fusion.periodic_weights);
+  f.Get("step_s", &o.fusion.step_s);
+  f.Get("likelihood_floor", &o.fusion.likelihood_floor);
+
+  Config ob = c.Child("observation");
+  ob.Get("nearby_radius_m", &o.observation.nearby_radius_m);
+  if (ob.Has("empty_cell"))
+    o.observation.empty_cell = ReadLabelDistribution(ob.Child("empty_cell"), o.labels);
+
+  o.logistic = learn::LogisticModel(k);
+  if (c.Has("logistic")) o.logistic = learn::LogisticModel::FromConfig(c.Child("logistic"), k);
+  if (c.Get("logistic_model", &o.logistic_model_path) && !o.logistic_model_path.empty()) {
+    std::string path = o.logistic_model_path;
+    if (!path.empty() && path[0] != '/') path = JoinPath(base_dir, path);
+    learn::LogisticModel m = learn::LogisticModel::FromJsonFile(path, o.labels);
+    for (const auto& [src, p] : m.sources()) o.logistic.Set(src, p);
+  }
+  o.Check();
+  return o;
+}
+
+Json MappingOptions::ToJson() const {
+  Json edges = Json::array();
+  for (const auto& [a, b] : transition.boost_edges) edges.push_back({a, b});
+  Json per = Json::array();
+  for (const auto& p : periodicities)
+    per.push_back({{"name", p.name},
+                   {"period_s", p.period_s},
+                   {"slot_s", p.slot_s},
+                   {"offset_s", p.offset_s}});
+  Json ob = {{"nearby_radius_m", observation.nearby_radius_m}};
+  if (observation.empty_cell) {
+    Json ec = Json::object();
+    for (int i = 0; i < labels.size(); ++i)
+      if ((*observation.empty_cell)[i] > 0) ec[labels.name(i)] = (*observation.empty_cell)[i];
+    ob["empty_cell"] = ec;
+  }
+  return {{"labels", labels.names()},
+          {"transition",
+           {{"stay_probability", transition.stay_probability},
+            {"boost", transition.boost},
+            {"boost_edges", edges}}},
+          {"periodicities", per},
+          {"historical",
+           {{"method", historical.method},
+            {"learning_rate", historical.learning_rate},
+            {"floor", historical.floor},
+            {"forgetting", historical.forgetting},
+            {"prior_count", historical.prior_count},
+            {"commit", historical.commit},
+            {"update_from", historical_update_from}}},
+          {"fusion",
+           {{"temporal_weight", fusion.temporal_weight},
+            {"default_source_weight", fusion.default_source_weight},
+            {"source_weights", fusion.source_weights},
+            {"periodic_weights", fusion.periodic_weights},
+            {"step_s", fusion.step_s},
+            {"likelihood_floor", fusion.likelihood_floor}}},
+          {"observation", ob},
+          {"logistic", logistic.ToJson()}};
+}
+
+MappingOptions MappingOptionsFromJson(const Json& j, const std::string& where) {
+  // The JSON written by ToJson() is also valid YAML (YAML 1.2 is a superset of JSON).
+  Config c = Config::Parse(j.dump(), where + " (options)");
+  MappingOptions o = ReadMappingOptions(c);
+  c.Finish();
+  return o;
+}
+
+}  // namespace hsm::mapping

@@ -1,0 +1,40 @@
+#include "common.h"
+
+#include <cstdlib>
+
+#include "hsm/core/file.h"
+#include "hsm/core/version.h"
+
+namespace hsm::app {
+
+void AddCommonFlags(CLI::App* cmd, CommonFlags* f, const std::string& default_out) {
+  f->out = default_out;
+  cmd->add_option("--config", f->config, "YAML config file (unknown keys are errors)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", f->out, "output folder")->capture_default_str();
+  cmd->add_option("--seed", f->seed, "random seed: same inputs and seed, same outputs")
+      ->capture_default_str();
+  cmd->add_option("--threads", f->threads, "worker threads (results do not depend on it)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  cmd->add_flag("--quiet", f->quiet, "no progress or info messages (errors still print)");
+}
+
+Config LoadConfig(const CommonFlags& f) {
+  return f.config.empty() ? Config() : Config::LoadFile(f.config);
+}
+
+void WriteProvenance(const std::string& out_dir, const Json& effective_config) {
+  MakeDirs(out_dir);
+  Json j = JsonHeader("effective-config", 1);
+  j["config"] = effective_config;
+  WriteJsonFile(JoinPath(out_dir, "effective-config.json"), j);
+  AtomicWriteFile(JoinPath(out_dir, "VERSION"), std::string("hsm ") + VersionString() + "\n");
+}
+
+std::string DataDir() {
+  const char* d = std::getenv("HSM_DATA");
+  return d && *d ? d : "../shared/data";
+}
+
+}  // namespace hsm::app

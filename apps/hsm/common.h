@@ -1,0 +1,36 @@
+#pragma once
+// Shared pieces of the hsm subcommands: the common flags and the command registry.
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "hsm/core/config.h"
+#include "hsm/core/json.h"
+
+namespace hsm::app {
+
+struct CommonFlags {
+  std::string config;       // --config: YAML file
+  std::string out = "out";  // --out: output folder
+  uint64_t seed = 1;        // --seed
+  int threads = 1;          // --threads
+  bool quiet = false;       // --quiet
+};
+
+// Adds --config, --out, --seed, --threads, --quiet to a subcommand.
+void AddCommonFlags(CLI::App* cmd, CommonFlags* f, const std::string& default_out);
+// The --config file (an empty Config when none was given).
+Config LoadConfig(const CommonFlags& f);
+// Writes <out>/effective-config.json and <out>/VERSION (the hsm --version that produced it).
+void WriteProvenance(const std::string& out_dir, const Json& effective_config);
+// $HSM_DATA, default ../shared/data.
+std::string DataDir();
+
+// Each cmd_<name>.cc defines one of these; main.cc calls them all.
+void RegisterMapReplay(CLI::App& app);
+void RegisterMapQuery(CLI::App& app);
+void RegisterEval(CLI::App& app);
+void RegisterGenerate(CLI::App& app);
+
+}  // namespace hsm::app

@@ -1,0 +1,56 @@
+#pragma once
+// The ECAI-2016 temporal-context benchmark protocol (Coppola, Krajnik, Duckett, Bellotto,
+// "Learning Temporal Context for Activity Recognition"), run on hsm's mapping engine.
+//
+// For every minute whose true activity is not "None": a simulated classifier with confusion
+// matrix C gives the likelihood row C[true][.]; it is fused with the maps' priors and the
+// temporal term (eq. 2.18-2.19); the posterior is sampled (seeded) to give the recognised label;
+// the historical maps then learn from that recognition only (self-training), never from the
+// ground truth. Places are the timeline's locations.
+#include <string>
+#include <vector>
+
+#include "hsm/core/json.h"
+#include "hsm/io/timeline.h"
+#include "hsm/mapping/mapping_options.h"
+#include "hsm/mapping/replay.h"
+
+namespace hsm::eval {
+
+struct TimelineVariant {
+  std::string name;                        // e.g. "day+week+T"
+  std::vector<std::string> periodicities;  // subset of {"day", "week"}
+  bool temporal = false;                   // the transition term of eq. 2.18
+  std::string method = "bayes";            // historical map method
+};
+
+// The report's standard set: none, T, day, day+T, day+week, day+week+T, and the Dirichlet
+// alternative with and without T.
+std::vector<TimelineVariant> StandardVariants();
+
+struct TimelineBenchmarkOptions {
+  mapping::MappingOptions base;  // labels are replaced by the timeline's (or the mapping's)
+  // What the historical maps learn from after each minute: "recognition" (one-hot of the
+  // sampled label, as the benchmark's FreMEn/GMM models) or "posterior" (the fused posterior).
+  std::string learn_from = "recognition";
+  mapping::SimulatedClassifier::Mode classifier_mode = mapping::SimulatedClassifier::Mode::kRow;
+  uint64_t seed = 1;
+};
+
+struct TimelineResult {
+  std::string variant, classifier;
+  long long scored = 0, correct = 0;
+  double pooled_accuracy = 0;    // correct / scored over all days
+  double mean_day_accuracy = 0;  // mean over days with scored minutes
+  std::vector<double> day_accuracy;
+  double seconds = 0;  // wall time of the replay
+  Json ToJson() const;
+};
+
+// Runs one variant with one classifier over the whole timeline.
+TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping* mapping,
+                                  const mapping::SimulatedClassifier& classifier,
+                                  const std::string& classifier_name, const TimelineVariant& v,
+                                  const TimelineBenchmarkOptions& o);
+
+}  // namespace hsm::eval

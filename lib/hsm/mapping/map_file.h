@@ -1,0 +1,34 @@
+#pragma once
+// Map files (format hsm.maps): the mapping options, the places, the Instant map and every
+// Historical map, in versioned JSON. `hsm map-replay --resume` continues from one and
+// `hsm map-query` reads it.
+#include <memory>
+#include <string>
+
+#include "hsm/core/json.h"
+#include "hsm/grid/places.h"
+#include "hsm/mapping/context_mapper.h"
+#include "hsm/mapping/replay.h"
+
+namespace hsm::mapping {
+
+constexpr int kMapFileVersion = 1;
+
+Json PlacesToJson(const grid::PlaceSet& places);
+grid::PlaceSet PlacesFromJson(const Json& j, const std::string& where);
+
+// The whole state. `occupancy_yaml` (may be empty) is recorded so renders can find the map.
+Json MapsToJson(const ContextMapper& mapper, const grid::PlaceSet& places, const ReplayStats& stats,
+                const std::string& occupancy_yaml);
+
+struct LoadedMaps {
+  MappingOptions options;
+  grid::PlaceSet places;
+  std::unique_ptr<ContextMapper> mapper;
+  ReplayStats stats;  // of the run(s) that wrote the file
+  std::string occupancy_yaml;
+};
+// Reads and checks a map file (DataError naming the file on any inconsistency).
+LoadedMaps ReadMapFile(const std::string& path);
+
+}  // namespace hsm::mapping
