@@ -19,8 +19,8 @@ using CellId = int;  // index in [0, PlaceSet::size())
 
 struct Place {
   std::string name;
-  std::optional<geometry::Pose2> pose;  // a people staying location's pose, if any
-  std::vector<Eigen::Vector2d> polygon;   // a region's outline (metres), may be empty
+  std::optional<geometry::Pose2> pose;   // a people staying location's pose, if any
+  std::vector<Eigen::Vector2d> polygon;  // a region's outline (metres), may be empty
 };
 
 class PlaceSet {
@@ -40,7 +40,9 @@ class PlaceSet {
   static PlaceSet Grid(Eigen::Vector2d origin, double resolution_m, int width, int height);
 
   Kind kind() const { return kind_; }
-  int size() const { return kind_ == Kind::kGrid ? width_ * height_ : static_cast<int>(places_.size()); }
+  int size() const {
+    return kind_ == Kind::kGrid ? width_ * height_ : static_cast<int>(places_.size());
+  }
   // Named: the place's name. Grid: "ix,iy".
   std::string Name(CellId id) const;
   // Inverse of Name (grid mode also accepts "ix,iy"); nullopt when unknown.
@@ -69,4 +71,10 @@ class PlaceSet {
   int width_ = 0, height_ = 0;
 };
 
+}  // namespace hsm::grid
+
+namespace hsm::grid {
+// Named places from YAML: `places: [{name: desk_A, pose: [x, y, theta]}, {name: kitchen,
+// polygon: [[x, y], ...]}, {name: hall}]`. Unknown keys are ConfigErrors.
+PlaceSet LoadPlaces(const std::string& yaml_path);
 }  // namespace hsm::grid

@@ -1,0 +1,371 @@
+#include "hsm/io/observation_log.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <initializer_list>
+#include <numbers>
+#include <string_view>
+#include <utility>
+
+#include "hsm/core/error.h"
+
+namespace hsm::io {
+namespace {
+
+// Error prefix for `field` of the record at `where` ("path:line: "): "path:line: field: ".
+std::string At(const std::string& where, const std::string& field) {
+  return field.empty() ? where : where + field + ": ";
+}
+
+std::string Sub(const std::string& field, const std::string& key) {
+  return field.empty() ? key : field + "." + key;
+}
+
+std::string Indexed(const std::string& field, size_t i) {
+  return field + "[" + std::to_string(i) + "]";
+}
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string all;
+  for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+  return all;
+}
+
+// Throws unless `j` is an object whose keys are all in `allowed`.
+void CheckObject(const Json& j, std::initializer_list<std::string_view> allowed,
+                 const std::string& where, const std::string& field) {
+  HSM_CHECK(j.is_object(), DataError, At(where, field), "expected a JSON object, found ",
+            j.type_name());
+  for (const auto& item : j.items()) {
+    bool known = false;
+    for (std::string_view a : allowed) known = known || item.key() == a;
+    if (!known) {
+      std::string all;
+      for (std::string_view a : allowed) all += (all.empty() ? "" : ", ") + std::string(a);
+      throw DataError(At(where, field) + "unknown key '" + item.key() + "' (known" +
+                      (field.empty() ? "" : " here") + ": " + all + ")");
+    }
+  }
+}
+
+double FiniteNumber(const Json& j, const std::string& where, const std::string& field) {
+  HSM_CHECK(j.is_number(), DataError, At(where, field), "must be a number, found ", j.type_name());
+  const double v = j.get<double>();
+  HSM_CHECK(std::isfinite(v), DataError, At(where, field), "must be finite");
+  return v;
+}
+
+// Required number obj[key].
+double RequiredNumber(const Json& obj, const char* key, const std::string& where,
+                      const std::string& field) {
+  const auto it = obj.find(key);
+  HSM_CHECK(it != obj.end(), DataError, At(where, field), "missing key '", key, "'");
+  return FiniteNumber(*it, where, Sub(field, key));
+}
+
+std::string String(const Json& j, const std::string& where, const std::string& field) {
+  HSM_CHECK(j.is_string(), DataError, At(where, field), "must be a string, found ", j.type_name());
+  return j.get<std::string>();
+}
+
+std::string Truth(const Json& j, const LabelSet& labels, const std::string& where,
+                  const std::string& field) {
+  std::string name = String(j, where, field);
+  labels.Index(name, At(where, field));  // throws DataError for an unknown label
+  return name;
+}
+
+std::vector<EvidenceTerm> ParseEvidence(const Json& j, const LabelSet& labels, double tolerance,
+                                        const std::string& where, const std::string& field) {
+  HSM_CHECK(j.is_array(), DataError, At(where, field), "must be an array, found ", j.type_name());
+  std::vector<EvidenceTerm> terms;
+  terms.reserve(j.size());
+  for (size_t i = 0; i < j.size(); ++i) {
+    const Json& e = j[i];
+    const std::string f = Indexed(field, i);
+    CheckObject(e, {"source", "dist", "value"}, where, f);
+    EvidenceTerm term;
+    const auto src = e.find("source");
+    HSM_CHECK(src != e.end(), DataError, At(where, f), "missing key 'source'");
+    term.source = String(*src, where, Sub(f, "source"));
+    HSM_CHECK(!term.source.empty(), DataError, At(where, Sub(f, "source")), "must not be empty");
+    if (const auto d = e.find("dist"); d != e.end()) {
+      const std::string fd = Sub(f, "dist");
+      HSM_CHECK(d->is_array(), DataError, At(where, fd), "must be an array of ", labels.size(),
+                " numbers, found ", d->type_name());
+      HSM_CHECK(static_cast<int>(d->size()) == labels.size(), DataError, At(where, fd), "has ",
+                d->size(), " values, expected ", labels.size(), " (one per label)");
+      Distribution p;
+      p.reserve(d->size());
+      for (size_t k = 0; k < d->size(); ++k) {
+        const Json& v = (*d)[k];
+        HSM_CHECK(v.is_number(), DataError, At(where, fd), "value ", k, " must be a number, found ",
+                  v.type_name());
+        p.push_back(v.get<double>());
+      }
+      CheckDistribution(p, tolerance, At(where, fd));
+      Normalize(p);
+      term.dist = std::move(p);
+    }
+    if (const auto v = e.find("value"); v != e.end())
+      term.value = FiniteNumber(*v, where, Sub(f, "value"));
+    HSM_CHECK(term.dist || term.value, DataError, At(where, f), "needs 'dist' and/or 'value'");
+    terms.push_back(std::move(term));
+  }
+  return terms;
+}
+
+// Checks one record against the schema; `where` is the "path:line: " prefix of its messages.
+Observation ParseRecord(const Json& j, const LabelSet& labels, double tolerance,
+                        const std::string& where) {
+  CheckObject(j, {"t", "robot", "place", "pose", "fov", "evidence", "people", "truth"}, where, "");
+  Observation o;
+  o.t = RequiredNumber(j, "t", where, "");
+  if (const auto it = j.find("robot"); it != j.end()) o.robot = String(*it, where, "robot");
+
+  const auto place = j.find("place");
+  const auto pose = j.find("pose");
+  HSM_CHECK((place != j.end()) != (pose != j.end()), DataError, where,
+            place != j.end() ? "has both 'place' and 'pose' (expected exactly one)"
+                             : "needs exactly one of 'place' (a cell) or 'pose' (a camera view)");
+  const auto fov = j.find("fov");
+  const auto evidence = j.find("evidence");
+  const auto people = j.find("people");
+  const auto truth = j.find("truth");
+  if (place != j.end()) {
+    o.place = String(*place, where, "place");
+    HSM_CHECK(!o.place->empty(), DataError, At(where, "place"), "must not be empty");
+    HSM_CHECK(fov == j.end(), DataError, At(where, "fov"),
+              "is only allowed with 'pose', not with 'place'");
+    HSM_CHECK(people == j.end(), DataError, At(where, "people"),
+              "is only allowed with 'pose', not with 'place'");
+    if (evidence != j.end())
+      o.evidence = ParseEvidence(*evidence, labels, tolerance, where, "evidence");
+    if (truth != j.end()) o.truth = Truth(*truth, labels, where, "truth");
+  } else {
+    CheckObject(*pose, {"x", "y", "theta"}, where, "pose");
+    geometry::Pose2 p;
+    p.x = RequiredNumber(*pose, "x", where, "pose");
+    p.y = RequiredNumber(*pose, "y", where, "pose");
+    p.theta = RequiredNumber(*pose, "theta", where, "pose");
+    o.pose = p;
+    HSM_CHECK(fov != j.end(), DataError, where,
+              "'pose' needs 'fov' ({\"angle\": radians, \"range\": metres})");
+    CheckObject(*fov, {"angle", "range"}, where, "fov");
+    o.fov_rad = RequiredNumber(*fov, "angle", where, "fov");
+    o.range_m = RequiredNumber(*fov, "range", where, "fov");
+    // A little slack above 2 pi for hand-written logs ("6.2831853072").
+    HSM_CHECK(o.fov_rad > 0 && o.fov_rad <= 2 * std::numbers::pi + 1e-9, DataError,
+              At(where, "fov.angle"), o.fov_rad, " is not in (0, 2 pi]");
+    HSM_CHECK(o.range_m > 0, DataError, At(where, "fov.range"), o.range_m, " must be > 0");
+    HSM_CHECK(evidence == j.end(), DataError, At(where, "evidence"),
+              "is only allowed with 'place'; with 'pose' evidence belongs to 'people'");
+    HSM_CHECK(truth == j.end(), DataError, At(where, "truth"),
+              "is only allowed with 'place'; with 'pose' truth belongs to 'people'");
+    if (people != j.end()) {
+      HSM_CHECK(people->is_array(), DataError, At(where, "people"), "must be an array, found ",
+                people->type_name());
+      o.people.reserve(people->size());
+      for (size_t i = 0; i < people->size(); ++i) {
+        const Json& pj = (*people)[i];
+        const std::string f = Indexed("people", i);
+        CheckObject(pj, {"id", "x", "y", "theta", "evidence", "truth"}, where, f);
+        PersonObservation person;
+        if (const auto it = pj.find("id"); it != pj.end())
+          person.id = String(*it, where, Sub(f, "id"));
+        person.x = RequiredNumber(pj, "x", where, f);
+        person.y = RequiredNumber(pj, "y", where, f);
+        if (const auto it = pj.find("theta"); it != pj.end())
+          person.theta = FiniteNumber(*it, where, Sub(f, "theta"));
+        if (const auto it = pj.find("evidence"); it != pj.end())
+          person.evidence = ParseEvidence(*it, labels, tolerance, where, Sub(f, "evidence"));
+        if (const auto it = pj.find("truth"); it != pj.end())
+          person.truth = Truth(*it, labels, where, Sub(f, "truth"));
+        o.people.push_back(std::move(person));
+      }
+    }
+  }
+  return o;
+}
+
+Json EvidenceToJson(const std::vector<EvidenceTerm>& terms) {
+  Json a = Json::array();
+  for (const auto& e : terms) {
+    Json j = {{"source", e.source}};
+    if (e.dist) j["dist"] = *e.dist;
+    if (e.value) j["value"] = *e.value;
+    a.push_back(std::move(j));
+  }
+  return a;
+}
+
+}  // namespace
+
+// ---- Reader -------------------------------------------------------------------------------
+
+ObservationLogReader::ObservationLogReader(const std::string& path, const LabelSet& labels,
+                                           ObservationLogOptions options)
+    : path_(path), labels_(labels), options_(options) {
+  HSM_CHECK(options_.sum_tolerance >= 0, ConfigError, path_,
+            ": observation log sum tolerance must be >= 0, not ", options_.sum_tolerance);
+  in_.open(path_, std::ios::binary);
+  HSM_CHECK(in_.is_open(), IoError, path_, ": cannot open: ", std::strerror(errno));
+}
+
+Observation ObservationLogReader::Parse(const Json& j, long line) const {
+  Observation o = ParseRecord(j, labels_, options_.sum_tolerance, Where(path_, line));
+  o.line = line;
+  return o;
+}
+
+void ObservationLogReader::ParseHeader(const Json& j, long line) {
+  const std::string where = Where(path_, line);
+  CheckObject(j, {"format", "version", "hsm_version", "labels"}, where, "header");
+  CheckJsonFormat(j, "observations", 1, path_ + ":" + std::to_string(line));
+  if (const auto it = j.find("hsm_version"); it != j.end()) String(*it, where, "hsm_version");
+  const auto it = j.find("labels");
+  if (it == j.end()) return;
+  HSM_CHECK(it->is_array(), DataError, At(where, "labels"), "must be an array of label names");
+  std::vector<std::string> names;
+  for (const auto& n : *it) names.push_back(String(n, where, "labels"));
+  HSM_CHECK(names == labels_.names(), DataError, At(where, "labels"), "the log's labels (",
+            JoinNames(names), ") differ from the expected labels (", JoinNames(labels_.names()),
+            ")");
+  header_labels_ = std::move(names);
+}
+
+bool ObservationLogReader::Next(Observation* out) {
+  std::string s;
+  while (std::getline(in_, s)) {
+    ++line_;
+    if (s.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank line
+    Json j;
+    try {
+      j = Json::parse(s);
+    } catch (const Json::exception& e) {
+      // nlohmann's message counts lines within the one-line text: keep only the column.
+      std::string msg = e.what();
+      if (const size_t c = msg.find(", column "); c != std::string::npos) {
+        msg = msg.substr(c + 2);
+      } else if (const size_t b = msg.find("] "); b != std::string::npos) {
+        msg = msg.substr(b + 2);
+      }
+      throw DataError(Where(path_, line_) + "not valid JSON: " + msg);
+    }
+    if (!seen_first_) {
+      seen_first_ = true;
+      if (j.is_object() && j.contains("format")) {
+        ParseHeader(j, line_);
+        continue;
+      }
+    }
+    Observation o = Parse(j, line_);
+    HSM_CHECK(o.t >= last_t_, DataError, Where(path_, line_), "t = ", o.t, " goes backwards (line ",
+              last_t_line_, " has t = ", last_t_, "; timestamps must not decrease)");
+    last_t_ = o.t;
+    last_t_line_ = line_;
+    *out = std::move(o);
+    return true;
+  }
+  HSM_CHECK(!in_.bad(), IoError, path_, ":", line_ + 1, ": read error");
+  return false;
+}
+
+std::vector<Observation> ReadObservationLog(const std::string& path, const LabelSet& labels,
+                                            ObservationLogOptions options) {
+  ObservationLogReader reader(path, labels, options);
+  std::vector<Observation> all;
+  Observation o;
+  while (reader.Next(&o)) all.push_back(std::move(o));
+  return all;
+}
+
+// ---- Writer -------------------------------------------------------------------------------
+
+Json ObservationToJson(const Observation& o) {
+  Json j = {{"t", o.t}};
+  if (!o.robot.empty()) j["robot"] = o.robot;
+  if (o.place) j["place"] = *o.place;
+  if (o.pose) {
+    j["pose"] = {{"x", o.pose->x}, {"y", o.pose->y}, {"theta", o.pose->theta}};
+    j["fov"] = {{"angle", o.fov_rad}, {"range", o.range_m}};
+  }
+  if (!o.evidence.empty()) j["evidence"] = EvidenceToJson(o.evidence);
+  if (!o.people.empty()) {
+    Json a = Json::array();
+    for (const auto& p : o.people) {
+      Json pj = {{"x", p.x}, {"y", p.y}};
+      if (!p.id.empty()) pj["id"] = p.id;
+      if (p.theta) pj["theta"] = *p.theta;
+      if (!p.evidence.empty()) pj["evidence"] = EvidenceToJson(p.evidence);
+      if (p.truth) pj["truth"] = *p.truth;
+      a.push_back(std::move(pj));
+    }
+    j["people"] = std::move(a);
+  }
+  if (o.truth) j["truth"] = *o.truth;
+  return j;
+}
+
+ObservationLogWriter::ObservationLogWriter(const std::string& path, const LabelSet& labels)
+    : path_(path), tmp_(path + ".tmp." + std::to_string(::getpid())), labels_(labels) {
+  out_.open(tmp_, std::ios::binary | std::ios::trunc);
+  HSM_CHECK(out_.is_open(), IoError, path_, ": cannot write ", tmp_, ": ", std::strerror(errno));
+  Json h = JsonHeader("observations", 1);
+  h["labels"] = labels_.names();
+  out_ << h.dump() << '\n';
+}
+
+ObservationLogWriter::~ObservationLogWriter() {
+  if (closed_) return;
+  out_.close();
+  ::unlink(tmp_.c_str());
+}
+
+void ObservationLogWriter::Write(const Observation& o) {
+  HSM_CHECK(!closed_, IoError, path_, ": Write() after Close()");
+  const long n = records_ + 1;
+  const Json j = ObservationToJson(o);
+  // The reader's checks, so that what we write always reads back.
+  const std::string where =
+      path_ + ": record " + std::to_string(n) + " (line " + std::to_string(n + 1) + "): ";
+  ParseRecord(j, labels_, ObservationLogOptions{}.sum_tolerance, where);
+  HSM_CHECK(o.t >= last_t_, DataError, where, "t = ", o.t,
+            " goes backwards (previous record has t = ", last_t_, ")");
+  last_t_ = o.t;
+  records_ = n;
+  out_ << j.dump() << '\n';
+  HSM_CHECK(out_.good(), IoError, path_, ": write to ", tmp_, " failed: ", std::strerror(errno));
+}
+
+void ObservationLogWriter::Close() {
+  if (closed_) return;
+  closed_ = true;
+  out_.flush();
+  const bool ok = out_.good();
+  out_.close();
+  if (!ok || out_.fail()) {
+    const std::string err = std::strerror(errno);
+    ::unlink(tmp_.c_str());
+    throw IoError(path_ + ": writing " + tmp_ + " failed: " + err);
+  }
+  const int fd = ::open(tmp_.c_str(), O_RDONLY);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const std::string err = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
+    ::unlink(tmp_.c_str());
+    throw IoError(path_ + ": flush failed: " + err);
+  }
+  ::close(fd);
+  if (::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    const std::string err = std::strerror(errno);
+    ::unlink(tmp_.c_str());
+    throw IoError(path_ + ": rename failed: " + err);
+  }
+}
+
+}  // namespace hsm::io

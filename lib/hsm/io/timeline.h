@@ -21,22 +21,36 @@ struct Timeline {
   std::optional<int> none_activity;         // id of "None" when present
   static constexpr int kMinutesPerDay = 1440;
   long long minutes() const { return static_cast<long long>(activity.size()); }
-  int days() const { return static_cast<int>((activity.size() + kMinutesPerDay - 1) / kMinutesPerDay); }
+  int days() const {
+    return static_cast<int>((activity.size() + kMinutesPerDay - 1) / kMinutesPerDay);
+  }
 };
 
-// Loads and checks a timeline folder. Throws DataError naming file and line for: non-integer
-// lines, ids outside the names files, location value 0, files of different lengths, empty files.
+// Loads and checks a timeline folder (activity.names, location.names, activity.min,
+// location.min). Names are trimmed. Throws DataError naming file and line for: non-integer or
+// empty lines, ids outside the names files, location value 0, files of different lengths, empty
+// files, duplicate names; IoError for a missing or unreadable file.
 Timeline LoadTimeline(const std::string& dir);
 
-// A K x K row-stochastic matrix from a whitespace-separated text file (e.g. confusion.matrix);
-// rows are renormalised when they sum to 1 within `tolerance`, DataError otherwise.
-std::vector<std::vector<double>> LoadMatrix(const std::string& path, int k, double tolerance = 0.02);
+// A K x K row-stochastic matrix from a whitespace-separated text file (e.g. confusion.matrix),
+// one row per line (blank lines ignored). Rows are renormalised when they sum to 1 within
+// `tolerance`; a wrong count, a negative or non-finite value or a bad row sum is a DataError
+// naming file and line.
+std::vector<std::vector<double>> LoadMatrix(const std::string& path, int k,
+                                            double tolerance = 0.02);
 
-// A mapping of one label set onto another, from YAML `map: {from_label: to_label | null}`
-// (null / absent = excluded). Unknown names on either side are ConfigErrors.
+// A mapping of one label set onto another, from a strict YAML file
+//   format: hsm.label-mapping
+//   version: 1
+//   labels: [target names...]
+//   map: {source_name: target_name | null}
+// Every source label in `from` must appear in `map` (null = excluded, index -1), so a label
+// forgotten in the file is an error rather than a silent exclusion. A target name not in
+// `labels`, a source name not in `from`, a missing source label or an unknown top-level key is
+// a ConfigError naming the file and the key.
 struct LabelMapping {
   LabelSet to;
-  std::vector<int> index;  // per source label: target index or -1 (excluded)
+  std::vector<int> index;  // per source label (order of `from`): target index or -1 (excluded)
 };
 LabelMapping LoadLabelMapping(const std::string& path, const std::vector<std::string>& from);
 
