@@ -54,7 +54,7 @@ hsm_module(core
 add_dependencies(hsm_core hsm_version_gen)
 hsm_module(geometry SOURCES ${L}/geometry/pose.cc DEPS hsm::core Eigen3::Eigen)
 hsm_module(grid
-  SOURCES ${L}/grid/occupancy_grid.cc ${L}/grid/ray.cc ${L}/grid/places.cc
+  SOURCES ${L}/grid/occupancy_grid.cc ${L}/grid/ray.cc ${L}/grid/places.cc ${L}/grid/places_config.cc
   DEPS hsm::geometry yaml-cpp ${OpenCV_LIBS})
 hsm_module(io SOURCES ${L}/io/timeline.cc ${L}/io/observation_log.cc DEPS hsm::grid)
 hsm_module(learn SOURCES ${L}/learn/logistic.cc DEPS hsm::core Eigen3::Eigen LIBSVM::LIBSVM LIBLINEAR::LIBLINEAR)

@@ -1,4 +1,144 @@
+// hsm map-query: the context distribution of a place at a time, from a map file.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <regex>
+
 #include "common.h"
+#include "hsm/core/distribution.h"
+#include "hsm/core/error.h"
+#include "hsm/core/time.h"
+#include "hsm/mapping/map_file.h"
+
 namespace hsm::app {
-void RegisterMapQuery(CLI::App&) {}
+namespace {
+
+struct MapQueryFlags {
+  std::string maps;
+  std::vector<std::string> places;
+  std::string time;
+  int steps = 0;
+  bool json = false;
+};
+
+// Seconds, "day D HH:MM" or "HH:MM" (on the day of `now`).
+double ParseTime(const std::string& s, double now) {
+  std::smatch m;
+  static const std::regex kDay(R"(^\s*day\s+(-?\d+)\s+(\d{1,2}):(\d{2})\s*$)");
+  static const std::regex kClock(R"(^\s*(\d{1,2}):(\d{2})\s*$)");
+  if (std::regex_match(s, m, kDay))
+    return std::stoll(m[1]) * kSecondsPerDay + std::stoi(m[2]) * 3600.0 + std::stoi(m[3]) * 60.0;
+  if (std::regex_match(s, m, kClock))
+    return std::floor(now / kSecondsPerDay) * kSecondsPerDay + std::stoi(m[1]) * 3600.0 +
+           std::stoi(m[2]) * 60.0;
+  char* end = nullptr;
+  const double t = std::strtod(s.c_str(), &end);
+  HSM_CHECK(!s.empty() && end && *end == '\0' && std::isfinite(t), UsageError, "--time '", s,
+            "': expected seconds, 'day D HH:MM' or 'HH:MM'");
+  return t;
+}
+
+Json DistJson(const LabelSet& labels, const std::vector<double>& p) {
+  Json j = Json::object();
+  for (int i = 0; i < labels.size(); ++i) j[labels.name(i)] = p[i];
+  return j;
+}
+
+void RunMapQuery(const MapQueryFlags& f) {
+  mapping::LoadedMaps m = mapping::ReadMapFile(f.maps);
+  const LabelSet& labels = m.options.labels;
+  const double t = f.time.empty() ? m.stats.last_t : ParseTime(f.time, m.stats.last_t);
+  HSM_CHECK(f.steps >= 0, UsageError, "--steps must be >= 0");
+  std::vector<grid::CellId> cells;
+  if (f.places.empty()) {
+    cells = m.mapper->KnownCells();
+  } else {
+    for (const auto& name : f.places) {
+      auto c = m.places.Find(name);
+      HSM_CHECK(c.has_value(), UsageError, "--place '", name, "' is not a place of ", f.maps);
+      cells.push_back(*c);
+    }
+  }
+  const int k = labels.size();
+  Json out = JsonHeader("query", 1);
+  out["maps"] = f.maps;
+  out["t"] = t;
+  out["time"] = FormatDayTime(t);
+  Json results = Json::array();
+  std::vector<double> p(k);
+  for (grid::CellId c : cells) {
+    Json r = {{"place", m.places.Name(c)}};
+    if (!m.mapper->Estimate(c, t, p)) {
+      r["information"] = false;
+      results.push_back(r);
+      continue;
+    }
+    r["information"] = true;
+    r["distribution"] = DistJson(labels, p);
+    r["most_likely"] = labels.name(Argmax(p));
+    r["entropy_nats"] = Entropy(p);
+    Json priors = Json::object();
+    std::vector<double> pr(k);
+    for (const auto& h : m.mapper->historical())
+      if (h.Prior(c, t, pr))
+        priors[h.periodicity().name() + " " + h.periodicity().SlotLabel(h.periodicity().Slot(t))] =
+            DistJson(labels, pr);
+    r["historical_priors"] = priors;
+    Json pred = Json::array();
+    for (int i = 1; i <= f.steps; ++i) {
+      m.mapper->Predict(c, t, i, p);
+      pred.push_back({{"step", i},
+                      {"t", t + i * m.options.fusion.step_s},
+                      {"distribution", DistJson(labels, p)},
+                      {"most_likely", labels.name(Argmax(p))},
+                      {"entropy_nats", Entropy(p)}});
+    }
+    if (f.steps > 0) r["prediction"] = pred;
+    results.push_back(r);
+  }
+  out["results"] = results;
+  if (f.json) {
+    std::cout << out.dump(1) << "\n";
+    return;
+  }
+  std::printf("%s at %s (t = %.0f s)\n", f.maps.c_str(), FormatDayTime(t).c_str(), t);
+  for (const auto& r : results) {
+    if (!r["information"].get<bool>()) {
+      std::printf("  %-20s no information\n", r["place"].get<std::string>().c_str());
+      continue;
+    }
+    std::printf("  %-20s %-14s H=%.3f  ", r["place"].get<std::string>().c_str(),
+                r["most_likely"].get<std::string>().c_str(), r["entropy_nats"].get<double>());
+    for (int i = 0; i < k; ++i)
+      std::printf(" %s %.3f", labels.name(i).c_str(),
+                  r["distribution"][labels.name(i)].get<double>());
+    std::printf("\n");
+    if (r.contains("prediction"))
+      for (const auto& pj : r["prediction"])
+        std::printf("    +%d step(s): %-14s H=%.3f\n", pj["step"].get<int>(),
+                    pj["most_likely"].get<std::string>().c_str(), pj["entropy_nats"].get<double>());
+  }
+}
+
+}  // namespace
+
+void RegisterMapQuery(CLI::App& app) {
+  auto* f = new MapQueryFlags;  // lives as long as the process
+  CLI::App* c = app.add_subcommand(
+      "map-query",
+      "Context distribution of places at a time, from a map file written by map-replay:\n"
+      "the Instant map predicted to that time (eq. 2.16) fused with the historical priors.\n\n"
+      "Examples:\n"
+      "  hsm map-query out/aruba/maps.json --place Living_Room --time 'day 100 20:30'\n"
+      "  hsm map-query out/office/maps.json --time 14:00 --steps 3 --json");
+  c->add_option("maps", f->maps, "maps.json")->required()->check(CLI::ExistingFile);
+  c->add_option("--place", f->places, "place name(s) or grid cells 'ix,iy' (default: all known)");
+  c->add_option("--time", f->time,
+                "seconds, 'day D HH:MM' or 'HH:MM' (default: the map's last observation)");
+  c->add_option("--steps", f->steps, "also predict N transition steps ahead")
+      ->capture_default_str();
+  c->add_flag("--json", f->json, "print JSON (format hsm.query) instead of text");
+  c->callback([f] { RunMapQuery(*f); });
+}
+
 }  // namespace hsm::app

@@ -1,4 +1,222 @@
+// hsm map-replay: builds the Instant and Historical context maps from an observation log or an
+// activity timeline.
+#include <memory>
+#include <optional>
+
 #include "common.h"
+#include "hsm/core/error.h"
+#include "hsm/core/file.h"
+#include "hsm/core/log.h"
+#include "hsm/core/progress.h"
+#include "hsm/eval/render.h"
+#include "hsm/grid/occupancy_grid.h"
+#include "hsm/grid/places.h"
+#include "hsm/io/observation_log.h"
+#include "hsm/io/timeline.h"
+#include "hsm/mapping/map_file.h"
+#include "hsm/mapping/replay.h"
+
 namespace hsm::app {
-void RegisterMapReplay(CLI::App&) {}
+namespace {
+
+struct MapReplayFlags {
+  CommonFlags common;
+  std::vector<std::string> logs;
+  std::string timeline, map_yaml, places_yaml, mapping, resume;
+  double cell_size_m = 0.5;
+  std::string classifier = "0.8", classifier_mode = "sampled";
+  long long snapshot_every = 0;
+};
+
+void WriteMaps(const std::string& path, const mapping::ContextMapper& mapper,
+               const grid::PlaceSet& places, const mapping::ReplayStats& stats,
+               const std::string& occ_yaml) {
+  WriteJsonFile(path, mapping::MapsToJson(mapper, places, stats, occ_yaml), false);
+}
+
+void RunMapReplay(const MapReplayFlags& f) {
+  SetQuiet(f.common.quiet);
+  HSM_CHECK(f.logs.empty() != f.timeline.empty(), UsageError,
+            "give either --log FILE... or --timeline DIR");
+  HSM_CHECK(f.resume.empty() || f.common.config.empty(), UsageError,
+            "--resume continues with the options stored in the map file; drop --config");
+  HSM_CHECK(f.cell_size_m > 0, UsageError, "--cell-size must be > 0");
+
+  std::optional<io::Timeline> tl;
+  std::optional<io::LabelMapping> lm;
+  if (!f.timeline.empty()) {
+    tl = io::LoadTimeline(f.timeline);
+    if (!f.mapping.empty()) lm = io::LoadLabelMapping(f.mapping, tl->activity_names);
+  }
+  std::optional<grid::OccupancyGrid> occ;
+  std::string occ_yaml = f.map_yaml;
+  mapping::MappingOptions options;
+  grid::PlaceSet places;
+  std::unique_ptr<mapping::ContextMapper> mapper;
+  mapping::ReplayStats previous;
+  bool resumed = false;
+  if (!f.resume.empty()) {
+    mapping::LoadedMaps m = mapping::ReadMapFile(f.resume);
+    options = m.options;
+    places = std::move(m.places);
+    mapper = std::move(m.mapper);
+    previous = m.stats;
+    resumed = true;
+    if (occ_yaml.empty()) occ_yaml = m.occupancy_yaml;
+  } else {
+    Config cfg = LoadConfig(f.common);
+    options = mapping::ReadMappingOptions(cfg.Child("mapping"),
+                                          f.common.config.empty() ? "." : DirName(f.common.config));
+    cfg.Finish();
+  }
+  if (!occ_yaml.empty()) occ = grid::LoadOccupancyGrid(occ_yaml);
+  if (tl) {
+    // A timeline's cells are its locations and its labels the dataset's (or the mapping's).
+    LabelSet labels = lm ? lm->to : LabelSet(tl->activity_names);
+    if (resumed) {
+      HSM_CHECK(options.labels == labels, DataError, f.resume,
+                ": the map's labels differ from the timeline's");
+    } else {
+      options.labels = labels;
+      places = grid::PlaceSet::Named(tl->location_names);
+    }
+  } else if (!resumed) {
+    if (!f.places_yaml.empty()) {
+      places = grid::LoadPlaces(f.places_yaml);
+    } else if (occ) {
+      places = grid::PlaceSet::Grid(*occ, f.cell_size_m);
+    } else {
+      // Named places in order of first appearance in the logs.
+      std::vector<std::string> names;
+      for (const auto& path : f.logs) {
+        io::ObservationLogReader r(path, options.labels);
+        io::Observation o;
+        while (r.Next(&o)) {
+          HSM_CHECK(o.place.has_value(), DataError, Where(path, o.line),
+                    "a pose record needs --map (and optionally --places)");
+          if (std::find(names.begin(), names.end(), *o.place) == names.end())
+            names.push_back(*o.place);
+        }
+      }
+      HSM_CHECK(!names.empty(), DataError, f.logs.front(), ": no observations");
+      places = grid::PlaceSet::Named(names);
+    }
+  }
+  if (!mapper) mapper = std::make_unique<mapping::ContextMapper>(options);
+
+  const std::string out = f.common.out;
+  MakeDirs(out);
+  if (f.snapshot_every > 0) MakeDirs(JoinPath(out, "snapshots"));
+  mapping::Replayer replayer(mapper.get(), &places, occ ? &*occ : nullptr);
+  if (resumed) replayer.Resume(previous);
+  long long since_snapshot = 0;
+  auto maybe_snapshot = [&] {
+    if (f.snapshot_every <= 0 || ++since_snapshot < f.snapshot_every) return;
+    since_snapshot = 0;
+    WriteMaps(JoinPath(out, "snapshots/maps-" + std::to_string(replayer.stats().records) + ".json"),
+              *mapper, places, replayer.stats(), occ_yaml);
+  };
+  if (tl) {
+    mapping::SimulatedClassifier clf =
+        mapping::SimulatedClassifier::FromSpec(f.classifier, options.labels.size(), f.timeline);
+    HSM_CHECK(f.classifier_mode == "row" || f.classifier_mode == "sampled", UsageError,
+              "--classifier-mode must be row or sampled");
+    clf.mode = f.classifier_mode == "row" ? mapping::SimulatedClassifier::Mode::kRow
+                                          : mapping::SimulatedClassifier::Mode::kSampled;
+    mapping::ReplayTimeline(*tl, lm ? &*lm : nullptr, clf, f.common.seed, &replayer, true);
+  } else {
+    for (const auto& path : f.logs) {
+      io::ObservationLogReader reader(path, options.labels);
+      Progress bar("map-replay " + path, 0);
+      io::Observation o;
+      while (reader.Next(&o)) {
+        replayer.Apply(o, path);
+        if ((replayer.stats().records & 1023) == 0) bar.Update(replayer.stats().records);
+        maybe_snapshot();
+      }
+    }
+  }
+  const mapping::ReplayStats& st = replayer.stats();
+  WriteMaps(JoinPath(out, "maps.json"), *mapper, places, st, occ_yaml);
+  Json summary = JsonHeader("replay", 1);
+  summary["stats"] = st.ToJson();
+  summary["cells_with_instant_estimate"] = mapper->instant().size();
+  Json hist = Json::array();
+  for (const auto& h : mapper->historical())
+    hist.push_back({{"periodicity", h.periodicity().name()},
+                    {"slots", h.periodicity().num_slots()},
+                    {"observed_cells", h.observed_cells()},
+                    {"slots_with_information", h.slot_count()},
+                    {"bytes_per_observed_cell", h.BytesPerObservedCell()}});
+  summary["historical"] = hist;
+  summary["instant_bytes_per_observed_cell"] = mapper->instant().BytesPerObservedCell();
+  WriteJsonFile(JoinPath(out, "replay.json"), summary);
+  if (occ && places.kind() == grid::PlaceSet::Kind::kGrid)
+    eval::RenderGridMap(*mapper, places, *occ, st.last_t, JoinPath(out, "maps.png"));
+  WriteProvenance(out, {{"mapping", options.ToJson()},
+                        {"logs", f.logs},
+                        {"timeline", f.timeline},
+                        {"label_mapping", f.mapping},
+                        {"map", occ_yaml},
+                        {"resume", f.resume},
+                        {"seed", f.common.seed}});
+  LogInfo("replayed " + std::to_string(st.records) + " records, " + std::to_string(st.fusions) +
+          " fusions" +
+          (st.scored ? ", argmax accuracy against ground truth " +
+                           std::to_string(static_cast<double>(st.correct) / st.scored)
+                     : std::string()));
+  LogInfo("maps: " + JoinPath(out, "maps.json") + ", summary: " + JoinPath(out, "replay.json") +
+          (occ && places.kind() == grid::PlaceSet::Kind::kGrid
+               ? ", picture: " + JoinPath(out, "maps.png")
+               : std::string()));
+}
+
+}  // namespace
+
+void RegisterMapReplay(CLI::App& app) {
+  auto* f = new MapReplayFlags;  // lives as long as the process
+  CLI::App* c = app.add_subcommand(
+      "map-replay",
+      "Replay observations into the Instant and Historical context maps (thesis ch. 3).\n\n"
+      "Inputs (one of):\n"
+      "  --log FILE...   hsm observation logs (JSON Lines; schema in README 'Observation log'):\n"
+      "                  {\"t\": 60, \"robot\": \"r1\", \"place\": \"Kitchen\", \"evidence\":\n"
+      "                   [{\"source\": \"S\", \"dist\": [..K..]}, {\"source\": \"H\", \"value\": "
+      "0.4}],\n"
+      "                   \"truth\": \"relaxed\"}\n"
+      "                  or {\"t\", \"pose\": {x,y,theta}, \"fov\": {angle, range}, \"people\":\n"
+      "                   [{x, y, evidence, truth}]} with --map for field of view and line of "
+      "sight\n"
+      "  --timeline DIR  an ECAI-2016 activity timeline (activity.min, location.min, *.names);\n"
+      "                  places = locations, evidence from a simulated classifier\n"
+      "Cells: --places YAML (named places), else --map grid cells of --cell-size, else the\n"
+      "place names found in the logs. Outputs in --out: maps.json (resumable), replay.json,\n"
+      "maps.png (grid maps), snapshots/ (--snapshot-every), effective-config.json, VERSION.\n\n"
+      "Examples:\n"
+      "  hsm map-replay --timeline $HSM_DATA/timelines/aruba --out out/aruba\n"
+      "  hsm map-replay --log day1.jsonl --map office.yaml --cell-size 0.5 --out out/office\n"
+      "  hsm map-replay --log day2.jsonl --resume out/office/maps.json --out out/office2");
+  AddCommonFlags(c, &f->common, "out/map-replay");
+  c->add_option("--log", f->logs, "observation log(s), replayed in order")
+      ->check(CLI::ExistingFile);
+  c->add_option("--timeline", f->timeline, "activity timeline folder")
+      ->check(CLI::ExistingDirectory);
+  c->add_option("--map", f->map_yaml, "occupancy grid (ROS map_server YAML)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--places", f->places_yaml, "named places YAML: places: [{name, pose: [x,y,th]}]")
+      ->check(CLI::ExistingFile);
+  c->add_option("--cell-size", f->cell_size_m, "grid map cell size, metres")->capture_default_str();
+  c->add_option("--mapping", f->mapping, "timeline label mapping YAML (datasets/...)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--classifier", f->classifier,
+                "timeline's simulated classifier: diagonal d, 'matrix' or a matrix file")
+      ->capture_default_str();
+  c->add_option("--classifier-mode", f->classifier_mode, "row or sampled")->capture_default_str();
+  c->add_option("--resume", f->resume, "continue from a maps.json written by map-replay")
+      ->check(CLI::ExistingFile);
+  c->add_option("--snapshot-every", f->snapshot_every, "write maps every N records (0: never)")
+      ->capture_default_str();
+  c->callback([f] { RunMapReplay(*f); });
+}
+
 }  // namespace hsm::app

@@ -135,7 +135,9 @@ MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir) 
 
 Json MappingOptions::ToJson() const {
   Json edges = Json::array();
-  for (const auto& [a, b] : transition.boost_edges) edges.push_back({a, b});
+  // Only the edges in effect for this label set (defaults for other labels are dropped).
+  for (const auto& [a, b] : transition.boost_edges)
+    if (labels.Find(a) && labels.Find(b)) edges.push_back({a, b});
   Json per = Json::array();
   for (const auto& p : periodicities)
     per.push_back({{"name", p.name},

@@ -98,36 +98,11 @@ std::span<const double> Replayer::FuseCell(CellId cell, double t,
 }
 
 std::vector<CellId> Replayer::CellsNear(double x, double y, double radius_m) const {
-  // Nearby region NR(x, y, R) of eq. 2.1 over the map's cells: centre within R, line of sight.
-  std::vector<CellId> out;
-  const Eigen::Vector2d p(x, y);
-  auto visible = [&](const Eigen::Vector2d& c) {
-    return (c - p).norm() <= radius_m && (!occ_ || grid::LineOfSight(*occ_, p, c));
-  };
-  if (places_->kind() == grid::PlaceSet::Kind::kGrid) {
-    const double r = places_->resolution();
-    const auto& org = places_->origin();
-    const int x0 = std::max(0, static_cast<int>(std::floor((x - radius_m - org.x()) / r)));
-    const int x1 =
-        std::min(places_->width() - 1, static_cast<int>(std::floor((x + radius_m - org.x()) / r)));
-    const int y0 = std::max(0, static_cast<int>(std::floor((y - radius_m - org.y()) / r)));
-    const int y1 =
-        std::min(places_->height() - 1, static_cast<int>(std::floor((y + radius_m - org.y()) / r)));
-    for (int iy = y0; iy <= y1; ++iy)
-      for (int ix = x0; ix <= x1; ++ix) {
-        const CellId c = places_->CellOf(ix, iy);
-        if (visible(*places_->Center(c))) out.push_back(c);
-      }
-    // A person always informs the cell they stand in, even when R is below the cell size.
-    if (out.empty()) {
-      if (auto c = places_->CellAt(x, y)) out.push_back(*c);
-    }
-  } else {
-    for (CellId c = 0; c < places_->size(); ++c) {
-      auto centre = places_->Center(c);
-      if (centre && visible(*centre)) out.push_back(c);
-    }
-  }
+  // Nearby region NR(x, y, R) of eq. 2.1 over the map's cells (centre within R, line of sight).
+  std::vector<CellId> out = grid::NearbyPlaces(*occ_, *places_, Eigen::Vector2d(x, y), radius_m);
+  // A person always informs the grid cell they stand in, even when R is below the cell size.
+  if (out.empty() && places_->kind() == grid::PlaceSet::Kind::kGrid)
+    if (auto c = places_->CellAt(x, y)) out.push_back(*c);
   return out;
 }
 
