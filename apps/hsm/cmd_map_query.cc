@@ -8,6 +8,8 @@
 #include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
 #include "hsm/core/time.h"
+#include "hsm/eval/render.h"
+#include "hsm/grid/occupancy_grid.h"
 #include "hsm/mapping/map_file.h"
 
 namespace hsm::app {
@@ -19,6 +21,7 @@ struct MapQueryFlags {
   std::string time;
   int steps = 0;
   bool json = false;
+  std::string png, map_yaml;
 };
 
 // Seconds, "day D HH:MM" or "HH:MM" (on the day of `now`).
@@ -97,6 +100,14 @@ void RunMapQuery(const MapQueryFlags& f) {
     results.push_back(r);
   }
   out["results"] = results;
+  if (!f.png.empty()) {
+    const std::string yaml = f.map_yaml.empty() ? m.occupancy_yaml : f.map_yaml;
+    HSM_CHECK(!yaml.empty(), UsageError, "--png needs the occupancy map: ", f.maps,
+              " names none, give --map");
+    HSM_CHECK(m.places.kind() == grid::PlaceSet::Kind::kGrid, UsageError, "--png draws grid maps; ",
+              f.maps, " holds named places");
+    eval::RenderGridMap(*m.mapper, m.places, grid::LoadOccupancyGrid(yaml), t, f.png);
+  }
   if (f.json) {
     std::cout << out.dump(1) << "\n";
     return;
@@ -138,6 +149,9 @@ void RegisterMapQuery(CLI::App& app) {
   c->add_option("--steps", f->steps, "also predict N transition steps ahead")
       ->capture_default_str();
   c->add_flag("--json", f->json, "print JSON (format hsm.query) instead of text");
+  c->add_option("--png", f->png, "also draw the grid map at --time to this PNG");
+  c->add_option("--map", f->map_yaml, "occupancy map for --png (default: the one in the file)")
+      ->check(CLI::ExistingFile);
   c->callback([f] { RunMapQuery(*f); });
 }
 

@@ -7,6 +7,7 @@
 
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
+#include "hsm/core/time.h"
 
 namespace hsm::eval {
 
@@ -23,8 +24,19 @@ void RenderGridMap(const mapping::ContextMapper& mapper, const grid::PlaceSet& p
   HSM_CHECK(places.kind() == grid::PlaceSet::Kind::kGrid, ConfigError,
             "rendering needs a grid-mode map (named places have no cells to draw)");
   const int w = occ.width(), h = occ.height();
-  const int scale = std::max(1, 600 / std::max(w, h));
-  cv::Mat img(h * scale, w * scale, CV_8UC3);
+  const int scale = std::max(1, 960 / std::max(w, h));
+  const int k_labels = mapper.k();
+  // The map on the left, the legend in a panel on the right.
+  int legend_w = 0;
+  for (int i = 0; i < k_labels; ++i) {
+    int base = 0;
+    legend_w = std::max(legend_w, cv::getTextSize(mapper.options().labels.name(i),
+                                                  cv::FONT_HERSHEY_SIMPLEX, 0.5, 1, &base)
+                                      .width);
+  }
+  const int panel = legend_w + 40;
+  cv::Mat img(std::max(h * scale, 30 + 20 * (k_labels + 3)), w * scale + panel, CV_8UC3,
+              cv::Scalar(255, 255, 255));
   const int k = mapper.k();
   // Per place cell: colour or "no information".
   std::vector<int> best(places.size(), -1);
@@ -61,25 +73,24 @@ void RenderGridMap(const mapping::ContextMapper& mapper, const grid::PlaceSet& p
     }
   }
   // Legend.
-  const double fs = 0.45;
-  int y = 8;
-  const int box = 12;
-  int legend_w = 0;
-  for (int i = 0; i < k; ++i) {
-    int base = 0;
-    legend_w = std::max(legend_w, cv::getTextSize(mapper.options().labels.name(i),
-                                                  cv::FONT_HERSHEY_SIMPLEX, fs, 1, &base)
-                                      .width);
-  }
-  cv::rectangle(img, cv::Rect(2, 2, legend_w + box + 16, k * (box + 4) + 10),
-                cv::Scalar(255, 255, 255), cv::FILLED);
+  const int x0 = w * scale + 10, box = 14;
+  int y = 10;
   for (int i = 0; i < k; ++i) {
     const auto rgb = ContextColour(i);
-    cv::rectangle(img, cv::Rect(6, y, box, box), cv::Scalar(rgb[2], rgb[1], rgb[0]), cv::FILLED);
-    cv::putText(img, mapper.options().labels.name(i), cv::Point(6 + box + 4, y + box - 1),
-                cv::FONT_HERSHEY_SIMPLEX, fs, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    y += box + 4;
+    cv::rectangle(img, cv::Rect(x0, y, box, box), cv::Scalar(rgb[2], rgb[1], rgb[0]), cv::FILLED);
+    cv::putText(img, mapper.options().labels.name(i), cv::Point(x0 + box + 6, y + box - 2),
+                cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    y += box + 6;
   }
+  cv::rectangle(img, cv::Rect(x0, y, box, box), cv::Scalar(200, 200, 200), cv::FILLED);
+  cv::putText(img, "no information", cv::Point(x0 + box + 6, y + box - 2), cv::FONT_HERSHEY_SIMPLEX,
+              0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  y += box + 14;
+  cv::putText(img, "pale = uncertain", cv::Point(x0, y + box - 2), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+              cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
+  y += box + 6;
+  cv::putText(img, FormatDayTime(t), cv::Point(x0, y + box - 2), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+              cv::Scalar(80, 80, 80), 1, cv::LINE_AA);
   std::vector<uchar> buf;
   HSM_CHECK(cv::imencode(".png", img, buf), IoError, png_path, ": PNG encoding failed");
   AtomicWriteFile(png_path,

@@ -15,7 +15,13 @@ std::vector<TimelineVariant> StandardVariants() {
           {"day+week", {"day", "week"}, false, "bayes"},
           {"day+week+T", {"day", "week"}, true, "bayes"},
           {"dirichlet day+week", {"day", "week"}, false, "dirichlet"},
-          {"dirichlet day+week+T", {"day", "week"}, true, "dirichlet"}};
+          {"dirichlet day+week+T", {"day", "week"}, true, "dirichlet"},
+          {"day+week+T, prior in transition", {"day", "week"}, true, "bayes", "transition"},
+          {"dirichlet day+week+T, prior in transition",
+           {"day", "week"},
+           true,
+           "dirichlet",
+           "transition"}};
 }
 
 Json TimelineResult::ToJson() const {
@@ -41,6 +47,7 @@ TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping
             classifier.confusion.size(), " classes, the labels ", k);
   o.fusion.temporal_weight = v.temporal ? bo.base.fusion.temporal_weight : 0.0;
   o.historical.method = v.method;
+  o.fusion.periodic_mode = v.periodic_mode;
   std::vector<PeriodicityOptions> per;
   for (const auto& name : v.periodicities) {
     bool found = false;
@@ -57,8 +64,11 @@ TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping
   for (const auto& [name, w] : bo.base.fusion.periodic_weights)
     for (const auto& p : per)
       if (p.name == name) o.fusion.periodic_weights[name] = w;
-  HSM_CHECK(bo.learn_from == "recognition" || bo.learn_from == "posterior", ConfigError,
-            "learn_from must be recognition or posterior, got '", bo.learn_from, "'");
+  HSM_CHECK(bo.learn_from == "recognition" || bo.learn_from == "posterior" ||
+                bo.learn_from == "recognition-likelihood",
+            ConfigError,
+            "learn_from must be recognition, recognition-likelihood or posterior, got '",
+            bo.learn_from, "'");
   mapping::ContextMapper mapper(o);
   mapping::SimulatedClassifier clf = classifier;
   clf.mode = bo.classifier_mode;
@@ -84,6 +94,11 @@ TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping
           onehot[recognised] = 1.0;
           mapper.Learn(tl.location[m], t, onehot);
           onehot[recognised] = 0.0;
+        } else if (bo.learn_from == "recognition-likelihood") {
+          // What the recognition says about the truth: column C[.][recognised], normalised.
+          for (int e = 0; e < k; ++e) lik[e] = clf.confusion[e][recognised];
+          Normalize(lik);
+          mapper.Learn(tl.location[m], t, lik);
         } else {
           mapper.Learn(tl.location[m], t, post);
         }

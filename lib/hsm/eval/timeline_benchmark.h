@@ -22,6 +22,7 @@ struct TimelineVariant {
   std::vector<std::string> periodicities;  // subset of {"day", "week"}
   bool temporal = false;                   // the transition term of eq. 2.18
   std::string method = "bayes";            // historical map method
+  std::string periodic_mode = "product";   // fusion.periodic_mode: product or transition
 };
 
 // The report's standard set: none, T, day, day+T, day+week, day+week+T, and the Dirichlet
@@ -31,7 +32,8 @@ std::vector<TimelineVariant> StandardVariants();
 struct TimelineBenchmarkOptions {
   mapping::MappingOptions base;  // labels are replaced by the timeline's (or the mapping's)
   // What the historical maps learn from after each minute: "recognition" (one-hot of the
-  // sampled label, as the benchmark's FreMEn/GMM models) or "posterior" (the fused posterior).
+  // sampled label, as the benchmark's FreMEn/GMM models), "recognition-likelihood" (the
+  // confusion column of the sampled label: what it says about the truth) or "posterior".
   std::string learn_from = "recognition";
   mapping::SimulatedClassifier::Mode classifier_mode = mapping::SimulatedClassifier::Mode::kRow;
   uint64_t seed = 1;

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -366,6 +367,37 @@ OccupancyGrid LoadOccupancyGrid(const std::string& yaml_path) {
     }
   }
   return g;
+}
+
+}  // namespace hsm::grid
+
+namespace hsm::grid {
+
+void SaveOccupancyGrid(const OccupancyGrid& grid, const std::string& yaml_path) {
+  HSM_CHECK(grid.origin().theta == 0, ConfigError, yaml_path,
+            ": saving a grid with a yawed origin is not supported");
+  std::string stem = std::filesystem::path(yaml_path).stem().string();
+  const std::string pgm_name = stem + ".pgm";
+  const std::string pgm_path = (std::filesystem::path(yaml_path).parent_path() / pgm_name).string();
+  std::string pgm =
+      "P5\n" + std::to_string(grid.width()) + " " + std::to_string(grid.height()) + "\n255\n";
+  pgm.reserve(pgm.size() + static_cast<size_t>(grid.width()) * grid.height());
+  for (int row = 0; row < grid.height(); ++row) {
+    const int iy = grid.height() - 1 - row;  // image rows run top-down, grid rows bottom-up
+    for (int ix = 0; ix < grid.width(); ++ix) {
+      const int8_t v = grid.AtUnchecked(ix, iy);
+      pgm.push_back(static_cast<char>(v == OccupancyGrid::kOccupied ? 0
+                                      : v == OccupancyGrid::kFree   ? 254
+                                                                    : 205));
+    }
+  }
+  AtomicWriteFile(pgm_path, pgm);
+  char yaml[512];
+  std::snprintf(yaml, sizeof yaml,
+                "image: %s\nresolution: %.9g\norigin: [%.9g, %.9g, 0.0]\nnegate: 0\n"
+                "occupied_thresh: 0.65\nfree_thresh: 0.196\n",
+                pgm_name.c_str(), grid.resolution(), grid.origin().x, grid.origin().y);
+  AtomicWriteFile(yaml_path, yaml);
 }
 
 }  // namespace hsm::grid

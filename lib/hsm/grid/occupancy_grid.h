@@ -115,3 +115,9 @@ class OccupancyGrid {
 OccupancyGrid LoadOccupancyGrid(const std::string& yaml_path);
 
 }  // namespace hsm::grid
+
+namespace hsm::grid {
+// Writes a grid as ROS map_server YAML + binary PGM beside it (<stem>.pgm; 0 occupied, 254
+// free, 205 unknown, the map_saver palette; trinary thresholds 0.65 / 0.196). Atomic writes.
+void SaveOccupancyGrid(const OccupancyGrid& grid, const std::string& yaml_path);
+}  // namespace hsm::grid

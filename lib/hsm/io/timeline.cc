@@ -235,3 +235,26 @@ LabelMapping LoadLabelMapping(const std::string& path, const std::vector<std::st
 }
 
 }  // namespace hsm::io
+
+namespace hsm::io {
+
+void WriteTimeline(const Timeline& tl, const std::string& dir) {
+  HSM_CHECK(tl.activity.size() == tl.location.size(), DataError,
+            "WriteTimeline: activity and location timelines differ in length");
+  MakeDirs(dir);
+  std::string act, loc, an, ln;
+  act.reserve(tl.activity.size() * 3);
+  loc.reserve(tl.location.size() * 3);
+  for (size_t i = 0; i < tl.activity.size(); ++i) {
+    act += std::to_string(tl.activity[i]) + "\n";
+    loc += std::to_string(tl.location[i] + 1) + "\n";  // the format's locations are 1-based
+  }
+  for (const auto& n : tl.activity_names) an += n + "\n";
+  for (const auto& n : tl.location_names) ln += n + "\n";
+  AtomicWriteFile(JoinPath(dir, "activity.min"), act);
+  AtomicWriteFile(JoinPath(dir, "location.min"), loc);
+  AtomicWriteFile(JoinPath(dir, "activity.names"), an);
+  AtomicWriteFile(JoinPath(dir, "location.names"), ln);
+}
+
+}  // namespace hsm::io

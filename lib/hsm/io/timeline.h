@@ -55,3 +55,9 @@ struct LabelMapping {
 LabelMapping LoadLabelMapping(const std::string& path, const std::vector<std::string>& from);
 
 }  // namespace hsm::io
+
+namespace hsm::io {
+// Writes a timeline folder in the same format (activity.min, location.min with 1-based values,
+// activity.names, location.names), each file atomically.
+void WriteTimeline(const Timeline& timeline, const std::string& dir);
+}  // namespace hsm::io

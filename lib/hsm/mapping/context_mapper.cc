@@ -53,21 +53,29 @@ std::span<const double> ContextMapper::Fuse(CellId cell, double t,
   }
   const double* prev = instant_.Get(cell);
   double state_t = t;
-  bool same_timestamp = false;
+  bool same_timestamp = false, prior_in_transition = false;
   if (prev) {
     same_timestamp = instant_.fused_time(cell) == t;
     const double w = o_.fusion.temporal_weight;
     const long long n = StepsBetween(instant_.state_time(cell), t);
     state_t = instant_.state_time(cell) + n * o_.fusion.step_s;
     if (w > 0 || same_timestamp) {
-      // Temporal term: ln sum_f T(E | f) E^(t-1)(f), with T applied once per elapsed step.
-      transition_.PredictSteps(std::span<const double>(prev, k_), pred_, n);
       const double wt = same_timestamp ? 1.0 : w;
+      if (!same_timestamp && w > 0 && o_.fusion.periodic_mode == "transition" &&
+          PeriodicPrior(cell, t, tmp_)) {
+        // hsm's prior-informed transition: stay with p per step, otherwise move to the context
+        // the historical maps expect now; the periodic term is then inside the temporal one.
+        PriorInformedPrediction(std::span<const double>(prev, k_), tmp_, n, pred_);
+        prior_in_transition = true;
+      } else {
+        // Temporal term: ln sum_f T(E | f) E^(t-1)(f), with T applied once per elapsed step.
+        transition_.PredictSteps(std::span<const double>(prev, k_), pred_, n);
+      }
       for (int e = 0; e < k_; ++e) logp_[e] += wt * std::log(std::max(pred_[e], 1e-300));
     }
   }
   // Periodic terms, once per timestamp: sum_Q theta_Q ln P(E | M_Q^{q(t)}).
-  if (!same_timestamp) AddPeriodic(cell, t, logp_);
+  if (!same_timestamp && !prior_in_transition) AddPeriodic(cell, t, logp_);
   NormalizeLog(logp_);  // eq. 2.19: subtract ln Z
   instant_.Set(cell, logp_, state_t, t);
   return logp_;
@@ -83,6 +91,13 @@ void ContextMapper::Advance(double t) {
 
 void ContextMapper::FlushHistorical() {
   for (auto& h : historical_) h.FlushAll();
+}
+
+void ContextMapper::PriorInformedPrediction(std::span<const double> prev,
+                                            std::span<const double> prior, long long n,
+                                            std::span<double> out) const {
+  const double pn = std::pow(o_.transition.stay_probability, static_cast<double>(n));
+  for (int e = 0; e < k_; ++e) out[e] = pn * prev[e] + (1 - pn) * prior[e];
 }
 
 bool ContextMapper::PeriodicPrior(CellId cell, double t, std::span<double> out) const {
@@ -111,9 +126,15 @@ bool ContextMapper::Estimate(CellId cell, double t, std::span<double> out) const
       return true;
     }
     any = true;
-    std::vector<double> pred(k_);
-    transition_.PredictSteps(std::span<const double>(prev, k_), pred,
-                             StepsBetween(instant_.state_time(cell), t));
+    std::vector<double> pred(k_), prior(k_);
+    const long long n = StepsBetween(instant_.state_time(cell), t);
+    if (o_.fusion.periodic_mode == "transition" && o_.fusion.temporal_weight > 0 &&
+        PeriodicPrior(cell, t, prior)) {
+      PriorInformedPrediction(std::span<const double>(prev, k_), prior, n, out);
+      Normalize(out);
+      return true;
+    }
+    transition_.PredictSteps(std::span<const double>(prev, k_), pred, n);
     for (int e = 0; e < k_; ++e) logp[e] = std::log(std::max(pred[e], 1e-300));
   }
   std::vector<double> pr(k_);

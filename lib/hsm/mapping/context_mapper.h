@@ -6,6 +6,12 @@
 //                                             + theta_phi ln sum_f T(E | f) E^(t-1)(f)  (2.16)
 //                                             + sum_Q theta_Q ln P(E | M_Q^{q(t)})       (2.17)
 //                                             - ln Z                                     (2.19)
+//
+// With fusion.periodic_mode "transition" (hsm's alternative to the product above) the
+// historical prior enters the temporal term instead: E^(t-1) is predicted as
+// p^n E^(t-1) + (1 - p^n) P(E | M^{q(t)}), i.e. a context stays with p per step and otherwise
+// moves to what the maps expect at this time, so the prior is not multiplied in again at every
+// step of a long stay.
 #include <span>
 #include <vector>
 
@@ -61,6 +67,9 @@ class ContextMapper {
  private:
   long long StepsBetween(double from, double to) const;
   void AddPeriodic(CellId cell, double t, std::span<double> logp) const;
+  // out = p^n prev + (1 - p^n) prior: n steps of "stay with p, else move as the prior says".
+  void PriorInformedPrediction(std::span<const double> prev, std::span<const double> prior,
+                               long long n, std::span<double> out) const;
 
   MappingOptions o_;
   int k_;

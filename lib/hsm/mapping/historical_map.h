@@ -32,12 +32,12 @@ namespace hsm::mapping {
 using grid::CellId;
 
 struct HistoricalOptions {
-  std::string method = "bayes";  // "bayes" (eq. 2.17) or "dirichlet"
-  double learning_rate = 1.0;    // gamma: exponent of P(E) (bayes) / weight of a visit (dirichlet)
-  double floor = 1e-3;           // minimum probability of any context in a prior, < 1/K
-  double forgetting = 0.95;      // dirichlet: lambda, kept fraction of old counts per slot visit
-  double prior_count = 0.5;      // dirichlet: symmetric pseudo-count alpha0 per context
-  std::string commit = "slot";   // "slot" or "observation" (see above)
+  std::string method = "dirichlet";  // "dirichlet" (hsm, default) or "bayes" (thesis eq. 2.17)
+  double learning_rate = 1.0;   // gamma: exponent of P(E) (bayes) / weight of a visit (dirichlet)
+  double floor = 1e-3;          // minimum probability of any context in a prior, < 1/K
+  double forgetting = 0.95;     // dirichlet: lambda, kept fraction of old counts per slot visit
+  double prior_count = 0.5;     // dirichlet: symmetric pseudo-count alpha0 per context
+  std::string commit = "slot";  // "slot" or "observation" (see above)
   void Check(int k) const;
 };
 

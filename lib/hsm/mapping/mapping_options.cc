@@ -32,6 +32,8 @@ void MappingOptions::Check() const {
                 "periodicities: name '", periodicities[i].name, "' appears twice");
   HSM_CHECK(fusion.step_s > 0 && std::isfinite(fusion.step_s), ConfigError,
             "fusion.step_s must be > 0, got ", fusion.step_s);
+  HSM_CHECK(fusion.periodic_mode == "product" || fusion.periodic_mode == "transition", ConfigError,
+            "fusion.periodic_mode must be product or transition, got '", fusion.periodic_mode, "'");
   HSM_CHECK(fusion.temporal_weight >= 0, ConfigError, "fusion.temporal_weight must be >= 0");
   HSM_CHECK(fusion.likelihood_floor > 0 && fusion.likelihood_floor < 1, ConfigError,
             "fusion.likelihood_floor must be in (0, 1)");
@@ -113,6 +115,7 @@ MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir) 
   f.Get("default_source_weight", &o.fusion.default_source_weight);
   f.Get("source_weights", &o.fusion.source_weights);
   f.Get("periodic_weights", &o.fusion.periodic_weights);
+  f.Get("periodic_mode", &o.fusion.periodic_mode);
   f.Get("step_s", &o.fusion.step_s);
   f.Get("likelihood_floor", &o.fusion.likelihood_floor);
 
@@ -170,6 +173,7 @@ Json MappingOptions::ToJson() const {
             {"default_source_weight", fusion.default_source_weight},
             {"source_weights", fusion.source_weights},
             {"periodic_weights", fusion.periodic_weights},
+            {"periodic_mode", fusion.periodic_mode},
             {"step_s", fusion.step_s},
             {"likelihood_floor", fusion.likelihood_floor}}},
           {"observation", ob},

@@ -22,6 +22,9 @@ struct FusionOptions {
   double default_source_weight = 1.0;            // theta of an evidence source not listed below
   std::map<std::string, double> source_weights;  // theta per evidence source name
   std::map<std::string, double> periodic_weights;  // theta_kappa per periodicity name (default 1)
+  // "product": the periodic terms multiply the posterior at every timestamp (eq. 2.18);
+  // "transition": they shape the temporal prediction instead (see context_mapper.h).
+  std::string periodic_mode = "transition";
   double step_s = 60.0;  // seconds per transition step of eq. 2.16 (the DBN's time step)
   // Evidence probabilities are clamped to at least this before the logarithm, so one zero
   // cannot veto a context forever.

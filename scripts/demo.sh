@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# The main job on the bundled default data: set-up, Release build, then
+#  1. hsm generate office: a drawn office, 4 people's seeded routines over 4 weeks, a robot patrol
+#  2. hsm map-replay on the patrol log: grid map (picture) and people-staying-location map
+#  3. hsm map-query: what the maps expect at a few times
+#  4. hsm eval timeline: the ECAI-2016 protocol on one generated person's timeline
+#  5. when $HSM_DATA (default ../shared/data) has it, the same on the real aruba timeline
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+bash scripts/build.sh build Release
+HSM=build/hsm
+OUT=${HSM_DEMO_OUT:-out/demo}
+DATA=${HSM_DATA:-../shared/data}
+threads=$(nproc)
+rm -rf "$OUT.tmp" && mkdir -p "$OUT.tmp"
+
+echo "== 1. generating the default office data"
+$HSM generate office --people 4 --days 28 --seed 1 --out "$OUT.tmp/office-data"
+
+echo "== 2. map-replay of the robot's patrol log"
+$HSM map-replay --log "$OUT.tmp/office-data/observations.jsonl" --map "$OUT.tmp/office-data/office.yaml" \
+  --config configs/office-demo.yaml --cell-size 0.5 --out "$OUT.tmp/office-grid"
+$HSM map-replay --log "$OUT.tmp/office-data/observations.jsonl" --map "$OUT.tmp/office-data/office.yaml" \
+  --places "$OUT.tmp/office-data/places.yaml" --config configs/office-demo.yaml --out "$OUT.tmp/office-places"
+
+echo "== 3. map-query: a Monday morning and lunch time in the fifth week (predicted)"
+$HSM map-query "$OUT.tmp/office-places/maps.json" --time "day 28 10:30"
+$HSM map-query "$OUT.tmp/office-places/maps.json" --time "day 28 12:20" --place kitchen --steps 3
+$HSM map-query "$OUT.tmp/office-grid/maps.json" --time "day 28 10:30" --png "$OUT.tmp/office-grid/monday-10-30.png" >/dev/null
+$HSM map-query "$OUT.tmp/office-grid/maps.json" --time "day 28 12:20" --png "$OUT.tmp/office-grid/monday-12-20.png" >/dev/null
+
+echo "== 4. ECAI-2016 protocol on person p0's generated timeline"
+$HSM eval timeline "$OUT.tmp/office-data/timelines/p0" --classifiers 0.2,0.8 --threads "$threads" \
+  --quiet --out "$OUT.tmp/eval-office-p0"
+sed -n '/^| variant/,/^$/p' "$OUT.tmp/eval-office-p0/timeline-report.md"
+
+if [ -f "$DATA/timelines/aruba/activity.min" ]; then
+  echo "== 5. the real aruba timeline ($DATA/timelines/aruba)"
+  $HSM map-replay --timeline "$DATA/timelines/aruba" --out "$OUT.tmp/aruba-maps"
+  $HSM map-query "$OUT.tmp/aruba-maps/maps.json" --time "day 112 07:00"
+  $HSM eval timeline "$DATA/timelines/aruba" --threads "$threads" --quiet --out "$OUT.tmp/eval-aruba"
+  sed -n '/^| variant/,/^$/p' "$OUT.tmp/eval-aruba/timeline-report.md"
+else
+  echo "== 5. skipped: no aruba timeline under $DATA (set HSM_DATA to run it)"
+fi
+
+rm -rf "$OUT" && mv "$OUT.tmp" "$OUT"
+echo
+echo "Outputs in $OUT/:"
+echo "  office-data/       generated office: map, places, observations.jsonl, timelines/"
+echo "  office-grid/       grid context maps: maps.json, replay.json, maps.png, monday-*.png"
+echo "  office-places/     people-staying-location maps: maps.json, replay.json"
+echo "  eval-office-p0/    timeline-report.md / .json on the generated timeline"
+[ -d "$OUT/eval-aruba" ] && echo "  aruba-maps/, eval-aruba/   the real aruba replay and the ECAI-2016 report"
+exit 0

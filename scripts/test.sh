@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Set-up, build and the whole CTest suite. Real-data tests read $HSM_DATA (default
+# ../shared/data) and skip, saying why, when it is absent.
+# HSM_SANITIZE=1 scripts/test.sh runs the suite under ASan + UBSan (in build-sanitize/).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+if [ "${HSM_SANITIZE:-0}" = "1" ]; then dir=build-sanitize; type=Debug; else dir=build; type=Release; fi
+bash scripts/build.sh "$dir" "$type"
+export HSM_DATA=${HSM_DATA:-$(pwd)/../shared/data}
+cd "$dir"
+ctest --output-on-failure -j "$(nproc)"
