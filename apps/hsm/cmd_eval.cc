@@ -85,7 +85,8 @@ void RunEvalTimeline(const EvalTimelineFlags& f) {
         std::lock_guard<std::mutex> lock(mu);
         LogInfo("[" + std::to_string(d) + "/" + std::to_string(jobs.size()) + "] classifier " +
                 results[i].classifier + ", " + results[i].variant + ": pooled accuracy " +
-                std::to_string(results[i].pooled_accuracy));
+                std::to_string(results[i].pooled_accuracy) + " (" +
+                std::to_string(results[i].seconds) + " s)");
       } catch (...) {
         std::lock_guard<std::mutex> lock(mu);
         if (!error) error = std::current_exception();

@@ -1,5 +1,6 @@
 // hsm map-replay: builds the Instant and Historical context maps from an observation log or an
 // activity timeline.
+#include <algorithm>
 #include <memory>
 #include <optional>
 
@@ -105,14 +106,13 @@ void RunMapReplay(const MapReplayFlags& f) {
   if (!mapper) mapper = std::make_unique<mapping::ContextMapper>(options);
 
   const std::string out = f.common.out;
-  MakeDirs(out);
-  if (f.snapshot_every > 0) MakeDirs(JoinPath(out, "snapshots"));
   mapping::Replayer replayer(mapper.get(), &places, occ ? &*occ : nullptr);
   if (resumed) replayer.Resume(previous);
   long long since_snapshot = 0;
   auto maybe_snapshot = [&] {
     if (f.snapshot_every <= 0 || ++since_snapshot < f.snapshot_every) return;
     since_snapshot = 0;
+    MakeDirs(JoinPath(out, "snapshots"));
     WriteMaps(JoinPath(out, "snapshots/maps-" + std::to_string(replayer.stats().records) + ".json"),
               *mapper, places, replayer.stats(), occ_yaml);
   };
@@ -123,7 +123,8 @@ void RunMapReplay(const MapReplayFlags& f) {
               "--classifier-mode must be row or sampled");
     clf.mode = f.classifier_mode == "row" ? mapping::SimulatedClassifier::Mode::kRow
                                           : mapping::SimulatedClassifier::Mode::kSampled;
-    mapping::ReplayTimeline(*tl, lm ? &*lm : nullptr, clf, f.common.seed, &replayer, true);
+    mapping::ReplayTimeline(*tl, lm ? &*lm : nullptr, clf, f.common.seed, &replayer, true,
+                            maybe_snapshot);
   } else {
     for (const auto& path : f.logs) {
       io::ObservationLogReader reader(path, options.labels);
@@ -137,6 +138,7 @@ void RunMapReplay(const MapReplayFlags& f) {
     }
   }
   const mapping::ReplayStats& st = replayer.stats();
+  MakeDirs(out);  // only now: a failed replay leaves no output folder behind
   WriteMaps(JoinPath(out, "maps.json"), *mapper, places, st, occ_yaml);
   Json summary = JsonHeader("replay", 1);
   summary["stats"] = st.ToJson();

@@ -1,5 +1,6 @@
 #include "hsm/eval/report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -59,11 +60,9 @@ void WriteTimelineReport(const std::string& dir, const TimelineReportInfo& info,
     header.push_back("C=" + c + " pooled");
     header.push_back("C=" + c + " mean/day");
   }
-  header.push_back("seconds (max)");
   std::vector<std::vector<std::string>> rows;
   for (const auto& v : vars) {
     std::vector<std::string> row = {v};
-    double secs = 0;
     for (const auto& c : clfs) {
       auto it = by.find({v, c});
       if (it == by.end()) {
@@ -72,9 +71,7 @@ void WriteTimelineReport(const std::string& dir, const TimelineReportInfo& info,
       }
       row.push_back(Fixed(it->second->pooled_accuracy, 3));
       row.push_back(Fixed(it->second->mean_day_accuracy, 3));
-      secs = std::max(secs, it->second->seconds);
     }
-    row.push_back(Fixed(secs, 3));
     rows.push_back(row);
   }
   long long scored = results.empty() ? 0 : results.front().scored;
@@ -100,6 +97,16 @@ void WriteTimelineReport(const std::string& dir, const TimelineReportInfo& info,
       "0.199, FreMEn-2 0.667, GMM-2 0.724; strong (0.8) none 0.800, FreMEn-2 0.945, GMM-2 "
       "0.954; dataset matrix GMM-2 0.966.\n";
   AtomicWriteFile(JoinPath(dir, "timeline-report.md"), md);
+  // Wall times vary from run to run, so they live in their own file.
+  Json timing = JsonHeader("timing", 1);
+  Json tj = Json::array();
+  for (const auto& r : results)
+    tj.push_back({{"variant", r.variant},
+                  {"classifier", r.classifier},
+                  {"scored", r.scored},
+                  {"seconds", r.seconds}});
+  timing["runs"] = tj;
+  WriteJsonFile(JoinPath(dir, "timing.json"), timing);
 }
 
 }  // namespace hsm::eval

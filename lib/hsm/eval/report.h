@@ -20,7 +20,8 @@ struct TimelineReportInfo {
   uint64_t seed = 1;
 };
 
-// Writes <dir>/timeline-report.json (format hsm.timeline-report) and timeline-report.md.
+// Writes <dir>/timeline-report.json (format hsm.timeline-report), timeline-report.md (both
+// deterministic) and timing.json (wall time of every run).
 void WriteTimelineReport(const std::string& dir, const TimelineReportInfo& info,
                          const std::vector<TimelineResult>& results);
 

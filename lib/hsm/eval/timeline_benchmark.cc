@@ -31,8 +31,7 @@ Json TimelineResult::ToJson() const {
           {"correct", correct},
           {"pooled_accuracy", pooled_accuracy},
           {"mean_day_accuracy", mean_day_accuracy},
-          {"day_accuracy", day_accuracy},
-          {"seconds", seconds}};
+          {"day_accuracy", day_accuracy}};
 }
 
 TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping* lm,

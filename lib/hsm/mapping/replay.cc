@@ -169,7 +169,7 @@ void Replayer::Apply(const io::Observation& o, const std::string& file) {
 
 void ReplayTimeline(const io::Timeline& tl, const io::LabelMapping* mapping,
                     const SimulatedClassifier& classifier, uint64_t seed, Replayer* replayer,
-                    bool progress) {
+                    bool progress, const std::function<void()>& after_record) {
   const int k = static_cast<int>(classifier.confusion.size());
   Rng rng(seed);
   std::vector<double> lik(k);
@@ -187,6 +187,7 @@ void ReplayTimeline(const io::Timeline& tl, const io::LabelMapping* mapping,
     classifier.Likelihood(truth, rng, lik);
     LikelihoodTerm term{1.0, lik};
     replayer->FuseCell(tl.location[m], t, std::span<const LikelihoodTerm>(&term, 1), truth);
+    if (after_record) after_record();
   }
   bar.Finish();
 }

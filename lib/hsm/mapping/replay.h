@@ -1,6 +1,7 @@
 #pragma once
 // The replay engine behind `hsm map-replay`: feeds observation-log records (or a benchmark
 // timeline through a simulated classifier) into a ContextMapper.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -79,6 +80,6 @@ class Replayer {
 // classifier output and are skipped. `mapping` may be null (the dataset's own labels).
 void ReplayTimeline(const io::Timeline& timeline, const io::LabelMapping* mapping,
                     const SimulatedClassifier& classifier, uint64_t seed, Replayer* replayer,
-                    bool progress);
+                    bool progress, const std::function<void()>& after_record = {});
 
 }  // namespace hsm::mapping
