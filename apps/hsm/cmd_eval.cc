@@ -142,7 +142,8 @@ void RegisterEval(CLI::App& app) {
       ->capture_default_str();
   t->add_option("--variants", f->variants,
                 "comma-separated subset of: none, T, day, day+T, day+week, day+week+T, "
-                "'dirichlet day+week', 'dirichlet day+week+T' (default all)")
+                "'dirichlet day+week', 'dirichlet day+week+T', day+week+T-prior, 'dirichlet "
+                "day+week+T-prior' (default all)")
       ->delimiter(',');
   t->add_option("--mapping", f->mapping,
                 "label mapping YAML onto other labels, e.g. datasets/aruba/office-contexts.yaml")

@@ -30,6 +30,7 @@ std::string DataDir();
 // Each cmd_<name>.cc defines one of these; main.cc calls them all.
 void RegisterMapReplay(CLI::App& app);
 void RegisterMapQuery(CLI::App& app);
+void RegisterMapMerge(CLI::App& app);
 void RegisterEval(CLI::App& app);
 void RegisterGenerate(CLI::App& app);
 

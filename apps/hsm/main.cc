@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   hsm::app::RegisterMapReplay(app);
   hsm::app::RegisterMapQuery(app);
+  hsm::app::RegisterMapMerge(app);
   hsm::app::RegisterEval(app);
   hsm::app::RegisterGenerate(app);
   try {

@@ -51,13 +51,36 @@ int Argmax(std::span<const double> p) {
 
 void ApplyFloor(std::span<double> p, double floor) {
   if (floor <= 0) return;
-  bool changed = false;
-  for (double& v : p)
-    if (v < floor) {
-      v = floor;
-      changed = true;
+  const size_t k = p.size();
+  if (floor * static_cast<double>(k) >= 1) {
+    std::fill(p.begin(), p.end(), 1.0 / static_cast<double>(k));
+    return;
+  }
+  Normalize(p);
+  // Entries below the floor are raised to it and the others scaled down to keep the sum 1;
+  // scaling may push another entry below the floor, so repeat (at most k rounds).
+  for (size_t round = 0; round < k; ++round) {
+    double above = 0;
+    size_t n_floor = 0;
+    for (double v : p) {
+      if (v <= floor)
+        ++n_floor;
+      else
+        above += v;
     }
-  if (changed) Normalize(p);
+    if (n_floor == 0) return;
+    const double scale = (1.0 - static_cast<double>(n_floor) * floor) / above;
+    bool again = false;
+    for (double& v : p) {
+      if (v <= floor) {
+        v = floor;
+      } else {
+        v *= scale;
+        again |= v < floor;
+      }
+    }
+    if (!again) return;
+  }
 }
 
 void CheckDistribution(std::span<const double> p, double tolerance, const std::string& context) {

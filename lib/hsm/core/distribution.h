@@ -19,7 +19,8 @@ void NormalizeLog(std::span<double> logp);
 // Shannon entropy in nats (0 log 0 = 0).
 double Entropy(std::span<const double> p);
 int Argmax(std::span<const double> p);
-// Raises every entry to at least `floor` and renormalises (floor < 1/K).
+// Normalises p and raises every entry to at least `floor`, scaling the others down so the sum
+// stays 1 (floor >= 1/K gives the uniform distribution).
 void ApplyFloor(std::span<double> p, double floor);
 // Throws DataError(context + reason) unless every entry is finite, >= 0, and they sum to 1
 // within `tolerance`.

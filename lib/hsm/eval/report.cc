@@ -90,7 +90,8 @@ void WriteTimelineReport(const std::string& dir, const TimelineReportInfo& info,
   md +=
       "Variants: `none` no prior; `T` transition term only (eq. 2.16); `day`, `day+week` "
       "historical maps of eq. 2.17 (Bayes filter, Table 3-1); `dirichlet` hsm's forgetting "
-      "Dirichlet-count maps.\n\n";
+      "Dirichlet-count maps; `T-prior` hsm's transition term that carries the historical prior "
+      "(fusion.periodic_mode: transition) instead of multiplying it in at every minute.\n\n";
   md += MarkdownTable(header, rows);
   md +=
       "\nReference (the benchmark's own code on aruba, pooled over 112 days): weak (0.2) none "

@@ -16,12 +16,8 @@ std::vector<TimelineVariant> StandardVariants() {
           {"day+week+T", {"day", "week"}, true, "bayes"},
           {"dirichlet day+week", {"day", "week"}, false, "dirichlet"},
           {"dirichlet day+week+T", {"day", "week"}, true, "dirichlet"},
-          {"day+week+T, prior in transition", {"day", "week"}, true, "bayes", "transition"},
-          {"dirichlet day+week+T, prior in transition",
-           {"day", "week"},
-           true,
-           "dirichlet",
-           "transition"}};
+          {"day+week+T-prior", {"day", "week"}, true, "bayes", "transition"},
+          {"dirichlet day+week+T-prior", {"day", "week"}, true, "dirichlet", "transition"}};
 }
 
 Json TimelineResult::ToJson() const {

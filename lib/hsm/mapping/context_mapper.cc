@@ -13,13 +13,17 @@ ContextMapper::ContextMapper(const MappingOptions& options)
       k_(options.labels.size()),
       transition_(options.transition, options.labels),
       instant_(k_),
-      logp_(k_),
+      post_(k_),
       pred_(k_),
       tmp_(k_) {
   o_.Check();
   historical_.reserve(o_.periodicities.size());
-  for (const auto& p : o_.periodicities)
+  for (const auto& p : o_.periodicities) {
     historical_.emplace_back(Periodicity(p), k_, o_.historical, &transition_);
+    periodic_weights_.push_back(o_.fusion.PeriodicWeight(p.name));
+  }
+  prior_in_transition_mode_ =
+      o_.fusion.periodic_mode == "transition" && o_.fusion.temporal_weight > 0;
 }
 
 long long ContextMapper::StepsBetween(double from, double to) const {
@@ -27,58 +31,88 @@ long long ContextMapper::StepsBetween(double from, double to) const {
   return static_cast<long long>(std::floor((to - from) / o_.fusion.step_s + 1e-9));
 }
 
-void ContextMapper::AddPeriodic(CellId cell, double t, std::span<double> logp) const {
-  double prior[64];
-  std::vector<double> heap;
-  double* pr = prior;
-  if (k_ > 64) {
-    heap.resize(k_);
-    pr = heap.data();
+namespace {
+
+// A K-vector on the stack for the usual small label sets, on the heap beyond.
+class Scratch {
+ public:
+  explicit Scratch(int k) : k_(k) {
+    if (k > kStack) heap_.resize(k);
   }
-  for (const auto& h : historical_) {
-    const double w = o_.fusion.PeriodicWeight(h.periodicity().name());
-    if (w == 0 || !h.Prior(cell, t, std::span<double>(pr, k_))) continue;
-    for (int e = 0; e < k_; ++e) logp[e] += w * std::log(std::max(pr[e], 1e-300));
+  double* data() { return k_ > kStack ? heap_.data() : stack_; }
+  std::span<double> span() { return {data(), static_cast<size_t>(k_)}; }
+
+ private:
+  static constexpr int kStack = 64;
+  int k_;
+  double stack_[kStack];
+  std::vector<double> heap_;
+};
+
+// acc *= max(p, floor)^w elementwise: one factor of eq. 2.18 in the probability domain (the
+// log-sum of eq. 2.18 exponentiated), rescaled when it nears underflow. w == 1, the usual
+// weight, costs one multiply per context instead of a log and an exp.
+void MultiplyTerm(std::span<double> acc, std::span<const double> p, double w, double floor) {
+  double m = 0;
+  const size_t k = acc.size();
+  if (w == 1.0) {
+    for (size_t e = 0; e < k; ++e) m = std::max(m, acc[e] *= std::max(p[e], floor));
+  } else {
+    for (size_t e = 0; e < k; ++e) m = std::max(m, acc[e] *= std::pow(std::max(p[e], floor), w));
+  }
+  if (m > 0 && m < 1e-150)
+    for (double& v : acc) v /= m;
+}
+
+}  // namespace
+
+void ContextMapper::AddPeriodic(CellId cell, double t, std::span<double> acc) const {
+  Scratch pr(k_);
+  for (size_t i = 0; i < historical_.size(); ++i) {
+    const double w = periodic_weights_[i];
+    if (w == 0 || !historical_[i].Prior(cell, t, pr.span())) continue;
+    MultiplyTerm(acc, pr.span(), w, 1e-300);
   }
 }
 
 std::span<const double> ContextMapper::Fuse(CellId cell, double t,
                                             std::span<const LikelihoodTerm> evidence) {
-  std::fill(logp_.begin(), logp_.end(), 0.0);
+  std::fill(post_.begin(), post_.end(), 1.0);
   const double lf = o_.fusion.likelihood_floor;
-  // Evidence terms (human-object, posture, human-human, ...): sum_s theta_s ln P(E | s).
-  for (const auto& term : evidence) {
-    if (term.weight == 0) continue;
-    for (int e = 0; e < k_; ++e) logp_[e] += term.weight * std::log(std::max(term.p[e], lf));
-  }
-  const double* prev = instant_.Get(cell);
+  // Evidence terms (human-object, posture, human-human, ...): prod_s P(E | s)^theta_s.
+  for (const auto& term : evidence)
+    if (term.weight != 0) MultiplyTerm(post_, term.p, term.weight, lf);
+  const int idx = instant_.Find(cell);
   double state_t = t;
   bool same_timestamp = false, prior_in_transition = false;
-  if (prev) {
-    same_timestamp = instant_.fused_time(cell) == t;
+  if (idx >= 0) {
+    const double* prev = instant_.At(idx);
+    same_timestamp = instant_.fused_time_at(idx) == t;
     const double w = o_.fusion.temporal_weight;
-    const long long n = StepsBetween(instant_.state_time(cell), t);
-    state_t = instant_.state_time(cell) + n * o_.fusion.step_s;
+    const long long n = StepsBetween(instant_.state_time_at(idx), t);
+    state_t = instant_.state_time_at(idx) + n * o_.fusion.step_s;
     if (w > 0 || same_timestamp) {
       const double wt = same_timestamp ? 1.0 : w;
-      if (!same_timestamp && w > 0 && o_.fusion.periodic_mode == "transition" &&
-          PeriodicPrior(cell, t, tmp_)) {
+      if (!same_timestamp && prior_in_transition_mode_ && PeriodicPrior(cell, t, tmp_)) {
         // hsm's prior-informed transition: stay with p per step, otherwise move to the context
         // the historical maps expect now; the periodic term is then inside the temporal one.
         PriorInformedPrediction(std::span<const double>(prev, k_), tmp_, n, pred_);
         prior_in_transition = true;
       } else {
-        // Temporal term: ln sum_f T(E | f) E^(t-1)(f), with T applied once per elapsed step.
+        // Temporal term: sum_f T(E | f) E^(t-1)(f), with T applied once per elapsed step.
         transition_.PredictSteps(std::span<const double>(prev, k_), pred_, n);
       }
-      for (int e = 0; e < k_; ++e) logp_[e] += wt * std::log(std::max(pred_[e], 1e-300));
+      MultiplyTerm(post_, pred_, wt, 1e-300);
     }
   }
-  // Periodic terms, once per timestamp: sum_Q theta_Q ln P(E | M_Q^{q(t)}).
-  if (!same_timestamp && !prior_in_transition) AddPeriodic(cell, t, logp_);
-  NormalizeLog(logp_);  // eq. 2.19: subtract ln Z
-  instant_.Set(cell, logp_, state_t, t);
-  return logp_;
+  // Periodic terms, once per timestamp: prod_Q P(E | M_Q^{q(t)})^theta_Q.
+  if (!same_timestamp && !prior_in_transition) AddPeriodic(cell, t, post_);
+  Normalize(post_);  // eq. 2.19: divide by Z
+  if (idx >= 0)
+    instant_.SetAt(idx, post_, state_t, t);
+  else
+    instant_.Set(cell, post_, state_t, t);
+  return post_;
 }
 
 void ContextMapper::Learn(CellId cell, double t, std::span<const double> estimate) {
@@ -101,50 +135,42 @@ void ContextMapper::PriorInformedPrediction(std::span<const double> prev,
 }
 
 bool ContextMapper::PeriodicPrior(CellId cell, double t, std::span<double> out) const {
-  std::vector<double> logp(k_, 0.0);
+  Scratch pr(k_);
   bool any = false;
-  std::vector<double> pr(k_);
-  for (const auto& h : historical_) {
-    const double w = o_.fusion.PeriodicWeight(h.periodicity().name());
-    if (w == 0 || !h.Prior(cell, t, pr)) continue;
+  for (size_t i = 0; i < historical_.size(); ++i) {
+    const double w = periodic_weights_[i];
+    if (w == 0 || !historical_[i].Prior(cell, t, pr.span())) continue;
+    if (!any) std::fill(out.begin(), out.end(), 1.0);
     any = true;
-    for (int e = 0; e < k_; ++e) logp[e] += w * std::log(std::max(pr[e], 1e-300));
+    MultiplyTerm(out, pr.span(), w, 1e-300);
   }
-  if (!any) return false;
-  NormalizeLog(logp);
-  std::copy(logp.begin(), logp.end(), out.begin());
-  return true;
+  if (any) Normalize(out);
+  return any;
 }
 
 bool ContextMapper::Estimate(CellId cell, double t, std::span<double> out) const {
-  std::vector<double> logp(k_, 0.0);
-  const double* prev = instant_.Get(cell);
-  bool any = false;
-  if (prev) {
-    if (instant_.fused_time(cell) == t) {  // the stored estimate already holds this timestamp
+  const int idx = instant_.Find(cell);
+  Scratch prior(k_);
+  const bool has_prior = PeriodicPrior(cell, t, prior.span());
+  if (idx >= 0) {
+    const double* prev = instant_.At(idx);
+    if (instant_.fused_time_at(idx) == t) {  // the stored estimate already holds this timestamp
       std::copy(prev, prev + k_, out.begin());
       return true;
     }
-    any = true;
-    std::vector<double> pred(k_), prior(k_);
-    const long long n = StepsBetween(instant_.state_time(cell), t);
-    if (o_.fusion.periodic_mode == "transition" && o_.fusion.temporal_weight > 0 &&
-        PeriodicPrior(cell, t, prior)) {
-      PriorInformedPrediction(std::span<const double>(prev, k_), prior, n, out);
+    const long long n = StepsBetween(instant_.state_time_at(idx), t);
+    if (prior_in_transition_mode_ && has_prior) {
+      PriorInformedPrediction(std::span<const double>(prev, k_), prior.span(), n, out);
       Normalize(out);
       return true;
     }
-    transition_.PredictSteps(std::span<const double>(prev, k_), pred, n);
-    for (int e = 0; e < k_; ++e) logp[e] = std::log(std::max(pred[e], 1e-300));
+    transition_.PredictSteps(std::span<const double>(prev, k_), out, n);
+    if (has_prior) MultiplyTerm(out, prior.span(), 1.0, 1e-300);
+    Normalize(out);
+    return true;
   }
-  std::vector<double> pr(k_);
-  if (PeriodicPrior(cell, t, pr)) {
-    any = true;
-    for (int e = 0; e < k_; ++e) logp[e] += std::log(std::max(pr[e], 1e-300));
-  }
-  if (!any) return false;
-  NormalizeLog(logp);
-  std::copy(logp.begin(), logp.end(), out.begin());
+  if (!has_prior) return false;
+  std::copy(prior.data(), prior.data() + k_, out.begin());
   return true;
 }
 

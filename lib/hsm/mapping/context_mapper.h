@@ -76,7 +76,9 @@ class ContextMapper {
   TransitionModel transition_;
   InstantMap instant_;
   std::vector<HistoricalMap> historical_;
-  std::vector<double> logp_, pred_, tmp_;
+  std::vector<double> periodic_weights_;  // theta_Q per historical map
+  bool prior_in_transition_mode_ = false;
+  std::vector<double> post_, pred_, tmp_;
 };
 
 }  // namespace hsm::mapping

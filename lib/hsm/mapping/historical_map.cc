@@ -25,7 +25,7 @@ void HistoricalOptions::Check(int k) const {
 
 HistoricalMap::HistoricalMap(const Periodicity& q, int k, const HistoricalOptions& o,
                              const TransitionModel* transition)
-    : q_(q), k_(k), o_(o), transition_(transition) {
+    : q_(q), k_(k), o_(o), bayes_(o.method == "bayes"), transition_(transition) {
   o_.Check(k);
 }
 
@@ -50,7 +50,7 @@ bool HistoricalMap::Prior(CellId cell, double t, std::span<double> out) const {
   if (!b) return false;
   const float* v = b + static_cast<size_t>(q_.Slot(t)) * k_;
   if (v[0] < 0) return false;
-  if (o_.method == "bayes") {
+  if (bayes_) {
     for (int e = 0; e < k_; ++e) out[e] = v[e];
   } else {
     for (int e = 0; e < k_; ++e) out[e] = v[e] + o_.prior_count;
@@ -70,7 +70,7 @@ void HistoricalMap::Commit(CellId cell, int slot, std::span<const double> est) {
     p = heap.data();
   }
   std::span<double> ps(p, k_);
-  if (o_.method == "bayes") {
+  if (bayes_) {
     // Eq. 2.17: P(M) = eta P(E)^gamma sum_e P(M | M^ = e) P(M^ = e); an unseen slot starts
     // uniform.
     if (v[0] < 0) {
@@ -220,7 +220,8 @@ void HistoricalMap::FromJson(const Json& j, const std::function<CellId(const std
     const auto& pj = j.at("periodicity");
     HSM_CHECK(pj.at("name").get<std::string>() == q_.name() &&
                   pj.at("period_s").get<double>() == q_.options().period_s &&
-                  pj.at("slot_s").get<double>() == q_.options().slot_s,
+                  pj.at("slot_s").get<double>() == q_.options().slot_s &&
+                  pj.at("offset_s").get<double>() == q_.options().offset_s,
               DataError, where, ": historical map '", pj.at("name").get<std::string>(),
               "' does not match the configured periodicity '", q_.name(), "'");
     HSM_CHECK(j.at("method").get<std::string>() == o_.method, DataError, where,

@@ -57,7 +57,8 @@ class HistoricalMap {
   // Commits everything pending.
   void FlushAll();
   // Adds another map of the same periodicity and options (dirichlet: counts add; bayes: the
-  // normalised product of the two distributions).
+  // normalised product of the two distributions). Only committed slots merge: call FlushAll()
+  // on both first when commit is "slot" (MergeMaps in map_file.h does).
   void Merge(const HistoricalMap& other);
 
   size_t observed_cells() const { return index_.size(); }
@@ -84,6 +85,7 @@ class HistoricalMap {
   Periodicity q_;
   int k_;
   HistoricalOptions o_;
+  bool bayes_;  // o_.method == "bayes"
   const TransitionModel* transition_;
   std::unordered_map<CellId, size_t> index_;  // cell -> offset of its block in data_
   std::vector<float> data_;                   // per slot: K values; value[0] < 0 = no info

@@ -24,6 +24,11 @@ void InstantMap::Set(CellId c, std::span<const double> p, double state_t, double
   meta_[i] = {state_t, fused_t};
 }
 
+void InstantMap::SetAt(int i, std::span<const double> p, double state_t, double fused_t) {
+  std::copy(p.begin(), p.end(), data_.begin() + static_cast<long>(static_cast<size_t>(i) * k_));
+  meta_[i] = {state_t, fused_t};
+}
+
 std::vector<CellId> InstantMap::Cells() const {
   std::vector<CellId> v;
   v.reserve(index_.size());

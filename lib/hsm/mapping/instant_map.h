@@ -21,6 +21,15 @@ class InstantMap {
   const double* Get(CellId c) const;
   double state_time(CellId c) const { return meta_.at(index_.at(c)).state_t; }
   double fused_time(CellId c) const { return meta_.at(index_.at(c)).fused_t; }
+  // Index-based access, for one hash lookup per update: Find gives -1 when never observed.
+  int Find(CellId c) const {
+    auto it = index_.find(c);
+    return it == index_.end() ? -1 : static_cast<int>(it->second);
+  }
+  const double* At(int i) const { return data_.data() + static_cast<size_t>(i) * k_; }
+  double state_time_at(int i) const { return meta_[i].state_t; }
+  double fused_time_at(int i) const { return meta_[i].fused_t; }
+  void SetAt(int i, std::span<const double> p, double state_t, double fused_t);
   // Stores p as the estimate at state time state_t (on the step grid) fused at fused_t.
   void Set(CellId c, std::span<const double> p, double state_t, double fused_t);
   std::vector<CellId> Cells() const;  // sorted

@@ -81,6 +81,25 @@ Json MapsToJson(const ContextMapper& mapper, const grid::PlaceSet& places, const
   return j;
 }
 
+void MergeMaps(const ContextMapper& from, ContextMapper* into) {
+  HSM_CHECK(from.historical().size() == into->historical().size(), ConfigError,
+            "cannot merge maps with different periodicities");
+  for (size_t i = 0; i < from.historical().size(); ++i) {
+    // Pending slot visits are committed first so no evidence is lost in the merge.
+    HistoricalMap h = from.historical()[i];
+    h.FlushAll();
+    into->historical()[i].FlushAll();
+    into->historical()[i].Merge(h);
+  }
+  for (CellId c : from.instant().Cells()) {
+    if (into->instant().Has(c) && into->instant().fused_time(c) >= from.instant().fused_time(c))
+      continue;
+    const double* p = from.instant().Get(c);
+    into->instant().Set(c, std::span<const double>(p, from.k()), from.instant().state_time(c),
+                        from.instant().fused_time(c));
+  }
+}
+
 LoadedMaps ReadMapFile(const std::string& path) {
   Json j = ReadJsonFile(path);
   CheckJsonFormat(j, "maps", kMapFileVersion, path);

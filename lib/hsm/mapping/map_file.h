@@ -28,6 +28,10 @@ struct LoadedMaps {
   ReplayStats stats;  // of the run(s) that wrote the file
   std::string occupancy_yaml;
 };
+// Merges `from` into `into` (same options): historical maps per HistoricalMap::Merge, the
+// Instant map keeps each cell's most recently fused estimate.
+void MergeMaps(const ContextMapper& from, ContextMapper* into);
+
 // Reads and checks a map file (DataError naming the file on any inconsistency).
 LoadedMaps ReadMapFile(const std::string& path);
 

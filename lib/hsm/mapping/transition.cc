@@ -21,24 +21,23 @@ TransitionModel::TransitionModel(const TransitionOptions& o, const LabelSet& lab
   u_ = k_ > 1 ? (1.0 - p_) / (k_ - 1) : 0.0;
   if (k_ == 1) p_ = 1.0;
   inv_row_norm_.assign(k_, 1.0);
-  if (boost_ > 0) {
-    for (const auto& [from, to] : o.boost_edges) {
-      auto f = labels.Find(from), t = labels.Find(to);
-      if (!f || !t) {
-        HSM_CHECK(!o.edges_from_config, ConfigError, "transition.boost_edges: edge ", from, " -> ",
-                  to, " names a label that is not in the label set");
-        continue;
-      }
-      HSM_CHECK(*f != *t, ConfigError, "transition.boost_edges: edge ", from, " -> ", to,
-                " is a self loop");
-      edges_.emplace_back(*f, *t);
+  // Edges are checked even when boost is 0, so a misspelled label never passes silently.
+  for (const auto& [from, to] : o.boost_edges) {
+    auto f = labels.Find(from), t = labels.Find(to);
+    if (!f || !t) {
+      HSM_CHECK(!o.edges_from_config, ConfigError, "transition.boost_edges: edge ", from, " -> ",
+                to, " names a label that is not in the label set");
+      continue;
     }
-    std::vector<double> out_boost(k_, 0.0);
-    for (auto [f, t] : edges_) out_boost[f] += boost_;
-    // Each row f gains its boosts, then is renormalised to sum 1 (thesis: "increase by eps_p and
-    // normalize it afterwards").
-    for (int f = 0; f < k_; ++f) inv_row_norm_[f] = 1.0 / (1.0 + out_boost[f]);
+    HSM_CHECK(*f != *t, ConfigError, "transition.boost_edges: edge ", from, " -> ", to,
+              " is a self loop");
+    if (boost_ > 0) edges_.emplace_back(*f, *t);
   }
+  std::vector<double> out_boost(k_, 0.0);
+  for (auto [f, t] : edges_) out_boost[f] += boost_;
+  // Each row f gains its boosts, then is renormalised to sum 1 (thesis: "increase by eps_p and
+  // normalize it afterwards").
+  for (int f = 0; f < k_; ++f) inv_row_norm_[f] = 1.0 / (1.0 + out_boost[f]);
 }
 
 double TransitionModel::Prob(int e, int f) const {
@@ -81,7 +80,10 @@ void TransitionModel::PredictSteps(std::span<const double> in, std::span<double>
     for (int e = 0; e < k_; ++e) out[e] = ln * in[e] + (1 - ln) * s / k_;
     return;
   }
-  std::vector<double> next(k_);
+  double stack[64];
+  std::vector<double> heap;
+  if (k_ > 64) heap.resize(k_);
+  std::span<double> next(k_ > 64 ? heap.data() : stack, k_);
   for (long long i = 0; i < n; ++i) {
     Predict(out, next);
     double diff = 0;

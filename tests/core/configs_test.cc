@@ -1,0 +1,61 @@
+// The repository's configs/*.yaml: every one loads strictly (no unknown key, no bad value), and
+// configs/mapping.yaml lists exactly the mapping engine's defaults.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hsm/core/config.h"
+#include "hsm/core/file.h"
+#include "hsm/mapping/mapping_options.h"
+
+namespace hsm {
+namespace {
+
+std::string ConfigsDir() { return std::string(HSM_SOURCE_DIR) + "/configs"; }
+
+std::vector<std::string> RepoConfigs() {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(ConfigsDir()))
+    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+mapping::MappingOptions ReadRepoConfig(const std::string& path) {
+  const Config c = Config::LoadFile(path);
+  mapping::MappingOptions o = mapping::ReadMappingOptions(c.Child("mapping"), DirName(path));
+  c.Finish();
+  return o;
+}
+
+TEST(RepoConfigFiles, EveryConfigLoadsStrictly) {
+  const std::vector<std::string> files = RepoConfigs();
+  // At least mapping.yaml, mapping-thesis.yaml and office-demo.yaml.
+  EXPECT_GE(files.size(), 3u) << ConfigsDir();
+  for (const auto& path : files) {
+    SCOPED_TRACE(path);
+    try {
+      ReadRepoConfig(path);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << path << " does not load: " << e.what();
+    }
+  }
+}
+
+TEST(RepoConfigFiles, MappingYamlHoldsExactlyTheDefaults) {
+  const std::string path = ConfigsDir() + "/mapping.yaml";
+  mapping::MappingOptions read;
+  try {
+    read = ReadRepoConfig(path);
+  } catch (const std::exception& e) {
+    FAIL() << path << " does not load: " << e.what();
+  }
+  EXPECT_EQ(read.ToJson().dump(1), mapping::MappingOptions{}.ToJson().dump(1));
+}
+
+}  // namespace
+}  // namespace hsm

@@ -1,0 +1,194 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "hsm/core/error.h"
+#include "hsm/core/file.h"
+#include "hsm/core/json.h"
+#include "hsm/core/labels.h"
+#include "hsm/core/version.h"
+#include "test_util.h"
+
+namespace hsm {
+namespace {
+
+using testing::TempDir;
+using testing::ThrowsWith;
+
+// ---- Errors ---------------------------------------------------------------------------------
+
+TEST(Where, PrefixesFileAndLine) {
+  EXPECT_EQ(Where("log.jsonl", 12), "log.jsonl:12: ");
+  EXPECT_EQ(Where("log.jsonl"), "log.jsonl: ");
+  EXPECT_EQ(Where("log.jsonl", -1), "log.jsonl: ");
+}
+
+TEST(Errors, CarryTheirExitCodes) {
+  EXPECT_EQ(DataError("x").exit_code(), 1);
+  EXPECT_EQ(IoError("x").exit_code(), 1);
+  EXPECT_EQ(ConfigError("x").exit_code(), 2);
+  EXPECT_EQ(UsageError("x").exit_code(), 2);
+}
+
+TEST(HsmCheck, ThrowsTheConcatenatedMessage) {
+  const int k = 3;
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { HSM_CHECK(k == 4, ConfigError, "k is ", k, "!"); },
+                                      {"k is 3!"}));
+  EXPECT_NO_THROW(HSM_CHECK(k == 3, ConfigError, "unused"));
+}
+
+// ---- Files ----------------------------------------------------------------------------------
+
+TEST(AtomicWriteFile, WritesTheContentAndLeavesNoTemporaryFile) {
+  TempDir dir;
+  const std::string path = dir.File("out.json");
+  AtomicWriteFile(path, "first\n");
+  EXPECT_EQ(ReadTextFile(path), "first\n");
+  AtomicWriteFile(path, std::string("second\0with nul", 16));  // replaces, binary safe
+  EXPECT_EQ(ReadTextFile(path), std::string("second\0with nul", 16));
+  EXPECT_EQ(dir.List(), (std::vector<std::string>{"out.json"}));  // no out.json.tmp.<pid>
+}
+
+TEST(AtomicWriteFile, EmptyContent) {
+  TempDir dir;
+  AtomicWriteFile(dir.File("e"), "");
+  EXPECT_TRUE(FileExists(dir.File("e")));
+  EXPECT_EQ(ReadTextFile(dir.File("e")), "");
+}
+
+TEST(AtomicWriteFile, MissingFolderIsAnIoError) {
+  TempDir dir;
+  const std::string path = dir.File("no/such/folder/out.txt");
+  EXPECT_TRUE(ThrowsWith<IoError>([&] { AtomicWriteFile(path, "x"); }, {path, "cannot write"}));
+  EXPECT_TRUE(dir.List().empty());
+}
+
+TEST(ReadTextFile, MissingFileIsAnIoError) {
+  TempDir dir;
+  const std::string path = dir.File("missing.txt");
+  EXPECT_TRUE(ThrowsWith<IoError>([&] { ReadTextFile(path); }, {path, ": cannot open"}));
+}
+
+TEST(Paths, MakeDirsDirNameJoinPath) {
+  TempDir dir;
+  const std::string deep = JoinPath(dir.path(), "a/b/c");
+  MakeDirs(deep);
+  EXPECT_TRUE(FileExists(deep));
+  MakeDirs(deep);  // exists already: fine
+  EXPECT_EQ(DirName("out/report.json"), "out");
+  EXPECT_EQ(DirName("report.json"), ".");
+  EXPECT_EQ(JoinPath("out", "report.json"), "out/report.json");
+}
+
+// ---- JSON -----------------------------------------------------------------------------------
+
+TEST(JsonHeader, HasFormatVersionAndHsmVersion) {
+  const Json j = JsonHeader("maps", 3);
+  EXPECT_EQ(j["format"], "hsm.maps");
+  EXPECT_EQ(j["version"], 3);
+  EXPECT_EQ(j["hsm_version"], std::string(VersionString()));
+}
+
+TEST(CheckJsonFormat, AcceptsTheRightFormatAndReturnsTheVersion) {
+  Json j = JsonHeader("maps", 2);
+  EXPECT_EQ(CheckJsonFormat(j, "maps", 2, "m.json"), 2);
+  j["version"] = 1;
+  EXPECT_EQ(CheckJsonFormat(j, "maps", 2, "m.json"), 1);
+}
+
+TEST(CheckJsonFormat, WrongFormatIsADataError) {
+  const Json j = JsonHeader("timeline-report", 1);
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { CheckJsonFormat(j, "maps", 1, "r.json"); },
+                            {"r.json: format is \"hsm.timeline-report\", expected \"hsm.maps\""}));
+  EXPECT_TRUE(ThrowsWith<DataError>(
+      [] {
+        CheckJsonFormat(Json{{"a", 1}}, "maps", 1, "x.json");
+      },
+      {"x.json: no \"format\" key (expected \"hsm.maps\")"}));
+  EXPECT_TRUE(ThrowsWith<DataError>([] { CheckJsonFormat(Json::array(), "maps", 1, "y.json"); },
+                                    {"y.json: no \"format\" key"}));
+  EXPECT_TRUE(ThrowsWith<DataError>(
+      [] {
+        CheckJsonFormat(Json{{"format", 5}, {"version", 1}}, "maps", 1, "z.json");
+      },
+      {"z.json: no \"format\" key"}));
+}
+
+TEST(CheckJsonFormat, WrongVersionIsADataError) {
+  Json j = JsonHeader("maps", 2);
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { CheckJsonFormat(j, "maps", 1, "m.json"); },
+                                    {"m.json: version 2 is not supported", "reads up to 1"}));
+  j["version"] = 0;
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { CheckJsonFormat(j, "maps", 1, "m.json"); },
+                                    {"m.json: version 0 is not supported"}));
+  j["version"] = "1";
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { CheckJsonFormat(j, "maps", 1, "m.json"); },
+                                    {"m.json: no integer \"version\" key"}));
+  j.erase("version");
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { CheckJsonFormat(j, "maps", 1, "m.json"); },
+                                    {"m.json: no integer \"version\" key"}));
+}
+
+TEST(JsonFiles, WriteAndReadBack) {
+  TempDir dir;
+  Json j = JsonHeader("test", 1);
+  j["values"] = {0.1, 1e-300, 2.5};
+  WriteJsonFile(dir.File("a.json"), j, true);
+  WriteJsonFile(dir.File("b.json"), j, false);
+  EXPECT_EQ(ReadJsonFile(dir.File("a.json")), j);
+  EXPECT_EQ(ReadJsonFile(dir.File("b.json")), j);
+  EXPECT_EQ(ReadJsonFile(dir.File("a.json"))["values"][0].get<double>(), 0.1);  // exact
+  const std::string compact = ReadTextFile(dir.File("b.json"));
+  EXPECT_EQ(compact, j.dump() + "\n");
+  EXPECT_EQ(dir.List(), (std::vector<std::string>{"a.json", "b.json"}));
+}
+
+TEST(JsonFiles, InvalidJsonIsADataErrorAndMissingAnIoError) {
+  TempDir dir;
+  const std::string bad = dir.Write("bad.json", "{\"a\": [1, 2}");
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { ReadJsonFile(bad); }, {bad, ": not valid JSON"}));
+  EXPECT_TRUE(ThrowsWith<IoError>([&] { ReadJsonFile(dir.File("none.json")); }, {"none.json"}));
+}
+
+// ---- Label sets -----------------------------------------------------------------------------
+
+TEST(LabelSet, OfficeContextsAreTheThesisSix) {
+  const LabelSet l = LabelSet::OfficeContexts();
+  EXPECT_EQ(l.size(), 6);
+  EXPECT_EQ(l.names(), (std::vector<std::string>{"concentrating", "tired", "relaxed", "napping",
+                                                 "social", "neutral"}));
+  EXPECT_EQ(l.Index("napping"), 3);
+  EXPECT_EQ(l.name(5), "neutral");
+}
+
+TEST(LabelSet, FindAndIndex) {
+  const LabelSet l({"sleep", "eat", "work"});
+  EXPECT_EQ(l.Find("eat"), 1);
+  EXPECT_FALSE(l.Find("Eat").has_value());
+  EXPECT_EQ(l.Index("work"), 2);
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { l.Index("play", "log.jsonl:4: "); },
+                            {"log.jsonl:4: unknown label 'play' (labels: sleep, eat, work)"}));
+  EXPECT_THROW(l.name(3), std::out_of_range);
+}
+
+TEST(LabelSet, DuplicatesAndEmptyNamesAreConfigErrors) {
+  EXPECT_TRUE(ThrowsWith<ConfigError>(
+      [] {
+        LabelSet({"a", "b", "a"});
+      },
+      {"label 'a' appears twice in the label set"}));
+  EXPECT_TRUE(ThrowsWith<ConfigError>([] { LabelSet({"a", ""}); }, {"empty label name"}));
+  EXPECT_TRUE(ThrowsWith<ConfigError>([] { LabelSet(std::vector<std::string>{}); },
+                                      {"at least one label"}));
+}
+
+TEST(LabelSet, Equality) {
+  EXPECT_EQ(LabelSet({"a", "b"}), LabelSet({"a", "b"}));
+  EXPECT_FALSE(LabelSet({"a", "b"}) == LabelSet({"b", "a"}));
+}
+
+}  // namespace
+}  // namespace hsm

@@ -1,0 +1,353 @@
+#include "hsm/mapping/context_mapper.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "../core/test_util.h"
+#include "hsm/core/distribution.h"
+#include "hsm/core/error.h"
+
+namespace hsm::mapping {
+namespace {
+
+using hsm::testing::ThrowsWith;
+
+using Vec = std::vector<double>;
+
+// K = 3 labels {a, b, c}, p = 0.9 (T = 0.85 I + 0.05 11^T; the default boost edges name office
+// contexts and are skipped), step 60 s, no periodicities unless a test adds them, thesis Bayes
+// maps (eq. 2.17) committed at once, and the thesis' product fusion (eq. 2.18).
+MappingOptions ThreeLabels() {
+  MappingOptions o;
+  o.labels = LabelSet({"a", "b", "c"});
+  o.transition.stay_probability = 0.9;
+  o.periodicities.clear();
+  o.historical.method = "bayes";
+  o.historical.commit = "observation";
+  o.fusion.periodic_mode = "product";
+  o.fusion.step_s = 60;
+  o.fusion.temporal_weight = 1.0;
+  return o;
+}
+
+MappingOptions WithDay(MappingOptions o) {
+  o.periodicities = {{"day", kSecondsPerDay, 900.0, 0.0}};
+  return o;
+}
+
+MappingOptions WithDayAndWeek(MappingOptions o) {
+  o.periodicities = {{"day", kSecondsPerDay, 900.0, 0.0}, {"week", kSecondsPerWeek, 900.0, 0.0}};
+  return o;
+}
+
+Vec Normalised(Vec v) {
+  Normalize(v);
+  return v;
+}
+
+Vec Fuse(ContextMapper& m, CellId c, double t, const Vec& e, double weight = 1.0) {
+  const LikelihoodTerm term{weight, e};
+  const auto post = m.Fuse(c, t, std::span<const LikelihoodTerm>(&term, 1));
+  return Vec(post.begin(), post.end());
+}
+
+void ExpectNear(const Vec& got, const Vec& want, double tol = 1e-12) {
+  ASSERT_EQ(got.size(), want.size());
+  for (size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], tol) << "entry " << i;
+}
+
+const Vec kP1 = {0.6, 0.3, 0.1};
+const Vec kL2 = {0.1, 0.7, 0.2};
+const Vec kM = {0.5, 0.3, 0.2};  // a historical prior (above the floor, so stored as is)
+
+// ---- Evidence terms -------------------------------------------------------------------------
+
+TEST(ContextMapperFuse, OneTermWithoutHistoryGivesTheEvidence) {
+  ContextMapper m(ThreeLabels());
+  ExpectNear(Fuse(m, 4, 0, kP1), kP1, 1e-15);
+  ASSERT_TRUE(m.instant().Has(4));
+  ExpectNear(Vec(m.instant().Get(4), m.instant().Get(4) + 3), kP1, 1e-15);
+  EXPECT_EQ(m.instant().state_time(4), 0);
+  EXPECT_EQ(m.instant().fused_time(4), 0);
+}
+
+TEST(ContextMapperFuse, TwoTermsMultiply) {
+  ContextMapper m(ThreeLabels());
+  const LikelihoodTerm terms[] = {{1.0, kP1}, {1.0, kL2}};
+  const auto post = m.Fuse(0, 0, terms);
+  // (0.06, 0.21, 0.02) / 0.29.
+  ExpectNear(Vec(post.begin(), post.end()), {0.06 / 0.29, 0.21 / 0.29, 0.02 / 0.29});
+}
+
+TEST(ContextMapperFuse, WeightTwoSquaresTheEvidence) {
+  ContextMapper m(ThreeLabels());
+  // (0.36, 0.09, 0.01) / 0.46.
+  ExpectNear(Fuse(m, 0, 0, kP1, 2.0), {0.36 / 0.46, 0.09 / 0.46, 0.01 / 0.46});
+}
+
+TEST(ContextMapperFuse, WeightZeroIgnoresTheTerm) {
+  ContextMapper m(ThreeLabels());
+  const LikelihoodTerm terms[] = {{0.0, kP1}, {1.0, kL2}};
+  const auto post = m.Fuse(0, 0, terms);
+  ExpectNear(Vec(post.begin(), post.end()), kL2);
+}
+
+TEST(ContextMapperFuse, LikelihoodFloorPreventsAVeto) {
+  ContextMapper m(ThreeLabels());  // likelihood_floor 1e-6
+  const double z = 1 + 2e-6;
+  ExpectNear(Fuse(m, 0, 0, {1, 0, 0}), {1 / z, 1e-6 / z, 1e-6 / z}, 1e-15);
+}
+
+TEST(ContextMapperFuse, UniformEvidenceHasEntropyLnK) {
+  ContextMapper m(ThreeLabels());
+  EXPECT_NEAR(Entropy(Fuse(m, 0, 0, {0.2, 0.2, 0.2})), std::log(3.0), 1e-15);
+}
+
+// ---- Temporal term (eq. 2.16 inside eq. 2.18) -----------------------------------------------
+
+TEST(ContextMapperFuse, OneStepLaterMultipliesByTPosterior) {
+  ContextMapper m(ThreeLabels());
+  Fuse(m, 0, 0, kP1);
+  // T p1 = 0.85 p1 + 0.05 = (0.56, 0.305, 0.135); times l2 = (0.056, 0.2135, 0.027) / 0.2965.
+  ExpectNear(Fuse(m, 0, 60, kL2), {0.056 / 0.2965, 0.2135 / 0.2965, 0.027 / 0.2965});
+  EXPECT_EQ(m.instant().state_time(0), 60);
+}
+
+TEST(ContextMapperFuse, TwoStepsLaterUsesTSquared) {
+  ContextMapper m(ThreeLabels());
+  Fuse(m, 0, 0, kP1);
+  // T^2 p1 = 0.7225 p1 + 0.0925 = (0.526, 0.30925, 0.16475); times l2 = (0.0526, 0.216475,
+  // 0.03295) / 0.302025.
+  ExpectNear(Fuse(m, 0, 120, kL2), {0.0526 / 0.302025, 0.216475 / 0.302025, 0.03295 / 0.302025});
+}
+
+TEST(ContextMapperFuse, PartialStepsRoundDownOnTheStepGrid) {
+  ContextMapper a(ThreeLabels()), b(ThreeLabels());
+  Fuse(a, 0, 0, kP1);
+  Fuse(b, 0, 0, kP1);
+  // 150 s = 2 whole steps: same as at 120, and the state time stays on the grid.
+  ExpectNear(Fuse(a, 0, 150, kL2), Fuse(b, 0, 120, kL2), 1e-15);
+  EXPECT_EQ(a.instant().state_time(0), 120);
+  EXPECT_EQ(a.instant().fused_time(0), 150);
+  // 180 s is one step after the state time 120.
+  ExpectNear(Fuse(a, 0, 180, kP1), Fuse(b, 0, 180, kP1), 1e-15);
+  EXPECT_EQ(a.instant().state_time(0), 180);
+}
+
+TEST(ContextMapperFuse, TemporalWeightScalesTheLogOfThePrediction) {
+  MappingOptions o = ThreeLabels();
+  o.fusion.temporal_weight = 0.5;
+  ContextMapper m(o);
+  Fuse(m, 0, 0, kP1);
+  ExpectNear(Fuse(m, 0, 60, kL2),
+             Normalised({0.1 * std::sqrt(0.56), 0.7 * std::sqrt(0.305), 0.2 * std::sqrt(0.135)}));
+}
+
+TEST(ContextMapperFuse, TemporalWeightZeroForgetsThePast) {
+  MappingOptions o = ThreeLabels();
+  o.fusion.temporal_weight = 0;
+  ContextMapper m(o);
+  Fuse(m, 0, 0, kP1);
+  ExpectNear(Fuse(m, 0, 60, kL2), kL2);
+}
+
+// ---- Periodic term (eq. 2.17 priors inside eq. 2.18) ----------------------------------------
+
+TEST(ContextMapperFuse, PeriodicTermMultipliesTheHistoricalPrior) {
+  ContextMapper m(WithDay(ThreeLabels()));
+  m.Learn(0, 0, kM);  // commit "observation": from uniform the prior is kM
+  // Next day, same slot, no instant estimate yet: (0.3, 0.09, 0.02) / 0.41.
+  ExpectNear(Fuse(m, 0, 86400, kP1), {0.3 / 0.41, 0.09 / 0.41, 0.02 / 0.41}, 1e-6);
+  // Another cell has no history.
+  ExpectNear(Fuse(m, 1, 86400, kP1), kP1, 1e-15);
+}
+
+TEST(ContextMapperFuse, PeriodicWeightScalesTheLogOfThePrior) {
+  MappingOptions o = WithDay(ThreeLabels());
+  o.fusion.periodic_weights["day"] = 2.0;
+  ContextMapper m(o);
+  m.Learn(0, 0, kM);
+  // e * m^2 = (0.15, 0.027, 0.004) / 0.181.
+  ExpectNear(Fuse(m, 0, 86400, kP1), {0.15 / 0.181, 0.027 / 0.181, 0.004 / 0.181}, 1e-6);
+}
+
+TEST(ContextMapperFuse, DayAndWeekPriorsBothMultiply) {
+  ContextMapper m(WithDayAndWeek(ThreeLabels()));
+  m.Learn(0, 0, kM);
+  Vec prior(3);
+  // Day 1: only the day map has slot 0 of the day (week slot 96 is empty).
+  ASSERT_TRUE(m.PeriodicPrior(0, 86400, prior));
+  ExpectNear(prior, kM, 1e-6);
+  // Day 7: both, (0.25, 0.09, 0.04) / 0.38.
+  ASSERT_TRUE(m.PeriodicPrior(0, 7 * 86400, prior));
+  ExpectNear(prior, {0.25 / 0.38, 0.09 / 0.38, 0.04 / 0.38}, 1e-6);
+  // kP1 * kM^2 = (0.15, 0.027, 0.004) / 0.181, as a day weight of 2.
+  ExpectNear(Fuse(m, 0, 7 * 86400, kP1), {0.15 / 0.181, 0.027 / 0.181, 0.004 / 0.181}, 1e-6);
+}
+
+TEST(ContextMapperFuse, SameTimestampContinuesAndCountsThePeriodicTermOnce) {
+  MappingOptions o = WithDay(ThreeLabels());
+  o.fusion.temporal_weight = 0.5;  // not applied to a continuation at the same timestamp
+  ContextMapper m(o);
+  m.Learn(0, 0, kM);
+  // e1 * m = (0.3, 0.09, 0.02) / 0.41.
+  ExpectNear(Fuse(m, 0, 86400, kP1), {0.3 / 0.41, 0.09 / 0.41, 0.02 / 0.41}, 1e-6);
+  // Then e2 * posterior1 = e1 e2 m = (0.03, 0.063, 0.004) / 0.097 (m once, not squared).
+  ExpectNear(Fuse(m, 0, 86400, kL2), {0.03 / 0.097, 0.063 / 0.097, 0.004 / 0.097}, 1e-6);
+  EXPECT_EQ(m.instant().fused_time(0), 86400);
+}
+
+TEST(ContextMapperFuse, SameTimestampWithoutTemporalTermStillContinues) {
+  MappingOptions o = ThreeLabels();
+  o.fusion.temporal_weight = 0;
+  ContextMapper m(o);
+  Fuse(m, 0, 30, kP1);
+  // (0.06, 0.21, 0.02) / 0.29: the first fusion is kept, not replaced.
+  ExpectNear(Fuse(m, 0, 30, kL2), {0.06 / 0.29, 0.21 / 0.29, 0.02 / 0.29});
+}
+
+// ---- Periodic mode "transition": the prior shapes the temporal prediction --------------------
+
+MappingOptions PriorInTransition() {
+  MappingOptions o = WithDay(ThreeLabels());
+  o.fusion.periodic_mode = "transition";
+  return o;
+}
+
+// (0.3, 0.09, 0.02) / 0.41: the first fusion of a cell has no prediction, so the prior multiplies.
+const Vec kPost1 = {0.3 / 0.41, 0.09 / 0.41, 0.02 / 0.41};
+
+TEST(ContextMapperPriorInTransition, FirstFusionMultipliesThePrior) {
+  ContextMapper m(PriorInTransition());
+  m.Learn(0, 0, kM);
+  ExpectNear(Fuse(m, 0, 86400, kP1), kPost1, 1e-6);
+}
+
+TEST(ContextMapperPriorInTransition, LaterFusionsMixThePriorIntoThePrediction) {
+  ContextMapper m(PriorInTransition());
+  m.Learn(0, 0, kM);
+  Fuse(m, 0, 86400, kP1);
+  // One step: 0.9 post1 + 0.1 kM, times l2 (kM is not multiplied in again).
+  const Vec pred1 = {0.9 * kPost1[0] + 0.05, 0.9 * kPost1[1] + 0.03, 0.9 * kPost1[2] + 0.02};
+  const Vec post2 = Normalised({0.1 * pred1[0], 0.7 * pred1[1], 0.2 * pred1[2]});
+  ExpectNear(Fuse(m, 0, 86400 + 60, kL2), post2, 1e-6);
+  // Two steps later: 0.81 post2 + 0.19 kM, times l2.
+  const Vec pred2 = {0.81 * post2[0] + 0.19 * 0.5, 0.81 * post2[1] + 0.19 * 0.3,
+                     0.81 * post2[2] + 0.19 * 0.2};
+  const Vec post3 = Normalised({0.1 * pred2[0], 0.7 * pred2[1], 0.2 * pred2[2]});
+  ExpectNear(Fuse(m, 0, 86400 + 180, kL2), post3, 1e-6);
+  // Estimate three steps on: 0.729 post3 + 0.271 kM.
+  Vec out(3);
+  ASSERT_TRUE(m.Estimate(0, 86400 + 360, out));
+  ExpectNear(out,
+             {0.729 * post3[0] + 0.271 * 0.5, 0.729 * post3[1] + 0.271 * 0.3,
+              0.729 * post3[2] + 0.271 * 0.2},
+             1e-6);
+}
+
+TEST(ContextMapperPriorInTransition, WithoutHistoryItIsTheTransitionModel) {
+  ContextMapper m(PriorInTransition());
+  Fuse(m, 5, 0, kP1);
+  // As OneStepLaterMultipliesByTPosterior: (0.056, 0.2135, 0.027) / 0.2965.
+  ExpectNear(Fuse(m, 5, 60, kL2), {0.056 / 0.2965, 0.2135 / 0.2965, 0.027 / 0.2965});
+}
+
+TEST(ContextMapperPriorInTransition, SameTimestampStillContinues) {
+  ContextMapper m(PriorInTransition());
+  m.Learn(0, 0, kM);
+  Fuse(m, 0, 86400, kP1);
+  // e1 e2 m = (0.03, 0.063, 0.004) / 0.097, as in product mode.
+  ExpectNear(Fuse(m, 0, 86400, kL2), {0.03 / 0.097, 0.063 / 0.097, 0.004 / 0.097}, 1e-6);
+}
+
+TEST(ContextMapperPriorInTransition, BadModeIsAConfigError) {
+  MappingOptions o = ThreeLabels();
+  o.fusion.periodic_mode = "sum";
+  EXPECT_TRUE(
+      ThrowsWith<ConfigError>([&] { ContextMapper m(o); },
+                              {"fusion.periodic_mode must be product or transition, got 'sum'"}));
+}
+
+// ---- Estimate and prediction ----------------------------------------------------------------
+
+TEST(ContextMapperEstimate, UnobservedCellWithoutHistoryIsFalse) {
+  ContextMapper m(WithDay(ThreeLabels()));
+  Vec out = {9, 9, 9};
+  EXPECT_FALSE(m.Estimate(3, 100, out));
+  EXPECT_FALSE(m.Predict(3, 100, 5, out));
+  EXPECT_FALSE(m.PeriodicPrior(3, 100, out));
+  EXPECT_EQ(out, (Vec{9, 9, 9}));
+}
+
+TEST(ContextMapperEstimate, AtTheFusedTimeIsThePosterior) {
+  ContextMapper m(WithDay(ThreeLabels()));
+  m.Learn(0, 0, kM);
+  const Vec post = Fuse(m, 0, 86400, kP1);
+  Vec out(3);
+  ASSERT_TRUE(m.Estimate(0, 86400, out));
+  EXPECT_EQ(out, post);
+}
+
+TEST(ContextMapperEstimate, HistoryAloneGivesThePeriodicPrior) {
+  ContextMapper m(WithDay(ThreeLabels()));
+  m.Learn(2, 0, kM);
+  Vec out(3);
+  ASSERT_TRUE(m.Estimate(2, 3 * 86400 + 10, out));
+  ExpectNear(out, kM, 1e-6);
+  EXPECT_FALSE(m.Estimate(2, 900, out));
+}
+
+TEST(ContextMapperPredict, NoHistoryAppliesTn) {
+  ContextMapper m(ThreeLabels());
+  Fuse(m, 0, 0, kP1);
+  Vec out(3);
+  ASSERT_TRUE(m.Predict(0, 0, 0, out));
+  ExpectNear(out, kP1, 1e-15);
+  ASSERT_TRUE(m.Predict(0, 0, 1, out));
+  ExpectNear(out, {0.56, 0.305, 0.135});
+  // T^3 p1 = 0.614125 p1 + 0.385875 / 3.
+  ASSERT_TRUE(m.Predict(0, 0, 3, out));
+  ExpectNear(out,
+             {0.614125 * 0.6 + 0.128625, 0.614125 * 0.3 + 0.128625, 0.614125 * 0.1 + 0.128625});
+  // Far ahead: uniform.
+  ASSERT_TRUE(m.Predict(0, 0, 100000, out));
+  ExpectNear(out, {1.0 / 3, 1.0 / 3, 1.0 / 3});
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { m.Predict(0, 0, -1, out); },
+                                      {"prediction steps must be >= 0, got -1"}));
+}
+
+TEST(ContextMapperPredict, WithHistoryMultipliesThePrior) {
+  ContextMapper m(WithDay(ThreeLabels()));
+  m.Learn(0, 86400 + 60, kM);  // slot 0 of the day holds kM (commit "observation")
+  Fuse(m, 0, 0, kP1);          // t = 0 is slot 0 too: post = kP1 * kM = (0.3, 0.09, 0.02) / 0.41
+  const Vec post = {0.3 / 0.41, 0.09 / 0.41, 0.02 / 0.41};
+  Vec out(3);
+  ASSERT_TRUE(m.Predict(0, 0, 1, out));
+  // (T post) * kM, normalised.
+  ExpectNear(out,
+             Normalised({(0.85 * post[0] + 0.05) * 0.5, (0.85 * post[1] + 0.05) * 0.3,
+                         (0.85 * post[2] + 0.05) * 0.2}),
+             1e-6);
+}
+
+TEST(ContextMapper, KnownCellsCombineInstantAndHistorical) {
+  ContextMapper m(WithDay(ThreeLabels()));
+  Fuse(m, 7, 0, kP1);
+  m.Learn(2, 0, kM);
+  m.Learn(7, 0, kM);
+  EXPECT_EQ(m.KnownCells(), (std::vector<CellId>{2, 7}));
+  EXPECT_EQ(m.k(), 3);
+  EXPECT_EQ(m.historical().size(), 1u);
+}
+
+TEST(ContextMapper, ConfiguredEdgeWithAnUnknownLabelIsAConfigError) {
+  MappingOptions o = ThreeLabels();
+  o.transition.boost_edges = {{"a", "z"}};
+  o.transition.edges_from_config = true;
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { ContextMapper m(o); }, {"a -> z"}));
+}
+
+}  // namespace
+}  // namespace hsm::mapping

@@ -1,0 +1,219 @@
+#include "hsm/mapping/map_file.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "../core/test_util.h"
+#include "hsm/core/error.h"
+#include "hsm/core/json.h"
+
+namespace hsm::mapping {
+namespace {
+
+using hsm::testing::TempDir;
+using hsm::testing::ThrowsWith;
+
+using Vec = std::vector<double>;
+
+const grid::PlaceSet& Places() {
+  static const grid::PlaceSet p =
+      grid::PlaceSet::Named(std::vector<std::string>{"desk", "kitchen", "meeting", "hall"});
+  return p;
+}
+
+// Fuses a few cells on two days and learns the historical maps from the posteriors (office
+// contexts, day + week maps, commit "slot"), leaving one slot visit pending.
+void Populate(ContextMapper& m) {
+  const int k = m.k();
+  Rng rng(99);
+  Vec lik(k);
+  for (double t : {0.0, 60.0, 120.0, 1000.0, 86400.0, 86460.0, 87400.0}) {
+    for (CellId c : {0, 2, 3}) {
+      if (c == 3 && t >= 86400) continue;  // cell 3 is seen on day 0 only
+      for (double& v : lik) v = 0.05 + rng.Uniform01();
+      Normalize(lik);
+      const LikelihoodTerm term{1.0, lik};
+      const auto post = m.Fuse(c, t, std::span<const LikelihoodTerm>(&term, 1));
+      const Vec p(post.begin(), post.end());
+      m.Learn(c, t, p);
+    }
+  }
+}
+
+void ExpectSameMaps(const ContextMapper& a, const ContextMapper& b) {
+  const int k = a.k();
+  ASSERT_EQ(b.k(), k);
+  ASSERT_EQ(a.historical().size(), b.historical().size());
+  Vec pa(k), pb(k);
+  for (CellId c = 0; c < 4; ++c) {
+    for (double t : {87400.0, 87460.0, 87400.0 + 600, 2 * 86400.0 + 50, 7 * 86400.0 + 30}) {
+      const bool ha = a.Estimate(c, t, pa), hb = b.Estimate(c, t, pb);
+      ASSERT_EQ(ha, hb) << "cell " << c << " t " << t;
+      if (ha) {
+        for (int e = 0; e < k; ++e) EXPECT_DOUBLE_EQ(pa[e], pb[e]) << c << " " << t << " " << e;
+      }
+    }
+    for (size_t h = 0; h < a.historical().size(); ++h)
+      for (double t : {0.0, 60.0, 1000.0, 86400.0, 87400.0}) {
+        const bool ha = a.historical()[h].Prior(c, t, pa), hb = b.historical()[h].Prior(c, t, pb);
+        ASSERT_EQ(ha, hb) << "map " << h << " cell " << c << " t " << t;
+        if (ha) {
+          EXPECT_EQ(pa, pb);
+        }
+      }
+  }
+}
+
+class MapFileTest : public ::testing::Test {
+ protected:
+  std::string Write(const Json& j, const std::string& name = "maps.json") {
+    const std::string path = dir_.File(name);
+    WriteJsonFile(path, j, false);
+    return path;
+  }
+  Json Sample() {
+    ContextMapper m{MappingOptions{}};
+    Populate(m);
+    return MapsToJson(m, Places(), ReplayStats{}, "");
+  }
+  TempDir dir_;
+};
+
+// The defaults (Dirichlet maps, prior in the transition) and the thesis' (Bayes maps, product).
+std::vector<MappingOptions> RoundTripOptions() {
+  MappingOptions thesis;
+  thesis.historical.method = "bayes";
+  thesis.fusion.periodic_mode = "product";
+  return {MappingOptions{}, thesis};
+}
+
+TEST_F(MapFileTest, RoundTripKeepsEstimatesAndHistoricalPriors) {
+  for (const MappingOptions& o : RoundTripOptions()) {
+    SCOPED_TRACE(o.historical.method + ", " + o.fusion.periodic_mode);
+    ContextMapper m(o);
+    Populate(m);
+    ReplayStats stats;
+    stats.records = 21;
+    stats.fusions = 21;
+    stats.scored = 4;
+    stats.correct = 3;
+    stats.log_loss = 2.0;
+    stats.first_t = 0;
+    stats.last_t = 87400;
+    const std::string path = Write(MapsToJson(m, Places(), stats, "maps/office.yaml"));
+
+    LoadedMaps l = ReadMapFile(path);
+    EXPECT_EQ(l.options.ToJson(), m.options().ToJson());
+    EXPECT_EQ(l.options.historical.method, o.historical.method);
+    EXPECT_EQ(l.options.fusion.periodic_mode, o.fusion.periodic_mode);
+    EXPECT_EQ(l.occupancy_yaml, "maps/office.yaml");
+    ASSERT_EQ(l.places.size(), 4);
+    EXPECT_EQ(l.places.Name(2), "meeting");
+    EXPECT_EQ(l.stats.records, 21);
+    EXPECT_EQ(l.stats.scored, 4);
+    EXPECT_EQ(l.stats.correct, 3);
+    EXPECT_DOUBLE_EQ(l.stats.log_loss, 2.0);
+    EXPECT_EQ(l.stats.last_t, 87400);
+    EXPECT_EQ(l.mapper->instant().Cells(), (std::vector<CellId>{0, 2, 3}));
+    EXPECT_EQ(l.mapper->instant().state_time(0), m.instant().state_time(0));
+    EXPECT_EQ(l.mapper->instant().fused_time(3), m.instant().fused_time(3));
+    EXPECT_EQ(l.mapper->KnownCells(), m.KnownCells());
+    ExpectSameMaps(m, *l.mapper);
+    // The pending slot visit (t = 87400, week slot 97, seen on no earlier week) came along:
+    // committing it gives the same priors.
+    Vec p(6);
+    EXPECT_FALSE(l.mapper->historical()[1].Prior(0, 87400, p));
+    m.FlushHistorical();
+    l.mapper->FlushHistorical();
+    ExpectSameMaps(m, *l.mapper);
+    EXPECT_TRUE(l.mapper->historical()[1].Prior(0, 87400, p));
+  }
+}
+
+TEST_F(MapFileTest, RoundTripOfGridPlaces) {
+  ContextMapper m{MappingOptions{}};
+  const auto grid = grid::PlaceSet::Grid(Eigen::Vector2d(1.0, -2.0), 0.5, 4, 3);
+  const Vec e = {0.5, 0.1, 0.1, 0.1, 0.1, 0.1};
+  const LikelihoodTerm term{1.0, e};
+  m.Fuse(grid.CellOf(3, 2), 10, std::span<const LikelihoodTerm>(&term, 1));
+  const LoadedMaps l = ReadMapFile(Write(MapsToJson(m, grid, ReplayStats{}, "")));
+  EXPECT_EQ(l.places.kind(), grid::PlaceSet::Kind::kGrid);
+  EXPECT_EQ(l.places.width(), 4);
+  EXPECT_EQ(l.places.height(), 3);
+  EXPECT_EQ(l.places.resolution(), 0.5);
+  EXPECT_EQ(l.places.origin(), Eigen::Vector2d(1.0, -2.0));
+  EXPECT_EQ(l.mapper->instant().Cells(), (std::vector<CellId>{11}));
+  Vec p(6);
+  ASSERT_TRUE(l.mapper->Estimate(11, 10, p));
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(p[i], e[i], 1e-15);
+}
+
+TEST_F(MapFileTest, RoundTripWithTheDatasetsOwnLabels) {
+  // A timeline replay uses the dataset's labels, where the default boost edges do not apply.
+  MappingOptions o;
+  o.labels = LabelSet({"Sleeping", "Eating", "Relax"});
+  ContextMapper m(o);
+  Populate(m);
+  const std::string path = Write(MapsToJson(m, Places(), ReplayStats{}, ""));
+  LoadedMaps l;
+  ASSERT_NO_THROW(l = ReadMapFile(path));
+  EXPECT_EQ(l.options.labels, o.labels);
+  ExpectSameMaps(m, *l.mapper);
+}
+
+TEST_F(MapFileTest, WrongFormatIsADataError) {
+  Json j = Sample();
+  j["format"] = "hsm.timeline-report";
+  const std::string path = Write(j);
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { ReadMapFile(path); },
+                            {path, "format is \"hsm.timeline-report\", expected \"hsm.maps\""}));
+  j["format"] = "hsm.maps";
+  j["version"] = kMapFileVersion + 1;
+  const std::string v = Write(j, "v.json");
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { ReadMapFile(v); }, {v, "is not supported"}));
+}
+
+TEST_F(MapFileTest, InstantCellWithTheWrongCountIsADataError) {
+  Json j = Sample();
+  j["instant"]["cells"]["desk"]["p"] = {0.2, 0.2, 0.2, 0.2, 0.2};
+  const std::string path = Write(j);
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { ReadMapFile(path); },
+                                    {path, ": instant cell desk has 5 values, expected 6"}));
+}
+
+TEST_F(MapFileTest, HistoricalMapCountMismatchIsADataError) {
+  Json j = Sample();
+  j["historical"].erase(1);
+  const std::string path = Write(j);
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { ReadMapFile(path); },
+                                    {path, ": file has 1 historical maps, options name 2"}));
+}
+
+TEST_F(MapFileTest, UnknownPlaceIsADataError) {
+  Json j = Sample();
+  j["instant"]["cells"]["attic"] = j["instant"]["cells"]["desk"];
+  const std::string path = Write(j);
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { ReadMapFile(path); },
+                                    {path, ": map names unknown place 'attic'"}));
+}
+
+TEST_F(MapFileTest, BadOptionsAreADataError) {
+  Json j = Sample();
+  j["options"]["historical"]["methd"] = "bayes";
+  const std::string path = Write(j);
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { ReadMapFile(path); }, {path, "historical.methd: unknown key"}));
+}
+
+TEST_F(MapFileTest, MissingSectionIsADataError) {
+  Json j = Sample();
+  j.erase("replay");
+  const std::string path = Write(j);
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { ReadMapFile(path); }, {path, ": bad map file"}));
+}
+
+}  // namespace
+}  // namespace hsm::mapping
