@@ -81,6 +81,7 @@ if(HSM_BUILD_TESTS)
     if(T_SOURCES)
       add_executable(test_${mod} ${T_SOURCES})
       target_link_libraries(test_${mod} PRIVATE hsm::eval GTest::gtest GTest::gtest_main)
+      target_include_directories(test_${mod} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
       target_compile_definitions(test_${mod} PRIVATE
         HSM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" HSM_BINARY="$<TARGET_FILE:hsm>")
       if(mod STREQUAL "e2e")

@@ -29,11 +29,15 @@ double ParseTime(const std::string& s, double now) {
   std::smatch m;
   static const std::regex kDay(R"(^\s*day\s+(-?\d+)\s+(\d{1,2}):(\d{2})\s*$)");
   static const std::regex kClock(R"(^\s*(\d{1,2}):(\d{2})\s*$)");
-  if (std::regex_match(s, m, kDay))
-    return std::stoll(m[1]) * kSecondsPerDay + std::stoi(m[2]) * 3600.0 + std::stoi(m[3]) * 60.0;
+  auto clock = [&](const std::string& hh, const std::string& mm) {
+    const int h = std::stoi(hh), mi = std::stoi(mm);
+    HSM_CHECK(h < 24 && mi < 60, UsageError, "--time '", s, "': ", hh, ":", mm,
+              " is not a time of day (00:00 to 23:59)");
+    return h * 3600.0 + mi * 60.0;
+  };
+  if (std::regex_match(s, m, kDay)) return std::stoll(m[1]) * kSecondsPerDay + clock(m[2], m[3]);
   if (std::regex_match(s, m, kClock))
-    return std::floor(now / kSecondsPerDay) * kSecondsPerDay + std::stoi(m[1]) * 3600.0 +
-           std::stoi(m[2]) * 60.0;
+    return std::floor(now / kSecondsPerDay) * kSecondsPerDay + clock(m[1], m[2]);
   char* end = nullptr;
   const double t = std::strtod(s.c_str(), &end);
   HSM_CHECK(!s.empty() && end && *end == '\0' && std::isfinite(t), UsageError, "--time '", s,

@@ -109,34 +109,45 @@ void RunMapReplay(const MapReplayFlags& f) {
   mapping::Replayer replayer(mapper.get(), &places, occ ? &*occ : nullptr);
   if (resumed) replayer.Resume(previous);
   long long since_snapshot = 0;
+  std::string last_snapshot;
   auto maybe_snapshot = [&] {
     if (f.snapshot_every <= 0 || ++since_snapshot < f.snapshot_every) return;
     since_snapshot = 0;
     MakeDirs(JoinPath(out, "snapshots"));
-    WriteMaps(JoinPath(out, "snapshots/maps-" + std::to_string(replayer.stats().records) + ".json"),
-              *mapper, places, replayer.stats(), occ_yaml);
+    last_snapshot =
+        JoinPath(out, "snapshots/maps-" + std::to_string(replayer.stats().records) + ".json");
+    WriteMaps(last_snapshot, *mapper, places, replayer.stats(), occ_yaml);
   };
-  if (tl) {
-    mapping::SimulatedClassifier clf =
-        mapping::SimulatedClassifier::FromSpec(f.classifier, options.labels.size(), f.timeline);
-    HSM_CHECK(f.classifier_mode == "row" || f.classifier_mode == "sampled", UsageError,
-              "--classifier-mode must be row or sampled");
-    clf.mode = f.classifier_mode == "row" ? mapping::SimulatedClassifier::Mode::kRow
-                                          : mapping::SimulatedClassifier::Mode::kSampled;
-    mapping::ReplayTimeline(*tl, lm ? &*lm : nullptr, clf, f.common.seed, &replayer, true,
-                            maybe_snapshot);
-  } else {
-    for (const auto& path : f.logs) {
-      io::ObservationLogReader reader(path, options.labels);
-      Progress bar("map-replay " + path, 0);
-      io::Observation o;
-      while (reader.Next(&o)) {
-        replayer.Apply(o, path);
-        if ((replayer.stats().records & 1023) == 0) bar.Update(replayer.stats().records);
-        maybe_snapshot();
+  try {
+    if (tl) {
+      mapping::SimulatedClassifier clf =
+          mapping::SimulatedClassifier::FromSpec(f.classifier, options.labels.size(), f.timeline);
+      HSM_CHECK(f.classifier_mode == "row" || f.classifier_mode == "sampled", UsageError,
+                "--classifier-mode must be row or sampled");
+      clf.mode = f.classifier_mode == "row" ? mapping::SimulatedClassifier::Mode::kRow
+                                            : mapping::SimulatedClassifier::Mode::kSampled;
+      mapping::ReplayTimeline(*tl, lm ? &*lm : nullptr, clf, f.common.seed, &replayer, true,
+                              maybe_snapshot);
+    } else {
+      for (const auto& path : f.logs) {
+        io::ObservationLogReader reader(path, options.labels);
+        Progress bar("map-replay " + path, 0);
+        io::Observation o;
+        while (reader.Next(&o)) {
+          replayer.Apply(o, path);
+          if ((replayer.stats().records & 1023) == 0) bar.Update(replayer.stats().records);
+          maybe_snapshot();
+        }
       }
     }
+  } catch (const Error&) {
+    if (!last_snapshot.empty())
+      LogWarning("the replay failed; its last snapshot " + last_snapshot +
+                 " is complete and resumes with --resume");
+    throw;
   }
+  HSM_CHECK(replayer.stats().records > previous.records, DataError,
+            tl ? f.timeline : f.logs.front(), ": no observation records to replay");
   const mapping::ReplayStats& st = replayer.stats();
   MakeDirs(out);  // only now: a failed replay leaves no output folder behind
   WriteMaps(JoinPath(out, "maps.json"), *mapper, places, st, occ_yaml);

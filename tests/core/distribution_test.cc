@@ -6,8 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "common/test_util.h"
 #include "hsm/core/error.h"
-#include "test_util.h"
 
 namespace hsm {
 namespace {

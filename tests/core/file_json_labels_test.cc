@@ -3,12 +3,12 @@
 #include <string>
 #include <vector>
 
+#include "common/test_util.h"
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
 #include "hsm/core/json.h"
 #include "hsm/core/labels.h"
 #include "hsm/core/version.h"
-#include "test_util.h"
 
 namespace hsm {
 namespace {

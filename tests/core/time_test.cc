@@ -4,8 +4,8 @@
 
 #include <limits>
 
+#include "common/test_util.h"
 #include "hsm/core/error.h"
-#include "test_util.h"
 
 namespace hsm {
 namespace {

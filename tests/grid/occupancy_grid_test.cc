@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "grid_test_util.h"
+#include "common/test_util.h"
 #include "hsm/core/error.h"
 
 namespace hsm::grid {
@@ -191,7 +191,7 @@ std::string Pgm5(int w, int h, const std::string& pixels, const std::string& max
 }
 
 TEST(LoadOccupancyGrid, BinaryPgmWithComments) {
-  TempDir t("p5");
+  TempDir t;
   // Top row: 0, 204, 255; bottom row: 205, 206, 89.
   t.Write("m.pgm", Pgm5(3, 2, std::string("\x00\xcc\xff\xcd\xce\x59", 6)));
   const OccupancyGrid g = LoadOccupancyGrid(t.Write("m.yaml", Yaml("m.pgm")));
@@ -207,7 +207,7 @@ TEST(LoadOccupancyGrid, BinaryPgmWithComments) {
 }
 
 TEST(LoadOccupancyGrid, AsciiPgmAndMaxval) {
-  TempDir t("p2");
+  TempDir t;
   // maxval 15: 0 -> occupied, 15 -> free, 12 (= 204 / 255 scaled) -> unknown.
   t.Write("m.pgm", "P2\n# comment\n3 1\n15\n0 12\n# in the raster\n 15\n");
   const OccupancyGrid g = LoadOccupancyGrid(t.Write("m.yaml", Yaml("m.pgm")));
@@ -217,7 +217,7 @@ TEST(LoadOccupancyGrid, AsciiPgmAndMaxval) {
 }
 
 TEST(LoadOccupancyGrid, SixteenBitPgm) {
-  TempDir t("p5_16");
+  TempDir t;
   t.Write("m.pgm", Pgm5(2, 1, std::string("\x00\x00\xff\xff", 4), "65535"));
   const OccupancyGrid g = LoadOccupancyGrid(t.Write("m.yaml", Yaml("m.pgm")));
   EXPECT_EQ(g.At(0, 0), 100);
@@ -225,7 +225,7 @@ TEST(LoadOccupancyGrid, SixteenBitPgm) {
 }
 
 TEST(LoadOccupancyGrid, Negate) {
-  TempDir t("neg");
+  TempDir t;
   t.Write("m.pgm", Pgm5(2, 1, std::string("\x00\xff", 2)));
   for (const std::string n : {"1", "true"}) {
     std::string y = Yaml("m.pgm");
@@ -240,7 +240,7 @@ TEST(LoadOccupancyGrid, Negate) {
 }
 
 TEST(LoadOccupancyGrid, ScaleAndRawModes) {
-  TempDir t("modes");
+  TempDir t;
   t.Write("m.pgm", Pgm5(5, 1, std::string("\x00\x80\xff\x32\x65", 5)));  // 0 128 255 50 101
   const OccupancyGrid s = LoadOccupancyGrid(t.Write("s.yaml", Yaml("m.pgm", "mode: scale\n")));
   EXPECT_EQ(s.metadata().mode, MapMode::kScale);
@@ -259,7 +259,7 @@ TEST(LoadOccupancyGrid, ScaleAndRawModes) {
 }
 
 TEST(LoadOccupancyGrid, PngColourAndAlpha) {
-  TempDir t("png");
+  TempDir t;
   // BGRA: black opaque, white opaque, (R 255, G 255, B 0) opaque (mean 170: p = 0.333 unknown),
   // black fully transparent.
   cv::Mat m(1, 4, CV_8UC4);
@@ -267,7 +267,7 @@ TEST(LoadOccupancyGrid, PngColourAndAlpha) {
   m.at<cv::Vec4b>(0, 1) = {255, 255, 255, 255};
   m.at<cv::Vec4b>(0, 2) = {0, 255, 255, 255};
   m.at<cv::Vec4b>(0, 3) = {128, 128, 128, 0};
-  ASSERT_TRUE(cv::imwrite(t.Path("m.png"), m));
+  ASSERT_TRUE(cv::imwrite(t.File("m.png"), m));
   const OccupancyGrid g = LoadOccupancyGrid(t.Write("m.yaml", Yaml("m.png")));
   EXPECT_EQ(g.At(0, 0), 100);
   EXPECT_EQ(g.At(1, 0), 0);
@@ -279,7 +279,7 @@ TEST(LoadOccupancyGrid, PngColourAndAlpha) {
 }
 
 TEST(LoadOccupancyGrid, PgmWithTooFewBytesIsDataError) {
-  TempDir t("short");
+  TempDir t;
   const std::string pgm = t.Write("m.pgm", Pgm5(4, 4, std::string(15, '\xff')));
   const std::string yaml = t.Write("m.yaml", Yaml("m.pgm"));
   try {
@@ -292,7 +292,7 @@ TEST(LoadOccupancyGrid, PgmWithTooFewBytesIsDataError) {
 }
 
 TEST(LoadOccupancyGrid, MalformedPgmsAreDataErrors) {
-  TempDir t("bad");
+  TempDir t;
   const std::string yaml = t.Write("m.yaml", Yaml("m.pgm"));
   const std::vector<std::string> bad = {
       Pgm5(2, 2, std::string(5, '\xff')),           // extra byte
@@ -320,7 +320,7 @@ TEST(LoadOccupancyGrid, MalformedPgmsAreDataErrors) {
 }
 
 TEST(LoadOccupancyGrid, MissingResolutionIsConfigError) {
-  TempDir t("nores");
+  TempDir t;
   t.Write("m.pgm", Pgm5(1, 1, "\xff"));
   const std::string yaml = t.Write("m.yaml", "image: m.pgm\norigin: [0, 0, 0]\n");
   try {
@@ -333,7 +333,7 @@ TEST(LoadOccupancyGrid, MissingResolutionIsConfigError) {
 }
 
 TEST(LoadOccupancyGrid, UnknownKeyIsConfigError) {
-  TempDir t("unknown");
+  TempDir t;
   t.Write("m.pgm", Pgm5(1, 1, "\xff"));
   const std::string yaml = t.Write("m.yaml", Yaml("m.pgm", "resolutoin: 0.1\n"));
   try {
@@ -346,7 +346,7 @@ TEST(LoadOccupancyGrid, UnknownKeyIsConfigError) {
 }
 
 TEST(LoadOccupancyGrid, BadValuesAreConfigErrors) {
-  TempDir t("values");
+  TempDir t;
   t.Write("m.pgm", Pgm5(1, 1, "\xff"));
   const std::vector<std::string> bad = {
       "image: m.pgm\nresolution: -1\n",
@@ -364,11 +364,11 @@ TEST(LoadOccupancyGrid, BadValuesAreConfigErrors) {
   const OccupancyGrid g = LoadOccupancyGrid(t.Write("m.yaml", "image: m.pgm\nresolution: 0.1\n"));
   EXPECT_EQ(g.At(0, 0), 0);
   EXPECT_DOUBLE_EQ(g.origin().theta, 0.0);
-  EXPECT_THROW(LoadOccupancyGrid(t.Path("absent.yaml")), ConfigError);
+  EXPECT_THROW(LoadOccupancyGrid(t.File("absent.yaml")), ConfigError);
 }
 
 TEST(LoadOccupancyGrid, MissingImageIsIoError) {
-  TempDir t("noimage");
+  TempDir t;
   const std::string yaml = t.Write("m.yaml", Yaml("absent.pgm"));
   try {
     LoadOccupancyGrid(yaml);
@@ -380,13 +380,13 @@ TEST(LoadOccupancyGrid, MissingImageIsIoError) {
 }
 
 TEST(LoadOccupancyGrid, ImagePathRelativeToYamlFolder) {
-  TempDir t("rel");
-  std::filesystem::create_directories(t.Path("sub"));
+  TempDir t;
+  std::filesystem::create_directories(t.File("sub"));
   t.Write("sub/m.pgm", Pgm5(1, 1, std::string(1, '\0')));
   const OccupancyGrid g = LoadOccupancyGrid(t.Write("sub/m.yaml", Yaml("m.pgm")));
   EXPECT_EQ(g.At(0, 0), 100);
   // An absolute image path is used as is.
-  const OccupancyGrid a = LoadOccupancyGrid(t.Write("a.yaml", Yaml(t.Path("sub/m.pgm"))));
+  const OccupancyGrid a = LoadOccupancyGrid(t.Write("a.yaml", Yaml(t.File("sub/m.pgm"))));
   EXPECT_EQ(a.At(0, 0), 100);
 }
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "grid_test_util.h"
+#include "common/test_util.h"
 #include "hsm/core/error.h"
 #include "hsm/grid/occupancy_grid.h"
 #include "hsm/grid/places.h"

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "common/test_util.h"
 #include "hsm/core/error.h"
 #include "hsm/core/labels.h"
-#include "test_util.h"
 
 namespace hsm::io {
 namespace {

@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "../core/test_util.h"
+#include "common/test_util.h"
 #include "hsm/core/error.h"
 
 namespace hsm::learn {

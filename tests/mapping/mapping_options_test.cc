@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "../core/test_util.h"
+#include "common/test_util.h"
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
 #include "hsm/mapping/context_mapper.h"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "../core/test_util.h"
+#include "common/test_util.h"
 #include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
 

@@ -26,6 +26,26 @@ void ApplyFloor(std::span<double> p, double floor);
 // within `tolerance`.
 void CheckDistribution(std::span<const double> p, double tolerance, const std::string& context);
 
+// A scratch vector of K doubles: on the stack for K <= 64 (every label set in practice), on the
+// heap beyond, so hot loops do not allocate.
+class Scratch {
+ public:
+  explicit Scratch(int k) : k_(k) {
+    if (k > kStack) heap_.resize(k);
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+  double* data() { return k_ > kStack ? heap_.data() : stack_; }
+  std::span<double> span() { return {data(), static_cast<size_t>(k_)}; }
+  double& operator[](int i) { return data()[i]; }
+
+ private:
+  static constexpr int kStack = 64;
+  int k_;
+  double stack_[kStack];
+  std::vector<double> heap_;
+};
+
 // Deterministic random numbers: the same seed gives the same stream on every platform
 // (std::uniform_real_distribution is implementation-defined, so we do not use it).
 class Rng {

@@ -23,8 +23,11 @@ void Progress::Update(long long done) {
   if (now - last_ < std::chrono::milliseconds(200) && done < total_) return;
   last_ = now;
   const double s = std::chrono::duration<double>(now - start_).count();
-  const double pct = total_ > 0 ? 100.0 * static_cast<double>(done) / total_ : 0;
-  std::fprintf(stderr, "\r%s: %lld/%lld (%.1f%%) %.1fs", label_.c_str(), done, total_, pct, s);
+  if (total_ > 0)
+    std::fprintf(stderr, "\r%s: %lld/%lld (%.1f%%) %.1fs", label_.c_str(), done, total_,
+                 100.0 * static_cast<double>(done) / total_, s);
+  else  // total unknown (a streamed log): the count so far
+    std::fprintf(stderr, "\r%s: %lld %.1fs", label_.c_str(), done, s);
   std::fflush(stderr);
 }
 
@@ -32,7 +35,7 @@ void Progress::Finish() {
   if (!enabled_ || finished_) return;
   finished_ = true;
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(stderr, "\r%s: %lld done in %.1fs\033[K\n", label_.c_str(), total_, s);
+  std::fprintf(stderr, "\r%s: done in %.1fs\033[K\n", label_.c_str(), s);
 }
 
 }  // namespace hsm

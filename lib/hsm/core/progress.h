@@ -8,6 +8,7 @@ namespace hsm {
 
 class Progress {
  public:
+  // total <= 0: unknown, the line shows the count so far.
   Progress(std::string label, long long total);
   ~Progress();
   // Reports that `done` of `total` units are finished.

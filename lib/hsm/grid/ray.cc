@@ -106,23 +106,7 @@ std::vector<CellId> VisibleCells(const OccupancyGrid& grid, const PlaceSet& plac
       out.push_back(id);
     }
   };
-  if (places.kind() == PlaceSet::Kind::kGrid) {
-    const double res = places.resolution();
-    const Eigen::Vector2d local = (cam - places.origin()) / res;
-    const double r = range_m / res;
-    const auto [y0, y1] = internal::CellSpan(local.y(), r, places.height());
-    const auto [x0, x1] = internal::CellSpan(local.x(), r, places.width());
-    for (int iy = y0; iy <= y1; ++iy) {
-      for (int ix = x0; ix <= x1; ++ix) {
-        consider(places.CellOf(ix, iy),
-                 places.origin() + res * Eigen::Vector2d(ix + 0.5, iy + 0.5));
-      }
-    }
-  } else {
-    for (CellId id = 0; id < places.size(); ++id) {
-      if (const auto c = places.Center(id)) consider(id, *c);
-    }
-  }
+  internal::ForEachPlaceCandidate(places, cam, range_m, consider);
   return out;
 }
 

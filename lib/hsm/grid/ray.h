@@ -86,6 +86,12 @@ void CheckCircle(const Eigen::Vector2d& center, double radius_m, const char* wha
 // clipped to [0, n); lo > hi when empty.
 std::pair<int, int> CellSpan(double x, double r, int n);
 
+// Calls consider(id, centre) for every place that may lie within radius_m of `center`: the
+// coarse cells of the circle's bounding box (grid mode) or every place with a centre (named).
+template <typename Consider>
+void ForEachPlaceCandidate(const PlaceSet& places, const Eigen::Vector2d& center, double radius_m,
+                           Consider&& consider);
+
 }  // namespace internal
 
 template <typename Visit>
@@ -165,12 +171,20 @@ void ForEachNearbyPlace(const OccupancyGrid& grid, const PlaceSet& places,
     const Eigen::Vector2d gc = grid.WorldToGrid(c.x(), c.y());
     if (internal::LineOfSightGrid(grid, g, gc, unknown_blocks)) visit(id);
   };
+  internal::ForEachPlaceCandidate(places, center, radius_m, consider);
+}
+
+namespace internal {
+
+template <typename Consider>
+void ForEachPlaceCandidate(const PlaceSet& places, const Eigen::Vector2d& center, double radius_m,
+                           Consider&& consider) {
   if (places.kind() == PlaceSet::Kind::kGrid) {
     const double res = places.resolution();
     const Eigen::Vector2d local = (center - places.origin()) / res;
     const double r = radius_m / res;
-    const auto [y0, y1] = internal::CellSpan(local.y(), r, places.height());
-    const auto [x0, x1] = internal::CellSpan(local.x(), r, places.width());
+    const auto [y0, y1] = CellSpan(local.y(), r, places.height());
+    const auto [x0, x1] = CellSpan(local.x(), r, places.width());
     for (int iy = y0; iy <= y1; ++iy) {
       for (int ix = x0; ix <= x1; ++ix) {
         consider(places.CellOf(ix, iy),
@@ -183,5 +197,7 @@ void ForEachNearbyPlace(const OccupancyGrid& grid, const PlaceSet& places,
     }
   }
 }
+
+}  // namespace internal
 
 }  // namespace hsm::grid

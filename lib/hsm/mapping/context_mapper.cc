@@ -33,22 +33,6 @@ long long ContextMapper::StepsBetween(double from, double to) const {
 
 namespace {
 
-// A K-vector on the stack for the usual small label sets, on the heap beyond.
-class Scratch {
- public:
-  explicit Scratch(int k) : k_(k) {
-    if (k > kStack) heap_.resize(k);
-  }
-  double* data() { return k_ > kStack ? heap_.data() : stack_; }
-  std::span<double> span() { return {data(), static_cast<size_t>(k_)}; }
-
- private:
-  static constexpr int kStack = 64;
-  int k_;
-  double stack_[kStack];
-  std::vector<double> heap_;
-};
-
 // acc *= max(p, floor)^w elementwise: one factor of eq. 2.18 in the probability domain (the
 // log-sum of eq. 2.18 exponentiated), rescaled when it nears underflow. w == 1, the usual
 // weight, costs one multiply per context instead of a log and an exp.

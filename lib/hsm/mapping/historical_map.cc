@@ -62,14 +62,9 @@ bool HistoricalMap::Prior(CellId cell, double t, std::span<double> out) const {
 
 void HistoricalMap::Commit(CellId cell, int slot, std::span<const double> est) {
   float* v = Block(cell) + static_cast<size_t>(slot) * k_;
-  double buf[64];
-  std::vector<double> heap;
-  double* p = buf;
-  if (k_ > 64) {
-    heap.resize(k_);
-    p = heap.data();
-  }
-  std::span<double> ps(p, k_);
+  Scratch scratch(k_);
+  double* p = scratch.data();
+  std::span<double> ps = scratch.span();
   if (bayes_) {
     // Eq. 2.17: P(M) = eta P(E)^gamma sum_e P(M | M^ = e) P(M^ = e); an unseen slot starts
     // uniform.

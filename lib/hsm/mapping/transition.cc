@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
 
 namespace hsm::mapping {
@@ -49,13 +50,8 @@ double TransitionModel::Prob(int e, int f) const {
 
 void TransitionModel::Predict(std::span<const double> in, std::span<double> out) const {
   // out[e] = u * sum_f w_f + (p - u) w_e + boost * sum_{edges f->e} w_f, with w_f = in_f / Z_f.
-  double stack[64];
-  std::vector<double> heap;
-  double* w = stack;
-  if (k_ > 64) {
-    heap.resize(k_);
-    w = heap.data();
-  }
+  Scratch scratch(k_);
+  double* w = scratch.data();
   double sw = 0;
   for (int f = 0; f < k_; ++f) {
     w[f] = in[f] * inv_row_norm_[f];
@@ -80,10 +76,8 @@ void TransitionModel::PredictSteps(std::span<const double> in, std::span<double>
     for (int e = 0; e < k_; ++e) out[e] = ln * in[e] + (1 - ln) * s / k_;
     return;
   }
-  double stack[64];
-  std::vector<double> heap;
-  if (k_ > 64) heap.resize(k_);
-  std::span<double> next(k_ > 64 ? heap.data() : stack, k_);
+  Scratch scratch(k_);
+  std::span<double> next = scratch.span();
   for (long long i = 0; i < n; ++i) {
     Predict(out, next);
     double diff = 0;

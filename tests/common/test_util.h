@@ -1,9 +1,10 @@
 #pragma once
-// Helpers shared by the core, learn and mapping tests: a scratch folder and exception checks.
+// Helpers shared by every test folder: a scratch folder, exception checks, the data folder.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -68,6 +69,12 @@ template <typename E, typename F>
     return ::testing::AssertionFailure() << "wrong exception type: " << e.what();
   }
   return ::testing::AssertionFailure() << "no exception thrown";
+}
+
+// $HSM_DATA, default ${HSM_SOURCE_DIR}/../shared/data.
+inline std::string DataDir() {
+  if (const char* env = std::getenv("HSM_DATA"); env && *env) return env;
+  return std::string(HSM_SOURCE_DIR) + "/../shared/data";
 }
 
 }  // namespace hsm::testing

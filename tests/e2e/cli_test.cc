@@ -1,0 +1,366 @@
+// End-to-end tests of the hsm command line on its embedded data (hsm generate office): the
+// subcommands' outputs, determinism (seeds, --threads) and map-replay --resume.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "e2e_util.h"
+
+namespace hsm::e2e {
+namespace {
+
+const std::vector<std::string> kOfficeLabels = {"concentrating", "tired",  "relaxed",
+                                                "napping",       "social", "neutral"};
+
+// Sum of a {label: probability} object, failing the test unless it has exactly the six labels.
+double SumOverOfficeLabels(const Json& dist) {
+  EXPECT_TRUE(dist.is_object()) << dist.dump();
+  if (!dist.is_object()) return 0;
+  EXPECT_EQ(dist.size(), kOfficeLabels.size()) << dist.dump();
+  double sum = 0;
+  for (const auto& name : kOfficeLabels) {
+    EXPECT_TRUE(dist.contains(name)) << name << " missing in " << dist.dump();
+    if (!dist.contains(name)) continue;
+    const double p = dist[name].get<double>();
+    EXPECT_GE(p, 0.0) << name;
+    sum += p;
+  }
+  return sum;
+}
+
+// ---- hsm, --version, --help ----------------------------------------------------------------
+
+using CliBasics = HsmTest;
+
+TEST_F(CliBasics, VersionPrintsHsmAndItsVersionAndExitsZero) {
+  const RunResult r = Hsm({"--version"});
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(StartsWith(r.out, "hsm ")) << r;
+  EXPECT_GT(r.out.size(), std::string("hsm \n").size()) << r;
+}
+
+TEST_F(CliBasics, NoSubcommandIsAUsageError) {
+  const RunResult r = Hsm({});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("subcommand"), std::string::npos) << r;
+}
+
+TEST_F(CliBasics, MapReplayHelpNamesTheInputsAndGivesAnExample) {
+  const RunResult r = Hsm({"map-replay", "--help"});
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_NE(r.out.find("--log"), std::string::npos) << r;
+  EXPECT_NE(r.out.find("--timeline"), std::string::npos) << r;
+  EXPECT_NE(r.out.find("Example"), std::string::npos) << r;
+  EXPECT_NE(r.out.find("hsm map-replay --log"), std::string::npos) << r;
+}
+
+// ---- generate office -------------------------------------------------------------------------
+
+using GenerateOffice = HsmTest;
+
+TEST_F(GenerateOffice, OfficeWritesMapPlacesLogTimelinesAndProvenance) {
+  const RunResult r =
+      Hsm({"generate", "office", "--people", "2", "--days", "7", "--seed", "3", "--out", P("D")});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  for (const char* f : {"office.yaml", "office.pgm", "places.yaml", "observations.jsonl",
+                        "timelines/p0/activity.min", "timelines/p0/location.min",
+                        "timelines/p0/activity.names", "timelines/p0/location.names",
+                        "timelines/p1/activity.min", "effective-config.json", "VERSION"})
+    EXPECT_TRUE(Exists(P("D/") + f)) << f;
+
+  EXPECT_EQ(ReadLines(P("D/timelines/p0/activity.min")).size(), 7u * 1440u);
+  EXPECT_EQ(ReadLines(P("D/timelines/p0/location.min")).size(), 7u * 1440u);
+  EXPECT_TRUE(StartsWith(ReadFile(P("D/office.pgm")), "P5")) << "office.pgm is not a binary PGM";
+  EXPECT_NE(ReadFile(P("D/office.yaml")).find("image: office.pgm"), std::string::npos);
+  EXPECT_NE(ReadFile(P("D/places.yaml")).find("desk_0"), std::string::npos);
+
+  // The log: a header with the six office contexts, then one record per minute.
+  const std::vector<std::string> log = ReadLines(P("D/observations.jsonl"));
+  ASSERT_EQ(log.size(), 1u + 7u * 1440u);
+  const Json header = Json::parse(log[0]);
+  EXPECT_EQ(header["format"], "hsm.observations");
+  EXPECT_EQ(header["labels"], Json(kOfficeLabels));
+
+  const Json cfg = ReadJson(P("D/effective-config.json"));
+  EXPECT_EQ(cfg["format"], "hsm.effective-config");
+  EXPECT_EQ(cfg["config"]["people"], 2);
+  EXPECT_EQ(cfg["config"]["days"], 7);
+  EXPECT_EQ(cfg["config"]["seed"], 3);
+  // VERSION is what hsm --version prints.
+  const RunResult v = Hsm({"--version"});
+  ASSERT_EQ(v.exit_code, 0) << v;
+  EXPECT_EQ(ReadFile(P("D/VERSION")), v.out);
+}
+
+TEST_F(GenerateOffice, SameSeedGivesTheSameLogAndAnotherSeedAnotherLog) {
+  ASSERT_NO_FATAL_FAILURE(Generate("a", 2, 7, 3));
+  ASSERT_NO_FATAL_FAILURE(Generate("b", 2, 7, 3));
+  ASSERT_NO_FATAL_FAILURE(Generate("c", 2, 7, 4));
+  const std::string a = ReadFile(P("a/observations.jsonl"));
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == ReadFile(P("b/observations.jsonl"))) << "seed 3 twice: the logs differ";
+  EXPECT_FALSE(a == ReadFile(P("c/observations.jsonl"))) << "seeds 3 and 4: the logs are equal";
+}
+
+// ---- map-replay ------------------------------------------------------------------------------
+
+using MapReplay = HsmTest;
+
+TEST_F(MapReplay, GridModeWritesMapsSummaryPictureAndConfigIndependentlyOfThreads) {
+  ASSERT_NO_FATAL_FAILURE(Generate("D"));
+  ASSERT_NO_FATAL_FAILURE(ReplayGrid("D", "M", {"--threads", "1"}));
+  ASSERT_NO_FATAL_FAILURE(ReplayGrid("D", "M2", {"--threads", "2"}));
+
+  const Json maps = ReadJson(P("M/maps.json"));
+  EXPECT_EQ(maps["format"], "hsm.maps");
+  EXPECT_EQ(maps["places"]["kind"], "grid");
+  EXPECT_EQ(maps["options"]["labels"], Json(kOfficeLabels));
+  EXPECT_EQ(maps["replay"]["records"], 7 * 1440);
+
+  const Json replay = ReadJson(P("M/replay.json"));
+  EXPECT_EQ(replay["format"], "hsm.replay");
+  EXPECT_EQ(replay["stats"]["records"], 7 * 1440);
+  EXPECT_GT(replay["stats"]["fusions"].get<long long>(), 0);
+
+  EXPECT_TRUE(StartsWith(ReadFile(P("M/maps.png")), kPngSignature)) << "maps.png is not a PNG";
+
+  const Json cfg = ReadJson(P("M/effective-config.json"));
+  EXPECT_EQ(cfg["format"], "hsm.effective-config");
+  // office-demo.yaml's value, not the default 0.5.
+  EXPECT_EQ(cfg["config"]["mapping"]["observation"]["nearby_radius_m"], 0.6);
+  EXPECT_TRUE(Exists(P("M/VERSION")));
+
+  EXPECT_TRUE(ReadFile(P("M/maps.json")) == ReadFile(P("M2/maps.json")))
+      << "maps.json differs between --threads 1 and --threads 2";
+}
+
+TEST_F(MapReplay, NamedPlacesModeWritesNamedMapsAndNoPicture) {
+  ASSERT_NO_FATAL_FAILURE(Generate("D"));
+  ASSERT_NO_FATAL_FAILURE(ReplayGrid("D", "N", {"--places", P("D/places.yaml")}));
+  const Json maps = ReadJson(P("N/maps.json"));
+  EXPECT_EQ(maps["format"], "hsm.maps");
+  ASSERT_EQ(maps["places"]["kind"], "named");
+  std::vector<std::string> names;
+  for (const auto& p : maps["places"]["places"]) names.push_back(p["name"]);
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"desk_0", "desk_1", "meeting_room", "kitchen", "sofa"}));
+  EXPECT_EQ(ReadJson(P("N/replay.json"))["stats"]["records"], 7 * 1440);
+  EXPECT_TRUE(Exists(P("N/effective-config.json")));
+  EXPECT_FALSE(Exists(P("N/maps.png"))) << "a named-places replay drew a grid picture";
+}
+
+// Splits a log after `records` records; both parts start with the header line.
+void SplitLog(const std::string& log, size_t records, const std::string& a, const std::string& b) {
+  const std::vector<std::string> lines = ReadLines(log);
+  ASSERT_GT(lines.size(), records + 1);
+  std::string pa = lines[0] + "\n", pb = lines[0] + "\n";
+  for (size_t i = 1; i < lines.size(); ++i) (i <= records ? pa : pb) += lines[i] + "\n";
+  WriteFile(a, pa);
+  WriteFile(b, pb);
+}
+
+TEST_F(MapReplay, ResumingTheSecondHalfOfALogGivesTheMapsOfOneReplay) {
+  ASSERT_NO_FATAL_FAILURE(Generate("D"));
+  const std::vector<std::string> cells = {"--cell-size", "1.0"};
+  ASSERT_NO_FATAL_FAILURE(ReplayGrid("D", "whole", cells));
+  // Record 5000 (minute 4999) ends in the middle of a 15-minute historical slot.
+  ASSERT_NO_FATAL_FAILURE(SplitLog(P("D/observations.jsonl"), 5000, P("a.jsonl"), P("b.jsonl")));
+  RunResult r =
+      Hsm({"map-replay", "--log", P("a.jsonl"), "--map", P("D/office.yaml"), "--cell-size", "1.0",
+           "--config", SourceDir() + "/configs/office-demo.yaml", "--out", P("A"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_EQ(ReadJson(P("A/replay.json"))["stats"]["records"], 5000);
+  r = Hsm({"map-replay", "--log", P("b.jsonl"), "--resume", P("A/maps.json"), "--out", P("C"),
+           "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(ReadFile(P("C/maps.json")) == ReadFile(P("whole/maps.json")))
+      << "resumed maps.json differs from the one-replay maps.json";
+  EXPECT_TRUE(ReadFile(P("C/replay.json")) == ReadFile(P("whole/replay.json")))
+      << "resumed replay.json differs from the one-replay replay.json";
+  EXPECT_TRUE(StartsWith(ReadFile(P("C/maps.png")), kPngSignature))
+      << "the resumed grid replay drew no picture";
+}
+
+TEST_F(MapReplay, ResumeWithRecordsOlderThanTheMapIsADataErrorNamingTheLine) {
+  ASSERT_NO_FATAL_FAILURE(Generate("D"));
+  ASSERT_NO_FATAL_FAILURE(SplitLog(P("D/observations.jsonl"), 100, P("a.jsonl"), P("b.jsonl")));
+  RunResult r = Hsm({"map-replay", "--log", P("a.jsonl"), "--map", P("D/office.yaml"), "--places",
+                     P("D/places.yaml"), "--out", P("A"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  // The replay of part A again: its first record (line 2, t = 0) is older than the map's last.
+  r = Hsm({"map-replay", "--log", P("a.jsonl"), "--resume", P("A/maps.json"), "--out", P("C")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("hsm: error: " + P("a.jsonl") + ":2: "), std::string::npos) << r;
+  EXPECT_NE(r.err.find("goes backwards"), std::string::npos) << r;
+  EXPECT_FALSE(Exists(P("C"))) << r;
+}
+
+TEST_F(MapReplay, ResumeWithConfigIsAUsageError) {
+  ASSERT_NO_FATAL_FAILURE(Generate("D"));
+  ASSERT_NO_FATAL_FAILURE(ReplayGrid("D", "N", {"--places", P("D/places.yaml")}));
+  const RunResult r =
+      Hsm({"map-replay", "--log", P("D/observations.jsonl"), "--resume", P("N/maps.json"),
+           "--config", SourceDir() + "/configs/mapping.yaml", "--out", P("C")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("hsm: error: --resume"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("--config"), std::string::npos) << r;
+  EXPECT_FALSE(Exists(P("C"))) << r;
+}
+
+// ---- map-query -------------------------------------------------------------------------------
+
+class MapQuery : public HsmTest {
+ protected:
+  void SetUp() override {
+    ASSERT_NO_FATAL_FAILURE(Generate("D"));
+    ASSERT_NO_FATAL_FAILURE(ReplayGrid("D", "N", {"--places", P("D/places.yaml")}));
+  }
+};
+
+TEST_F(MapQuery, JsonDistributionOfAPlaceSumsToOne) {
+  const RunResult r =
+      Hsm({"map-query", P("N/maps.json"), "--place", "desk_0", "--time", "day 7 10:30", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json j = Json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << r;
+  EXPECT_EQ(j["format"], "hsm.query");
+  EXPECT_EQ(j["t"], 7 * 86400 + 10 * 3600 + 30 * 60);
+  ASSERT_EQ(j["results"].size(), 1u) << r;
+  const Json& res = j["results"][0];
+  EXPECT_EQ(res["place"], "desk_0");
+  ASSERT_EQ(res["information"], true) << r;
+  EXPECT_NEAR(SumOverOfficeLabels(res["distribution"]), 1.0, 1e-9) << r;
+  EXPECT_FALSE(res.contains("prediction")) << r;
+}
+
+TEST_F(MapQuery, StepsGivesThatManyPredictions) {
+  const RunResult r = Hsm({"map-query", P("N/maps.json"), "--place", "desk_0", "--time",
+                           "day 7 10:30", "--steps", "2", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json j = Json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << r;
+  ASSERT_EQ(j["results"].size(), 1u) << r;
+  const Json& pred = j["results"][0]["prediction"];
+  ASSERT_EQ(pred.size(), 2u) << r;
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(pred[i]["step"], i + 1);
+    EXPECT_NEAR(SumOverOfficeLabels(pred[i]["distribution"]), 1.0, 1e-9) << r;
+  }
+}
+
+TEST_F(MapQuery, UnknownPlaceIsAUsageErrorNamingIt) {
+  const RunResult r = Hsm({"map-query", P("N/maps.json"), "--place", "attic", "--json"});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("hsm: error: --place 'attic'"), std::string::npos) << r;
+  EXPECT_NE(r.err.find(P("N/maps.json")), std::string::npos) << r;
+  EXPECT_TRUE(r.out.empty()) << r;
+}
+
+TEST_F(MapQuery, BadTimeIsAUsageError) {
+  const RunResult r =
+      Hsm({"map-query", P("N/maps.json"), "--place", "desk_0", "--time", "tomorrow"});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("hsm: error: --time 'tomorrow'"), std::string::npos) << r;
+  EXPECT_TRUE(r.out.empty()) << r;
+}
+
+// 'HH:MM' with 75 minutes is no clock time; it must not silently become 11:15.
+TEST_F(MapQuery, ClockTimeWithMinutesOver59IsAUsageError) {
+  const RunResult r =
+      Hsm({"map-query", P("N/maps.json"), "--place", "desk_0", "--time", "day 7 10:75", "--json"});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("hsm: error: --time 'day 7 10:75'"), std::string::npos) << r;
+}
+
+TEST_F(MapQuery, PngDrawsTheGridMap) {
+  ASSERT_NO_FATAL_FAILURE(ReplayGrid("D", "G", {"--cell-size", "1.0"}));
+  const RunResult r = Hsm(
+      {"map-query", P("G/maps.json"), "--time", "day 6 10:00", "--json", "--png", P("out.png")});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(StartsWith(ReadFile(P("out.png")), kPngSignature)) << "out.png is not a PNG";
+}
+
+// ---- eval timeline ---------------------------------------------------------------------------
+
+using EvalTimeline = HsmTest;
+
+TEST_F(EvalTimeline, ReportsAreCompleteAndIndependentOfThreads) {
+  ASSERT_NO_FATAL_FAILURE(Generate("D"));
+  for (const char* threads : {"1", "2"}) {
+    const RunResult r =
+        Hsm({"eval", "timeline", P("D/timelines/p0"), "--classifiers", "0.8", "--variants",
+             "none,T", "--threads", threads, "--out", P(std::string("E") + threads), "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r;
+  }
+  const Json rep = ReadJson(P("E1/timeline-report.json"));
+  EXPECT_EQ(rep["format"], "hsm.timeline-report");
+  EXPECT_EQ(rep["days"], 7);
+  ASSERT_EQ(rep["results"].size(), 2u) << rep.dump(1);
+  EXPECT_EQ(rep["results"][0]["variant"], "none");
+  EXPECT_EQ(rep["results"][1]["variant"], "T");
+  for (const auto& res : rep["results"]) {
+    EXPECT_EQ(res["classifier"], "0.8");
+    EXPECT_GT(res["scored"].get<long long>(), 0);
+  }
+  // Without any map the recognition is the classifier's: accuracy 0.8.
+  EXPECT_NEAR(rep["results"][0]["pooled_accuracy"].get<double>(), 0.8, 0.03);
+  EXPECT_NE(ReadFile(P("E1/timeline-report.md")).find("none"), std::string::npos);
+  EXPECT_EQ(ReadJson(P("E1/timing.json"))["format"], "hsm.timing");
+
+  EXPECT_TRUE(ReadFile(P("E1/timeline-report.json")) == ReadFile(P("E2/timeline-report.json")))
+      << "timeline-report.json differs between --threads 1 and 2";
+  EXPECT_TRUE(ReadFile(P("E1/timeline-report.md")) == ReadFile(P("E2/timeline-report.md")))
+      << "timeline-report.md differs between --threads 1 and 2";
+}
+
+// Every variant of the default run can be selected by its name with --variants (a name with a
+// comma could not: the list is comma-separated).
+TEST_F(EvalTimeline, EveryVariantCanBeSelectedByName) {
+  ASSERT_NO_FATAL_FAILURE(Generate("D"));
+  RunResult r = Hsm({"eval", "timeline", P("D/timelines/p0"), "--classifiers", "0.8", "--out",
+                     P("all"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json all = ReadJson(P("all/timeline-report.json"));
+  std::string names;
+  for (const auto& res : all["results"]) {
+    const std::string name = res["variant"];
+    EXPECT_EQ(name.find(','), std::string::npos) << "variant '" << name << "' has a comma";
+    names += (names.empty() ? "" : ",") + name;
+  }
+  EXPECT_GE(all["results"].size(), 10u);
+  r = Hsm({"eval", "timeline", P("D/timelines/p0"), "--classifiers", "0.8", "--variants", names,
+           "--out", P("named"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(ReadFile(P("all/timeline-report.json")) == ReadFile(P("named/timeline-report.json")))
+      << "--variants " << names << " gives another report than the default";
+}
+
+TEST_F(EvalTimeline, UnknownVariantIsAUsageErrorNamingIt) {
+  ASSERT_NO_FATAL_FAILURE(Generate("D"));
+  const RunResult r = Hsm({"eval", "timeline", P("D/timelines/p0"), "--classifiers", "0.8",
+                           "--variants", "none,weekly", "--out", P("E")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("hsm: error: --variants: unknown variant 'weekly'"), std::string::npos) << r;
+  EXPECT_FALSE(Exists(P("E"))) << r;
+}
+
+TEST_F(EvalTimeline, MatrixClassifierWithAMappingIsAUsageError) {
+  ASSERT_NO_FATAL_FAILURE(Generate("D"));
+  // A valid mapping of the generated timeline's labels (None + the six contexts) onto themselves.
+  std::string yaml =
+      "format: hsm.label-mapping\nversion: 1\n"
+      "labels: [concentrating, tired, relaxed, napping, social, neutral]\nmap:\n  None: null\n";
+  for (const auto& l : kOfficeLabels) yaml += "  " + l + ": " + l + "\n";
+  WriteFile(P("identity.yaml"), yaml);
+  const RunResult r = Hsm({"eval", "timeline", P("D/timelines/p0"), "--classifiers", "matrix",
+                           "--mapping", P("identity.yaml"), "--variants", "none", "--out", P("E")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("hsm: error: --classifiers matrix"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("--mapping"), std::string::npos) << r;
+  EXPECT_FALSE(Exists(P("E"))) << r;
+}
+
+}  // namespace
+}  // namespace hsm::e2e

@@ -1,0 +1,95 @@
+// End-to-end tests on the real Aruba timelines ($HSM_DATA/timelines/aruba); skipped, naming the
+// missing path, when the data is absent.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "e2e_util.h"
+
+namespace hsm::e2e {
+namespace {
+
+const char kPriorInTransition[] = "dirichlet day+week+T-prior";
+constexpr long long kArubaScoredMinutes = 106244;
+
+class Aruba : public HsmTest {
+ protected:
+  void SetUp() override {
+    dir_ = DataDir() + "/timelines/aruba";
+    for (const char* f : {"activity.min", "location.min", "activity.names", "location.names"}) {
+      const std::string path = dir_ + "/" + f;
+      if (!Exists(path)) GTEST_SKIP() << "real data absent: " << path << " (set HSM_DATA)";
+    }
+  }
+
+  // Pooled accuracy per (classifier, variant) of a timeline-report.json; every result must have
+  // scored all of Aruba's annotated minutes.
+  static std::map<std::pair<std::string, std::string>, double> Accuracies(const Json& report) {
+    EXPECT_EQ(report["format"], "hsm.timeline-report");
+    std::map<std::pair<std::string, std::string>, double> acc;
+    for (const auto& r : report["results"]) {
+      EXPECT_EQ(r["scored"], kArubaScoredMinutes) << r.dump();
+      acc[{r["classifier"], r["variant"]}] = r["pooled_accuracy"].get<double>();
+    }
+    return acc;
+  }
+
+  // The targets: the classifier alone gives its own accuracy; the Dirichlet maps with
+  // their prior in the transition reach >= 0.85 (classifier 0.2) and >= 0.97 (0.8).
+  static void ExpectTargets(const std::map<std::pair<std::string, std::string>, double>& acc) {
+    ASSERT_TRUE(acc.count({"0.2", "none"}));
+    ASSERT_TRUE(acc.count({"0.8", "none"}));
+    ASSERT_TRUE(acc.count({"0.2", kPriorInTransition}));
+    ASSERT_TRUE(acc.count({"0.8", kPriorInTransition}));
+    EXPECT_NEAR(acc.at({"0.2", "none"}), 0.20, 0.01);
+    EXPECT_NEAR(acc.at({"0.8", "none"}), 0.80, 0.01);
+    EXPECT_GE(acc.at({"0.2", kPriorInTransition}), 0.85);
+    EXPECT_GE(acc.at({"0.8", kPriorInTransition}), 0.97);
+  }
+
+  std::string dir_;
+};
+
+// The command: --variants selects the prior-in-transition Dirichlet variant by name.
+TEST_F(Aruba, EvalTimelineSelectedVariantsMeetTheTargets) {
+  const RunResult r = Hsm({"eval", "timeline", dir_, "--classifiers", "0.2,0.8", "--variants",
+                           std::string("none,") + kPriorInTransition, "--threads", "2", "--out",
+                           P("E"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json report = ReadJson(P("E/timeline-report.json"));
+  EXPECT_EQ(report["results"].size(), 4u);
+  ExpectTargets(Accuracies(report));
+}
+
+// The same targets from the default (all variants) run.
+TEST_F(Aruba, EvalTimelineAllVariantsMeetTheTargets) {
+  const RunResult r = Hsm({"eval", "timeline", dir_, "--classifiers", "0.2,0.8", "--threads", "2",
+                           "--out", P("E"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const auto acc = Accuracies(ReadJson(P("E/timeline-report.json")));
+  EXPECT_EQ(acc.size(), 2u * 10u);
+  ExpectTargets(acc);
+}
+
+TEST_F(Aruba, MapReplayWithTheOfficeMappingHasTheSixOfficeContexts) {
+  const RunResult r = Hsm({"map-replay", "--timeline", dir_, "--mapping",
+                           SourceDir() + "/datasets/aruba/office-contexts.yaml", "--classifier",
+                           "0.8", "--out", P("X"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json maps = ReadJson(P("X/maps.json"));
+  EXPECT_EQ(maps["format"], "hsm.maps");
+  EXPECT_EQ(maps["options"]["labels"],
+            Json(std::vector<std::string>{"concentrating", "tired", "relaxed", "napping", "social",
+                                          "neutral"}));
+  EXPECT_EQ(maps["places"]["kind"], "named");
+  // Every annotated minute (None excluded) is one record.
+  EXPECT_EQ(maps["replay"]["records"], kArubaScoredMinutes);
+  EXPECT_TRUE(Exists(P("X/replay.json")));
+  EXPECT_FALSE(Exists(P("X/maps.png")));
+}
+
+}  // namespace
+}  // namespace hsm::e2e
