@@ -120,9 +120,9 @@ void RegisterEval(CLI::App& app) {
   CLI::App* eval = app.add_subcommand("eval", "evaluation protocols and reports");
   eval->require_subcommand(1);
   auto* f = new EvalTimelineFlags;  // lives as long as the process
-  CLI::App* t = eval->add_subcommand(
-      "timeline",
-      "ECAI-2016 temporal-context benchmark on an activity timeline.\n"
+  CLI::App* t = AddCommand(
+      eval, "timeline",
+      "ECAI-2016 temporal-context benchmark on an activity timeline.\n\n"
       "For every minute whose true activity is not None, a simulated classifier (confusion\n"
       "matrix C: diagonal d, off-diagonal (1-d)/(K-1), or the dataset's confusion.matrix) gives\n"
       "the likelihood row C[true]; it is fused with the historical maps' priors and the\n"
@@ -150,7 +150,7 @@ void RegisterEval(CLI::App& app) {
       ->check(CLI::ExistingFile);
   t->add_option("--learn-from", f->learn_from,
                 "what the historical maps learn from: recognition (one-hot of the sampled "
-                "label) or posterior")
+                "label), recognition-likelihood (its confusion column C[.][j]) or posterior")
       ->capture_default_str();
   t->add_option("--classifier-mode", f->classifier_mode,
                 "row: the benchmark's likelihood row C[true]; sampled: a detection j ~ C[true] "

@@ -15,8 +15,9 @@ void RegisterGenerate(CLI::App& app) {
     sim::OfficeRoutineOptions o;
   };
   auto* f = new Flags;  // lives as long as the process
-  CLI::App* c = gen->add_subcommand(
-      "office",
+  CLI::App* c = AddCommand(
+      gen, "office",
+      "A drawn office, people's routines and a robot's patrol log.\n\n"
       "A small drawn office (24 m x 14 m occupancy grid: four offices, corridor, meeting room,\n"
       "kitchen with sofa), people's seeded weekday/weekend routines of office contexts, and a\n"
       "robot patrolling with a camera whose posture classifier has accuracy --classifier.\n"

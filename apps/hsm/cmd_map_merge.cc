@@ -13,10 +13,11 @@ void RegisterMapMerge(CLI::App& app) {
     std::vector<std::string> maps;
   };
   auto* f = new Flags;  // lives as long as the process
-  CLI::App* c = app.add_subcommand(
-      "map-merge",
-      "Merge map files written by map-replay for the same places and options (e.g. one per\n"
-      "robot): historical maps merge per cell and slot (Dirichlet: counts add; Bayes: the\n"
+  CLI::App* c = AddCommand(
+      &app, "map-merge",
+      "Merge several robots' map files into one map.\n"
+      "The files must come from map-replay with the same places and options (e.g. one per\n"
+      "robot). Historical maps merge per cell and slot (Dirichlet: counts add; Bayes: the\n"
       "normalised product), the Instant map keeps each cell's most recent estimate.\n\n"
       "Example:\n"
       "  hsm map-merge out/robot1/maps.json out/robot2/maps.json --out out/merged");

@@ -139,13 +139,14 @@ void RunMapQuery(const MapQueryFlags& f) {
 
 void RegisterMapQuery(CLI::App& app) {
   auto* f = new MapQueryFlags;  // lives as long as the process
-  CLI::App* c = app.add_subcommand(
-      "map-query",
-      "Context distribution of places at a time, from a map file written by map-replay:\n"
-      "the Instant map predicted to that time (eq. 2.16) fused with the historical priors.\n\n"
-      "Examples:\n"
-      "  hsm map-query out/aruba/maps.json --place Living_Room --time 'day 100 20:30'\n"
-      "  hsm map-query out/office/maps.json --time 14:00 --steps 3 --json");
+  CLI::App* c =
+      AddCommand(&app, "map-query",
+                 "Context distribution of places at a time, from a map file.\n"
+                 "Reads a maps.json written by map-replay: the Instant map predicted to that time "
+                 "(eq. 2.16) fused with the historical priors.\n\n"
+                 "Examples:\n"
+                 "  hsm map-query out/aruba/maps.json --place Living_Room --time 'day 100 20:30'\n"
+                 "  hsm map-query out/office/maps.json --time 14:00 --steps 3 --json");
   c->add_option("maps", f->maps, "maps.json")->required()->check(CLI::ExistingFile);
   c->add_option("--place", f->places, "place name(s) or grid cells 'ix,iy' (default: all known)");
   c->add_option("--time", f->time,

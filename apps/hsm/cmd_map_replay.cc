@@ -188,8 +188,8 @@ void RunMapReplay(const MapReplayFlags& f) {
 
 void RegisterMapReplay(CLI::App& app) {
   auto* f = new MapReplayFlags;  // lives as long as the process
-  CLI::App* c = app.add_subcommand(
-      "map-replay",
+  CLI::App* c = AddCommand(
+      &app, "map-replay",
       "Replay observations into the Instant and Historical context maps (thesis ch. 3).\n\n"
       "Inputs (one of):\n"
       "  --log FILE...   hsm observation logs (JSON Lines; schema in README 'Observation log'):\n"
@@ -204,7 +204,8 @@ void RegisterMapReplay(CLI::App& app) {
       "                  places = locations, evidence from a simulated classifier\n"
       "Cells: --places YAML (named places), else --map grid cells of --cell-size, else the\n"
       "place names found in the logs. Outputs in --out: maps.json (resumable), replay.json,\n"
-      "maps.png (grid maps), snapshots/ (--snapshot-every), effective-config.json, VERSION.\n\n"
+      "maps.png (grid maps), snapshots/ (--snapshot-every), effective-config.json, VERSION.\n"
+      "A replay is sequential (each record depends on the maps so far): --threads is unused.\n\n"
       "Examples:\n"
       "  hsm map-replay --timeline $HSM_DATA/timelines/aruba --out out/aruba\n"
       "  hsm map-replay --log day1.jsonl --map office.yaml --cell-size 0.5 --out out/office\n"

@@ -7,6 +7,16 @@
 
 namespace hsm::app {
 
+CLI::App* AddCommand(CLI::App* parent, const std::string& name, const std::string& help) {
+  const size_t nl = help.find('\n');
+  CLI::App* c = parent->add_subcommand(name, help.substr(0, nl));
+  if (nl != std::string::npos) {
+    const size_t body = help.find_first_not_of('\n', nl);
+    if (body != std::string::npos) c->footer(help.substr(body));
+  }
+  return c;
+}
+
 void AddCommonFlags(CLI::App* cmd, CommonFlags* f, const std::string& default_out) {
   f->out = default_out;
   cmd->add_option("--config", f->config, "YAML config file (unknown keys are errors)")

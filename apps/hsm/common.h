@@ -18,6 +18,9 @@ struct CommonFlags {
   bool quiet = false;       // --quiet
 };
 
+// A subcommand whose listing shows the first line of `help` and whose own --help shows the
+// rest (details and examples) after the options.
+CLI::App* AddCommand(CLI::App* parent, const std::string& name, const std::string& help);
 // Adds --config, --out, --seed, --threads, --quiet to a subcommand.
 void AddCommonFlags(CLI::App* cmd, CommonFlags* f, const std::string& default_out);
 // The --config file (an empty Config when none was given).
