@@ -37,13 +37,7 @@ void RegisterMapMerge(CLI::App& app) {
       HSM_CHECK(mapping::PlacesToJson(other.places) == base_places, DataError, f->maps[i],
                 ": its places differ from ", f->maps[0], "'s");
       mapping::MergeMaps(*other.mapper, base.mapper.get());
-      base.stats.records += other.stats.records;
-      base.stats.fusions += other.stats.fusions;
-      base.stats.scored += other.stats.scored;
-      base.stats.correct += other.stats.correct;
-      base.stats.log_loss += other.stats.log_loss;
-      base.stats.first_t = std::min(base.stats.first_t, other.stats.first_t);
-      base.stats.last_t = std::max(base.stats.last_t, other.stats.last_t);
+      base.stats.Add(other.stats);
     }
     MakeDirs(f->common.out);
     WriteJsonFile(JoinPath(f->common.out, "maps.json"),

@@ -364,3 +364,76 @@ TEST_F(EvalTimeline, MatrixClassifierWithAMappingIsAUsageError) {
 
 }  // namespace
 }  // namespace hsm::e2e
+
+namespace hsm::e2e {
+namespace {
+
+// ---- map-merge -------------------------------------------------------------------------------
+
+class MapMerge : public HsmTest {
+ protected:
+  // Two "robots": the first 2000 records and the rest of one patrol log, replayed separately.
+  void SetUp() override {
+    ASSERT_NO_FATAL_FAILURE(Generate("D"));
+    ASSERT_NO_FATAL_FAILURE(
+        SplitLog(P("D/observations.jsonl"), 2000, P("r1.jsonl"), P("r2.jsonl")));
+    for (const char* robot : {"r1", "r2"}) {
+      const RunResult r =
+          Hsm({"map-replay", "--log", P(std::string(robot) + ".jsonl"), "--map", P("D/office.yaml"),
+               "--places", P("D/places.yaml"), "--config",
+               SourceDir() + "/configs/office-demo.yaml", "--out", P(robot), "--quiet"});
+      ASSERT_EQ(r.exit_code, 0) << r;
+    }
+  }
+};
+
+TEST_F(MapMerge, CountsAddAndEachCellKeepsItsLatestEstimate) {
+  const RunResult r = Hsm({"map-merge", P("r1/maps.json"), P("r2/maps.json"), "--out", P("M")});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json m = ReadJson(P("M/maps.json")), a = ReadJson(P("r1/maps.json")),
+             b = ReadJson(P("r2/maps.json"));
+  EXPECT_EQ(m["format"], "hsm.maps");
+  EXPECT_EQ(m["replay"]["records"],
+            a["replay"]["records"].get<long long>() + b["replay"]["records"].get<long long>());
+  // The second robot saw every place later than the first: its instant estimates win.
+  for (const auto& [cell, v] : b["instant"]["cells"].items())
+    EXPECT_EQ(m["instant"]["cells"][cell], v) << cell;
+  // Dirichlet counts of a slot both robots learnt add up (day map of the first place, the slot
+  // of a time both saw: day 0 of r1 and day 1+ of r2 share the day slots).
+  const auto &ma = a["historical"][0]["cells"], mb = b["historical"][0]["cells"];
+  const auto& mm = m["historical"][0]["cells"];
+  // Slot visits still pending at the end of a replay are committed by the merge, so those slots
+  // hold more than the two files' committed counts: leave them out.
+  auto pending = [](const Json& maps, const std::string& cell, const std::string& slot) {
+    for (const auto& p : maps["historical"][0]["pending"])
+      if (p["cell"] == cell && std::to_string(p["slot"].get<int>()) == slot) return true;
+    return false;
+  };
+  int checked = 0;
+  for (const auto& [cell, slots] : ma.items()) {
+    if (!mb.contains(cell)) continue;
+    for (const auto& [slot, va] : slots.items()) {
+      if (!mb[cell].contains(slot) || pending(a, cell, slot) || pending(b, cell, slot)) continue;
+      for (size_t e = 0; e < va.size(); ++e)
+        EXPECT_NEAR(mm[cell][slot][e].get<double>(),
+                    va[e].get<double>() + mb[cell][slot][e].get<double>(), 1e-4);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
+}
+
+TEST_F(MapMerge, MapsWithDifferentOptionsAreRefused) {
+  const RunResult other =
+      Hsm({"map-replay", "--log", P("r2.jsonl"), "--map", P("D/office.yaml"), "--places",
+           P("D/places.yaml"), "--out", P("r2-defaults"), "--quiet"});
+  ASSERT_EQ(other.exit_code, 0) << other;
+  const RunResult r =
+      Hsm({"map-merge", P("r1/maps.json"), P("r2-defaults/maps.json"), "--out", P("M")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("options differ"), std::string::npos) << r;
+  EXPECT_FALSE(Exists(P("M")));
+}
+
+}  // namespace
+}  // namespace hsm::e2e

@@ -1,5 +1,6 @@
 #include "hsm/mapping/replay.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hsm/core/error.h"
@@ -17,6 +18,21 @@ Json ReplayStats::ToJson() const {
           {"mean_log_loss", scored ? log_loss / scored : 0.0},
           {"first_t", first_t},
           {"last_t", last_t}};
+}
+
+void ReplayStats::Add(const ReplayStats& o) {
+  if (records == 0) {
+    first_t = o.first_t;
+    last_t = o.last_t;
+  } else if (o.records > 0) {
+    first_t = std::min(first_t, o.first_t);
+    last_t = std::max(last_t, o.last_t);
+  }
+  records += o.records;
+  fusions += o.fusions;
+  scored += o.scored;
+  correct += o.correct;
+  log_loss += o.log_loss;
 }
 
 SimulatedClassifier SimulatedClassifier::Diagonal(int k, double d) {

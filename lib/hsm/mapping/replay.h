@@ -23,6 +23,8 @@ struct ReplayStats {
   double log_loss = 0;    // sum of -ln P(truth) over scored fusions
   double first_t = 0, last_t = 0;
   Json ToJson() const;
+  // Counts of two replays together (e.g. two robots' maps merged).
+  void Add(const ReplayStats& o);
 };
 
 // A simulated activity classifier as in the ECAI-2016 benchmark: confusion matrix C, row = true
