@@ -27,9 +27,14 @@ struct EvalTimelineFlags {
 void RunEvalTimeline(const EvalTimelineFlags& f) {
   SetQuiet(f.common.quiet);
   Config cfg = LoadConfig(f.common);
+  const io::Timeline tl = io::LoadTimeline(f.dir);
+  std::optional<io::LabelMapping> lm;
+  if (!f.mapping.empty()) lm = io::LoadLabelMapping(f.mapping, tl.activity_names);
+  const LabelSet data_labels = lm ? lm->to : LabelSet(tl.activity_names);
+  const int k = data_labels.size();
   eval::TimelineBenchmarkOptions bo;
-  bo.base = mapping::ReadMappingOptions(cfg.Child("mapping"),
-                                        f.common.config.empty() ? "." : DirName(f.common.config));
+  bo.base = mapping::ReadMappingOptions(
+      cfg.Child("mapping"), f.common.config.empty() ? "." : DirName(f.common.config), &data_labels);
   cfg.Finish();
   bo.learn_from = f.learn_from;
   bo.seed = f.common.seed;
@@ -37,10 +42,6 @@ void RunEvalTimeline(const EvalTimelineFlags& f) {
             "--classifier-mode must be row or sampled, got '", f.classifier_mode, "'");
   bo.classifier_mode = f.classifier_mode == "row" ? mapping::SimulatedClassifier::Mode::kRow
                                                   : mapping::SimulatedClassifier::Mode::kSampled;
-  const io::Timeline tl = io::LoadTimeline(f.dir);
-  std::optional<io::LabelMapping> lm;
-  if (!f.mapping.empty()) lm = io::LoadLabelMapping(f.mapping, tl.activity_names);
-  const int k = lm ? lm->to.size() : static_cast<int>(tl.activity_names.size());
 
   std::vector<eval::TimelineVariant> variants;
   const auto all = eval::StandardVariants();
@@ -119,7 +120,8 @@ void RunEvalTimeline(const EvalTimelineFlags& f) {
 void RegisterEval(CLI::App& app) {
   CLI::App* eval = app.add_subcommand("eval", "evaluation protocols and reports");
   eval->require_subcommand(1);
-  auto* f = new EvalTimelineFlags;  // lives as long as the process
+  static EvalTimelineFlags flags;  // outlives parsing: the callbacks run inside app.parse()
+  auto* f = &flags;
   CLI::App* t = AddCommand(
       eval, "timeline",
       "ECAI-2016 temporal-context benchmark on an activity timeline.\n\n"

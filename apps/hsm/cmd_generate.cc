@@ -14,7 +14,8 @@ void RegisterGenerate(CLI::App& app) {
     CommonFlags common;
     sim::OfficeRoutineOptions o;
   };
-  auto* f = new Flags;  // lives as long as the process
+  static Flags flags;  // outlives parsing: the callbacks run inside app.parse()
+  auto* f = &flags;
   CLI::App* c = AddCommand(
       gen, "office",
       "A drawn office, people's routines and a robot's patrol log.\n\n"

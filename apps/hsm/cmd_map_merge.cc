@@ -12,7 +12,8 @@ void RegisterMapMerge(CLI::App& app) {
     CommonFlags common;
     std::vector<std::string> maps;
   };
-  auto* f = new Flags;  // lives as long as the process
+  static Flags flags;  // outlives parsing: the callbacks run inside app.parse()
+  auto* f = &flags;
   CLI::App* c = AddCommand(
       &app, "map-merge",
       "Merge several robots' map files into one map.\n"

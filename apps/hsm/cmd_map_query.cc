@@ -35,7 +35,11 @@ double ParseTime(const std::string& s, double now) {
               " is not a time of day (00:00 to 23:59)");
     return h * 3600.0 + mi * 60.0;
   };
-  if (std::regex_match(s, m, kDay)) return std::stoll(m[1]) * kSecondsPerDay + clock(m[2], m[3]);
+  if (std::regex_match(s, m, kDay)) {
+    const std::string day = m[1];
+    HSM_CHECK(day.size() <= 9, UsageError, "--time '", s, "': day ", day, " is out of range");
+    return std::stoll(day) * kSecondsPerDay + clock(m[2], m[3]);
+  }
   if (std::regex_match(s, m, kClock))
     return std::floor(now / kSecondsPerDay) * kSecondsPerDay + clock(m[1], m[2]);
   char* end = nullptr;
@@ -56,6 +60,9 @@ void RunMapQuery(const MapQueryFlags& f) {
   const LabelSet& labels = m.options.labels;
   const double t = f.time.empty() ? m.stats.last_t : ParseTime(f.time, m.stats.last_t);
   HSM_CHECK(f.steps >= 0, UsageError, "--steps must be >= 0");
+  // The slot visit still pending at the map's end is history for any other slot: commit it
+  // unless the query falls in that very slot.
+  m.mapper->Advance(t);
   std::vector<grid::CellId> cells;
   if (f.places.empty()) {
     cells = m.mapper->KnownCells();
@@ -138,7 +145,8 @@ void RunMapQuery(const MapQueryFlags& f) {
 }  // namespace
 
 void RegisterMapQuery(CLI::App& app) {
-  auto* f = new MapQueryFlags;  // lives as long as the process
+  static MapQueryFlags flags;  // outlives parsing: the callbacks run inside app.parse()
+  auto* f = &flags;
   CLI::App* c =
       AddCommand(&app, "map-query",
                  "Context distribution of places at a time, from a map file.\n"

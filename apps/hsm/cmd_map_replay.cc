@@ -66,8 +66,11 @@ void RunMapReplay(const MapReplayFlags& f) {
     if (occ_yaml.empty()) occ_yaml = m.occupancy_yaml;
   } else {
     Config cfg = LoadConfig(f.common);
+    std::optional<LabelSet> data_labels;
+    if (tl) data_labels = lm ? lm->to : LabelSet(tl->activity_names);
     options = mapping::ReadMappingOptions(cfg.Child("mapping"),
-                                          f.common.config.empty() ? "." : DirName(f.common.config));
+                                          f.common.config.empty() ? "." : DirName(f.common.config),
+                                          data_labels ? &*data_labels : nullptr);
     cfg.Finish();
   }
   if (!occ_yaml.empty()) occ = grid::LoadOccupancyGrid(occ_yaml);
@@ -78,7 +81,6 @@ void RunMapReplay(const MapReplayFlags& f) {
       HSM_CHECK(options.labels == labels, DataError, f.resume,
                 ": the map's labels differ from the timeline's");
     } else {
-      options.labels = labels;
       places = grid::PlaceSet::Named(tl->location_names);
     }
   } else if (!resumed) {
@@ -187,7 +189,8 @@ void RunMapReplay(const MapReplayFlags& f) {
 }  // namespace
 
 void RegisterMapReplay(CLI::App& app) {
-  auto* f = new MapReplayFlags;  // lives as long as the process
+  static MapReplayFlags flags;  // outlives parsing: the callbacks run inside app.parse()
+  auto* f = &flags;
   CLI::App* c = AddCommand(
       &app, "map-replay",
       "Replay observations into the Instant and Historical context maps (thesis ch. 3).\n\n"

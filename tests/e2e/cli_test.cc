@@ -437,3 +437,65 @@ TEST_F(MapMerge, MapsWithDifferentOptionsAreRefused) {
 
 }  // namespace
 }  // namespace hsm::e2e
+
+namespace hsm::e2e {
+namespace {
+
+// ---- review fixes: pending slot visits, timeline resume, data labels -------------------------
+
+TEST_F(HsmTest, MapQuerySeesTheLastSlotVisitAsHistoryOnALaterDay) {
+  std::string log;
+  for (int m = 0; m < 10; ++m)
+    log +=
+        R"({"t": )" + std::to_string(36000 + 60 * m) +
+        R"(, "place": "kitchen", "evidence": [{"source": "S", "dist": [0.05, 0.05, 0.05, 0.05, 0.75, 0.05]}]})" +
+        "\n";
+  WriteFile(P("q.jsonl"), log);
+  RunResult r = Hsm({"map-replay", "--log", P("q.jsonl"), "--out", P("Q"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  r = Hsm({"map-query", P("Q/maps.json"), "--place", "kitchen", "--time", "day 1 10:05", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json j = Json::parse(r.out);
+  const Json& res = j["results"][0];
+  EXPECT_TRUE(res["historical_priors"].contains("day 10:00")) << r.out;
+  EXPECT_EQ(res["most_likely"], "social") << r.out;
+}
+
+TEST_F(HsmTest, TimelineReplayResumesFromItsSnapshotExactly) {
+  ASSERT_NO_FATAL_FAILURE(Generate("D"));
+  const std::string tl = P("D/timelines/p0");
+  RunResult r =
+      Hsm({"map-replay", "--timeline", tl, "--snapshot-every", "1000", "--out", P("A"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  ASSERT_TRUE(Exists(P("A/snapshots/maps-1000.json")));
+  r = Hsm({"map-replay", "--timeline", tl, "--resume", P("A/snapshots/maps-1000.json"), "--out",
+           P("B"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_EQ(ReadFile(P("B/maps.json")), ReadFile(P("A/maps.json")));
+}
+
+TEST_F(HsmTest, OfficeConfigOnADatasetsOwnLabelsIsAConfigError) {
+  // A timeline whose labels are not the office contexts: the demo config's empty_cell names
+  // "neutral", which this dataset does not have.
+  std::string act, loc;
+  for (int m = 0; m < 1440; ++m) {
+    act += m < 600 ? "1\n" : "2\n";
+    loc += "1\n";
+  }
+  std::filesystem::create_directories(P("T"));
+  WriteFile(P("T/activity.min"), act);
+  WriteFile(P("T/location.min"), loc);
+  WriteFile(P("T/activity.names"), "None\nwork\nrest\n");
+  WriteFile(P("T/location.names"), "office\n");
+  RunResult r = Hsm({"map-replay", "--timeline", P("T"), "--out", P("ok"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  r = Hsm({"map-replay", "--timeline", P("T"), "--config",
+           SourceDir() + "/configs/office-demo.yaml", "--out", P("X")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("office-demo.yaml"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("empty_cell.neutral"), std::string::npos) << r;
+  EXPECT_FALSE(Exists(P("X")));
+}
+
+}  // namespace
+}  // namespace hsm::e2e

@@ -351,3 +351,32 @@ TEST(ContextMapper, ConfiguredEdgeWithAnUnknownLabelIsAConfigError) {
 
 }  // namespace
 }  // namespace hsm::mapping
+
+namespace hsm::mapping {
+namespace {
+
+TEST(ContextMapperFuse, AHugeGapKeepsTheStateTimeMovingForward) {
+  ContextMapper m(ThreeLabels());
+  Fuse(m, 0, 0.0, {0.8, 0.1, 0.1});
+  const Vec post = Fuse(m, 0, 1e22, {0.8, 0.1, 0.1});
+  // The prediction over the gap is stationary (uniform), so the posterior is the evidence.
+  ExpectNear(post, {0.8, 0.1, 0.1}, 1e-9);
+  EXPECT_EQ(m.instant().state_time(0), 1e22);
+}
+
+TEST(ContextMapperEstimate, AppliesTheTemporalWeightLikeAFusionWithoutEvidence) {
+  MappingOptions o = ThreeLabels();
+  o.fusion.temporal_weight = 2.0;
+  ContextMapper m(o);
+  Fuse(m, 0, 0.0, {0.6, 0.3, 0.1});
+  Vec est(3);
+  ASSERT_TRUE(m.Estimate(0, 60.0, est));
+  // One step of T = 0.85 I + 0.05: (0.56, 0.305, 0.135), squared and normalised.
+  const Vec pred = {0.85 * 0.6 + 0.05, 0.85 * 0.3 + 0.05, 0.85 * 0.1 + 0.05};
+  ExpectNear(est, Normalised({pred[0] * pred[0], pred[1] * pred[1], pred[2] * pred[2]}));
+  // A fusion with an uninformative term at that time gives the same.
+  ExpectNear(Fuse(m, 0, 60.0, {1.0 / 3, 1.0 / 3, 1.0 / 3}), est);
+}
+
+}  // namespace
+}  // namespace hsm::mapping

@@ -217,3 +217,20 @@ TEST_F(MapFileTest, MissingSectionIsADataError) {
 
 }  // namespace
 }  // namespace hsm::mapping
+
+namespace hsm::mapping {
+namespace {
+
+TEST(MapFileStats, LogLossSumReadsBackExactly) {
+  TempDir dir;
+  ContextMapper m{MappingOptions{}};
+  ReplayStats s;
+  s.records = s.fusions = s.scored = 3;
+  s.log_loss = 49.54350870919409;  // (s / 3) * 3 != s in floating point
+  const std::string path = dir.File("maps.json");
+  WriteJsonFile(path, MapsToJson(m, Places(), s, ""));
+  EXPECT_EQ(ReadMapFile(path).stats.log_loss, s.log_loss);
+}
+
+}  // namespace
+}  // namespace hsm::mapping

@@ -253,3 +253,47 @@ TEST(RepoConfigs, ThesisConfigDiffersInMethodAndPeriodicMode) {
 
 }  // namespace
 }  // namespace hsm::mapping
+
+namespace hsm::mapping {
+namespace {
+
+TEST(ReadMappingOptions, EmptyCellWeightsReadBackBitForBit) {
+  // Weights that need normalising; the map file stores the normalised values, which must read
+  // back unchanged (else a resumed map's options differ and map-merge refuses it).
+  const MappingOptions o = Read(
+      "observation:\n  empty_cell: {neutral: 2, concentrating: 1, tired: 1, relaxed: 1, "
+      "napping: 1, social: 1}\n");
+  ASSERT_TRUE(o.observation.empty_cell.has_value());
+  EXPECT_NEAR((*o.observation.empty_cell)[5], 2.0 / 7, 1e-15);
+  const MappingOptions back = MappingOptionsFromJson(o.ToJson(), "maps.json");
+  EXPECT_EQ(*back.observation.empty_cell, *o.observation.empty_cell);
+  EXPECT_EQ(back.ToJson(), o.ToJson());
+}
+
+TEST(ReadMappingOptions, DataLabelsReplaceTheDefaultsBeforeLabelDependentKeys) {
+  const LabelSet data({"Sleeping", "Relax"});
+  const Config c = Config::Parse("observation:\n  empty_cell: {Relax: 1}\n", "m.yaml");
+  const MappingOptions o = ReadMappingOptions(c, ".", &data);
+  EXPECT_EQ(o.labels, data);
+  EXPECT_EQ(*o.observation.empty_cell, (std::vector<double>{0, 1}));
+  // Office-context keys against a dataset's labels, and a labels key that disagrees, fail.
+  const Config office = Config::Parse("observation:\n  empty_cell: {neutral: 1}\n", "m.yaml");
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { ReadMappingOptions(office, ".", &data); },
+                                      {"m.yaml", "empty_cell.neutral"}));
+  const Config other = Config::Parse("labels: [a, b]\n", "m.yaml");
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { ReadMappingOptions(other, ".", &data); },
+                                      {"m.yaml", "labels"}));
+}
+
+TEST(MappingOptionsCheck, LabelDependentSizesMustMatchTheLabelSet) {
+  MappingOptions o;
+  o.observation.empty_cell = std::vector<double>{0.5, 0.5};
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { o.Check(); }, {"empty_cell", "6"}));
+  o.observation.empty_cell.reset();
+  o.logistic = learn::LogisticModel(3);
+  o.logistic.Set("H", {{1, 0, -1}, {0, 0, 0}});
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { o.Check(); }, {"logistic", "3"}));
+}
+
+}  // namespace
+}  // namespace hsm::mapping

@@ -94,10 +94,10 @@ void CheckDistribution(std::span<const double> p, double tolerance, const std::s
             ", not 1 (tolerance ", tolerance, ")");
 }
 
-int Rng::SampleIndex(std::span<const double> p) {
+int SampleIndex(std::span<const double> p, double u01) {
   double total = 0;
   for (double v : p) total += v;
-  const double u = Uniform01() * total;
+  const double u = u01 * total;
   double acc = 0;
   for (size_t i = 0; i < p.size(); ++i) {
     acc += p[i];
@@ -108,5 +108,15 @@ int Rng::SampleIndex(std::span<const double> p) {
     if (p[i] > 0) return static_cast<int>(i);
   return 0;
 }
+
+double HashUniform01(uint64_t seed, uint64_t i) {
+  uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (i + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+int Rng::SampleIndex(std::span<const double> p) { return hsm::SampleIndex(p, Uniform01()); }
 
 }  // namespace hsm

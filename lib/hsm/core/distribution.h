@@ -46,6 +46,13 @@ class Scratch {
   std::vector<double> heap_;
 };
 
+// Index drawn from non-negative weights p (not necessarily normalised) with the uniform u in
+// [0, 1): the first i whose cumulative weight exceeds u * sum.
+int SampleIndex(std::span<const double> p, double u);
+// A uniform in [0, 1) that depends only on (seed, i) (SplitMix64): random access into a
+// deterministic stream, so a resumed run draws what the uninterrupted one drew.
+double HashUniform01(uint64_t seed, uint64_t i);
+
 // Deterministic random numbers: the same seed gives the same stream on every platform
 // (std::uniform_real_distribution is implementation-defined, so we do not use it).
 class Rng {

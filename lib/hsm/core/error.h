@@ -49,6 +49,7 @@ namespace internal {
 template <typename... Args>
 std::string Concat(const Args&... args) {
   std::ostringstream os;
+  os.precision(15);  // timestamps like 1.7e9 s print in full
   (os << ... << args);
   return os.str();
 }

@@ -36,7 +36,8 @@ TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping
                                   const TimelineBenchmarkOptions& bo) {
   const auto start = std::chrono::steady_clock::now();
   mapping::MappingOptions o = bo.base;
-  o.labels = lm ? lm->to : LabelSet(tl.activity_names);
+  HSM_CHECK(o.labels == (lm ? lm->to : LabelSet(tl.activity_names)), ConfigError,
+            "the mapping options' labels differ from the timeline's (read them with its labels)");
   const int k = o.labels.size();
   HSM_CHECK(static_cast<int>(classifier.confusion.size()) == k, ConfigError, "classifier has ",
             classifier.confusion.size(), " classes, the labels ", k);
@@ -80,6 +81,7 @@ TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping
       if (lm) truth = lm->index[truth];
       if (truth >= 0) {
         const double t = m * kSecondsPerMinute;
+        mapper.Advance(t);  // commit slot visits that ended, as map-replay does
         clf.Likelihood(truth, rng, lik);
         mapping::LikelihoodTerm term{1.0, lik};
         std::span<const double> post =

@@ -28,7 +28,9 @@ ContextMapper::ContextMapper(const MappingOptions& options)
 
 long long ContextMapper::StepsBetween(double from, double to) const {
   if (to <= from) return 0;
-  return static_cast<long long>(std::floor((to - from) / o_.fusion.step_s + 1e-9));
+  const double n = std::floor((to - from) / o_.fusion.step_s + 1e-9);
+  // Far beyond convergence the prediction is stationary; the cap keeps the cast defined.
+  return n >= static_cast<double>(kMaxSteps) ? kMaxSteps : static_cast<long long>(n);
 }
 
 namespace {
@@ -74,7 +76,8 @@ std::span<const double> ContextMapper::Fuse(CellId cell, double t,
     same_timestamp = instant_.fused_time_at(idx) == t;
     const double w = o_.fusion.temporal_weight;
     const long long n = StepsBetween(instant_.state_time_at(idx), t);
-    state_t = instant_.state_time_at(idx) + n * o_.fusion.step_s;
+    // After a capped gap the state simply refers to now.
+    state_t = n == kMaxSteps ? t : instant_.state_time_at(idx) + n * o_.fusion.step_s;
     if (w > 0 || same_timestamp) {
       const double wt = same_timestamp ? 1.0 : w;
       if (!same_timestamp && prior_in_transition_mode_ && PeriodicPrior(cell, t, tmp_)) {
@@ -142,16 +145,23 @@ bool ContextMapper::Estimate(CellId cell, double t, std::span<double> out) const
       std::copy(prev, prev + k_, out.begin());
       return true;
     }
-    const long long n = StepsBetween(instant_.state_time_at(idx), t);
-    if (prior_in_transition_mode_ && has_prior) {
-      PriorInformedPrediction(std::span<const double>(prev, k_), prior.span(), n, out);
+    const double w = o_.fusion.temporal_weight;
+    if (w > 0) {
+      // As Fuse with no evidence: the temporal term (weight theta_phi), times the periodic
+      // prior unless the prior is already inside the prediction.
+      const long long n = StepsBetween(instant_.state_time_at(idx), t);
+      Scratch pred(k_);
+      const bool prior_inside = prior_in_transition_mode_ && has_prior;
+      if (prior_inside)
+        PriorInformedPrediction(std::span<const double>(prev, k_), prior.span(), n, pred.span());
+      else
+        transition_.PredictSteps(std::span<const double>(prev, k_), pred.span(), n);
+      std::fill(out.begin(), out.end(), 1.0);
+      MultiplyTerm(out, pred.span(), w, 1e-300);
+      if (has_prior && !prior_inside) MultiplyTerm(out, prior.span(), 1.0, 1e-300);
       Normalize(out);
       return true;
     }
-    transition_.PredictSteps(std::span<const double>(prev, k_), out, n);
-    if (has_prior) MultiplyTerm(out, prior.span(), 1.0, 1e-300);
-    Normalize(out);
-    return true;
   }
   if (!has_prior) return false;
   std::copy(prior.data(), prior.data() + k_, out.begin());

@@ -65,6 +65,7 @@ Json MapsToJson(const ContextMapper& mapper, const grid::PlaceSet& places, const
   j["places"] = PlacesToJson(places);
   if (!occupancy_yaml.empty()) j["occupancy_map"] = occupancy_yaml;
   j["replay"] = stats.ToJson();
+  j["replay"]["log_loss_sum"] = stats.log_loss;
   auto name = [&](CellId c) { return places.Name(c); };
   Json cells = Json::object();
   const auto& inst = mapper.instant();
@@ -106,13 +107,13 @@ LoadedMaps ReadMapFile(const std::string& path) {
   LoadedMaps out;
   try {
     out.options = MappingOptionsFromJson(j.at("options"), path);
+    out.places = PlacesFromJson(j.at("places"), path);
+    out.occupancy_yaml = j.value("occupancy_map", "");
   } catch (const ConfigError& e) {
-    throw DataError(std::string(e.what()));
+    throw DataError(path + ": bad options: " + e.what());
   } catch (const Json::exception& e) {
-    throw DataError(path + ": " + e.what());
+    throw DataError(path + ": bad map file: " + e.what());
   }
-  out.places = PlacesFromJson(j.at("places"), path);
-  out.occupancy_yaml = j.value("occupancy_map", "");
   out.mapper = std::make_unique<ContextMapper>(out.options);
   auto id = [&](const std::string& n) {
     auto c = out.places.Find(n);
@@ -126,7 +127,8 @@ LoadedMaps ReadMapFile(const std::string& path) {
     out.stats.fusions = r.at("fusions").get<long long>();
     out.stats.scored = r.at("scored").get<long long>();
     out.stats.correct = r.at("correct").get<long long>();
-    out.stats.log_loss = r.at("mean_log_loss").get<double>() * out.stats.scored;
+    // The exact sum (the mean alone would not give it back bit for bit).
+    out.stats.log_loss = r.at("log_loss_sum").get<double>();
     out.stats.first_t = r.at("first_t").get<double>();
     out.stats.last_t = r.at("last_t").get<double>();
     for (const auto& [cname, cj] : j.at("instant").at("cells").items()) {

@@ -47,8 +47,14 @@ void MappingOptions::Check() const {
     HSM_CHECK(w >= 0, ConfigError, "fusion.source_weights.", name, " must be >= 0");
   HSM_CHECK(observation.nearby_radius_m > 0, ConfigError,
             "observation.nearby_radius_m must be > 0");
-  if (observation.empty_cell)
+  if (observation.empty_cell) {
+    HSM_CHECK(static_cast<int>(observation.empty_cell->size()) == k, ConfigError,
+              "observation.empty_cell has ", observation.empty_cell->size(),
+              " values for a label set of ", k);
     CheckDistribution(*observation.empty_cell, 1e-6, "observation.empty_cell: ");
+  }
+  HSM_CHECK(logistic.sources().empty() || logistic.k() == k, ConfigError, "the logistic model has ",
+            logistic.k(), " contexts for a label set of ", k);
 }
 
 namespace {
@@ -64,16 +70,27 @@ Distribution ReadLabelDistribution(const Config& c, const LabelSet& labels) {
     HSM_CHECK(v >= 0 && std::isfinite(v), ConfigError, c.Where(name), "must be >= 0");
     d[*i] = v;
   }
-  HSM_CHECK(Normalize(d) > 0, ConfigError, c.Where(""), "needs a positive weight");
+  double sum = 0;
+  for (double v : d) sum += v;
+  HSM_CHECK(sum > 0, ConfigError, c.Where(""), "needs a positive weight");
+  // Normalise only when needed: re-normalising a normalised vector can change its last bit,
+  // and a map file's options must read back exactly (resume, merge).
+  if (std::abs(sum - 1.0) > 1e-12) Normalize(d);
   return d;
 }
 
 }  // namespace
 
-MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir) {
+MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir,
+                                  const LabelSet* data_labels) {
   MappingOptions o;
   std::vector<std::string> labels;
   if (c.Get("labels", &labels)) o.labels = LabelSet(labels);
+  if (data_labels) {
+    HSM_CHECK(labels.empty() || o.labels == *data_labels, ConfigError, c.Where("labels"),
+              "differ from the data's labels, which this command uses");
+    o.labels = *data_labels;
+  }
   const int k = o.labels.size();
 
   Config t = c.Child("transition");

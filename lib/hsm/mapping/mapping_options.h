@@ -58,7 +58,11 @@ struct MappingOptions {
 };
 
 // Reads the `mapping` section (or a whole file of it). Unknown keys are ConfigErrors.
-MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir = ".");
+// `labels`, when given, is the label set the data imposes (a timeline's activities or a label
+// mapping's targets): label-dependent options are read against it, and a `labels` key in the
+// config must then equal it.
+MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir = ".",
+                                  const LabelSet* labels = nullptr);
 // Reads MappingOptions back from ToJson() output (map files carry their options).
 MappingOptions MappingOptionsFromJson(const Json& j, const std::string& where);
 

@@ -60,11 +60,15 @@ SimulatedClassifier SimulatedClassifier::FromSpec(const std::string& spec, int k
 }
 
 void SimulatedClassifier::Likelihood(int truth, Rng& rng, std::span<double> out) const {
+  Likelihood(truth, mode == Mode::kRow ? 0.0 : rng.Uniform01(), out);
+}
+
+void SimulatedClassifier::Likelihood(int truth, double u, std::span<double> out) const {
   const int k = static_cast<int>(confusion.size());
   if (mode == Mode::kRow) {
     for (int e = 0; e < k; ++e) out[e] = confusion[truth][e];
   } else {
-    const int j = rng.SampleIndex(confusion[truth]);
+    const int j = SampleIndex(confusion[truth], u);
     for (int e = 0; e < k; ++e) out[e] = confusion[e][j];
   }
   Normalize(out);
@@ -187,8 +191,9 @@ void ReplayTimeline(const io::Timeline& tl, const io::LabelMapping* mapping,
                     const SimulatedClassifier& classifier, uint64_t seed, Replayer* replayer,
                     bool progress, const std::function<void()>& after_record) {
   const int k = static_cast<int>(classifier.confusion.size());
-  Rng rng(seed);
   std::vector<double> lik(k);
+  const bool resumed = replayer->stats().records > 0;
+  const double resume_after = replayer->last_time();
   Progress bar("map-replay " + tl.dir, progress ? tl.minutes() : 0);
   const long long n = tl.minutes();
   const std::string file = tl.dir + "/activity.min";
@@ -199,8 +204,9 @@ void ReplayTimeline(const io::Timeline& tl, const io::LabelMapping* mapping,
     if (mapping) truth = mapping->index[truth];
     if (truth < 0) continue;
     const double t = m * kSecondsPerMinute;
+    if (resumed && t <= resume_after) continue;  // already in the resumed map
     replayer->Tick(t, file, m + 1);
-    classifier.Likelihood(truth, rng, lik);
+    classifier.Likelihood(truth, HashUniform01(seed, static_cast<uint64_t>(m)), lik);
     LikelihoodTerm term{1.0, lik};
     replayer->FuseCell(tl.location[m], t, std::span<const LikelihoodTerm>(&term, 1), truth);
     if (after_record) after_record();

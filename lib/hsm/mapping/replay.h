@@ -42,6 +42,8 @@ struct SimulatedClassifier {
   static SimulatedClassifier FromSpec(const std::string& spec, int k,
                                       const std::string& timeline_dir);
   void Likelihood(int truth, Rng& rng, std::span<double> out) const;
+  // The same with the uniform draw u in [0, 1) given (sampled mode uses it, row mode ignores it).
+  void Likelihood(int truth, double u, std::span<double> out) const;
 };
 
 class Replayer {
@@ -59,6 +61,7 @@ class Replayer {
   // Checks that time does not go backwards, counts the record and commits ended slots.
   void Tick(double t, const std::string& file, long line);
   // Continues the statistics (and the time order) of an earlier run.
+  double last_time() const { return last_t_; }
   void Resume(const ReplayStats& s) {
     stats_ = s;
     last_t_ = s.last_t;
@@ -79,7 +82,9 @@ class Replayer {
 
 // Replays a timeline minute by minute: place = location, evidence = the simulated classifier's
 // likelihood for the (mapped) true label; minutes whose label is excluded or "None" carry no
-// classifier output and are skipped. `mapping` may be null (the dataset's own labels).
+// classifier output and are skipped. `mapping` may be null (the dataset's own labels). A resumed
+// replayer skips the minutes up to its last record; minute m's random draw depends only on
+// (seed, m), so a resumed replay continues exactly as the uninterrupted one.
 void ReplayTimeline(const io::Timeline& timeline, const io::LabelMapping* mapping,
                     const SimulatedClassifier& classifier, uint64_t seed, Replayer* replayer,
                     bool progress, const std::function<void()>& after_record = {});
