@@ -26,26 +26,39 @@ void RegisterGenerate(CLI::App& app) {
       "observation log with ground truth) and timelines/p<i>/ (ECAI-2016 timeline format).\n\n"
       "Example:\n"
       "  hsm generate office --people 4 --days 28 --seed 1 --out out/office-data");
-  AddCommonFlags(c, &f->common, "out/office-data");
-  c->add_option("--people", f->o.people, "people, 1..8")->capture_default_str();
-  c->add_option("--days", f->o.days, "days; day 0 is a Monday")->capture_default_str();
-  c->add_option("--classifier", f->o.classifier_diagonal,
-                "posture classifier accuracy (confusion diagonal)")
-      ->capture_default_str();
-  c->add_option("--absent", f->o.absent_day_probability, "probability of a day away")
-      ->capture_default_str();
-  c->callback([f] {
+  AddCommonFlags(c, &f->common, "out/office-data", kConfigFlag | kSeedFlag);
+  // Flags override the config's `generate` section, which overrides the defaults.
+  CLI::Option* people = c->add_option("--people", f->o.people, "people, 1..8");
+  CLI::Option* days = c->add_option("--days", f->o.days, "days; day 0 is a Monday");
+  CLI::Option* clf = c->add_option("--classifier", f->o.classifier_diagonal,
+                                   "posture classifier accuracy (confusion diagonal)");
+  CLI::Option* absent =
+      c->add_option("--absent", f->o.absent_day_probability, "probability of a day away");
+  for (CLI::Option* opt : {people, days, clf, absent}) opt->capture_default_str();
+  c->callback([f, people, days, clf, absent] {
     SetQuiet(f->common.quiet);
-    f->o.seed = f->common.seed;
-    const long long n = sim::WriteOfficeDataset(f->o, f->common.out);
-    WriteProvenance(f->common.out, {{"people", f->o.people},
-                                    {"days", f->o.days},
-                                    {"classifier_diagonal", f->o.classifier_diagonal},
-                                    {"absent_day_probability", f->o.absent_day_probability},
-                                    {"seed", f->o.seed}});
-    LogInfo("generated " + std::to_string(f->o.people) + " people over " +
-            std::to_string(f->o.days) + " days, " + std::to_string(n) +
-            " observation records, in " + f->common.out);
+    sim::OfficeRoutineOptions o;
+    Config cfg = LoadConfig(f->common);
+    sim::ReadOfficeRoutineOptions(cfg.Child("generate"), &o);
+    cfg.Finish();
+    if (people->count()) o.people = f->o.people;
+    if (days->count()) o.days = f->o.days;
+    if (clf->count()) o.classifier_diagonal = f->o.classifier_diagonal;
+    if (absent->count()) o.absent_day_probability = f->o.absent_day_probability;
+    o.seed = f->common.seed;
+    const long long n = sim::WriteOfficeDataset(o, f->common.out);
+    WriteProvenance(f->common.out, {{"generate",
+                                     {{"people", o.people},
+                                      {"days", o.days},
+                                      {"jitter_min", o.jitter_min},
+                                      {"absent_day_probability", o.absent_day_probability},
+                                      {"classifier_diagonal", o.classifier_diagonal},
+                                      {"robot_fov_rad", o.robot_fov_rad},
+                                      {"robot_range_m", o.robot_range_m},
+                                      {"robot_dwell_min", o.robot_dwell_min}}},
+                                    {"seed", o.seed}});
+    LogInfo("generated " + std::to_string(o.people) + " people over " + std::to_string(o.days) +
+            " days, " + std::to_string(n) + " observation records, in " + f->common.out);
   });
 }
 

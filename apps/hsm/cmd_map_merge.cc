@@ -22,7 +22,7 @@ void RegisterMapMerge(CLI::App& app) {
       "normalised product), the Instant map keeps each cell's most recent estimate.\n\n"
       "Example:\n"
       "  hsm map-merge out/robot1/maps.json out/robot2/maps.json --out out/merged");
-  AddCommonFlags(c, &f->common, "out/map-merge");
+  AddCommonFlags(c, &f->common, "out/map-merge", 0);
   c->add_option("maps", f->maps, "two or more maps.json")
       ->required()
       ->expected(2, 1000)

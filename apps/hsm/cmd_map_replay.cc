@@ -208,12 +208,12 @@ void RegisterMapReplay(CLI::App& app) {
       "Cells: --places YAML (named places), else --map grid cells of --cell-size, else the\n"
       "place names found in the logs. Outputs in --out: maps.json (resumable), replay.json,\n"
       "maps.png (grid maps), snapshots/ (--snapshot-every), effective-config.json, VERSION.\n"
-      "A replay is sequential (each record depends on the maps so far): --threads is unused.\n\n"
+      "A replay is sequential: each record depends on the maps so far.\n\n"
       "Examples:\n"
       "  hsm map-replay --timeline $HSM_DATA/timelines/aruba --out out/aruba\n"
       "  hsm map-replay --log day1.jsonl --map office.yaml --cell-size 0.5 --out out/office\n"
       "  hsm map-replay --log day2.jsonl --resume out/office/maps.json --out out/office2");
-  AddCommonFlags(c, &f->common, "out/map-replay");
+  AddCommonFlags(c, &f->common, "out/map-replay", kConfigFlag | kSeedFlag);
   c->add_option("--log", f->logs, "observation log(s), replayed in order")
       ->check(CLI::ExistingFile);
   c->add_option("--timeline", f->timeline, "activity timeline folder")

@@ -17,16 +17,19 @@ CLI::App* AddCommand(CLI::App* parent, const std::string& name, const std::strin
   return c;
 }
 
-void AddCommonFlags(CLI::App* cmd, CommonFlags* f, const std::string& default_out) {
+void AddCommonFlags(CLI::App* cmd, CommonFlags* f, const std::string& default_out, int which) {
   f->out = default_out;
-  cmd->add_option("--config", f->config, "YAML config file (unknown keys are errors)")
-      ->check(CLI::ExistingFile);
+  if (which & kConfigFlag)
+    cmd->add_option("--config", f->config, "YAML config file (unknown keys are errors)")
+        ->check(CLI::ExistingFile);
   cmd->add_option("--out", f->out, "output folder")->capture_default_str();
-  cmd->add_option("--seed", f->seed, "random seed: same inputs and seed, same outputs")
-      ->capture_default_str();
-  cmd->add_option("--threads", f->threads, "worker threads (results do not depend on it)")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
+  if (which & kSeedFlag)
+    cmd->add_option("--seed", f->seed, "random seed: same inputs and seed, same outputs")
+        ->capture_default_str();
+  if (which & kThreadsFlag)
+    cmd->add_option("--threads", f->threads, "worker threads (results do not depend on it)")
+        ->check(CLI::Range(1, 256))
+        ->capture_default_str();
   cmd->add_flag("--quiet", f->quiet, "no progress or info messages (errors still print)");
 }
 

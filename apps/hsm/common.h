@@ -21,8 +21,11 @@ struct CommonFlags {
 // A subcommand whose listing shows the first line of `help` and whose own --help shows the
 // rest (details and examples) after the options.
 CLI::App* AddCommand(CLI::App* parent, const std::string& name, const std::string& help);
-// Adds --config, --out, --seed, --threads, --quiet to a subcommand.
-void AddCommonFlags(CLI::App* cmd, CommonFlags* f, const std::string& default_out);
+// The common flags a command takes: --out and --quiet always, the others where they mean
+// something for that command (no flag is accepted and then ignored).
+enum CommonFlag : int { kConfigFlag = 1, kSeedFlag = 2, kThreadsFlag = 4 };
+void AddCommonFlags(CLI::App* cmd, CommonFlags* f, const std::string& default_out,
+                    int which = kConfigFlag | kSeedFlag | kThreadsFlag);
 // The --config file (an empty Config when none was given).
 Config LoadConfig(const CommonFlags& f);
 // Writes <out>/effective-config.json and <out>/VERSION (the hsm --version that produced it).

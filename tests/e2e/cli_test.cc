@@ -499,3 +499,26 @@ TEST_F(HsmTest, OfficeConfigOnADatasetsOwnLabelsIsAConfigError) {
 
 }  // namespace
 }  // namespace hsm::e2e
+
+namespace hsm::e2e {
+namespace {
+
+TEST_F(HsmTest, GenerateReadsItsConfigSectionAndFlagsWin) {
+  WriteFile(P("g.yaml"), "generate:\n  people: 3\n  days: 5\n");
+  RunResult r = Hsm(
+      {"generate", "office", "--config", P("g.yaml"), "--days", "2", "--out", P("G"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json cfg = ReadJson(P("G/effective-config.json"))["config"]["generate"];
+  EXPECT_EQ(cfg["people"], 3);
+  EXPECT_EQ(cfg["days"], 2);
+  EXPECT_EQ(ReadLines(P("G/timelines/p2/activity.min")).size(), 2u * 1440);
+  EXPECT_FALSE(Exists(P("G/timelines/p3")));
+  WriteFile(P("bad.yaml"), "generate:\n  peple: 3\n");
+  r = Hsm({"generate", "office", "--config", P("bad.yaml"), "--out", P("B")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("generate.peple"), std::string::npos) << r;
+  EXPECT_FALSE(Exists(P("B")));
+}
+
+}  // namespace
+}  // namespace hsm::e2e

@@ -81,6 +81,17 @@ void OfficeRoutineOptions::Check() const {
             "robot fov, range and dwell must be positive");
 }
 
+void ReadOfficeRoutineOptions(const Config& c, OfficeRoutineOptions* o) {
+  c.Get("people", &o->people);
+  c.Get("days", &o->days);
+  c.Get("jitter_min", &o->jitter_min);
+  c.Get("absent_day_probability", &o->absent_day_probability);
+  c.Get("classifier_diagonal", &o->classifier_diagonal);
+  c.Get("robot_fov_rad", &o->robot_fov_rad);
+  c.Get("robot_range_m", &o->robot_range_m);
+  c.Get("robot_dwell_min", &o->robot_dwell_min);
+}
+
 OfficeWorld DrawOffice(int people) {
   Painter p;
   // Outer walls.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hsm/core/config.h"
 #include "hsm/geometry/pose.h"
 #include "hsm/grid/occupancy_grid.h"
 #include "hsm/grid/places.h"
@@ -27,6 +28,10 @@ struct OfficeRoutineOptions {
   uint64_t seed = 1;
   void Check() const;
 };
+
+// Reads OfficeRoutineOptions from a config section (keys: the field names above except seed);
+// unknown keys are ConfigErrors after Finish().
+void ReadOfficeRoutineOptions(const Config& c, OfficeRoutineOptions* o);
 
 struct OfficeWorld {
   grid::OccupancyGrid map;
