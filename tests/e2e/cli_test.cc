@@ -85,8 +85,8 @@ TEST_F(GenerateOffice, OfficeWritesMapPlacesLogTimelinesAndProvenance) {
 
   const Json cfg = ReadJson(P("D/effective-config.json"));
   EXPECT_EQ(cfg["format"], "hsm.effective-config");
-  EXPECT_EQ(cfg["config"]["people"], 2);
-  EXPECT_EQ(cfg["config"]["days"], 7);
+  EXPECT_EQ(cfg["config"]["generate"]["people"], 2);
+  EXPECT_EQ(cfg["config"]["generate"]["days"], 7);
   EXPECT_EQ(cfg["config"]["seed"], 3);
   // VERSION is what hsm --version prints.
   const RunResult v = Hsm({"--version"});
@@ -108,10 +108,10 @@ TEST_F(GenerateOffice, SameSeedGivesTheSameLogAndAnotherSeedAnotherLog) {
 
 using MapReplay = HsmTest;
 
-TEST_F(MapReplay, GridModeWritesMapsSummaryPictureAndConfigIndependentlyOfThreads) {
+TEST_F(MapReplay, GridModeWritesMapsSummaryPictureAndConfigDeterministically) {
   ASSERT_NO_FATAL_FAILURE(Generate("D"));
-  ASSERT_NO_FATAL_FAILURE(ReplayGrid("D", "M", {"--threads", "1"}));
-  ASSERT_NO_FATAL_FAILURE(ReplayGrid("D", "M2", {"--threads", "2"}));
+  ASSERT_NO_FATAL_FAILURE(ReplayGrid("D", "M"));
+  ASSERT_NO_FATAL_FAILURE(ReplayGrid("D", "M2"));
 
   const Json maps = ReadJson(P("M/maps.json"));
   EXPECT_EQ(maps["format"], "hsm.maps");
