@@ -63,6 +63,16 @@ hsm::mapping::MappingOptions OfficeOptions(const std::string& method,
   return o;
 }
 
+// cells/s and ns/cell counters for a benchmark that sweeps kCells cells per iteration.
+void ReportCellRate(benchmark::State& state) {
+  const double cells = static_cast<double>(state.iterations()) * kCells;
+  state.SetItemsProcessed(state.iterations() * kCells);
+  state.counters["cells/s"] = benchmark::Counter(cells, benchmark::Counter::kIsRate);
+  state.counters["ns/cell"] =
+      benchmark::Counter(cells, benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
+                         benchmark::Counter::kIs1000);
+}
+
 // ---- (1) ContextMapper::Fuse ----------------------------------------------------------------
 
 // Arg: 0 = fusion.periodic_mode "product" (eq. 2.18), 1 = "transition" (prior in the prediction).
@@ -84,12 +94,7 @@ void BM_Fuse(benchmark::State& state) {
   long long i = 1;
   for (auto _ : state) sweep(SweepTime(i++));
   state.SetLabel("bayes day+week, periodic_mode " + mode);
-  state.SetItemsProcessed(state.iterations() * kCells);
-  state.counters["cells/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * kCells,
-                                                 benchmark::Counter::kIsRate);
-  state.counters["ns/cell"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * kCells,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+  ReportCellRate(state);
 }
 BENCHMARK(BM_Fuse)->ArgName("transition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
@@ -97,7 +102,8 @@ BENCHMARK(BM_Fuse)->ArgName("transition")->Arg(0)->Arg(1)->Unit(benchmark::kMill
 
 // The same fusion arithmetic as ContextMapper::Fuse in periodic_mode "product": sum of weighted log
 // likelihoods, log of the transition prediction, log of the day and week priors, softmax; but with
-// a dense K x K matrix product and plain arrays indexed by cell (instant estimates, state times,
+// a dense K x K matrix product, the log-domain sum of eq. 2.18 as written, and plain arrays indexed
+// by cell (instant estimates, state times,
 // and day / week priors with the same float-per-(slot, context) footprint as the HistoricalMap
 // blocks).
 class NaiveMapper {
@@ -175,12 +181,7 @@ void BM_NaiveDenseFuse(benchmark::State& state) {
   sweep(SweepTime(0));
   long long i = 1;
   for (auto _ : state) sweep(SweepTime(i++));
-  state.SetItemsProcessed(state.iterations() * kCells);
-  state.counters["cells/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * kCells,
-                                                 benchmark::Counter::kIsRate);
-  state.counters["ns/cell"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * kCells,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+  ReportCellRate(state);
 }
 BENCHMARK(BM_NaiveDenseFuse)->Unit(benchmark::kMillisecond);
 

@@ -125,6 +125,17 @@ grid::OccupancyGrid RoomWithWall() {
   return grid::OccupancyGrid(10, 10, 1.0, geometry::Pose2{0, 0, 0}, cells);
 }
 
+// A camera record at t = 0, line 1, from (1.5, 1.5) facing +x.
+io::Observation CameraRecord(double fov_rad, double range_m) {
+  io::Observation rec;
+  rec.t = 0;
+  rec.line = 1;
+  rec.pose = geometry::Pose2{1.5, 1.5, 0.0};
+  rec.fov_rad = fov_rad;
+  rec.range_m = range_m;
+  return rec;
+}
+
 TEST(Replayer, CameraRecordSpreadsAPersonsEvidenceOverTheNearbyRegion) {
   MappingOptions o = Plain();
   o.observation.nearby_radius_m = 1.0;
@@ -132,12 +143,7 @@ TEST(Replayer, CameraRecordSpreadsAPersonsEvidenceOverTheNearbyRegion) {
   const grid::OccupancyGrid occ = RoomWithWall();
   const grid::PlaceSet places = grid::PlaceSet::Grid(occ, 1.0);
   Replayer r(&m, &places, &occ);
-  io::Observation rec;
-  rec.t = 0;
-  rec.line = 1;
-  rec.pose = geometry::Pose2{1.5, 1.5, 0.0};
-  rec.fov_rad = 2 * M_PI;
-  rec.range_m = 20;
+  io::Observation rec = CameraRecord(2 * M_PI, 20);
   io::PersonObservation p;
   p.x = 2.5;
   p.y = 2.5;
@@ -163,12 +169,7 @@ TEST(Replayer, EmptyVisibleCellsGetTheEmptyCellLikelihoodBehindNoWall) {
   const grid::OccupancyGrid occ = RoomWithWall();
   const grid::PlaceSet places = grid::PlaceSet::Grid(occ, 1.0);
   Replayer r(&m, &places, &occ);
-  io::Observation rec;
-  rec.t = 0;
-  rec.line = 1;
-  rec.pose = geometry::Pose2{1.5, 1.5, 0.0};  // facing +x, towards the wall
-  rec.fov_rad = M_PI / 2;
-  rec.range_m = 6.0;
+  io::Observation rec = CameraRecord(M_PI / 2, 6.0);  // facing +x, towards the wall
   r.Apply(rec, "log.jsonl");
   // Cells in front within 6 m and +-45 degrees get (0.1, 0.1, 0.8); the camera's own cell is
   // in view too. Nothing beyond the wall (x >= 5 m, in range but hidden) nor behind the camera
