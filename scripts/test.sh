@@ -8,5 +8,8 @@ bash scripts/setup.sh
 if [ "${HSM_SANITIZE:-0}" = "1" ]; then dir=build-sanitize; type=Debug; else dir=build; type=Release; fi
 bash scripts/build.sh "$dir" "$type"
 export HSM_DATA=${HSM_DATA:-$(pwd)/../shared/data}
+if [ ! -d "$HSM_DATA" ]; then
+  echo "test: no real data at $HSM_DATA: the tests that need it are skipped (set HSM_DATA)"
+fi
 cd "$dir"
 ctest --output-on-failure -j "$(nproc)"
