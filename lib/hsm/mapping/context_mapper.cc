@@ -52,15 +52,6 @@ void MultiplyTerm(std::span<double> acc, std::span<const double> p, double w, do
 
 }  // namespace
 
-void ContextMapper::AddPeriodic(CellId cell, double t, std::span<double> acc) const {
-  Scratch pr(k_);
-  for (size_t i = 0; i < historical_.size(); ++i) {
-    const double w = periodic_weights_[i];
-    if (w == 0 || !historical_[i].Prior(cell, t, pr.span())) continue;
-    MultiplyTerm(acc, pr.span(), w, 1e-300);
-  }
-}
-
 std::span<const double> ContextMapper::Fuse(CellId cell, double t,
                                             std::span<const LikelihoodTerm> evidence) {
   std::fill(post_.begin(), post_.end(), 1.0);
@@ -93,7 +84,8 @@ std::span<const double> ContextMapper::Fuse(CellId cell, double t,
     }
   }
   // Periodic terms, once per timestamp: prod_Q P(E | M_Q^{q(t)})^theta_Q.
-  if (!same_timestamp && !prior_in_transition) AddPeriodic(cell, t, post_);
+  if (!same_timestamp && !prior_in_transition && PeriodicPrior(cell, t, tmp_))
+    MultiplyTerm(post_, tmp_, 1.0, 1e-300);
   Normalize(post_);  // eq. 2.19: divide by Z
   if (idx >= 0)
     instant_.SetAt(idx, post_, state_t, t);

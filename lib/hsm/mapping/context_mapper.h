@@ -67,7 +67,6 @@ class ContextMapper {
  private:
   static constexpr long long kMaxSteps = 1'000'000'000;
   long long StepsBetween(double from, double to) const;
-  void AddPeriodic(CellId cell, double t, std::span<double> logp) const;
   // out = p^n prev + (1 - p^n) prior: n steps of "stay with p, else move as the prior says".
   void PriorInformedPrediction(std::span<const double> prev, std::span<const double> prior,
                                long long n, std::span<double> out) const;
