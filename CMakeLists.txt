@@ -45,28 +45,33 @@ function(hsm_module name)
   target_link_libraries(hsm_${name} PUBLIC ${M_DEPS})
 endfunction()
 
+# Every .cc in lib/hsm/<module>/ belongs to that module (core also gets the generated version).
 set(L ${CMAKE_CURRENT_SOURCE_DIR}/lib/hsm)
-hsm_module(core
-  SOURCES ${L}/core/error.cc ${L}/core/labels.cc ${L}/core/distribution.cc ${L}/core/time.cc
-          ${L}/core/json.cc ${L}/core/file.cc ${L}/core/progress.cc ${L}/core/config.cc
-          ${L}/core/log.cc ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cc
+function(hsm_sources var mod)
+  file(GLOB s CONFIGURE_DEPENDS ${L}/${mod}/*.cc)
+  set(${var} ${s} PARENT_SCOPE)
+endfunction()
+hsm_sources(S_CORE core)
+hsm_module(core SOURCES ${S_CORE} ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cc
   DEPS nlohmann_json::nlohmann_json yaml-cpp)
 add_dependencies(hsm_core hsm_version_gen)
-hsm_module(geometry SOURCES ${L}/geometry/pose.cc DEPS hsm::core Eigen3::Eigen)
-hsm_module(grid
-  SOURCES ${L}/grid/occupancy_grid.cc ${L}/grid/ray.cc ${L}/grid/places.cc ${L}/grid/places_config.cc
-  DEPS hsm::geometry yaml-cpp ${OpenCV_LIBS})
-hsm_module(io SOURCES ${L}/io/timeline.cc ${L}/io/observation_log.cc DEPS hsm::grid)
-hsm_module(learn SOURCES ${L}/learn/logistic.cc DEPS hsm::core Eigen3::Eigen LIBSVM::LIBSVM LIBLINEAR::LIBLINEAR)
-hsm_module(mapping
-  SOURCES ${L}/mapping/transition.cc ${L}/mapping/historical_map.cc ${L}/mapping/instant_map.cc
-          ${L}/mapping/mapping_options.cc ${L}/mapping/context_mapper.cc ${L}/mapping/map_file.cc
-          ${L}/mapping/replay.cc
-  DEPS hsm::io hsm::learn)
-hsm_module(sim SOURCES ${L}/sim/routine_generator.cc DEPS hsm::mapping)
-hsm_module(eval
-  SOURCES ${L}/eval/timeline_benchmark.cc ${L}/eval/report.cc ${L}/eval/render.cc
-  DEPS hsm::sim ${OpenCV_LIBS} Threads::Threads)
+hsm_sources(S_GEOMETRY geometry)
+hsm_module(geometry SOURCES ${S_GEOMETRY} DEPS hsm::core Eigen3::Eigen)
+hsm_sources(S_GRID grid)
+hsm_module(grid SOURCES ${S_GRID} DEPS hsm::geometry yaml-cpp ${OpenCV_LIBS})
+hsm_sources(S_IO io)
+hsm_module(io SOURCES ${S_IO} DEPS hsm::grid)
+hsm_sources(S_PERCEPTION perception)
+hsm_module(perception SOURCES ${S_PERCEPTION} DEPS hsm::io)
+hsm_sources(S_LEARN learn)
+hsm_module(learn SOURCES ${S_LEARN} DEPS hsm::core Eigen3::Eigen LIBSVM::LIBSVM LIBLINEAR::LIBLINEAR
+  Threads::Threads)
+hsm_sources(S_MAPPING mapping)
+hsm_module(mapping SOURCES ${S_MAPPING} DEPS hsm::io hsm::learn)
+hsm_sources(S_SIM sim)
+hsm_module(sim SOURCES ${S_SIM} DEPS hsm::mapping)
+hsm_sources(S_EVAL eval)
+hsm_module(eval SOURCES ${S_EVAL} DEPS hsm::sim hsm::perception ${OpenCV_LIBS} Threads::Threads)
 
 file(GLOB HSM_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/hsm/*.cc)
 add_executable(hsm ${HSM_CMD_SOURCES})
@@ -76,7 +81,7 @@ if(HSM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(mod core geometry grid io learn mapping sim eval e2e)
+  foreach(mod core geometry grid io perception learn mapping sim eval e2e)
     file(GLOB T_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${mod}/*.cc)
     if(T_SOURCES)
       add_executable(test_${mod} ${T_SOURCES})

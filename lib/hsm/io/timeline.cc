@@ -175,7 +175,8 @@ std::vector<std::vector<double>> LoadMatrix(const std::string& path, int k, doub
   return m;
 }
 
-LabelMapping LoadLabelMapping(const std::string& path, const std::vector<std::string>& from) {
+LabelMapping LoadLabelMapping(const std::string& path, const std::vector<std::string>& from,
+                              bool allow_absent_sources) {
   const Config c = Config::LoadFile(path);
   std::string format;
   HSM_CHECK(c.Get("format", &format), ConfigError, c.Where("format"),
@@ -208,25 +209,30 @@ LabelMapping LoadLabelMapping(const std::string& path, const std::vector<std::st
     HSM_CHECK(kv.first.IsScalar(), ConfigError, c.Where("map"), "keys must be label names");
     const std::string src = kv.first.as<std::string>();
     const std::string where = c.Where("map." + src);
+    // The target: -1 for null (excluded), else its index in `labels`.
+    int target = -1;
+    if (!kv.second.IsNull()) {
+      HSM_CHECK(kv.second.IsScalar(), ConfigError, where, "must be a target label name or null");
+      const std::string dst = kv.second.as<std::string>();
+      const auto j = m.to.Find(dst);
+      if (!j) {
+        std::string all;
+        for (const auto& n : m.to.names()) all += (all.empty() ? "" : ", ") + n;
+        throw ConfigError(where + "target '" + dst + "' is not in labels (" + all + ")");
+      }
+      target = *j;
+    }
     size_t i = 0;
     while (i < from.size() && from[i] != src) ++i;
     if (i == from.size()) {
+      if (allow_absent_sources) continue;  // a label of the data set absent from this subset
       std::string all;
       for (const auto& n : from) all += (all.empty() ? "" : ", ") + n;
       throw ConfigError(where + "unknown source label (source labels: " + all + ")");
     }
     HSM_CHECK(!mapped[i], ConfigError, where, "mapped twice");
     mapped[i] = true;
-    if (kv.second.IsNull()) continue;  // excluded
-    HSM_CHECK(kv.second.IsScalar(), ConfigError, where, "must be a target label name or null");
-    const std::string dst = kv.second.as<std::string>();
-    const auto j = m.to.Find(dst);
-    if (!j) {
-      std::string all;
-      for (const auto& n : m.to.names()) all += (all.empty() ? "" : ", ") + n;
-      throw ConfigError(where + "target '" + dst + "' is not in labels (" + all + ")");
-    }
-    m.index[i] = *j;
+    m.index[i] = target;
   }
   for (size_t i = 0; i < from.size(); ++i)
     HSM_CHECK(mapped[i], ConfigError, c.Where("map"), "source label '", from[i],

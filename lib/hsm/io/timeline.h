@@ -52,7 +52,10 @@ struct LabelMapping {
   LabelSet to;
   std::vector<int> index;  // per source label (order of `from`): target index or -1 (excluded)
 };
-LabelMapping LoadLabelMapping(const std::string& path, const std::vector<std::string>& from);
+// With `allow_absent_sources`, the mapping may also name source labels that `from` lacks (a
+// data set's mapping used on a subset of its files); their targets are still checked.
+LabelMapping LoadLabelMapping(const std::string& path, const std::vector<std::string>& from,
+                              bool allow_absent_sources = false);
 
 }  // namespace hsm::io
 

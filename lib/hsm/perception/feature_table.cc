@@ -1,0 +1,174 @@
+#include "hsm/perception/feature_table.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <string_view>
+#include <unordered_map>
+
+#include "hsm/core/error.h"
+#include "hsm/core/file.h"
+
+namespace hsm::perception {
+namespace {
+
+constexpr std::string_view kHeader =
+    "sequence,person,activity,frame,time_s,valid,posture,head_height_mm,left_r_mm,"
+    "left_polar_deg,left_azimuth_deg,right_r_mm,right_polar_deg,right_azimuth_deg,"
+    "head_lean_deg,back_lean_deg,speed_mm_s";
+constexpr int kColumns = 17;
+
+void CheckName(const std::string& s, const char* what, const std::string& seq) {
+  HSM_CHECK(s.find_first_of(",\"\r\n") == std::string::npos, DataError, "feature table: ", what,
+            " '", s, "' of sequence '", seq, "' contains a comma, quote or line break");
+}
+
+void AppendNumber(std::string* out, double v) {
+  char buf[32];
+  const int n = std::snprintf(buf, sizeof buf, "%.9g", v);
+  out->append(buf, n);
+}
+
+double ParseDouble(std::string_view f, const std::string& where, const char* column) {
+  double v = 0;
+  const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
+  HSM_CHECK(r.ec == std::errc() && r.ptr == f.data() + f.size() && std::isfinite(v), DataError,
+            where, column, " '", f, "' is not a finite number");
+  return v;
+}
+
+}  // namespace
+
+void FeatureTable::Add(const FeatureSequenceInfo& info, const std::vector<long>& frames,
+                       const std::vector<double>& time_s,
+                       const std::vector<SkeletonFeatures>& features) {
+  HSM_CHECK(frames.size() == features.size() && time_s.size() == features.size(), DataError,
+            "feature table: sequence '", info.id, "' has ", features.size(), " feature rows, ",
+            frames.size(), " frame numbers and ", time_s.size(), " timestamps");
+  const int idx = static_cast<int>(sequences.size());
+  sequences.push_back(info);
+  for (size_t i = 0; i < features.size(); ++i)
+    rows.push_back(FeatureRow{idx, frames[i], time_s[i], features[i]});
+}
+
+void WriteFeatureTable(const std::string& path, const FeatureTable& t) {
+  for (const auto& s : t.sequences) {
+    HSM_CHECK(!s.id.empty(), DataError, "feature table: a sequence has an empty id");
+    CheckName(s.id, "id", s.id);
+    CheckName(s.person, "person", s.id);
+    CheckName(s.activity, "activity", s.id);
+  }
+  std::string out;
+  out.reserve(64 + t.rows.size() * 160);
+  out += kHeader;
+  out += '\n';
+  for (const FeatureRow& r : t.rows) {
+    const FeatureSequenceInfo& s = t.sequences.at(r.sequence);
+    const SkeletonFeatures& f = r.features;
+    out += s.id;
+    out += ',';
+    out += s.person;
+    out += ',';
+    out += s.activity;
+    out += ',';
+    out += std::to_string(r.frame);
+    out += ',';
+    AppendNumber(&out, r.time_s);
+    out += f.valid ? ",1," : ",0,";
+    out += PostureName(f.posture);
+    const double v[] = {f.head_height_mm,    f.left_r_mm,      f.left_polar_deg,
+                        f.left_azimuth_deg,  f.right_r_mm,     f.right_polar_deg,
+                        f.right_azimuth_deg, f.head_lean_deg,  f.back_lean_deg,
+                        f.speed_mm_s};
+    for (double x : v) {
+      out += ',';
+      AppendNumber(&out, x);
+    }
+    out += '\n';
+  }
+  AtomicWriteFile(path, out);
+}
+
+FeatureTable ReadFeatureTable(const std::string& path) {
+  const std::string text = ReadTextFile(path);
+  FeatureTable t;
+  std::unordered_map<std::string, int> seen;
+  std::string_view rest(text);
+  long line = 0;
+  std::string_view cols[kColumns];
+  int current = -1;
+  while (!rest.empty()) {
+    const size_t nl = rest.find('\n');
+    std::string_view ln = rest.substr(0, nl);
+    rest = nl == std::string_view::npos ? std::string_view() : rest.substr(nl + 1);
+    ++line;
+    if (!ln.empty() && ln.back() == '\r') ln.remove_suffix(1);
+    const std::string where = Where(path, line);
+    if (line == 1) {
+      HSM_CHECK(ln == kHeader, DataError, where,
+                "not an hsm skeleton feature table (expected the header '", kHeader, "')");
+      continue;
+    }
+    if (ln.empty()) continue;
+    int n = 0;
+    size_t start = 0;
+    while (true) {
+      const size_t c = ln.find(',', start);
+      HSM_CHECK(n < kColumns, DataError, where, "more than ", kColumns, " columns");
+      cols[n++] = ln.substr(start, c == std::string_view::npos ? ln.npos : c - start);
+      if (c == std::string_view::npos) break;
+      start = c + 1;
+    }
+    HSM_CHECK(n == kColumns, DataError, where, n, " columns, expected ", kColumns);
+    HSM_CHECK(!cols[0].empty(), DataError, where, "empty sequence id");
+    const std::string id(cols[0]);
+    if (current < 0 || t.sequences[current].id != id) {
+      HSM_CHECK(!seen.count(id), DataError, where, "rows of sequence '", id,
+                "' are not contiguous");
+      current = static_cast<int>(t.sequences.size());
+      seen[id] = current;
+      t.sequences.push_back({id, std::string(cols[1]), std::string(cols[2])});
+    } else {
+      HSM_CHECK(t.sequences[current].person == cols[1] &&
+                    t.sequences[current].activity == cols[2],
+                DataError, where, "sequence '", id, "' changes its person or activity");
+    }
+    FeatureRow r;
+    r.sequence = current;
+    long frame = 0;
+    const auto fr = std::from_chars(cols[3].data(), cols[3].data() + cols[3].size(), frame);
+    HSM_CHECK(fr.ec == std::errc() && fr.ptr == cols[3].data() + cols[3].size(), DataError,
+              where, "frame '", cols[3], "' is not an integer");
+    r.frame = frame;
+    r.time_s = ParseDouble(cols[4], where, "time_s");
+    if (!t.rows.empty() && t.rows.back().sequence == current)
+      HSM_CHECK(r.time_s >= t.rows.back().time_s, DataError, where, "time_s ", r.time_s,
+                " goes backwards within sequence '", id, "'");
+    HSM_CHECK(cols[5] == "0" || cols[5] == "1", DataError, where, "valid must be 0 or 1, not '",
+              cols[5], "'");
+    SkeletonFeatures& f = r.features;
+    f.valid = cols[5] == "1";
+    if (cols[6] == "sitting") {
+      f.posture = Posture::kSitting;
+    } else {
+      HSM_CHECK(cols[6] == "standing", DataError, where,
+                "posture must be sitting or standing, not '", cols[6], "'");
+      f.posture = Posture::kStanding;
+    }
+    static const char* kNames[] = {"head_height_mm",    "left_r_mm",      "left_polar_deg",
+                                   "left_azimuth_deg",  "right_r_mm",     "right_polar_deg",
+                                   "right_azimuth_deg", "head_lean_deg",  "back_lean_deg",
+                                   "speed_mm_s"};
+    double* dst[] = {&f.head_height_mm,    &f.left_r_mm,     &f.left_polar_deg,
+                     &f.left_azimuth_deg,  &f.right_r_mm,    &f.right_polar_deg,
+                     &f.right_azimuth_deg, &f.head_lean_deg, &f.back_lean_deg,
+                     &f.speed_mm_s};
+    for (int k = 0; k < 10; ++k) *dst[k] = ParseDouble(cols[7 + k], where, kNames[k]);
+    t.rows.push_back(r);
+  }
+  HSM_CHECK(line >= 1, DataError, Where(path), "empty file (expected the feature table header)");
+  HSM_CHECK(!t.rows.empty(), DataError, Where(path), "no feature rows");
+  return t;
+}
+
+}  // namespace hsm::perception

@@ -1,0 +1,44 @@
+#pragma once
+// The per-frame skeleton feature table that `hsm extract skeleton` writes and `hsm train
+// skeleton` / `hsm classify` read: a CSV file with one header row and one row per frame
+//
+//   sequence,person,activity,frame,time_s,valid,posture,head_height_mm,
+//   left_r_mm,left_polar_deg,left_azimuth_deg,right_r_mm,right_polar_deg,right_azimuth_deg,
+//   head_lean_deg,back_lean_deg,speed_mm_s
+//
+// (valid 0/1; posture "sitting" / "standing"; numbers with 9 significant digits), so it loads
+// directly into a spreadsheet or pandas. time_s is absolute seconds when the source has
+// timestamps (hsm skeleton logs), else seconds from the sequence's start. Rows of one sequence are contiguous and in frame order.
+// Sequence, person and activity names may not contain commas, quotes or line breaks.
+#include <string>
+#include <vector>
+
+#include "hsm/perception/skeleton_features.h"
+
+namespace hsm::perception {
+
+struct FeatureRow {
+  int sequence = 0;  // index into FeatureTable::sequences
+  long frame = 0;
+  double time_s = 0;  // seconds (see above)
+  SkeletonFeatures features;
+};
+
+struct FeatureSequenceInfo {
+  std::string id, person, activity;
+};
+
+struct FeatureTable {
+  std::vector<FeatureSequenceInfo> sequences;
+  std::vector<FeatureRow> rows;
+  // Appends one sequence's rows.
+  void Add(const FeatureSequenceInfo& info, const std::vector<long>& frames,
+           const std::vector<double>& time_s, const std::vector<SkeletonFeatures>& features);
+};
+
+// Atomic write (temporary file + rename).
+void WriteFeatureTable(const std::string& path, const FeatureTable& table);
+// Strict read: the header must be exactly the one above; every error names file and line.
+FeatureTable ReadFeatureTable(const std::string& path);
+
+}  // namespace hsm::perception

@@ -1,0 +1,275 @@
+#include "hsm/perception/skeleton_features.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "hsm/core/error.h"
+
+namespace hsm::perception {
+namespace {
+
+using geometry::Joint;
+using geometry::Skeleton;
+using Eigen::Vector3d;
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+// The joints a frame's features read.
+constexpr Joint kUsedJoints[] = {Joint::kHead,          Joint::kNeck,      Joint::kTorso,
+                                 Joint::kLeftShoulder,  Joint::kLeftHand,  Joint::kRightShoulder,
+                                 Joint::kRightHand,     Joint::kLeftFoot,  Joint::kRightFoot};
+
+// (r, θp, θa) of `d` (hand minus origin) in the body frame (v1 left, v2 forward, v3 up).
+void HandSpherical(const Vector3d& d, const Vector3d& v1, const Vector3d& v2, const Vector3d& v3,
+                   double* r, double* polar, double* azimuth) {
+  const double x = d.dot(v1), y = d.dot(v2), z = d.dot(v3);
+  *r = d.norm();
+  double p = std::atan2(y, x) * kRadToDeg;
+  if (p < 0) p += 360.0;
+  if (p >= 360.0) p -= 360.0;
+  *polar = p;
+  *azimuth = *r > 0 ? std::asin(std::clamp(z / *r, -1.0, 1.0)) * kRadToDeg : 0.0;
+}
+
+int Bin(double v, double lo, double width, int n) {
+  const int b = static_cast<int>(std::floor((v - lo) / width));
+  return std::clamp(b, 0, n - 1);
+}
+
+}  // namespace
+
+std::string_view PostureName(Posture p) {
+  return p == Posture::kSitting ? "sitting" : "standing";
+}
+
+FeatureSet ParseFeatureSet(std::string_view name) {
+  if (name == "thesis") return FeatureSet::kThesis;
+  if (name == "quantised") return FeatureSet::kQuantised;
+  throw UsageError(internal::Concat("unknown feature set '", name,
+                                    "' (expected thesis or quantised)"));
+}
+
+std::string_view FeatureSetName(FeatureSet f) {
+  return f == FeatureSet::kThesis ? "thesis" : "quantised";
+}
+
+void SkeletonFeatureOptions::Check() const {
+  HSM_CHECK(std::isfinite(speed_window_s) && speed_window_s > 0, ConfigError,
+            "skeleton_features.speed_window_s must be > 0 (got ", speed_window_s, ")");
+  HSM_CHECK(std::isfinite(sitting_head_height_mm) && sitting_head_height_mm > 0, ConfigError,
+            "skeleton_features.sitting_head_height_mm must be > 0 (got ", sitting_head_height_mm,
+            ")");
+  HSM_CHECK(up_max_tilt_deg > 0 && up_max_tilt_deg <= 90, ConfigError,
+            "skeleton_features.up_max_tilt_deg must be in (0, 90] (got ", up_max_tilt_deg, ")");
+  HSM_CHECK(min_confidence >= 0 && min_confidence <= 1, ConfigError,
+            "skeleton_features.min_confidence must be in [0, 1] (got ", min_confidence, ")");
+  HSM_CHECK(std::isfinite(r_split_mm) && r_split_mm > 0, ConfigError,
+            "skeleton_features.r_split_mm must be > 0 (got ", r_split_mm, ")");
+}
+
+Json SkeletonFeatureOptions::ToJson() const {
+  return Json{{"speed_window_s", speed_window_s},
+              {"sitting_head_height_mm", sitting_head_height_mm},
+              {"up", up == UpMode::kLegs ? "legs" : "hint"},
+              {"up_max_tilt_deg", up_max_tilt_deg},
+              {"min_confidence", min_confidence},
+              {"r_split_mm", r_split_mm}};
+}
+
+SkeletonFeatureOptions ReadSkeletonFeatureOptions(const Config& c) {
+  SkeletonFeatureOptions o;
+  c.Get("speed_window_s", &o.speed_window_s);
+  c.Get("sitting_head_height_mm", &o.sitting_head_height_mm);
+  std::string up;
+  if (c.Get("up", &up)) {
+    if (up == "hint") {
+      o.up = UpMode::kHint;
+    } else if (up == "legs") {
+      o.up = UpMode::kLegs;
+    } else {
+      throw ConfigError(c.Where("up") + "must be hint or legs (got '" + up + "')");
+    }
+  }
+  c.Get("up_max_tilt_deg", &o.up_max_tilt_deg);
+  c.Get("min_confidence", &o.min_confidence);
+  c.Get("r_split_mm", &o.r_split_mm);
+  o.Check();
+  return o;
+}
+
+int FeatureDim(FeatureSet set) { return set == FeatureSet::kThesis ? kThesisFeatureCount : 31; }
+
+std::vector<std::string> FeatureNames(FeatureSet set) {
+  std::vector<std::string> n;
+  if (set == FeatureSet::kThesis) {
+    n = {"left_r_mm",        "left_polar_deg",  "left_azimuth_deg",
+         "right_r_mm",       "right_polar_deg", "right_azimuth_deg",
+         "head_lean_deg",    "back_lean_deg",   "speed_mm_s"};
+    return n;
+  }
+  for (const char* hand : {"left", "right"}) {
+    const std::string h = hand;
+    n.push_back(h + "_r_near");
+    n.push_back(h + "_r_far");
+    for (int b = 0; b < 4; ++b) n.push_back(h + "_polar_bin" + std::to_string(b));
+    for (int b = 0; b < 8; ++b) n.push_back(h + "_azimuth_bin" + std::to_string(b));
+  }
+  n.push_back("head_lean_deg");
+  n.push_back("back_lean_deg");
+  n.push_back("speed_mm_s");
+  return n;
+}
+
+void FeatureVector(const SkeletonFeatures& f, FeatureSet set, double r_split_mm,
+                   std::span<double> out) {
+  if (set == FeatureSet::kThesis) {
+    const double v[kThesisFeatureCount] = {f.left_r_mm,        f.left_polar_deg,
+                                           f.left_azimuth_deg, f.right_r_mm,
+                                           f.right_polar_deg,  f.right_azimuth_deg,
+                                           f.head_lean_deg,    f.back_lean_deg,
+                                           f.speed_mm_s};
+    std::copy(v, v + kThesisFeatureCount, out.begin());
+    return;
+  }
+  // §2.4.1: "r is quantized into 2 intervals, θp into 4 bins, and θa into 8 bins".
+  std::fill(out.begin(), out.begin() + 28, 0.0);
+  const double hands[2][3] = {{f.left_r_mm, f.left_polar_deg, f.left_azimuth_deg},
+                              {f.right_r_mm, f.right_polar_deg, f.right_azimuth_deg}};
+  for (int h = 0; h < 2; ++h) {
+    double* o = out.data() + 14 * h;
+    o[hands[h][0] < r_split_mm ? 0 : 1] = 1.0;
+    o[2 + Bin(hands[h][1], 0.0, 90.0, 4)] = 1.0;
+    o[6 + Bin(hands[h][2], -90.0, 22.5, 8)] = 1.0;
+  }
+  out[28] = f.head_lean_deg;
+  out[29] = f.back_lean_deg;
+  out[30] = f.speed_mm_s;
+}
+
+UpEstimate EstimateUp(const geometry::SkeletonSequence& seq, const SkeletonFeatureOptions& opt) {
+  UpEstimate e;
+  const Vector3d hint = seq.up_hint.norm() > 0 ? seq.up_hint.normalized() : Vector3d(0, 1, 0);
+  e.up = hint;
+  if (opt.up == UpMode::kHint) return e;
+  Vector3d sum = Vector3d::Zero();
+  int frames = 0;
+  const double c = opt.min_confidence;
+  for (const Skeleton& s : seq.frames) {
+    if (s.Confidence(Joint::kLeftKnee) < c || s.Confidence(Joint::kLeftFoot) < c ||
+        s.Confidence(Joint::kRightKnee) < c || s.Confidence(Joint::kRightFoot) < c)
+      continue;
+    const Vector3d l = s[Joint::kLeftKnee] - s[Joint::kLeftFoot];
+    const Vector3d r = s[Joint::kRightKnee] - s[Joint::kRightFoot];
+    if (l.norm() < 1e-6 || r.norm() < 1e-6) continue;
+    sum += l.normalized() + r.normalized();
+    ++frames;
+  }
+  if (frames < 3 || sum.norm() < 1e-9) {
+    e.note = "fewer than 3 frames with confident knees and feet; using the data set's up";
+    return e;
+  }
+  const Vector3d up = sum.normalized();
+  const double tilt = std::acos(std::clamp(up.dot(hint), -1.0, 1.0)) * kRadToDeg;
+  if (tilt > opt.up_max_tilt_deg) {
+    e.note = internal::Concat("the legs point ", tilt, " deg away from the data set's up (more",
+                              " than up_max_tilt_deg); using the data set's up");
+    e.tilt_from_hint_deg = tilt;
+    return e;
+  }
+  e.up = up;
+  e.from_legs = true;
+  e.tilt_from_hint_deg = tilt;
+  return e;
+}
+
+SkeletonFeatures FrameFeatures(const Skeleton& s, const Vector3d& up,
+                               const SkeletonFeatureOptions& opt) {
+  SkeletonFeatures f;
+  for (Joint j : kUsedJoints)
+    if (s.Confidence(j) < opt.min_confidence) f.valid = false;
+
+  const Vector3d& head = s[Joint::kHead];
+  const Vector3d& neck = s[Joint::kNeck];
+  const Vector3d& torso = s[Joint::kTorso];
+  const Vector3d& ls = s[Joint::kLeftShoulder];
+  const Vector3d& rs = s[Joint::kRightShoulder];
+
+  // Body frame: v3 along the back, v1 along the shoulder line (to the left), v2 forward.
+  Vector3d v3 = neck - torso;
+  const double back_len = v3.norm();
+  Vector3d v1 = ls - rs;
+  if (back_len < 1e-6) {
+    f.valid = false;
+    v3 = up;
+  } else {
+    v3 /= back_len;
+  }
+  v1 -= v1.dot(v3) * v3;
+  const double shoulder_len = v1.norm();
+  if (shoulder_len < 1e-6) {
+    f.valid = false;
+    v1 = up.unitOrthogonal();
+    v1 -= v1.dot(v3) * v3;
+    v1.normalize();
+  } else {
+    v1 /= shoulder_len;
+  }
+  const Vector3d v2 = v1.cross(v3);  // forward
+  const Vector3d origin = 0.5 * (ls + rs);
+
+  HandSpherical(s[Joint::kLeftHand] - origin, v1, v2, v3, &f.left_r_mm, &f.left_polar_deg,
+                &f.left_azimuth_deg);
+  HandSpherical(s[Joint::kRightHand] - origin, v1, v2, v3, &f.right_r_mm, &f.right_polar_deg,
+                &f.right_azimuth_deg);
+
+  // Head leaning: neck -> head against the back, in the sagittal plane (v2, v3).
+  const Vector3d n = head - neck;
+  f.head_lean_deg = std::atan2(n.dot(v2), n.dot(v3)) * kRadToDeg;
+
+  // Back leaning: the back against "up", in the vertical plane of the body's forward direction.
+  Vector3d fwd = v2 - v2.dot(up) * up;
+  if (fwd.norm() < 1e-9) fwd = v3 - v3.dot(up) * up;  // back horizontal: lie forward/back
+  if (fwd.norm() < 1e-9) {
+    f.back_lean_deg = 0;
+  } else {
+    fwd.normalize();
+    const Vector3d b = neck - torso;
+    f.back_lean_deg = std::atan2(b.dot(fwd), b.dot(up)) * kRadToDeg;
+  }
+
+  const double foot = std::min(s[Joint::kLeftFoot].dot(up), s[Joint::kRightFoot].dot(up));
+  f.head_height_mm = head.dot(up) - foot;
+  f.posture = f.head_height_mm < opt.sitting_head_height_mm ? Posture::kSitting
+                                                            : Posture::kStanding;
+  return f;
+}
+
+std::vector<SkeletonFeatures> SequenceFeatures(const geometry::SkeletonSequence& seq,
+                                               const Vector3d& up,
+                                               const SkeletonFeatureOptions& opt) {
+  const size_t n = seq.frames.size();
+  HSM_CHECK(seq.time_s.size() == n, DataError, "sequence ", seq.id, ": ", n, " frames but ",
+            seq.time_s.size(), " timestamps");
+  std::vector<SkeletonFeatures> out(n);
+  for (size_t i = 0; i < n; ++i) out[i] = FrameFeatures(seq.frames[i], up, opt);
+  // Speed of the torso over a trailing window (the window ahead for the first frames).
+  const double w = opt.speed_window_s;
+  size_t lo = 0, hi = 0;
+  for (size_t i = 0; i < n; ++i) {
+    while (seq.time_s[i] - seq.time_s[lo] > w) ++lo;
+    size_t a = lo, b = i;
+    if (a == i) {
+      if (hi < i) hi = i;
+      while (hi + 1 < n && seq.time_s[hi + 1] - seq.time_s[i] <= w) ++hi;
+      b = hi;
+    }
+    const double dt = seq.time_s[b] - seq.time_s[a];
+    out[i].speed_mm_s =
+        dt > 0 ? (seq.frames[b][Joint::kTorso] - seq.frames[a][Joint::kTorso]).norm() / dt : 0.0;
+  }
+  return out;
+}
+
+}  // namespace hsm::perception
