@@ -81,15 +81,15 @@ TEST(FeatureTable, BadFilesNameTheLine) {
       {"x.csv:2:", "left_polar_deg 'nan' is not a finite number"}));
   EXPECT_TRUE(ThrowsWith<DataError>(
       [&] {
-        ReadFeatureTable(dir.Write("p.csv", std::string(kHeader) +
-                                                "s,p,a,0,0,1,lying,1,2,3,4,5,6,7,8,9,10\n"));
+        ReadFeatureTable(
+            dir.Write("p.csv", std::string(kHeader) + "s,p,a,0,0,1,lying,1,2,3,4,5,6,7,8,9,10\n"));
       },
       {"p.csv:2:", "posture must be sitting or standing"}));
   EXPECT_TRUE(ThrowsWith<DataError>(
       [&] {
-        ReadFeatureTable(dir.Write("g.csv", std::string(kHeader) + row +
-                                                "t,p,a,0,0,1,standing,1,2,3,4,5,6,7,8,9,10\n" +
-                                                row));
+        ReadFeatureTable(dir.Write(
+            "g.csv",
+            std::string(kHeader) + row + "t,p,a,0,0,1,standing,1,2,3,4,5,6,7,8,9,10\n" + row));
       },
       {"g.csv:4:", "not contiguous"}));
   EXPECT_TRUE(ThrowsWith<DataError>(
@@ -101,8 +101,8 @@ TEST(FeatureTable, BadFilesNameTheLine) {
       {"b.csv:3:", "goes backwards"}));
   FeatureTable t;
   t.Add({"a,b", "p", "x"}, {0}, {0}, {SkeletonFeatures{}});
-  EXPECT_TRUE(ThrowsWith<DataError>([&] { WriteFeatureTable(dir.File("w.csv"), t); },
-                                    {"a,b", "comma"}));
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { WriteFeatureTable(dir.File("w.csv"), t); }, {"a,b", "comma"}));
 }
 
 }  // namespace

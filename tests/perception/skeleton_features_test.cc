@@ -12,10 +12,10 @@
 namespace hsm::perception {
 namespace {
 
+using Eigen::Vector3d;
 using geometry::Joint;
 using geometry::Skeleton;
 using geometry::SkeletonSequence;
-using Eigen::Vector3d;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -56,11 +56,11 @@ TEST(SkeletonFeatures, HandAnglesFollowTheBodyFrame) {
     Vector3d hand;
     double r, polar, azimuth;
   } cases[] = {
-      {mid + Vector3d(-500, 0, 0), 500, 0, 0},     // to the person's left
-      {mid + Vector3d(0, 0, -400), 400, 90, 0},    // in front (towards the sensor)
-      {mid + Vector3d(300, 0, 0), 300, 180, 0},    // to the right
-      {mid + Vector3d(0, 0, 250), 250, 270, 0},    // behind
-      {mid + Vector3d(0, 600, 0), 600, 0, 90},     // straight up (θp undefined: atan2(0, 0))
+      {mid + Vector3d(-500, 0, 0), 500, 0, 0},   // to the person's left
+      {mid + Vector3d(0, 0, -400), 400, 90, 0},  // in front (towards the sensor)
+      {mid + Vector3d(300, 0, 0), 300, 180, 0},  // to the right
+      {mid + Vector3d(0, 0, 250), 250, 270, 0},  // behind
+      {mid + Vector3d(0, 600, 0), 600, 0, 90},   // straight up (θp undefined: atan2(0, 0))
       {mid + Vector3d(-300, -300, 0), std::sqrt(2.0) * 300, 0, -45},
       {mid + Vector3d(0, 300, -300), std::sqrt(2.0) * 300, 90, 45},
   };
@@ -84,8 +84,8 @@ TEST(SkeletonFeatures, HandsOnHeadAndNormalSittingMatchFig4_11) {
   auto at = [&](double r, double polar_deg, double az_deg) {
     const double p = polar_deg * kPi / 180, a = az_deg * kPi / 180;
     // left = -x, forward = -z, up = +y
-    return Vector3d(mid + r * Vector3d(-std::cos(a) * std::cos(p), std::sin(a),
-                                       -std::cos(a) * std::sin(p)));
+    return Vector3d(
+        mid + r * Vector3d(-std::cos(a) * std::cos(p), std::sin(a), -std::cos(a) * std::sin(p)));
   };
   s[Joint::kRightHand] = at(235, 203, 61);
   s[Joint::kLeftHand] = at(233, 336, 62);
@@ -268,12 +268,12 @@ TEST(SkeletonFeatures, LowConfidenceOrDegenerateFramesAreInvalid) {
 
 TEST(SkeletonFeatures, QuantisedOneHotBins) {
   SkeletonFeatures f;
-  f.left_r_mm = 250;  // near
-  f.left_polar_deg = 200;  // bin 2
-  f.left_azimuth_deg = 61;  // (61 + 90) / 22.5 = 6.7 -> bin 6
-  f.right_r_mm = 650;  // far
+  f.left_r_mm = 250;          // near
+  f.left_polar_deg = 200;     // bin 2
+  f.left_azimuth_deg = 61;    // (61 + 90) / 22.5 = 6.7 -> bin 6
+  f.right_r_mm = 650;         // far
   f.right_polar_deg = 359.9;  // bin 3
-  f.right_azimuth_deg = 90;  // top edge -> last bin
+  f.right_azimuth_deg = 90;   // top edge -> last bin
   f.head_lean_deg = 4;
   f.back_lean_deg = -2;
   f.speed_mm_s = 9;
@@ -282,12 +282,12 @@ TEST(SkeletonFeatures, QuantisedOneHotBins) {
   ASSERT_EQ(FeatureNames(FeatureSet::kQuantised).size(), 31u);
   FeatureVector(f, FeatureSet::kQuantised, 400, v);
   std::vector<double> want(31, 0.0);
-  want[0] = 1;            // left near
-  want[2 + 2] = 1;        // left polar bin 2
-  want[6 + 6] = 1;        // left azimuth bin 6
-  want[14 + 1] = 1;       // right far
-  want[14 + 2 + 3] = 1;   // right polar bin 3
-  want[14 + 6 + 7] = 1;   // right azimuth bin 7
+  want[0] = 1;           // left near
+  want[2 + 2] = 1;       // left polar bin 2
+  want[6 + 6] = 1;       // left azimuth bin 6
+  want[14 + 1] = 1;      // right far
+  want[14 + 2 + 3] = 1;  // right polar bin 3
+  want[14 + 6 + 7] = 1;  // right azimuth bin 7
   want[28] = 4;
   want[29] = -2;
   want[30] = 9;

@@ -3,9 +3,9 @@
 namespace hsm::geometry {
 namespace {
 constexpr std::array<std::string_view, kJointCount> kNames = {
-    "head",      "neck",       "torso",         "left_shoulder", "left_elbow",
+    "head",      "neck",           "torso",       "left_shoulder", "left_elbow",
     "left_hand", "right_shoulder", "right_elbow", "right_hand",    "left_hip",
-    "left_knee", "left_foot",  "right_hip",     "right_knee",    "right_foot"};
+    "left_knee", "left_foot",      "right_hip",   "right_knee",    "right_foot"};
 }  // namespace
 
 std::string_view JointName(Joint j) { return kNames[static_cast<int>(j)]; }

@@ -58,7 +58,7 @@ struct SkeletonSequence {
   std::string person;    // subject / person id ("s03"); "" when unknown
   std::string activity;  // the data set's activity label ("phone_call"); "" when unknown
   std::vector<Skeleton> frames;
-  std::vector<double> time_s;  // per frame, seconds from the sequence's start (non-decreasing)
+  std::vector<double> time_s;      // per frame, seconds from the sequence's start (non-decreasing)
   std::vector<long> frame_number;  // per frame, the number in the source (0-based when the
                                    // source has none)
   Eigen::Vector3d up_hint{0, 1, 0};  // the data set's "up" convention in the sensor frame

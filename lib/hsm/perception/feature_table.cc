@@ -76,10 +76,9 @@ void WriteFeatureTable(const std::string& path, const FeatureTable& t) {
     AppendNumber(&out, r.time_s);
     out += f.valid ? ",1," : ",0,";
     out += PostureName(f.posture);
-    const double v[] = {f.head_height_mm,    f.left_r_mm,      f.left_polar_deg,
-                        f.left_azimuth_deg,  f.right_r_mm,     f.right_polar_deg,
-                        f.right_azimuth_deg, f.head_lean_deg,  f.back_lean_deg,
-                        f.speed_mm_s};
+    const double v[] = {
+        f.head_height_mm,  f.left_r_mm,         f.left_polar_deg, f.left_azimuth_deg, f.right_r_mm,
+        f.right_polar_deg, f.right_azimuth_deg, f.head_lean_deg,  f.back_lean_deg,    f.speed_mm_s};
     for (double x : v) {
       out += ',';
       AppendNumber(&out, x);
@@ -129,16 +128,15 @@ FeatureTable ReadFeatureTable(const std::string& path) {
       seen[id] = current;
       t.sequences.push_back({id, std::string(cols[1]), std::string(cols[2])});
     } else {
-      HSM_CHECK(t.sequences[current].person == cols[1] &&
-                    t.sequences[current].activity == cols[2],
+      HSM_CHECK(t.sequences[current].person == cols[1] && t.sequences[current].activity == cols[2],
                 DataError, where, "sequence '", id, "' changes its person or activity");
     }
     FeatureRow r;
     r.sequence = current;
     long frame = 0;
     const auto fr = std::from_chars(cols[3].data(), cols[3].data() + cols[3].size(), frame);
-    HSM_CHECK(fr.ec == std::errc() && fr.ptr == cols[3].data() + cols[3].size(), DataError,
-              where, "frame '", cols[3], "' is not an integer");
+    HSM_CHECK(fr.ec == std::errc() && fr.ptr == cols[3].data() + cols[3].size(), DataError, where,
+              "frame '", cols[3], "' is not an integer");
     r.frame = frame;
     r.time_s = ParseDouble(cols[4], where, "time_s");
     if (!t.rows.empty() && t.rows.back().sequence == current)
@@ -155,10 +153,9 @@ FeatureTable ReadFeatureTable(const std::string& path) {
                 "posture must be sitting or standing, not '", cols[6], "'");
       f.posture = Posture::kStanding;
     }
-    static const char* kNames[] = {"head_height_mm",    "left_r_mm",      "left_polar_deg",
-                                   "left_azimuth_deg",  "right_r_mm",     "right_polar_deg",
-                                   "right_azimuth_deg", "head_lean_deg",  "back_lean_deg",
-                                   "speed_mm_s"};
+    static const char* kNames[] = {
+        "head_height_mm",  "left_r_mm",         "left_polar_deg", "left_azimuth_deg", "right_r_mm",
+        "right_polar_deg", "right_azimuth_deg", "head_lean_deg",  "back_lean_deg",    "speed_mm_s"};
     double* dst[] = {&f.head_height_mm,    &f.left_r_mm,     &f.left_polar_deg,
                      &f.left_azimuth_deg,  &f.right_r_mm,    &f.right_polar_deg,
                      &f.right_azimuth_deg, &f.head_lean_deg, &f.back_lean_deg,

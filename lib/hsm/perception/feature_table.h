@@ -8,8 +8,9 @@
 //
 // (valid 0/1; posture "sitting" / "standing"; numbers with 9 significant digits), so it loads
 // directly into a spreadsheet or pandas. time_s is absolute seconds when the source has
-// timestamps (hsm skeleton logs), else seconds from the sequence's start. Rows of one sequence are contiguous and in frame order.
-// Sequence, person and activity names may not contain commas, quotes or line breaks.
+// timestamps (hsm skeleton logs), else seconds from the sequence's start. Rows of one sequence are
+// contiguous and in frame order. Sequence, person and activity names may not contain commas, quotes
+// or line breaks.
 #include <string>
 #include <vector>
 

@@ -10,16 +10,16 @@
 namespace hsm::perception {
 namespace {
 
+using Eigen::Vector3d;
 using geometry::Joint;
 using geometry::Skeleton;
-using Eigen::Vector3d;
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 // The joints a frame's features read.
-constexpr Joint kUsedJoints[] = {Joint::kHead,          Joint::kNeck,      Joint::kTorso,
-                                 Joint::kLeftShoulder,  Joint::kLeftHand,  Joint::kRightShoulder,
-                                 Joint::kRightHand,     Joint::kLeftFoot,  Joint::kRightFoot};
+constexpr Joint kUsedJoints[] = {Joint::kHead,         Joint::kNeck,     Joint::kTorso,
+                                 Joint::kLeftShoulder, Joint::kLeftHand, Joint::kRightShoulder,
+                                 Joint::kRightHand,    Joint::kLeftFoot, Joint::kRightFoot};
 
 // (r, θp, θa) of `d` (hand minus origin) in the body frame (v1 left, v2 forward, v3 up).
 void HandSpherical(const Vector3d& d, const Vector3d& v1, const Vector3d& v2, const Vector3d& v3,
@@ -40,15 +40,13 @@ int Bin(double v, double lo, double width, int n) {
 
 }  // namespace
 
-std::string_view PostureName(Posture p) {
-  return p == Posture::kSitting ? "sitting" : "standing";
-}
+std::string_view PostureName(Posture p) { return p == Posture::kSitting ? "sitting" : "standing"; }
 
 FeatureSet ParseFeatureSet(std::string_view name) {
   if (name == "thesis") return FeatureSet::kThesis;
   if (name == "quantised") return FeatureSet::kQuantised;
-  throw UsageError(internal::Concat("unknown feature set '", name,
-                                    "' (expected thesis or quantised)"));
+  throw UsageError(
+      internal::Concat("unknown feature set '", name, "' (expected thesis or quantised)"));
 }
 
 std::string_view FeatureSetName(FeatureSet f) {
@@ -104,9 +102,8 @@ int FeatureDim(FeatureSet set) { return set == FeatureSet::kThesis ? kThesisFeat
 std::vector<std::string> FeatureNames(FeatureSet set) {
   std::vector<std::string> n;
   if (set == FeatureSet::kThesis) {
-    n = {"left_r_mm",        "left_polar_deg",  "left_azimuth_deg",
-         "right_r_mm",       "right_polar_deg", "right_azimuth_deg",
-         "head_lean_deg",    "back_lean_deg",   "speed_mm_s"};
+    n = {"left_r_mm",         "left_polar_deg", "left_azimuth_deg", "right_r_mm", "right_polar_deg",
+         "right_azimuth_deg", "head_lean_deg",  "back_lean_deg",    "speed_mm_s"};
     return n;
   }
   for (const char* hand : {"left", "right"}) {
@@ -125,11 +122,9 @@ std::vector<std::string> FeatureNames(FeatureSet set) {
 void FeatureVector(const SkeletonFeatures& f, FeatureSet set, double r_split_mm,
                    std::span<double> out) {
   if (set == FeatureSet::kThesis) {
-    const double v[kThesisFeatureCount] = {f.left_r_mm,        f.left_polar_deg,
-                                           f.left_azimuth_deg, f.right_r_mm,
-                                           f.right_polar_deg,  f.right_azimuth_deg,
-                                           f.head_lean_deg,    f.back_lean_deg,
-                                           f.speed_mm_s};
+    const double v[kThesisFeatureCount] = {f.left_r_mm,     f.left_polar_deg,  f.left_azimuth_deg,
+                                           f.right_r_mm,    f.right_polar_deg, f.right_azimuth_deg,
+                                           f.head_lean_deg, f.back_lean_deg,   f.speed_mm_s};
     std::copy(v, v + kThesisFeatureCount, out.begin());
     return;
   }
@@ -241,8 +236,8 @@ SkeletonFeatures FrameFeatures(const Skeleton& s, const Vector3d& up,
 
   const double foot = std::min(s[Joint::kLeftFoot].dot(up), s[Joint::kRightFoot].dot(up));
   f.head_height_mm = head.dot(up) - foot;
-  f.posture = f.head_height_mm < opt.sitting_head_height_mm ? Posture::kSitting
-                                                            : Posture::kStanding;
+  f.posture =
+      f.head_height_mm < opt.sitting_head_height_mm ? Posture::kSitting : Posture::kStanding;
   return f;
 }
 
