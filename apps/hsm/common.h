@@ -39,5 +39,8 @@ void RegisterMapQuery(CLI::App& app);
 void RegisterMapMerge(CLI::App& app);
 void RegisterEval(CLI::App& app);
 void RegisterGenerate(CLI::App& app);
+void RegisterExtract(CLI::App& app);
+void RegisterTrain(CLI::App& app);
+void RegisterClassify(CLI::App& app);
 
 }  // namespace hsm::app

@@ -14,12 +14,17 @@ int main(int argc, char** argv) {
       "Infers people's context (concentrating, tired, relaxed, napping, social, neutral), builds\n"
       "spatial-temporal context maps and evaluates them.\n\n"
       "Examples:\n"
+      "  hsm extract skeleton $HSM_DATA/skeletons/kard --format kard --out out/kard\n"
+      "  hsm train skeleton out/kard/features.csv --mapping datasets/kard/office-contexts.yaml\n"
       "  hsm map-replay --timeline $HSM_DATA/timelines/aruba --out out/aruba\n"
       "  hsm map-query out/aruba/maps.json --place Living_Room --time 'day 3 14:00'\n"
       "  hsm eval timeline $HSM_DATA/timelines/aruba --out out/ecai\n"
       "Exit codes: 0 ok, 1 data or runtime error, 2 usage or config error."};
   app.set_version_flag("--version", std::string("hsm ") + hsm::VersionString());
   app.require_subcommand(1);
+  hsm::app::RegisterExtract(app);
+  hsm::app::RegisterTrain(app);
+  hsm::app::RegisterClassify(app);
   hsm::app::RegisterMapReplay(app);
   hsm::app::RegisterMapQuery(app);
   hsm::app::RegisterMapMerge(app);

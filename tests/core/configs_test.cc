@@ -10,6 +10,7 @@
 
 #include "hsm/core/config.h"
 #include "hsm/core/file.h"
+#include "hsm/eval/skeleton_config.h"
 #include "hsm/mapping/mapping_options.h"
 
 namespace hsm {
@@ -28,6 +29,7 @@ std::vector<std::string> RepoConfigs() {
 mapping::MappingOptions ReadRepoConfig(const std::string& path) {
   const Config c = Config::LoadFile(path);
   mapping::MappingOptions o = mapping::ReadMappingOptions(c.Child("mapping"), DirName(path));
+  eval::ReadSkeletonConfig(c);
   c.Finish();
   return o;
 }
@@ -55,6 +57,17 @@ TEST(RepoConfigFiles, MappingYamlHoldsExactlyTheDefaults) {
     FAIL() << path << " does not load: " << e.what();
   }
   EXPECT_EQ(read.ToJson().dump(1), mapping::MappingOptions{}.ToJson().dump(1));
+}
+
+TEST(RepoConfigFiles, SkeletonYamlHoldsExactlyTheDefaults) {
+  const std::string path = ConfigsDir() + "/skeleton.yaml";
+  const Config c = Config::LoadFile(path);
+  const eval::SkeletonConfig read = eval::ReadSkeletonConfig(c);
+  c.Finish();
+  const eval::SkeletonConfig def;
+  EXPECT_EQ(read.features.ToJson().dump(1), def.features.ToJson().dump(1));
+  EXPECT_EQ(read.train.ToJson().dump(1), def.train.ToJson().dump(1));
+  EXPECT_EQ(read.classify.ToJson().dump(1), def.classify.ToJson().dump(1));
 }
 
 }  // namespace

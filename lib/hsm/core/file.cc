@@ -16,6 +16,18 @@ namespace hsm {
 std::string ReadTextFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   HSM_CHECK(in.good(), IoError, path, ": cannot open: ", std::strerror(errno));
+  // One read of the whole file when its size is known (regular files), else streamed.
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size >= 0) {
+    std::string out(static_cast<size_t>(size), '\0');
+    in.seekg(0, std::ios::beg);
+    in.read(out.data(), size);
+    HSM_CHECK(!in.bad() && in.gcount() == size, IoError, path, ": read error");
+    return out;
+  }
+  in.clear();
+  in.seekg(0, std::ios::beg);
   std::ostringstream ss;
   ss << in.rdbuf();
   HSM_CHECK(!in.bad(), IoError, path, ": read error");

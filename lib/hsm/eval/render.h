@@ -3,9 +3,11 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "hsm/grid/occupancy_grid.h"
 #include "hsm/grid/places.h"
+#include "hsm/learn/metrics.h"
 #include "hsm/mapping/context_mapper.h"
 
 namespace hsm::eval {
@@ -19,5 +21,18 @@ std::array<uint8_t, 3> ContextColour(int i);
 // light grey. A legend names the colours.
 void RenderGridMap(const mapping::ContextMapper& mapper, const grid::PlaceSet& places,
                    const grid::OccupancyGrid& occupancy, double t, const std::string& png_path);
+
+// Draws a confusion matrix (rows truth, columns prediction) as a PNG: each cell coloured by its
+// row-normalised share (recall for the diagonal), printed as count and percentage; row labels
+// with their support, column labels, a title, and a colour bar. Classes that occur in neither
+// truth nor prediction are left out. Written atomically; IoError on failure.
+// `labels` names the k classes (empty: "0", "1", ...; another size is a ConfigError). Text is
+// drawn with OpenCV's ASCII-only Hershey fonts: common non-ASCII sequences of the title and
+// labels are substituted ("±" -> "+/-", "—" -> "-", "°" -> "deg", ...), any other
+// non-ASCII character becomes "?". A long title is drawn smaller (down to a minimum size) and
+// widens the picture beyond that. Layout: cells of one size, coloured from white (share
+// 0) to ContextColour(0) (share 1); a row with no support (a class only predicted) is grey.
+void RenderConfusionMatrix(const learn::ConfusionMatrix& cm, const std::vector<std::string>& labels,
+                           const std::string& title, const std::string& path);
 
 }  // namespace hsm::eval

@@ -1,8 +1,10 @@
 #include "hsm/perception/feature_table.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <string_view>
 #include <unordered_map>
 
@@ -29,7 +31,14 @@ void AppendNumber(std::string* out, double v) {
   out->append(buf, n);
 }
 
-double ParseDouble(std::string_view f, const std::string& where, const char* column) {
+// "path:line: " for messages, formatted only when a check fails.
+struct Loc {
+  const std::string& path;
+  long line;
+};
+std::ostream& operator<<(std::ostream& os, const Loc& l) { return os << Where(l.path, l.line); }
+
+double ParseDouble(std::string_view f, const Loc& where, const char* column) {
   double v = 0;
   const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
   HSM_CHECK(r.ec == std::errc() && r.ptr == f.data() + f.size() && std::isfinite(v), DataError,
@@ -92,6 +101,7 @@ FeatureTable ReadFeatureTable(const std::string& path) {
   const std::string text = ReadTextFile(path);
   FeatureTable t;
   std::unordered_map<std::string, int> seen;
+  t.rows.reserve(static_cast<size_t>(std::count(text.begin(), text.end(), '\n')));
   std::string_view rest(text);
   long line = 0;
   std::string_view cols[kColumns];
@@ -102,7 +112,7 @@ FeatureTable ReadFeatureTable(const std::string& path) {
     rest = nl == std::string_view::npos ? std::string_view() : rest.substr(nl + 1);
     ++line;
     if (!ln.empty() && ln.back() == '\r') ln.remove_suffix(1);
-    const std::string where = Where(path, line);
+    const Loc where{path, line};
     if (line == 1) {
       HSM_CHECK(ln == kHeader, DataError, where,
                 "not an hsm skeleton feature table (expected the header '", kHeader, "')");
@@ -120,8 +130,8 @@ FeatureTable ReadFeatureTable(const std::string& path) {
     }
     HSM_CHECK(n == kColumns, DataError, where, n, " columns, expected ", kColumns);
     HSM_CHECK(!cols[0].empty(), DataError, where, "empty sequence id");
-    const std::string id(cols[0]);
-    if (current < 0 || t.sequences[current].id != id) {
+    if (current < 0 || t.sequences[current].id != cols[0]) {
+      const std::string id(cols[0]);
       HSM_CHECK(!seen.count(id), DataError, where, "rows of sequence '", id,
                 "' are not contiguous");
       current = static_cast<int>(t.sequences.size());
@@ -129,7 +139,7 @@ FeatureTable ReadFeatureTable(const std::string& path) {
       t.sequences.push_back({id, std::string(cols[1]), std::string(cols[2])});
     } else {
       HSM_CHECK(t.sequences[current].person == cols[1] && t.sequences[current].activity == cols[2],
-                DataError, where, "sequence '", id, "' changes its person or activity");
+                DataError, where, "sequence '", cols[0], "' changes its person or activity");
     }
     FeatureRow r;
     r.sequence = current;
@@ -141,7 +151,7 @@ FeatureTable ReadFeatureTable(const std::string& path) {
     r.time_s = ParseDouble(cols[4], where, "time_s");
     if (!t.rows.empty() && t.rows.back().sequence == current)
       HSM_CHECK(r.time_s >= t.rows.back().time_s, DataError, where, "time_s ", r.time_s,
-                " goes backwards within sequence '", id, "'");
+                " goes backwards within sequence '", cols[0], "'");
     HSM_CHECK(cols[5] == "0" || cols[5] == "1", DataError, where, "valid must be 0 or 1, not '",
               cols[5], "'");
     SkeletonFeatures& f = r.features;

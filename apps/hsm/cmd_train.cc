@@ -1,0 +1,217 @@
+// hsm train skeleton: the RBF-SVM skeleton context classifier (thesis §4.1.2.4), evaluated
+// leave-one-person-out and/or leave-frames-out, and a final model trained on every person.
+#include <chrono>
+#include <cstdio>
+
+#include "common.h"
+#include "hsm/core/error.h"
+#include "hsm/core/file.h"
+#include "hsm/core/log.h"
+#include "hsm/core/progress.h"
+#include "hsm/eval/render.h"
+#include "hsm/eval/skeleton_config.h"
+#include "hsm/eval/skeleton_eval.h"
+#include "hsm/learn/svm.h"
+
+namespace hsm::app {
+namespace {
+
+struct TrainSkeletonFlags {
+  CommonFlags common;
+  std::string features;
+  std::string mapping;
+  bool activities = false;
+  std::string protocol = "lopo";
+  std::string feature_set;
+  std::string models;
+  double c = 0, gamma = 0;
+  int frame_stride = 0;
+  bool no_calibration = false;
+  std::string export_libsvm;
+  std::string title;
+};
+
+double Since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+void RunTrainSkeleton(const TrainSkeletonFlags& f) {
+  SetQuiet(f.common.quiet);
+  const auto start = std::chrono::steady_clock::now();
+  HSM_CHECK(f.activities != !f.mapping.empty(), UsageError,
+            "give either --mapping FILE (activities -> contexts) or --activities (the data "
+            "set's own activity labels)");
+  const Config cfg = LoadConfig(f.common);
+  eval::SkeletonConfig sc = eval::ReadSkeletonConfig(cfg);
+  cfg.Finish();
+  learn::SkeletonTrainOptions& o = sc.train;
+  if (!f.feature_set.empty()) o.feature_set = perception::ParseFeatureSet(f.feature_set);
+  if (!f.models.empty()) o.models = f.models;
+  if (f.c > 0 || f.gamma > 0) {
+    HSM_CHECK(f.c > 0 && f.gamma > 0, UsageError, "--c and --gamma go together");
+    o.c = f.c;
+    o.gamma = f.gamma;
+  }
+  if (f.frame_stride > 0) o.frame_stride = f.frame_stride;
+  if (f.no_calibration) o.calibrate = false;
+  try {
+    o.Check();
+  } catch (const ConfigError& e) {
+    throw UsageError(e.what());
+  }
+  std::vector<std::string> protocols;
+  if (f.protocol == "all") {
+    protocols = {"lopo", "lfo"};
+  } else if (f.protocol != "none") {
+    HSM_CHECK(f.protocol == "lopo" || f.protocol == "lfo", UsageError,
+              "--protocol must be lopo, lfo, all or none (got '", f.protocol, "')");
+    protocols = {f.protocol};
+  }
+
+  auto t_read = std::chrono::steady_clock::now();
+  const perception::FeatureTable table = perception::ReadFeatureTable(f.features);
+  const eval::SkeletonLabelling lab = eval::LabelFrames(table, f.mapping);
+  const double read_s = Since(t_read);
+  LogInfo(internal::Concat(table.rows.size(), " frames, ", lab.frames.rows.size(), " labelled (",
+                           lab.counts["invalid"].get<long>(), " invalid, ",
+                           lab.counts["excluded_by_mapping"].get<long>(),
+                           " excluded by the mapping), ", lab.labels.size(), " classes"));
+  MakeDirs(f.common.out);
+  const double r_split = sc.features.r_split_mm;
+  const std::string title = f.title.empty() ? f.features : f.title;
+
+  Json report = JsonHeader("skeleton-report", 1);
+  report["features"] = f.features;
+  report["mapping"] = f.mapping.empty() ? Json("activities") : Json(f.mapping);
+  report["labels"] = lab.labels.names();
+  report["counts"] = lab.counts;
+  report["options"] = o.ToJson();
+  report["seed"] = f.common.seed;
+  Json timing = {{"read_s", read_s}};
+  std::string md = "# Skeleton context classifier: " + title + "\n\n";
+  md += "Features `" + f.features + "`, classes from " +
+        (f.mapping.empty() ? std::string("the activity labels") : "`" + f.mapping + "`") +
+        ", feature set " + std::string(perception::FeatureSetName(o.feature_set)) + ", models " +
+        o.models + ", frame stride " + std::to_string(o.frame_stride) + ", seed " +
+        std::to_string(f.common.seed) + ".\n\n";
+  md += "Frames: " + lab.counts.dump() + "\n\n";
+  Json protocols_json = Json::object();
+  for (const std::string& p : protocols) {
+    Progress progress(p, 0);
+    const eval::ProtocolResult r = eval::RunSkeletonProtocol(
+        table, lab, p, o, r_split, f.common.seed, f.common.threads, [&](int done, int total) {
+          progress.Update(done);
+          (void)total;
+        });
+    progress.Finish();
+    protocols_json[p] = eval::ProtocolToJson(r, lab.labels);
+    md += eval::ProtocolMarkdown(r, lab.labels);
+    timing[p + "_s"] = r.seconds;
+    for (const eval::SystemResult& s : r.systems) {
+      const learn::MeanAndStd m = learn::MeanStd(s.fold_accuracy);
+      char line[256];
+      std::snprintf(line, sizeof line, "%s %s: accuracy %.3f ± %.3f over %d folds, macro-F1 %.3f",
+                    p.c_str(), s.name.c_str(), m.mean, m.std, m.n, s.pooled.macro_f1());
+      LogInfo(line);
+      const std::string png = JoinPath(f.common.out, "confusion-" + p + "-" + s.name + ".png");
+      std::snprintf(line, sizeof line, "%s %s, %s: accuracy %.3f ± %.3f", title.c_str(),
+                    p == "lopo" ? "LOPO" : "LFO", s.name.c_str(), m.mean, m.std);
+      eval::RenderConfusionMatrix(s.pooled, lab.labels.names(), line, png);
+      md += "![" + p + " " + s.name + "](" + png.substr(png.rfind('/') + 1) + ")\n\n";
+    }
+  }
+  report["protocols"] = protocols_json;
+
+  // The final model, on every labelled frame.
+  const auto t_train = std::chrono::steady_clock::now();
+  const learn::LabelledFrames train = lab.frames.Strided(table, o.frame_stride);
+  LogInfo(internal::Concat("training the final model on ", train.rows.size(), " frames"));
+  const learn::SkeletonClassifier model = learn::SkeletonClassifier::Train(
+      table, train, lab.labels, o, r_split, f.common.seed, f.common.threads);
+  timing["final_model_s"] = Since(t_train);
+  const std::string model_path = JoinPath(f.common.out, "model.json");
+  WriteJsonFile(model_path, model.ToJson(), false);
+  report["model"] = model.Summary();
+  md += "## Final model\n\nTrained on " + std::to_string(train.rows.size()) +
+        " frames of every person: `model.json`.\n\n```\n" + model.Summary().dump(1) + "\n```\n";
+
+  if (!f.export_libsvm.empty()) {
+    // The joint model's training data as libsvm sees it (standardised), for svm-train.
+    learn::Matrix x(static_cast<int>(train.rows.size()), perception::FeatureDim(o.feature_set));
+    for (size_t i = 0; i < train.rows.size(); ++i)
+      perception::FeatureVector(table.rows[train.rows[i]].features, o.feature_set, r_split,
+                                x.Row(static_cast<int>(i)));
+    learn::Standardizer::Fit(x).Transform(&x);
+    learn::WriteLibsvmProblem(f.export_libsvm, x, train.y);
+    LogInfo("wrote the joint model's scaled training data to " + f.export_libsvm);
+  }
+  timing["total_s"] = Since(start);
+  WriteJsonFile(JoinPath(f.common.out, "report.json"), report);
+  AtomicWriteFile(JoinPath(f.common.out, "report.md"), md);
+  WriteJsonFile(JoinPath(f.common.out, "timing.json"), timing);
+  WriteProvenance(f.common.out, {{"skeleton_train", o.ToJson()},
+                                 {"skeleton_features", sc.features.ToJson()},
+                                 {"features", f.features},
+                                 {"mapping", f.mapping},
+                                 {"protocol", f.protocol},
+                                 {"seed", f.common.seed}});
+  LogInfo(internal::Concat("model -> ", model_path, ", report -> ",
+                           JoinPath(f.common.out, "report.md"), " (", Since(start), " s)"));
+}
+
+}  // namespace
+
+void RegisterTrain(CLI::App& app) {
+  CLI::App* train = AddCommand(&app, "train",
+                               "Train classifiers (skeleton).\n"
+                               "Run 'hsm train skeleton --help' for the skeleton classifier.");
+  train->require_subcommand(1);
+  static TrainSkeletonFlags flags;
+  auto* f = &flags;
+  CLI::App* c = AddCommand(
+      train, "skeleton",
+      "Train and evaluate the skeleton context classifier (RBF SVM, thesis §4.1.2.4).\n"
+      "Reads the feature table of 'hsm extract skeleton'. Classes come from a mapping of the\n"
+      "data set's activities onto contexts (datasets/<set>/office-contexts.yaml) or, with\n"
+      "--activities, are the activities themselves. Features are standardised; (C, gamma) is\n"
+      "chosen by person-grouped inner cross-validation on the training persons only; sitting\n"
+      "and standing get separate models (thesis) beside one joint model; probabilities are\n"
+      "calibrated on person-held-out decision values (deterministic for a seed).\n\n"
+      "Writes <out>/model.json (for 'hsm classify'), report.md / report.json (accuracy mean\n"
+      "± std over folds, per-class recall, macro-F1, per person, per posture, confusion),\n"
+      "confusion-<protocol>-<system>.png, timing.json and the effective config.\n\n"
+      "Examples:\n"
+      "  hsm train skeleton out/kard/features.csv --mapping datasets/kard/office-contexts.yaml\n"
+      "      --protocol all --threads 2 --out out/kard-model\n"
+      "  hsm train skeleton out/kard/features.csv --activities --out out/kard-activities");
+  AddCommonFlags(c, &f->common, "out/train-skeleton");
+  c->add_option("features", f->features, "features.csv of 'hsm extract skeleton'")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_option("--mapping", f->mapping, "activity -> context mapping (hsm.label-mapping YAML)")
+      ->check(CLI::ExistingFile);
+  c->add_flag("--activities", f->activities, "classify the data set's own activity labels");
+  c->add_option("--protocol", f->protocol,
+                "lopo (leave one person out), lfo (leave 1/5 of the frames out, 10 repeats), "
+                "all, or none (final model only)")
+      ->capture_default_str();
+  c->add_option("--feature-set", f->feature_set,
+                "thesis (9 values) or quantised (§2.4.1 bins); overrides the config");
+  c->add_option("--models", f->models,
+                "posture (sitting + standing models, and joint) or joint; overrides the config");
+  c->add_option("--c", f->c, "fix C (with --gamma): no grid search")->check(CLI::PositiveNumber);
+  c->add_option("--gamma", f->gamma, "fix gamma (with --c): no grid search")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--frame-stride", f->frame_stride,
+                "train on every n-th frame of each sequence (overrides the config)")
+      ->check(CLI::PositiveNumber);
+  c->add_flag("--no-calibration", f->no_calibration,
+              "probabilities = the SVM's one-hot vote (no calibration folds)");
+  c->add_option("--export-libsvm", f->export_libsvm,
+                "also write the final joint model's standardised training data in libsvm "
+                "format (to compare with svm-train)");
+  c->add_option("--title", f->title, "data set name for the report and figures");
+  c->callback([f] { RunTrainSkeleton(*f); });
+}
+
+}  // namespace hsm::app

@@ -1,0 +1,276 @@
+#include "hsm/eval/skeleton_eval.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <set>
+
+#include "hsm/core/error.h"
+#include "hsm/io/timeline.h"
+
+namespace hsm::eval {
+namespace {
+
+using learn::ConfusionMatrix;
+using learn::SkeletonClassifier;
+using learn::SkeletonSystem;
+using perception::Posture;
+
+std::string Fixed(double v, int digits = 3) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+std::string MeanStdText(const std::vector<double>& v) {
+  if (v.empty()) return "-";
+  const learn::MeanAndStd m = learn::MeanStd(v);
+  return Fixed(m.mean) + " ± " + Fixed(m.std) + " (" + std::to_string(m.n) + ")";
+}
+
+// Appends " v |" (a Markdown table cell). Also sidesteps GCC 12's false -Wrestrict on
+// `" " + std::string`.
+void Cell(std::string* md, const std::string& v) {
+  md->push_back(' ');
+  md->append(v);
+  md->append(" |");
+}
+
+Json MeanStdJson(const std::vector<double>& v) {
+  const learn::MeanAndStd m = learn::MeanStd(v);
+  return Json{{"mean", m.mean}, {"std", m.std}, {"n", m.n}};
+}
+
+}  // namespace
+
+SkeletonLabelling LabelFrames(const perception::FeatureTable& t, const std::string& mapping_path) {
+  std::set<std::string> names;
+  for (const auto& s : t.sequences)
+    if (!s.activity.empty()) names.insert(s.activity);
+  const std::vector<std::string> activities(names.begin(), names.end());
+  HSM_CHECK(!activities.empty(), DataError,
+            "no sequence of the feature table has an activity label (use a data set whose file "
+            "names or labels CSV give them)");
+  SkeletonLabelling out;
+  out.mapping = mapping_path;
+  std::vector<int> index(activities.size());
+  if (mapping_path.empty()) {
+    out.labels = LabelSet(activities);
+    for (size_t i = 0; i < index.size(); ++i) index[i] = static_cast<int>(i);
+  } else {
+    const io::LabelMapping m = io::LoadLabelMapping(mapping_path, activities, true);
+    out.labels = m.to;
+    index = m.index;
+  }
+  auto class_of = [&](const std::string& activity) {
+    const auto it = std::lower_bound(activities.begin(), activities.end(), activity);
+    return it == activities.end() || *it != activity ? -1 : index[it - activities.begin()];
+  };
+  long invalid = 0, excluded = 0, unlabelled = 0;
+  std::vector<long> per_class(out.labels.size(), 0);
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    const auto& row = t.rows[r];
+    const auto& seq = t.sequences[row.sequence];
+    if (seq.activity.empty()) {
+      ++unlabelled;
+      continue;
+    }
+    if (!row.features.valid) {
+      ++invalid;
+      continue;
+    }
+    const int c = class_of(seq.activity);
+    if (c < 0) {
+      ++excluded;
+      continue;
+    }
+    out.frames.rows.push_back(static_cast<int>(r));
+    out.frames.y.push_back(c);
+    out.frames.person.push_back(seq.person);
+    ++per_class[c];
+  }
+  HSM_CHECK(!out.frames.rows.empty(), DataError, "no labelled frame: ", invalid, " invalid, ",
+            excluded, " of activities the mapping excludes, ", unlabelled, " without an activity");
+  Json pc = Json::object();
+  for (int c = 0; c < out.labels.size(); ++c) pc[out.labels.name(c)] = per_class[c];
+  out.counts = {
+      {"frames", t.rows.size()},         {"labelled", out.frames.rows.size()}, {"invalid", invalid},
+      {"excluded_by_mapping", excluded}, {"without_activity", unlabelled},     {"per_class", pc}};
+  return out;
+}
+
+ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const SkeletonLabelling& lab,
+                                   const std::string& protocol,
+                                   const learn::SkeletonTrainOptions& options, double r_split_mm,
+                                   uint64_t seed, int threads,
+                                   const std::function<void(int, int)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const int k = lab.labels.size();
+  const learn::LabelledFrames& all = lab.frames;
+  std::vector<learn::Fold> folds;
+  if (protocol == "lopo") {
+    const std::set<std::string> persons(all.person.begin(), all.person.end());
+    HSM_CHECK(persons.size() >= 2, DataError,
+              "leave-one-person-out needs labelled frames of at "
+              "least 2 persons (found ",
+              persons.size(), ")");
+    folds = learn::LeaveOneGroupOut(all.person);
+  } else if (protocol == "lfo") {
+    folds = learn::LeaveFramesOut(static_cast<int>(all.rows.size()), options.lfo_test_fraction,
+                                  options.lfo_repeats, seed, all.y);
+  } else {
+    throw UsageError("unknown protocol '" + protocol + "' (expected lopo or lfo)");
+  }
+  std::vector<bool> present(k, false);
+  for (int c : all.y) present[c] = true;
+
+  ProtocolResult r;
+  r.protocol = protocol;
+  const bool posture = options.models == "posture";
+  std::vector<SkeletonSystem> systems = {SkeletonSystem::kJoint};
+  if (posture) systems.insert(systems.begin(), SkeletonSystem::kPosture);
+  for (SkeletonSystem s : systems) {
+    SystemResult sr;
+    sr.name = s == SkeletonSystem::kPosture ? "posture" : "joint";
+    sr.pooled = sr.sitting = sr.standing = ConfusionMatrix(k);
+    r.systems.push_back(std::move(sr));
+  }
+  std::vector<double> p(k);
+  for (size_t f = 0; f < folds.size(); ++f) {
+    const learn::Fold& fold = folds[f];
+    const learn::LabelledFrames train = all.Subset(fold.train).Strided(t, options.frame_stride);
+    Json fj = {{"name", fold.name},
+               {"train_frames", train.rows.size()},
+               {"test_frames", fold.test.size()}};
+    std::vector<bool> in_train(k, false);
+    for (int c : train.y) in_train[c] = true;
+    Json missing = Json::array();
+    for (int c = 0; c < k; ++c)
+      if (present[c] && !in_train[c]) missing.push_back(lab.labels.name(c));
+    fj["classes_without_training_frames"] = missing;
+    const SkeletonClassifier model =
+        SkeletonClassifier::Train(t, train, lab.labels, options, r_split_mm, seed, threads);
+    fj["models"] = model.Summary();
+    Json acc = Json::object();
+    for (size_t si = 0; si < systems.size(); ++si) {
+      SystemResult& sr = r.systems[si];
+      ConfusionMatrix cm(k), sit(k), stand(k);
+      for (int i : fold.test) {
+        const auto& features = t.rows[all.rows[i]].features;
+        model.Probabilities(features, p, systems[si]);
+        const int pred = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+        const int truth = all.y[i];
+        cm.Add(truth, pred);
+        (features.posture == Posture::kSitting ? sit : stand).Add(truth, pred);
+        auto it = sr.per_person.find(all.person[i]);
+        if (it == sr.per_person.end())
+          it = sr.per_person.emplace(all.person[i], ConfusionMatrix(k)).first;
+        it->second.Add(truth, pred);
+      }
+      sr.pooled += cm;
+      sr.sitting += sit;
+      sr.standing += stand;
+      sr.fold_accuracy.push_back(cm.accuracy());
+      sr.fold_macro_f1.push_back(cm.macro_f1());
+      if (sit.total() > 0) sr.sitting_accuracy.push_back(sit.accuracy());
+      if (stand.total() > 0) sr.standing_accuracy.push_back(stand.accuracy());
+      acc[sr.name] = {{"accuracy", cm.accuracy()},
+                      {"macro_f1", cm.macro_f1()},
+                      {"sitting_frames", sit.total()},
+                      {"standing_frames", stand.total()}};
+    }
+    fj["results"] = acc;
+    r.folds.push_back(fj);
+    if (progress) progress(static_cast<int>(f + 1), static_cast<int>(folds.size()));
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+Json ProtocolToJson(const ProtocolResult& r, const LabelSet& labels) {
+  Json systems = Json::object();
+  for (const SystemResult& s : r.systems) {
+    Json persons = Json::object();
+    for (const auto& [name, cm] : s.per_person) persons[name] = cm.accuracy();
+    systems[s.name] = {{"accuracy", MeanStdJson(s.fold_accuracy)},
+                       {"macro_f1", MeanStdJson(s.fold_macro_f1)},
+                       {"pooled", s.pooled.ToJson(labels.names())},
+                       {"per_person_accuracy", persons},
+                       {"sitting",
+                        {{"accuracy", MeanStdJson(s.sitting_accuracy)},
+                         {"pooled", s.sitting.ToJson(labels.names())}}},
+                       {"standing",
+                        {{"accuracy", MeanStdJson(s.standing_accuracy)},
+                         {"pooled", s.standing.ToJson(labels.names())}}}};
+  }
+  return Json{
+      {"protocol", r.protocol}, {"folds", r.folds}, {"systems", systems}};
+}
+
+std::string ProtocolMarkdown(const ProtocolResult& r, const LabelSet& labels) {
+  std::string md;
+  const std::string title = r.protocol == "lopo" ? "Leave one person out (user-independent)"
+                                                 : "Leave frames out (user-dependent)";
+  md += "## " + title + "\n\n";
+  md += std::to_string(r.folds.size()) +
+        " folds. Accuracy is the mean ± sample std over folds (number of folds); pooled counts "
+        "every test frame once per fold it is in.\n\n";
+  md += "| system | accuracy | pooled accuracy | macro-F1 (pooled) | sitting | standing |\n";
+  md += "| --- | --- | ---: | ---: | --- | --- |\n";
+  for (const SystemResult& s : r.systems)
+    md += "| " + s.name + " | " + MeanStdText(s.fold_accuracy) + " | " +
+          Fixed(s.pooled.accuracy()) + " | " + Fixed(s.pooled.macro_f1()) + " | " +
+          MeanStdText(s.sitting_accuracy) + " | " + MeanStdText(s.standing_accuracy) + " |\n";
+  md += "\n### Per-class recall (pooled)\n\n| class | support |";
+  for (const SystemResult& s : r.systems) Cell(&md, s.name);
+  md += "\n| --- | ---: |";
+  for (size_t i = 0; i < r.systems.size(); ++i) md += " ---: |";
+  md += "\n";
+  const ConfusionMatrix& ref = r.systems.front().pooled;
+  for (int c = 0; c < labels.size(); ++c) {
+    if (ref.truth_count(c) == 0) continue;
+    md += "| " + labels.name(c) + " | " + std::to_string(ref.truth_count(c)) + " |";
+    for (const SystemResult& s : r.systems) Cell(&md, Fixed(*s.pooled.recall(c)));
+    md += "\n";
+  }
+  md += "\n### Per-person accuracy\n\n| person |";
+  for (const SystemResult& s : r.systems) Cell(&md, s.name);
+  md += "\n| --- |";
+  for (size_t i = 0; i < r.systems.size(); ++i) md += " ---: |";
+  md += "\n";
+  for (const auto& [person, cm] : r.systems.front().per_person) {
+    md += "| " + (person.empty() ? std::string("(none)") : person) + " |";
+    for (const SystemResult& s : r.systems) Cell(&md, Fixed(s.per_person.at(person).accuracy()));
+    md += "\n";
+  }
+  for (const SystemResult& s : r.systems) {
+    md += "\n### Confusion matrix, " + s.name + " (rows truth, columns prediction)\n\n|  |";
+    std::vector<int> shown;
+    for (int c = 0; c < labels.size(); ++c)
+      if (s.pooled.truth_count(c) > 0 || s.pooled.predicted_count(c) > 0) shown.push_back(c);
+    for (int c : shown) Cell(&md, labels.name(c));
+    md += "\n| --- |";
+    for (size_t i = 0; i < shown.size(); ++i) md += " ---: |";
+    md += "\n";
+    for (int a : shown) {
+      md += "| " + labels.name(a) + " |";
+      for (int b : shown) Cell(&md, std::to_string(s.pooled.count(a, b)));
+      md += "\n";
+    }
+  }
+  // Folds whose training lacked a class.
+  std::string missing;
+  for (const Json& f : r.folds)
+    if (!f["classes_without_training_frames"].empty())
+      missing += "- " + f["name"].get<std::string>() + ": " +
+                 f["classes_without_training_frames"].dump() + "\n";
+  if (!missing.empty())
+    md +=
+        "\nFolds whose training frames lack a class (its frames can only be misclassified; the "
+        "calibrated model gives it ~0 probability):\n\n" +
+        missing;
+  md += "\n";
+  return md;
+}
+
+}  // namespace hsm::eval

@@ -1,0 +1,330 @@
+// End-to-end tests of the skeleton pipeline: hsm extract skeleton, hsm train skeleton and hsm
+// classify, on small generated KARD-layout files, the CAD-60 example and (when present) the real
+// Florence data; and every bad input the issue names.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "e2e/e2e_util.h"
+
+namespace hsm::e2e {
+namespace {
+
+struct Joint3 {
+  double x, y, z;
+};
+
+// One KARD-layout frame (15 lines "x y z", KARD's joint order with its mirrored sides) of a
+// person standing 2.5 m from the sensor, `hand` being the anatomical left hand, torso at x0.
+std::string KardFrame(Joint3 hand, double x0, double noise) {
+  // Anatomical joints: left = smaller x.
+  const Joint3 head{x0, 600, 2500}, neck{x0, 450, 2500}, torso{x0, 150, 2500};
+  const Joint3 ls{x0 - 180, 450, 2500}, le{x0 - 200, 150, 2500};
+  const Joint3 rs{x0 + 180, 450, 2500}, re{x0 + 200, 150, 2500}, rh{x0 + 200, -150, 2480};
+  const Joint3 lhip{x0 - 100, -50, 2500}, lk{x0 - 100, -500, 2500}, lf{x0 - 100, -940, 2500};
+  const Joint3 rhip{x0 + 100, -50, 2500}, rk{x0 + 100, -500, 2500}, rf{x0 + 100, -940, 2500};
+  const Joint3 lh{x0 + hand.x, hand.y, hand.z};
+  // KARD order: head, neck, "right" shoulder/elbow/hand (= anatomical left), "left" ones
+  // (= anatomical right), torso, "right" hip/knee/foot (= left), "left" hip/knee/foot.
+  const Joint3 order[15] = {head, neck, ls, le, lh, rs, re, rh, torso, lhip, lk, lf, rhip, rk, rf};
+  std::string s;
+  char line[96];
+  for (const Joint3& j : order) {
+    std::snprintf(line, sizeof line, "%.5f %.5f %.5f\n", j.x + noise, j.y - noise, j.z + noise);
+    s += line;
+  }
+  return s;
+}
+
+class Skeleton : public HsmTest {
+ protected:
+  // A KARD-layout folder: persons s01..s<persons>, activities 15 phone call (hand at the ear),
+  // 16 drink (hand in front of the mouth), 14 walk (hands down, moving), two repetitions each.
+  // drink_persons limits drink to the first persons.
+  void WriteKard(const std::string& dir, int persons, int drink_persons = 99) const {
+    std::filesystem::create_directories(P(dir));
+    for (int p = 1; p <= persons; ++p) {
+      for (int a : {14, 15, 16}) {
+        if (a == 16 && p > drink_persons) continue;
+        for (int e = 1; e <= 2; ++e) {
+          std::string text;
+          for (int f = 0; f < 40; ++f) {
+            const double noise = 3.0 * std::sin(0.7 * f + p + e) + p;
+            Joint3 hand{-200, -150, 2480};  // down
+            double x0 = 0;
+            if (a == 15) hand = {-150, 620, 2480};  // at the ear
+            if (a == 16) hand = {-40, 520, 2300};   // at the mouth, in front
+            if (a == 14) x0 = 400.0 * f / 30.0;     // walking sideways
+            text += KardFrame(hand, x0, noise);
+          }
+          char name[64];
+          std::snprintf(name, sizeof name, "/a%02d_s%02d_e%02d_realworld.txt", a, p, e);
+          WriteFile(P(dir) + name, text);
+        }
+      }
+    }
+  }
+  std::string KardMapping() const { return SourceDir() + "/datasets/kard/office-contexts.yaml"; }
+  // A config with a small grid, so training is fast.
+  std::string FastConfig() const {
+    WriteFile(P("fast.yaml"),
+              "skeleton_train:\n  grid: {c: [1, 10], gamma: [0.1, 1]}\n  inner_folds: 2\n"
+              "  calibration_folds: 3\n  frame_stride: 2\n  lfo_repeats: 3\n");
+    return P("fast.yaml");
+  }
+};
+
+TEST_F(Skeleton, ExtractTrainClassifyReplay) {
+  WriteKard("kard", 3);
+  RunResult r = Hsm({"extract", "skeleton", P("kard"), "--format", "kard", "--out", P("x")});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_NE(r.err.find("18 sequences, 720 frames"), std::string::npos) << r;
+  const auto lines = ReadLines(P("x/features.csv"));
+  ASSERT_EQ(lines.size(), 721u);
+  EXPECT_EQ(lines[0].rfind("sequence,person,activity,frame,time_s,valid,posture", 0), 0u);
+  EXPECT_EQ(lines[1].rfind("a14_s01_e01_realworld,s01,walk,0,0,1,standing,", 0), 0u) << lines[1];
+  const Json seqs = ReadJson(P("x/sequences.json"));
+  EXPECT_EQ(seqs["format"], "hsm.skeleton-sequences");
+  EXPECT_EQ(seqs["frames"], 720);
+  EXPECT_TRUE(Exists(P("x/effective-config.json")));
+
+  r = Hsm({"train", "skeleton", P("x/features.csv"), "--mapping", KardMapping(), "--protocol",
+           "all", "--config", FastConfig(), "--out", P("m"), "--title", "synthetic"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json report = ReadJson(P("m/report.json"));
+  EXPECT_EQ(report["format"], "hsm.skeleton-report");
+  const Json& lopo = report["protocols"]["lopo"];
+  ASSERT_EQ(lopo["folds"].size(), 3u);
+  EXPECT_EQ(lopo["folds"][0]["name"], "s01");
+  // Three clearly different poses: every unseen person is recognised.
+  EXPECT_GE(lopo["systems"]["posture"]["accuracy"]["mean"].get<double>(), 0.95) << lopo.dump();
+  EXPECT_GE(lopo["systems"]["joint"]["accuracy"]["mean"].get<double>(), 0.95);
+  EXPECT_EQ(lopo["systems"]["joint"]["pooled"]["total"], 720);
+  EXPECT_EQ(report["protocols"]["lfo"]["folds"].size(), 3u);
+  for (const char* f : {"model.json", "report.md", "timing.json", "confusion-lopo-posture.png",
+                        "confusion-lopo-joint.png", "confusion-lfo-joint.png"})
+    EXPECT_TRUE(Exists(P(std::string("m/") + f))) << f;
+  EXPECT_EQ(ReadFile(P("m/confusion-lopo-joint.png")).substr(0, 8), kPngSignature);
+  const std::string md = ReadFile(P("m/report.md"));
+  EXPECT_NE(md.find("Leave one person out"), std::string::npos);
+  EXPECT_NE(md.find("| s03 |"), std::string::npos);
+
+  // Same seed: the same model and report, byte for byte.
+  r = Hsm({"train", "skeleton", P("x/features.csv"), "--mapping", KardMapping(), "--protocol",
+           "all", "--config", FastConfig(), "--out", P("m2"), "--title", "synthetic", "--threads",
+           "2", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_EQ(ReadFile(P("m/model.json")), ReadFile(P("m2/model.json")));
+  Json a = ReadJson(P("m/report.json")), b = ReadJson(P("m2/report.json"));
+  a.erase("hsm_version");
+  b.erase("hsm_version");
+  EXPECT_EQ(a.dump(), b.dump());
+
+  // classify -> observation log -> map-replay.
+  r = Hsm({"classify", P("x/features.csv"), "--model", P("m/model.json"), "--place", "desk_0",
+           "--mapping", KardMapping(), "--back-to-back", "--start", "3600", "--out", P("c")});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_NE(r.err.find("720 frames classified"), std::string::npos) << r;
+  const auto frames = ReadLines(P("c/frames.jsonl"));
+  ASSERT_EQ(frames.size(), 721u);  // header + one record per frame
+  const Json first = Json::parse(frames[1]);
+  EXPECT_EQ(first["t"], 3600.0);
+  EXPECT_EQ(first["place"], "desk_0");
+  EXPECT_EQ(first["evidence"][0]["source"], "skeleton");
+  EXPECT_EQ(first["evidence"][0]["dist"].size(), 6u);
+  EXPECT_EQ(first["truth"], "neutral");
+  const auto ev = ReadLines(P("c/evidence.jsonl"));
+  // 40 frames at 30 Hz = 1.3 s per sequence: records at 0 s and 1 s of each of 18.
+  EXPECT_EQ(ev.size(), 1u + 36u);
+  int right = 0;
+  for (size_t i = 1; i < ev.size(); ++i) {
+    const Json rec = Json::parse(ev[i]);
+    const auto d = rec["evidence"][0]["dist"].get<std::vector<double>>();
+    const char* names[] = {"concentrating", "tired", "relaxed", "napping", "social", "neutral"};
+    right += names[std::max_element(d.begin(), d.end()) - d.begin()] == rec["truth"];
+  }
+  EXPECT_GE(right, 34);
+  WriteFile(P("places.yaml"), "places:\n  - {name: desk_0, pose: [3.0, 11.6, 1.5708]}\n");
+  r = Hsm({"map-replay", "--log", P("c/evidence.jsonl"), "--places", P("places.yaml"), "--out",
+           P("r"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json maps = ReadJson(P("r/maps.json"));
+  EXPECT_EQ(maps["replay"]["records"], 36);
+  EXPECT_EQ(maps["replay"]["scored"], 36);
+}
+
+TEST_F(Skeleton, ActivitiesAsLabelsAndFixedParameters) {
+  WriteKard("kard", 2);
+  ASSERT_EQ(Hsm({"extract", "skeleton", P("kard"), "--format", "kard", "--out", P("x"), "--quiet"})
+                .exit_code,
+            0);
+  const RunResult r = Hsm({"train", "skeleton", P("x/features.csv"), "--activities", "--protocol",
+                           "lopo", "--c", "10", "--gamma", "0.5", "--models", "joint", "--out",
+                           P("m"), "--quiet", "--export-libsvm", P("d.txt")});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json report = ReadJson(P("m/report.json"));
+  EXPECT_EQ(report["labels"], Json({"drink", "phone_call", "walk"}));
+  EXPECT_FALSE(report["protocols"]["lopo"]["systems"].contains("posture"));
+  EXPECT_EQ(report["model"]["joint"]["selection"]["protocol"], "fixed");
+  // Every frame of 2 persons x 3 activities x 2 repetitions x 40, stride 3 (the default).
+  const auto libsvm = ReadLines(P("d.txt"));
+  EXPECT_EQ(libsvm.size(), 12u * 14u);
+  EXPECT_EQ(libsvm[0].rfind("0 1:", 0), 0u) << libsvm[0];
+}
+
+TEST_F(Skeleton, LopoFoldWithAClassMissingFromTraining) {
+  // Only s01 drinks: in the fold that holds s01 out, "relaxed" has no training frame.
+  WriteKard("kard", 3, /*drink_persons=*/1);
+  ASSERT_EQ(Hsm({"extract", "skeleton", P("kard"), "--format", "kard", "--out", P("x"), "--quiet"})
+                .exit_code,
+            0);
+  const RunResult r = Hsm({"train", "skeleton", P("x/features.csv"), "--mapping", KardMapping(),
+                           "--config", FastConfig(), "--out", P("m"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json lopo = ReadJson(P("m/report.json"))["protocols"]["lopo"];
+  EXPECT_EQ(lopo["folds"][0]["name"], "s01");
+  EXPECT_EQ(lopo["folds"][0]["classes_without_training_frames"], Json({"relaxed"}));
+  EXPECT_EQ(lopo["folds"][1]["classes_without_training_frames"], Json::array());
+  // Its frames cannot be recognised: recall 0, not a crash or a made-up value.
+  const Json& relaxed = lopo["systems"]["joint"]["pooled"]["per_class"][2];
+  EXPECT_EQ(relaxed["support"], 80);
+  EXPECT_EQ(relaxed["recall"], 0.0);
+  EXPECT_NE(ReadFile(P("m/report.md")).find("lack a class"), std::string::npos);
+}
+
+TEST_F(Skeleton, Cad60ExampleWithLabels) {
+  const std::string example = DataDir() + "/skeletons/cad60-format-example.txt";
+  if (!Exists(example)) GTEST_SKIP() << "real data absent: " << example << " (set HSM_DATA)";
+  std::filesystem::create_directories(P("cad"));
+  std::filesystem::copy_file(example, P("cad/0512164529.txt"));
+  WriteFile(P("labels.csv"), "file,person,activity\n0512164529.txt,person1,still\n");
+  RunResult r = Hsm({"extract", "skeleton", P("cad"), "--format", "cad60", "--labels",
+                     P("labels.csv"), "--out", P("x")});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const auto lines = ReadLines(P("x/features.csv"));
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[1].rfind("0512164529,person1,still,1,0,1,standing,", 0), 0u) << lines[1];
+  // Frame 3's right hand has confidence 0: kept, marked invalid.
+  EXPECT_EQ(lines[3].rfind("0512164529,person1,still,3,0.0666666667,0,", 0), 0u) << lines[3];
+  EXPECT_EQ(ReadJson(P("x/sequences.json"))["invalid_frames"], 1);
+  // Without the labels CSV: a usage/config error that says what is missing.
+  r = Hsm({"extract", "skeleton", P("cad"), "--format", "cad60", "--out", P("y")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("labels"), std::string::npos) << r;
+}
+
+TEST_F(Skeleton, BadInputs) {
+  std::filesystem::create_directories(P("k"));
+  // Empty file.
+  WriteFile(P("k/a14_s01_e01_realworld.txt"), "");
+  RunResult r = Hsm({"extract", "skeleton", P("k"), "--format", "kard", "--out", P("x")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("a14_s01_e01_realworld.txt"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("no frames"), std::string::npos) << r;
+  // A missing joint: 29 lines = one frame and an incomplete one.
+  std::string two = KardFrame({-200, -150, 2480}, 0, 0) + KardFrame({-200, -150, 2480}, 0, 1);
+  two.erase(two.rfind('\n', two.size() - 2) + 1);
+  WriteFile(P("k/a14_s01_e01_realworld.txt"), two);
+  r = Hsm({"extract", "skeleton", P("k"), "--format", "kard", "--out", P("x")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("a14_s01_e01_realworld.txt"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("frame 1"), std::string::npos) << r;
+  // NaN coordinates: the frame is dropped and counted, the rest extracted.
+  std::string nan = KardFrame({-200, -150, 2480}, 0, 0);
+  nan.replace(0, nan.find(' '), "nan");
+  WriteFile(P("k/a14_s01_e01_realworld.txt"),
+            KardFrame({-200, -150, 2480}, 0, 0) + nan + KardFrame({-200, -150, 2480}, 0, 2));
+  r = Hsm({"extract", "skeleton", P("k"), "--format", "kard", "--out", P("x")});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_NE(r.err.find("warning"), std::string::npos) << r;
+  EXPECT_EQ(ReadJson(P("x/sequences.json"))["frames_dropped"], 1);
+  EXPECT_EQ(ReadLines(P("x/features.csv")).size(), 3u);
+  // Infinite coordinates in every frame: nothing left.
+  WriteFile(P("k/a14_s01_e01_realworld.txt"), std::string(nan).replace(0, 3, "inf"));
+  r = Hsm({"extract", "skeleton", P("k"), "--format", "kard", "--out", P("x2")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  // A labels CSV naming a file that is not there.
+  WriteFile(P("k/a14_s01_e01_realworld.txt"), KardFrame({-200, -150, 2480}, 0, 0));
+  WriteFile(P("labels.csv"), "file,person,activity\nnot_there.txt,p1,walk\n");
+  r = Hsm({"extract", "skeleton", P("k"), "--format", "cad60", "--labels", P("labels.csv"), "--out",
+           P("x3")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("labels.csv:2"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("not_there.txt"), std::string::npos) << r;
+  // An unknown format.
+  r = Hsm({"extract", "skeleton", P("k"), "--format", "bvh", "--out", P("x4")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("bvh"), std::string::npos) << r;
+}
+
+TEST_F(Skeleton, BadTrainingInputs) {
+  WriteKard("kard", 2);
+  ASSERT_EQ(Hsm({"extract", "skeleton", P("kard"), "--format", "kard", "--out", P("x"), "--quiet"})
+                .exit_code,
+            0);
+  // Neither --mapping nor --activities.
+  RunResult r = Hsm({"train", "skeleton", P("x/features.csv"), "--out", P("m")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("--activities"), std::string::npos) << r;
+  // A mapping naming an unknown context.
+  WriteFile(P("map.yaml"),
+            "format: hsm.label-mapping\nversion: 1\nlabels: [concentrating, tired, relaxed, "
+            "napping, social, neutral]\nmap:\n  walk: strolling\n  phone_call: social\n  drink: "
+            "relaxed\n");
+  r = Hsm({"train", "skeleton", P("x/features.csv"), "--mapping", P("map.yaml"), "--out", P("m")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("map.yaml"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("strolling"), std::string::npos) << r;
+  // A mapping that forgets an activity of the data.
+  WriteFile(P("map2.yaml"),
+            "format: hsm.label-mapping\nversion: 1\nlabels: [social, neutral]\nmap:\n  walk: "
+            "neutral\n  phone_call: social\n");
+  r = Hsm({"train", "skeleton", P("x/features.csv"), "--mapping", P("map2.yaml"), "--out", P("m")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("'drink' is not mapped"), std::string::npos) << r;
+  // One person only: no leave-one-person-out.
+  WriteKard("one", 1);
+  ASSERT_EQ(Hsm({"extract", "skeleton", P("one"), "--format", "kard", "--out", P("y"), "--quiet"})
+                .exit_code,
+            0);
+  r = Hsm({"train", "skeleton", P("y/features.csv"), "--mapping", KardMapping(), "--out", P("m")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("at least 2 persons"), std::string::npos) << r;
+  // A feature table that is not one.
+  WriteFile(P("bad.csv"), "a,b,c\n1,2,3\n");
+  r = Hsm({"train", "skeleton", P("bad.csv"), "--activities", "--out", P("m")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("bad.csv:1"), std::string::npos) << r;
+  // classify: a mapping whose labels differ from the model's.
+  r = Hsm({"train", "skeleton", P("x/features.csv"), "--activities", "--protocol", "none", "--c",
+           "1", "--gamma", "1", "--out", P("act"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  r = Hsm({"classify", P("x/features.csv"), "--model", P("act/model.json"), "--place", "desk",
+           "--mapping", KardMapping(), "--out", P("c")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("labels differ"), std::string::npos) << r;
+}
+
+TEST_F(Skeleton, RealFlorenceLopo) {
+  const std::string data = DataDir() + "/skeletons/florence";
+  if (!Exists(data)) GTEST_SKIP() << "real data absent: " << data << " (set HSM_DATA)";
+  RunResult r =
+      Hsm({"extract", "skeleton", data, "--format", "florence", "--out", P("x"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_EQ(ReadLines(P("x/features.csv")).size(), 3803u);
+  r = Hsm({"train", "skeleton", P("x/features.csv"), "--mapping",
+           SourceDir() + "/datasets/florence/office-contexts.yaml", "--threads", "2", "--out",
+           P("m"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json lopo = ReadJson(P("m/report.json"))["protocols"]["lopo"];
+  ASSERT_EQ(lopo["folds"].size(), 10u);
+  // Three contexts (social, relaxed, concentrating); chance is below 0.5. Measured 0.78-0.80.
+  EXPECT_GE(lopo["systems"]["joint"]["accuracy"]["mean"].get<double>(), 0.7);
+  EXPECT_GE(lopo["systems"]["posture"]["accuracy"]["mean"].get<double>(), 0.7);
+}
+
+}  // namespace
+}  // namespace hsm::e2e
