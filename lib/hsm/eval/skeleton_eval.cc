@@ -203,8 +203,7 @@ Json ProtocolToJson(const ProtocolResult& r, const LabelSet& labels) {
                         {{"accuracy", MeanStdJson(s.standing_accuracy)},
                          {"pooled", s.standing.ToJson(labels.names())}}}};
   }
-  return Json{
-      {"protocol", r.protocol}, {"folds", r.folds}, {"systems", systems}};
+  return Json{{"protocol", r.protocol}, {"folds", r.folds}, {"systems", systems}};
 }
 
 std::string ProtocolMarkdown(const ProtocolResult& r, const LabelSet& labels) {

@@ -50,8 +50,9 @@ ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t,
                                    uint64_t seed, int threads,
                                    const std::function<void(int, int)>& progress = {});
 
-// JSON of one protocol (no timings, so the same seed gives the same text): per system accuracy mean/std/n over folds, pooled confusion, per-class
-// recall, macro-F1, per person, per posture; and the folds.
+// JSON of one protocol (no timings, so the same seed gives the same text): per system accuracy
+// mean/std/n over folds, pooled confusion, per-class recall, macro-F1, per person, per posture; and
+// the folds.
 Json ProtocolToJson(const ProtocolResult& r, const LabelSet& labels);
 // Markdown section of one protocol (tables of the above).
 std::string ProtocolMarkdown(const ProtocolResult& r, const LabelSet& labels);
