@@ -22,8 +22,11 @@ skeleton_train:
   # posture: separate sitting and standing models (thesis §4.1.2.4) plus a joint model that
   # serves a posture without enough training frames; joint: one model only.
   models: posture
-  # Train on every n-th frame of each sequence (consecutive frames at 30 Hz are near copies).
-  frame_stride: 3
+  # Train on every n-th frame of each sequence (consecutive frames at 30 Hz are near copies);
+  # 0 = auto: the smallest stride that leaves at most auto_max_train_frames (RBF-SVM training
+  # time grows with the square of the frames; on KARD stride 5 and 10 give the same accuracy).
+  frame_stride: 0
+  auto_max_train_frames: 4000
   # (C, gamma) grid searched by person-grouped inner cross-validation on standardised features.
   grid:
     c: [1, 10, 100]

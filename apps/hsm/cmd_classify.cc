@@ -99,9 +99,7 @@ void RunClassify(const ClassifyFlags& f) {
       // This sequence starts 1 s after the previous one ended.
       offset -= table.rows[r].time_s;
     }
-    std::vector<double> times;
-    std::vector<Distribution> dists;
-    size_t lo = 0;
+    TrailingMean smooth(k, o.window_s);
     double last_emit = -1e300;
     for (size_t i = r; i < end; ++i) {
       const perception::FeatureRow& row = table.rows[i];
@@ -123,14 +121,8 @@ void RunClassify(const ClassifyFlags& f) {
       obs.evidence = {io::EvidenceTerm{o.source, Distribution(p.begin(), p.end()), {}}};
       frames.push_back({t, seq, obs});
       // Smoothing: mean of the distributions of the trailing window.
-      times.push_back(row.time_s);
-      dists.emplace_back(p.begin(), p.end());
-      while (row.time_s - times[lo] > o.window_s) ++lo;
+      const Distribution& mean = smooth.Add(row.time_s, p);
       if (row.time_s - last_emit >= o.every_s || o.every_s == 0) {
-        Distribution mean(k, 0.0);
-        for (size_t j = lo; j < dists.size(); ++j)
-          for (int c = 0; c < k; ++c) mean[c] += dists[j][c];
-        for (double& v : mean) v /= static_cast<double>(dists.size() - lo);
         obs.evidence[0].dist = mean;
         evidence.push_back({t, seq, obs});
         last_emit = row.time_s;

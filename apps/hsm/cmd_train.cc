@@ -92,17 +92,21 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
   md += "Features `" + f.features + "`, classes from " +
         (f.mapping.empty() ? std::string("the activity labels") : "`" + f.mapping + "`") +
         ", feature set " + std::string(perception::FeatureSetName(o.feature_set)) + ", models " +
-        o.models + ", frame stride " + std::to_string(o.frame_stride) + ", seed " +
-        std::to_string(f.common.seed) + ".\n\n";
+        o.models + ", frame stride " +
+        (o.frame_stride > 0
+             ? std::to_string(o.frame_stride)
+             : "auto (at most " + std::to_string(o.auto_max_train_frames) + " training frames)") +
+        ", seed " + std::to_string(f.common.seed) + ".\n\n";
   md += "Frames: " + lab.counts.dump() + "\n\n";
   Json protocols_json = Json::object();
   for (const std::string& p : protocols) {
     Progress progress(p, 0);
-    const eval::ProtocolResult r = eval::RunSkeletonProtocol(
-        table, lab, p, o, r_split, f.common.seed, f.common.threads, [&](int done, int total) {
-          progress.Update(done);
-          (void)total;
-        });
+    const eval::ProtocolResult r =
+        eval::RunSkeletonProtocol(table, lab, p, o, r_split, f.common.seed, f.common.threads,
+                                  sc.classify.window_s, [&](int done, int total) {
+                                    progress.Update(done);
+                                    (void)total;
+                                  });
     progress.Finish();
     protocols_json[p] = eval::ProtocolToJson(r, lab.labels);
     md += eval::ProtocolMarkdown(r, lab.labels);
@@ -110,8 +114,12 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
     for (const eval::SystemResult& s : r.systems) {
       const learn::MeanAndStd m = learn::MeanStd(s.fold_accuracy);
       char line[256];
-      std::snprintf(line, sizeof line, "%s %s: accuracy %.3f ± %.3f over %d folds, macro-F1 %.3f",
-                    p.c_str(), s.name.c_str(), m.mean, m.std, m.n, s.pooled.macro_f1());
+      const learn::MeanAndStd sm = learn::MeanStd(s.fold_smoothed_accuracy);
+      std::snprintf(line, sizeof line,
+                    "%s %s: accuracy %.3f ± %.3f over %d folds, macro-F1 %.3f; smoothed %.3f ± "
+                    "%.3f",
+                    p.c_str(), s.name.c_str(), m.mean, m.std, m.n, s.pooled.macro_f1(), sm.mean,
+                    sm.std);
       LogInfo(line);
       const std::string png = JoinPath(f.common.out, "confusion-" + p + "-" + s.name + ".png");
       std::snprintf(line, sizeof line, "%s %s, %s: accuracy %.3f ± %.3f", title.c_str(),
@@ -124,7 +132,8 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
 
   // The final model, on every labelled frame.
   const auto t_train = std::chrono::steady_clock::now();
-  const learn::LabelledFrames train = lab.frames.Strided(table, o.frame_stride);
+  const learn::LabelledFrames train =
+      lab.frames.Strided(table, o.StrideFor(lab.frames.rows.size()));
   LogInfo(internal::Concat("training the final model on ", train.rows.size(), " frames"));
   const learn::SkeletonClassifier model = learn::SkeletonClassifier::Train(
       table, train, lab.labels, o, r_split, f.common.seed, f.common.threads);

@@ -237,3 +237,33 @@ TEST(Rng, SampleIndexNeverDrawsAZeroWeight) {
 
 }  // namespace
 }  // namespace hsm
+
+namespace hsm {
+namespace {
+
+TEST(TrailingMean, MeanOverTheWindowAndReset) {
+  TrailingMean m(2, 1.0);
+  EXPECT_EQ(m.Add(0.0, std::vector<double>{1, 0}), (Distribution{1, 0}));
+  EXPECT_EQ(m.Add(0.5, std::vector<double>{0, 1}), (Distribution{0.5, 0.5}));
+  EXPECT_EQ(m.Add(1.0, std::vector<double>{0, 1}), (Distribution{1.0 / 3, 2.0 / 3}));
+  // t = 1.6: the frame at 0 left the window [0.6, 1.6]; so did 0.5.
+  EXPECT_EQ(m.Add(1.6, std::vector<double>{1, 0}), (Distribution{0.5, 0.5}));
+  m.Reset();
+  EXPECT_EQ(m.Add(0.0, std::vector<double>{0.25, 0.75}), (Distribution{0.25, 0.75}));
+  TrailingMean none(2, 0.0);
+  none.Add(0.0, std::vector<double>{1, 0});
+  EXPECT_EQ(none.Add(0.1, std::vector<double>{0, 1}), (Distribution{0, 1}));
+  EXPECT_THROW(none.Add(0.05, std::vector<double>{0, 1}), DataError);
+  EXPECT_THROW(none.Add(0.2, std::vector<double>{1}), DataError);
+  // Long tracks: the buffer is trimmed and the mean stays right.
+  TrailingMean longm(2, 0.5);
+  Distribution last;
+  for (int i = 0; i < 10000; ++i)
+    last =
+        longm.Add(i * 0.125, std::vector<double>{i % 2 == 0 ? 1.0 : 0.0, i % 2 == 0 ? 0.0 : 1.0});
+  // The window [1249.375, 1249.875] holds frames 9995..9999, two of them even.
+  EXPECT_NEAR(last[0], 0.4, 1e-12);
+}
+
+}  // namespace
+}  // namespace hsm

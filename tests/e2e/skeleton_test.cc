@@ -169,9 +169,9 @@ TEST_F(Skeleton, ActivitiesAsLabelsAndFixedParameters) {
   EXPECT_EQ(report["labels"], Json({"drink", "phone_call", "walk"}));
   EXPECT_FALSE(report["protocols"]["lopo"]["systems"].contains("posture"));
   EXPECT_EQ(report["model"]["joint"]["selection"]["protocol"], "fixed");
-  // Every frame of 2 persons x 3 activities x 2 repetitions x 40, stride 3 (the default).
+  // Every frame of 2 persons x 3 activities x 2 repetitions x 40 (auto stride: 1).
   const auto libsvm = ReadLines(P("d.txt"));
-  EXPECT_EQ(libsvm.size(), 12u * 14u);
+  EXPECT_EQ(libsvm.size(), 12u * 40u);
   EXPECT_EQ(libsvm[0].rfind("0 1:", 0), 0u) << libsvm[0];
 }
 

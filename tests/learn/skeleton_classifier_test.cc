@@ -137,6 +137,12 @@ TEST(SkeletonClassifier, StridedKeepsEveryNthFrameOfEachSequence) {
   EXPECT_EQ(s.person.front(), "s01");
   EXPECT_EQ(s.person.back(), "s02");
   EXPECT_EQ(all.Strided(t, 1).rows.size(), 20u);
+  SkeletonTrainOptions o;
+  EXPECT_EQ(o.StrideFor(3999), 1);  // auto: at most 4,000 training frames
+  EXPECT_EQ(o.StrideFor(4001), 2);
+  EXPECT_EQ(o.StrideFor(36240), 10);
+  o.frame_stride = 3;
+  EXPECT_EQ(o.StrideFor(36240), 3);
 }
 
 TEST(SkeletonClassifier, BadTrainingDataAndOptions) {

@@ -298,6 +298,37 @@ TEST(SkeletonFeatures, QuantisedOneHotBins) {
   EXPECT_EQ(FeatureNames(FeatureSet::kThesis)[8], "speed_mm_s");
 }
 
+TEST(SkeletonFeatures, CartesianHandsAreBodyFrameCoordinates) {
+  // Left hand 300 mm to the person's left and 100 mm up, right hand 400 mm in front.
+  Skeleton s = Upright();
+  const Vector3d mid(0, 1450, 0);
+  s[Joint::kLeftHand] = mid + Vector3d(-300, 100, 0);
+  s[Joint::kRightHand] = mid + Vector3d(0, 0, -400);
+  const SkeletonFeatures f = FrameFeatures(s, kUp, {});
+  std::vector<double> v(FeatureDim(FeatureSet::kCartesian));
+  ASSERT_EQ(v.size(), 9u);
+  FeatureVector(f, FeatureSet::kCartesian, 400, v);
+  EXPECT_NEAR(v[0], 300, 1e-9);  // left
+  EXPECT_NEAR(v[1], 0, 1e-9);    // forward
+  EXPECT_NEAR(v[2], 100, 1e-9);  // up
+  EXPECT_NEAR(v[3], 0, 1e-9);
+  EXPECT_NEAR(v[4], 400, 1e-9);
+  EXPECT_NEAR(v[5], 0, 1e-9);
+  // No jump where θp wraps: hands just behind and just in front of the left side.
+  SkeletonFeatures a = f, b = f;
+  a.left_polar_deg = 359.5;
+  b.left_polar_deg = 0.5;
+  std::vector<double> va(9), vb(9);
+  FeatureVector(a, FeatureSet::kCartesian, 400, va);
+  FeatureVector(b, FeatureSet::kCartesian, 400, vb);
+  EXPECT_NEAR(va[0], vb[0], 1e-9);
+  EXPECT_NEAR(va[1], -vb[1], 1e-9);
+  EXPECT_LT(std::abs(va[1] - vb[1]), 6);  // mm, where θp itself jumps by 359°
+  EXPECT_EQ(FeatureNames(FeatureSet::kCartesian)[2], "left_z_mm");
+  EXPECT_EQ(ParseFeatureSet("cartesian"), FeatureSet::kCartesian);
+  EXPECT_EQ(FeatureSetName(FeatureSet::kCartesian), "cartesian");
+}
+
 TEST(SkeletonFeatures, OptionsFromConfigAreStrict) {
   SkeletonFeatureOptions o = ReadSkeletonFeatureOptions(
       Config::Parse("up: legs\nsitting_head_height_mm: 1300\nspeed_window_s: 1\n", "t.yaml"));
@@ -311,7 +342,7 @@ TEST(SkeletonFeatures, OptionsFromConfigAreStrict) {
       [] { ReadSkeletonFeatureOptions(Config::Parse("speed_window_s: 0\n", "t.yaml")); },
       {"speed_window_s", "> 0"}));
   EXPECT_TRUE(hsm::testing::ThrowsWith<UsageError>([] { ParseFeatureSet("hog"); },
-                                                   {"hog", "thesis or quantised"}));
+                                                   {"hog", "thesis, quantised or cartesian"}));
 }
 
 }  // namespace

@@ -119,4 +119,34 @@ double HashUniform01(uint64_t seed, uint64_t i) {
 
 int Rng::SampleIndex(std::span<const double> p) { return hsm::SampleIndex(p, Uniform01()); }
 
+void TrailingMean::Reset() {
+  times_.clear();
+  values_.clear();
+  first_ = 0;
+  std::fill(sum_.begin(), sum_.end(), 0.0);
+}
+
+const Distribution& TrailingMean::Add(double t, std::span<const double> p) {
+  HSM_CHECK(static_cast<int>(p.size()) == k_, DataError, "TrailingMean: ", p.size(),
+            " values, expected ", k_);
+  HSM_CHECK(times_.empty() || t >= times_.back(), DataError, "TrailingMean: time ", t, " before ",
+            times_.back());
+  times_.push_back(t);
+  values_.insert(values_.end(), p.begin(), p.end());
+  while (t - times_[first_] > window_s_) ++first_;
+  // The mean is summed afresh over the window (no running sum: no drift over long tracks).
+  std::fill(sum_.begin(), sum_.end(), 0.0);
+  for (size_t j = first_; j < times_.size(); ++j)
+    for (int c = 0; c < k_; ++c) sum_[c] += values_[j * k_ + c];
+  const double n = static_cast<double>(times_.size() - first_);
+  for (int c = 0; c < k_; ++c) mean_[c] = sum_[c] / n;
+  // Drop what left the window once it is half the buffer.
+  if (first_ > 1024 && first_ * 2 > times_.size()) {
+    times_.erase(times_.begin(), times_.begin() + first_);
+    values_.erase(values_.begin(), values_.begin() + first_ * k_);
+    first_ = 0;
+  }
+  return mean_;
+}
+
 }  // namespace hsm

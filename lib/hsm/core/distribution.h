@@ -53,6 +53,24 @@ int SampleIndex(std::span<const double> p, double u);
 // deterministic stream, so a resumed run draws what the uninterrupted one drew.
 double HashUniform01(uint64_t seed, uint64_t i);
 
+// The mean of the distributions added over a trailing time window: Add(t, p) returns the mean
+// of every p added at times in [t - window_s, t] since the last Reset() (times must not
+// decrease). window_s = 0 gives p itself.
+class TrailingMean {
+ public:
+  TrailingMean(int k, double window_s) : k_(k), window_s_(window_s), sum_(k, 0.0), mean_(k) {}
+  void Reset();
+  const Distribution& Add(double t, std::span<const double> p);
+
+ private:
+  int k_;
+  double window_s_;
+  std::vector<double> times_;
+  std::vector<double> values_;  // k values per time
+  size_t first_ = 0;            // oldest entry still inside the window
+  Distribution sum_, mean_;
+};
+
 // Deterministic random numbers: the same seed gives the same stream on every platform
 // (std::uniform_real_distribution is implementation-defined, so we do not use it).
 class Rng {

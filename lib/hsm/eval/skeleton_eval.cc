@@ -102,7 +102,7 @@ SkeletonLabelling LabelFrames(const perception::FeatureTable& t, const std::stri
 ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const SkeletonLabelling& lab,
                                    const std::string& protocol,
                                    const learn::SkeletonTrainOptions& options, double r_split_mm,
-                                   uint64_t seed, int threads,
+                                   uint64_t seed, int threads, double smooth_window_s,
                                    const std::function<void(int, int)>& progress) {
   const auto start = std::chrono::steady_clock::now();
   const int k = lab.labels.size();
@@ -132,15 +132,17 @@ ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const Skel
   for (SkeletonSystem s : systems) {
     SystemResult sr;
     sr.name = s == SkeletonSystem::kPosture ? "posture" : "joint";
-    sr.pooled = sr.sitting = sr.standing = ConfusionMatrix(k);
+    sr.pooled = sr.sitting = sr.standing = sr.smoothed = ConfusionMatrix(k);
     r.systems.push_back(std::move(sr));
   }
   std::vector<double> p(k);
   for (size_t f = 0; f < folds.size(); ++f) {
     const learn::Fold& fold = folds[f];
-    const learn::LabelledFrames train = all.Subset(fold.train).Strided(t, options.frame_stride);
+    const learn::LabelledFrames train =
+        all.Subset(fold.train).Strided(t, options.StrideFor(fold.train.size()));
     Json fj = {{"name", fold.name},
                {"train_frames", train.rows.size()},
+               {"frame_stride", options.StrideFor(fold.train.size())},
                {"test_frames", fold.test.size()}};
     std::vector<bool> in_train(k, false);
     for (int c : train.y) in_train[c] = true;
@@ -154,13 +156,21 @@ ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const Skel
     Json acc = Json::object();
     for (size_t si = 0; si < systems.size(); ++si) {
       SystemResult& sr = r.systems[si];
-      ConfusionMatrix cm(k), sit(k), stand(k);
+      ConfusionMatrix cm(k), sit(k), stand(k), smooth_cm(k);
+      TrailingMean smooth(k, smooth_window_s);
+      int last_seq = -1;
       for (int i : fold.test) {
-        const auto& features = t.rows[all.rows[i]].features;
+        const perception::FeatureRow& row = t.rows[all.rows[i]];
+        const auto& features = row.features;
         model.Probabilities(features, p, systems[si]);
-        const int pred = static_cast<int>(std::max_element(p.begin(), p.end()) - p.begin());
+        const int pred = Argmax(p);
         const int truth = all.y[i];
         cm.Add(truth, pred);
+        if (row.sequence != last_seq) {
+          smooth.Reset();
+          last_seq = row.sequence;
+        }
+        smooth_cm.Add(truth, Argmax(smooth.Add(row.time_s, p)));
         (features.posture == Posture::kSitting ? sit : stand).Add(truth, pred);
         auto it = sr.per_person.find(all.person[i]);
         if (it == sr.per_person.end())
@@ -168,6 +178,8 @@ ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const Skel
         it->second.Add(truth, pred);
       }
       sr.pooled += cm;
+      sr.smoothed += smooth_cm;
+      sr.fold_smoothed_accuracy.push_back(smooth_cm.accuracy());
       sr.sitting += sit;
       sr.standing += stand;
       sr.fold_accuracy.push_back(cm.accuracy());
@@ -175,6 +187,7 @@ ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const Skel
       if (sit.total() > 0) sr.sitting_accuracy.push_back(sit.accuracy());
       if (stand.total() > 0) sr.standing_accuracy.push_back(stand.accuracy());
       acc[sr.name] = {{"accuracy", cm.accuracy()},
+                      {"smoothed_accuracy", smooth_cm.accuracy()},
                       {"macro_f1", cm.macro_f1()},
                       {"sitting_frames", sit.total()},
                       {"standing_frames", stand.total()}};
@@ -194,6 +207,9 @@ Json ProtocolToJson(const ProtocolResult& r, const LabelSet& labels) {
     for (const auto& [name, cm] : s.per_person) persons[name] = cm.accuracy();
     systems[s.name] = {{"accuracy", MeanStdJson(s.fold_accuracy)},
                        {"macro_f1", MeanStdJson(s.fold_macro_f1)},
+                       {"smoothed",
+                        {{"accuracy", MeanStdJson(s.fold_smoothed_accuracy)},
+                         {"pooled", s.smoothed.ToJson(labels.names())}}},
                        {"pooled", s.pooled.ToJson(labels.names())},
                        {"per_person_accuracy", persons},
                        {"sitting",
@@ -214,12 +230,18 @@ std::string ProtocolMarkdown(const ProtocolResult& r, const LabelSet& labels) {
   md += std::to_string(r.folds.size()) +
         " folds. Accuracy is the mean ± sample std over folds (number of folds); pooled counts "
         "every test frame once per fold it is in.\n\n";
-  md += "| system | accuracy | pooled accuracy | macro-F1 (pooled) | sitting | standing |\n";
-  md += "| --- | --- | ---: | ---: | --- | --- |\n";
+  md +=
+      "| system | accuracy | pooled accuracy | macro-F1 (pooled) | sitting | standing | "
+      "smoothed |\n";
+  md += "| --- | --- | ---: | ---: | --- | --- | --- |\n";
   for (const SystemResult& s : r.systems)
     md += "| " + s.name + " | " + MeanStdText(s.fold_accuracy) + " | " +
           Fixed(s.pooled.accuracy()) + " | " + Fixed(s.pooled.macro_f1()) + " | " +
-          MeanStdText(s.sitting_accuracy) + " | " + MeanStdText(s.standing_accuracy) + " |\n";
+          MeanStdText(s.sitting_accuracy) + " | " + MeanStdText(s.standing_accuracy) + " | " +
+          MeanStdText(s.fold_smoothed_accuracy) + " |\n";
+  md +=
+      "\nSmoothed: each frame scored by the mean distribution over the trailing window of its "
+      "sequence's test frames (classify.window_s), as `hsm classify` writes its evidence.\n";
   md += "\n### Per-class recall (pooled)\n\n| class | support |";
   for (const SystemResult& s : r.systems) Cell(&md, s.name);
   md += "\n| --- | ---: |";

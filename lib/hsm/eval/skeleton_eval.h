@@ -30,6 +30,10 @@ struct SystemResult {
   std::string name;  // "posture" or "joint"
   learn::ConfusionMatrix pooled;
   std::vector<double> fold_accuracy, fold_macro_f1;
+  // The same after smoothing: each frame scored by the mean distribution of its sequence's
+  // test frames over the trailing smooth_window_s (what hsm classify writes as evidence).
+  learn::ConfusionMatrix smoothed;
+  std::vector<double> fold_smoothed_accuracy;
   std::map<std::string, learn::ConfusionMatrix> per_person;
   learn::ConfusionMatrix sitting, standing;  // pooled over folds, by the frame's posture
   std::vector<double> sitting_accuracy, standing_accuracy;  // folds with such test frames
@@ -47,7 +51,7 @@ struct ProtocolResult {
 ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t,
                                    const SkeletonLabelling& labelling, const std::string& protocol,
                                    const learn::SkeletonTrainOptions& options, double r_split_mm,
-                                   uint64_t seed, int threads,
+                                   uint64_t seed, int threads, double smooth_window_s,
                                    const std::function<void(int, int)>& progress = {});
 
 // JSON of one protocol (no timings, so the same seed gives the same text): per system accuracy

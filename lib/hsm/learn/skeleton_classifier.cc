@@ -30,8 +30,10 @@ int DistinctClasses(std::span<const int> y) {
 void SkeletonTrainOptions::Check() const {
   HSM_CHECK(models == "posture" || models == "joint", ConfigError,
             "skeleton_train.models must be posture or joint (got '", models, "')");
-  HSM_CHECK(frame_stride >= 1, ConfigError, "skeleton_train.frame_stride must be >= 1 (got ",
-            frame_stride, ")");
+  HSM_CHECK(frame_stride >= 0, ConfigError,
+            "skeleton_train.frame_stride must be >= 1, or 0 for auto (got ", frame_stride, ")");
+  HSM_CHECK(auto_max_train_frames >= 1, ConfigError,
+            "skeleton_train.auto_max_train_frames must be >= 1 (got ", auto_max_train_frames, ")");
   HSM_CHECK(!grid.c.empty() && !grid.gamma.empty(), ConfigError,
             "skeleton_train.grid needs at least one c and one gamma");
   for (double v : grid.c)
@@ -66,6 +68,7 @@ Json SkeletonTrainOptions::ToJson() const {
   return Json{{"feature_set", perception::FeatureSetName(feature_set)},
               {"models", models},
               {"frame_stride", frame_stride},
+              {"auto_max_train_frames", auto_max_train_frames},
               {"grid", {{"c", grid.c}, {"gamma", grid.gamma}}},
               {"inner_folds", inner_folds},
               {"c", c ? Json(*c) : Json(nullptr)},
@@ -90,6 +93,7 @@ SkeletonTrainOptions ReadSkeletonTrainOptions(const Config& c) {
   }
   c.Get("models", &o.models);
   c.Get("frame_stride", &o.frame_stride);
+  c.Get("auto_max_train_frames", &o.auto_max_train_frames);
   const Config g = c.Child("grid");
   g.Get("c", &o.grid.c);
   g.Get("gamma", &o.grid.gamma);
@@ -108,6 +112,12 @@ SkeletonTrainOptions ReadSkeletonTrainOptions(const Config& c) {
   c.Get("lfo_repeats", &o.lfo_repeats);
   o.Check();
   return o;
+}
+
+int SkeletonTrainOptions::StrideFor(size_t labelled_frames) const {
+  if (frame_stride > 0) return frame_stride;
+  const size_t m = static_cast<size_t>(auto_max_train_frames);
+  return static_cast<int>(std::max<size_t>(1, (labelled_frames + m - 1) / m));
 }
 
 LabelledFrames LabelledFrames::Subset(std::span<const int> indices) const {

@@ -31,7 +31,11 @@ namespace hsm::learn {
 struct SkeletonTrainOptions {
   perception::FeatureSet feature_set = perception::FeatureSet::kThesis;
   std::string models = "posture";  // "posture" (sitting + standing + joint) or "joint"
-  int frame_stride = 3;  // training keeps every n-th labelled frame of each sequence (>= 1)
+  // Training keeps every n-th labelled frame of each sequence; 0 = auto: the smallest stride
+  // that leaves at most auto_max_train_frames (consecutive frames at 30 Hz are near copies, and
+  // RBF-SVM training grows with the square of the frames).
+  int frame_stride = 0;
+  int auto_max_train_frames = 4000;
   SvmGrid grid{{1, 10, 100}, {0.03, 0.1, 0.3, 1}};  // searched on standardised features
   int inner_folds = 3;                              // person-grouped inner folds (>= 2)
   std::optional<double> c, gamma;                   // both set: fixed, no search
@@ -42,8 +46,9 @@ struct SkeletonTrainOptions {
   double lfo_test_fraction = 0.2;  // leave-frames-out: share of frames held out per repeat
   int lfo_repeats = 10;
 
-  void Check() const;   // ConfigError naming the bad field
-  Json ToJson() const;  // every field
+  int StrideFor(size_t labelled_frames) const;  // frame_stride, or the auto choice
+  void Check() const;                           // ConfigError naming the bad field
+  Json ToJson() const;                          // every field
 };
 // Reads the `skeleton_train` section; unknown keys are ConfigErrors.
 SkeletonTrainOptions ReadSkeletonTrainOptions(const Config& c);

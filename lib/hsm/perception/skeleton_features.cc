@@ -45,12 +45,21 @@ std::string_view PostureName(Posture p) { return p == Posture::kSitting ? "sitti
 FeatureSet ParseFeatureSet(std::string_view name) {
   if (name == "thesis") return FeatureSet::kThesis;
   if (name == "quantised") return FeatureSet::kQuantised;
-  throw UsageError(
-      internal::Concat("unknown feature set '", name, "' (expected thesis or quantised)"));
+  if (name == "cartesian") return FeatureSet::kCartesian;
+  throw UsageError(internal::Concat("unknown feature set '", name,
+                                    "' (expected thesis, quantised or cartesian)"));
 }
 
 std::string_view FeatureSetName(FeatureSet f) {
-  return f == FeatureSet::kThesis ? "thesis" : "quantised";
+  switch (f) {
+    case FeatureSet::kThesis:
+      return "thesis";
+    case FeatureSet::kQuantised:
+      return "quantised";
+    case FeatureSet::kCartesian:
+      return "cartesian";
+  }
+  return "?";
 }
 
 void SkeletonFeatureOptions::Check() const {
@@ -97,13 +106,18 @@ SkeletonFeatureOptions ReadSkeletonFeatureOptions(const Config& c) {
   return o;
 }
 
-int FeatureDim(FeatureSet set) { return set == FeatureSet::kThesis ? kThesisFeatureCount : 31; }
+int FeatureDim(FeatureSet set) { return set == FeatureSet::kQuantised ? 31 : kThesisFeatureCount; }
 
 std::vector<std::string> FeatureNames(FeatureSet set) {
   std::vector<std::string> n;
   if (set == FeatureSet::kThesis) {
     n = {"left_r_mm",         "left_polar_deg", "left_azimuth_deg", "right_r_mm", "right_polar_deg",
          "right_azimuth_deg", "head_lean_deg",  "back_lean_deg",    "speed_mm_s"};
+    return n;
+  }
+  if (set == FeatureSet::kCartesian) {
+    n = {"left_x_mm",  "left_y_mm",     "left_z_mm",     "right_x_mm", "right_y_mm",
+         "right_z_mm", "head_lean_deg", "back_lean_deg", "speed_mm_s"};
     return n;
   }
   for (const char* hand : {"left", "right"}) {
@@ -126,6 +140,21 @@ void FeatureVector(const SkeletonFeatures& f, FeatureSet set, double r_split_mm,
                                            f.right_r_mm,    f.right_polar_deg, f.right_azimuth_deg,
                                            f.head_lean_deg, f.back_lean_deg,   f.speed_mm_s};
     std::copy(v, v + kThesisFeatureCount, out.begin());
+    return;
+  }
+  if (set == FeatureSet::kCartesian) {
+    const double hands[2][3] = {{f.left_r_mm, f.left_polar_deg, f.left_azimuth_deg},
+                                {f.right_r_mm, f.right_polar_deg, f.right_azimuth_deg}};
+    constexpr double kDegToRad = std::numbers::pi / 180.0;
+    for (int h = 0; h < 2; ++h) {
+      const double r = hands[h][0], p = hands[h][1] * kDegToRad, a = hands[h][2] * kDegToRad;
+      out[3 * h] = r * std::cos(a) * std::cos(p);
+      out[3 * h + 1] = r * std::cos(a) * std::sin(p);
+      out[3 * h + 2] = r * std::sin(a);
+    }
+    out[6] = f.head_lean_deg;
+    out[7] = f.back_lean_deg;
+    out[8] = f.speed_mm_s;
     return;
   }
   // §2.4.1: "r is quantized into 2 intervals, θp into 4 bins, and θa into 8 bins".

@@ -50,8 +50,15 @@ std::string_view PostureName(Posture p);  // "standing", "sitting"
 //   kQuantised: §2.4.1's quantisation, one-hot per hand: r in 2 intervals (split at
 //               `r_split_mm`), θp in 4 bins of 90° (from 0°), θa in 8 bins of 22.5° (from
 //               -90°): 2 x 14 indicators, then head leaning, back leaning, speed (31 values).
-enum class FeatureSet { kThesis, kQuantised };
-FeatureSet ParseFeatureSet(std::string_view name);  // "thesis", "quantised"; UsageError otherwise
+//   kCartesian: hsm's variant: each hand's (r, θp, θa) as body-frame coordinates
+//               (r cos θa cos θp, r cos θa sin θp, r sin θa), i.e. mm to the left, forward and
+//               up of the shoulder midpoint, then head leaning, back leaning, speed (9 values).
+//               The same information without θp's jump from 359° to 0° -- which falls right
+//               where a hand hangs at the person's left side -- and without θp's arbitrariness
+//               when the hand is straight above or below the origin.
+enum class FeatureSet { kThesis, kQuantised, kCartesian };
+// "thesis", "quantised", "cartesian"; UsageError otherwise.
+FeatureSet ParseFeatureSet(std::string_view name);
 std::string_view FeatureSetName(FeatureSet f);
 
 struct SkeletonFeatureOptions {
