@@ -5,6 +5,8 @@
 #  3. hsm map-query: what the maps expect at a few times
 #  4. hsm eval timeline: the ECAI-2016 protocol on one generated person's timeline
 #  5. when $HSM_DATA (default ../shared/data) has it, the same on the real aruba timeline
+#  6. when $HSM_DATA has it, the skeleton context classifier on the real Florence 3D skeletons:
+#     extract, train with leave-one-person-out and leave-frames-out, classify, replay the evidence
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -45,6 +47,23 @@ else
   echo "== 5. skipped: no aruba timeline under $DATA (set HSM_DATA to run it)"
 fi
 
+if [ -d "$DATA/skeletons/florence" ]; then
+  echo "== 6. skeleton context classifier on Florence 3D ($DATA/skeletons/florence)"
+  $HSM extract skeleton "$DATA/skeletons/florence" --format florence --out "$OUT.tmp/florence-features"
+  $HSM train skeleton "$OUT.tmp/florence-features/features.csv" \
+    --mapping datasets/florence/office-contexts.yaml --protocol all --threads "$threads" \
+    --title "Florence 3D" --out "$OUT.tmp/florence-model"
+  sed -n '/^| system/,/^$/p' "$OUT.tmp/florence-model/report.md"
+  $HSM classify "$OUT.tmp/florence-features/features.csv" --model "$OUT.tmp/florence-model/model.json" \
+    --place sofa --mapping datasets/florence/office-contexts.yaml --back-to-back \
+    --out "$OUT.tmp/florence-evidence"
+  printf 'places:\n  - {name: sofa, pose: [0.0, 0.0, 0.0]}\n' > "$OUT.tmp/florence-evidence/places.yaml"
+  $HSM map-replay --log "$OUT.tmp/florence-evidence/evidence.jsonl" \
+    --places "$OUT.tmp/florence-evidence/places.yaml" --out "$OUT.tmp/florence-maps"
+else
+  echo "== 6. skipped: no Florence skeletons under $DATA (set HSM_DATA to run it)"
+fi
+
 rm -rf "$OUT" && mv "$OUT.tmp" "$OUT"
 echo
 echo "Outputs in $OUT/:"
@@ -53,4 +72,5 @@ echo "  office-grid/       grid context maps: maps.json, replay.json, maps.png, 
 echo "  office-places/     people-staying-location maps: maps.json, replay.json"
 echo "  eval-office-p0/    timeline-report.md / .json on the generated timeline"
 [ -d "$OUT/eval-aruba" ] && echo "  aruba-maps/, eval-aruba/   the real aruba replay and the ECAI-2016 report"
+[ -d "$OUT/florence-model" ] && echo "  florence-*/        skeleton features, model + report.md + confusion-*.png, evidence, maps"
 exit 0

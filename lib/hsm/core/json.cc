@@ -40,4 +40,18 @@ void WriteJsonFile(const std::string& path, const Json& j, bool pretty) {
   AtomicWriteFile(path, s);
 }
 
+Json ParseJsonLine(std::string_view line, const std::string& where) {
+  try {
+    return Json::parse(line);
+  } catch (const Json::exception& e) {
+    std::string msg = e.what();
+    if (const size_t c = msg.find(", column "); c != std::string::npos) {
+      msg = msg.substr(c + 2);
+    } else if (const size_t b = msg.find("] "); b != std::string::npos) {
+      msg = msg.substr(b + 2);
+    }
+    throw DataError(where + "not valid JSON: " + msg);
+  }
+}
+
 }  // namespace hsm

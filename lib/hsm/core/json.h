@@ -3,6 +3,7 @@
 // reader checks them.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 namespace hsm {
 
@@ -12,6 +13,10 @@ using Json = nlohmann::json;
 Json JsonHeader(const std::string& kind, int version);
 // Parses a JSON file; throws IoError / DataError naming the path.
 Json ReadJsonFile(const std::string& path);
+// Parses one line of a JSON Lines file; a syntax error is a DataError "<where>not valid JSON:
+// <column and reason>" (nlohmann's own line count, always 1 here, is dropped). `where` is the
+// "file:line: " prefix.
+Json ParseJsonLine(std::string_view line, const std::string& where);
 // Checks "format" == "hsm.<kind>" and 1 <= version <= max_version; returns the version.
 int CheckJsonFormat(const Json& j, const std::string& kind, int max_version,
                     const std::string& path);

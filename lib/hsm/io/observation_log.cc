@@ -243,19 +243,7 @@ bool ObservationLogReader::Next(Observation* out) {
   while (std::getline(in_, s)) {
     ++line_;
     if (s.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank line
-    Json j;
-    try {
-      j = Json::parse(s);
-    } catch (const Json::exception& e) {
-      // nlohmann's message counts lines within the one-line text: keep only the column.
-      std::string msg = e.what();
-      if (const size_t c = msg.find(", column "); c != std::string::npos) {
-        msg = msg.substr(c + 2);
-      } else if (const size_t b = msg.find("] "); b != std::string::npos) {
-        msg = msg.substr(b + 2);
-      }
-      throw DataError(Where(path_, line_) + "not valid JSON: " + msg);
-    }
+    const Json j = ParseJsonLine(s, Where(path_, line_));
     if (!seen_first_) {
       seen_first_ = true;
       if (j.is_object() && j.contains("format")) {

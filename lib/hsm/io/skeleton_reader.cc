@@ -29,6 +29,24 @@
 namespace hsm::io {
 namespace {
 
+struct Format {
+  SkeletonFormat format;
+  const char* name;
+  const char* pattern;  // file names a folder of this format holds
+};
+constexpr Format kFormats[] = {
+    {SkeletonFormat::kCad60, "cad60", "*.txt"},
+    {SkeletonFormat::kKard, "kard", "aAA_sSS_eEE_realworld.txt"},
+    {SkeletonFormat::kFlorence, "florence", "aAA_sS_idN.txt"},
+    {SkeletonFormat::kUtkinect, "utkinect", "aAA_sSS_eEE.txt"},
+    {SkeletonFormat::kHsm, "hsm", "*.jsonl"},
+};
+const Format& FormatInfo(SkeletonFormat f) {
+  for (const Format& x : kFormats)
+    if (x.format == f) return x;
+  return kFormats[0];  // unreachable: every enumerator is in the table
+}
+
 namespace fs = std::filesystem;
 using geometry::Joint;
 using geometry::kJointCount;
@@ -502,18 +520,7 @@ std::vector<SkeletonSequence> ReadHsm(const std::string& path, const std::string
     p = nl ? nl + 1 : end;
     if (s.empty()) continue;
     const std::string where = Where(path, line);
-    Json j;
-    try {
-      j = Json::parse(s);
-    } catch (const Json::exception& e) {
-      std::string msg = e.what();
-      if (const size_t c = msg.find(", column "); c != std::string::npos) {
-        msg = msg.substr(c + 2);
-      } else if (const size_t b = msg.find("] "); b != std::string::npos) {
-        msg = msg.substr(b + 2);
-      }
-      throw DataError(where + "not valid JSON: " + msg);
-    }
+    const Json j = ParseJsonLine(s, where);
     if (!header) {
       ParseHsmHeader(j, path, line);
       header = true;
@@ -722,31 +729,32 @@ std::string PersonName(int s) {
   return buf;
 }
 
+// "a<AA>_s<S><mid><X><suffix>": activity AA (2 digits), subject S (`s_digits` digits, 0 = any
+// count), then `mid`, a number X (`x_digits`, 0 = any) and `suffix`, nothing after it.
+bool PersonActivityName(std::string_view name, int s_digits, std::string_view mid, int x_digits,
+                        std::string_view suffix, int* activity, int* subject) {
+  size_t pos = 0;
+  int x = 0;
+  return Literal(name, &pos, "a") && Digits(name, &pos, 2, activity) && Literal(name, &pos, "_s") &&
+         Digits(name, &pos, s_digits, subject) && Literal(name, &pos, mid) &&
+         Digits(name, &pos, x_digits, &x) && Literal(name, &pos, suffix) && pos == name.size();
+}
+
 // The naming pattern of `format`, and the labels it gives.
 NameLabels MatchName(std::string_view name, SkeletonFormat format) {
   NameLabels r;
-  size_t pos = 0;
-  int a = 0, s = 0, x = 0;
+  int a = 0, s = 0;
   switch (format) {
     case SkeletonFormat::kKard:
-      r.matches = Literal(name, &pos, "a") && Digits(name, &pos, 2, &a) &&
-                  Literal(name, &pos, "_s") && Digits(name, &pos, 2, &s) &&
-                  Literal(name, &pos, "_e") && Digits(name, &pos, 2, &x) &&
-                  Literal(name, &pos, "_realworld.txt") && pos == name.size();
+      r.matches = PersonActivityName(name, 2, "_e", 2, "_realworld.txt", &a, &s);
       r.activity = Activity(kKardActivities, a);
       break;
     case SkeletonFormat::kFlorence:
-      r.matches = Literal(name, &pos, "a") && Digits(name, &pos, 2, &a) &&
-                  Literal(name, &pos, "_s") && Digits(name, &pos, 0, &s) &&
-                  Literal(name, &pos, "_id") && Digits(name, &pos, 0, &x) &&
-                  Literal(name, &pos, ".txt") && pos == name.size();
+      r.matches = PersonActivityName(name, 0, "_id", 0, ".txt", &a, &s);
       r.activity = Activity(kFlorenceActivities, a);
       break;
     case SkeletonFormat::kUtkinect:
-      r.matches = Literal(name, &pos, "a") && Digits(name, &pos, 2, &a) &&
-                  Literal(name, &pos, "_s") && Digits(name, &pos, 2, &s) &&
-                  Literal(name, &pos, "_e") && Digits(name, &pos, 2, &x) &&
-                  Literal(name, &pos, ".txt") && pos == name.size();
+      r.matches = PersonActivityName(name, 2, "_e", 2, ".txt", &a, &s);
       r.activity = Activity(kUtkinectActivities, a);
       break;
     case SkeletonFormat::kCad60:
@@ -762,21 +770,7 @@ NameLabels MatchName(std::string_view name, SkeletonFormat format) {
   return r;
 }
 
-const char* PatternText(SkeletonFormat format) {
-  switch (format) {
-    case SkeletonFormat::kCad60:
-      return "*.txt";
-    case SkeletonFormat::kKard:
-      return "aAA_sSS_eEE_realworld.txt";
-    case SkeletonFormat::kFlorence:
-      return "aAA_sS_idN.txt";
-    case SkeletonFormat::kUtkinect:
-      return "aAA_sSS_eEE.txt";
-    case SkeletonFormat::kHsm:
-      return "*.jsonl";
-  }
-  return "";
-}
+const char* PatternText(SkeletonFormat format) { return FormatInfo(format).pattern; }
 
 struct LabelRow {
   std::string person, activity;
@@ -841,28 +835,13 @@ std::map<std::string, LabelRow> ReadLabels(
 }  // namespace
 
 SkeletonFormat ParseSkeletonFormat(std::string_view name) {
-  for (SkeletonFormat f : {SkeletonFormat::kCad60, SkeletonFormat::kKard, SkeletonFormat::kFlorence,
-                           SkeletonFormat::kUtkinect, SkeletonFormat::kHsm})
-    if (FormatName(f) == name) return f;
+  for (const Format& f : kFormats)
+    if (f.name == name) return f.format;
   throw UsageError("unknown skeleton format '" + std::string(name) +
                    "' (choices: cad60, kard, florence, utkinect, hsm)");
 }
 
-std::string_view FormatName(SkeletonFormat f) {
-  switch (f) {
-    case SkeletonFormat::kCad60:
-      return "cad60";
-    case SkeletonFormat::kKard:
-      return "kard";
-    case SkeletonFormat::kFlorence:
-      return "florence";
-    case SkeletonFormat::kUtkinect:
-      return "utkinect";
-    case SkeletonFormat::kHsm:
-      return "hsm";
-  }
-  return "?";
-}
+std::string_view FormatName(SkeletonFormat f) { return FormatInfo(f).name; }
 
 namespace {
 
