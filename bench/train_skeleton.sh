@@ -11,7 +11,7 @@
 # Each command runs RUNS times, alternating; the median wall time counts. Builds nothing.
 #
 # Usage: bench/train_skeleton.sh [path/to/hsm]        (default build/hsm)
-#        HSM_DATA=/path/to/data  STRIDE=3  C=1  GAMMA=0.125  RUNS=3  bench/train_skeleton.sh
+#        HSM_DATA=/path/to/data  STRIDE=2  C=1  GAMMA=0.125  RUNS=3  bench/train_skeleton.sh
 # (svm-train parses -c and -g as single-precision floats: float-exact values such as 0.125 give
 # the bit-identical model on both sides.)
 set -euo pipefail
@@ -21,7 +21,7 @@ DATA=${HSM_DATA:-../shared/data}
 KARD="$DATA/skeletons/kard"
 SRC=$(cd "$(dirname "$0")/.." && pwd)
 MAPPING="$SRC/datasets/kard/office-contexts.yaml"
-STRIDE=${STRIDE:-3}
+STRIDE=${STRIDE:-2}
 C=${C:-1}
 GAMMA=${GAMMA:-0.125}
 RUNS=${RUNS:-3}
