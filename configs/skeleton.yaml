@@ -17,8 +17,12 @@ skeleton_features:
   r_split_mm: 400
 
 skeleton_train:
-  # thesis (the 9 values of Fig. 4-11) or quantised (§2.4.1 bins, one-hot).
+  # thesis (the 9 values of Fig. 4-11), quantised (§2.4.1 bins, one-hot), cartesian (the hands
+  # as body-frame xyz) or windowed (cartesian plus each hand coordinate's min and max and the
+  # mean speed over the trailing window_s of the sequence: what the hands did lately).
   feature_set: thesis
+  # The windowed feature set's trailing window, seconds (> 0).
+  window_s: 1.0
   # posture: separate sitting and standing models (thesis §4.1.2.4) plus a joint model that
   # serves a posture without enough training frames; joint: one model only.
   models: posture

@@ -107,7 +107,7 @@ void RunClassify(const ClassifyFlags& f) {
         ++invalid;
         continue;
       }
-      model.Probabilities(row.features, p, system);
+      model.Probabilities(table, static_cast<int>(i), p, system);
       ++classified;
       const double t = offset + row.time_s;
       io::Observation obs;

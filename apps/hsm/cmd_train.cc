@@ -91,8 +91,10 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
   std::string md = "# Skeleton context classifier: " + title + "\n\n";
   md += "Features `" + f.features + "`, classes from " +
         (f.mapping.empty() ? std::string("the activity labels") : "`" + f.mapping + "`") +
-        ", feature set " + std::string(perception::FeatureSetName(o.feature_set)) + ", models " +
-        o.models + ", frame stride " +
+        ", feature set " + std::string(perception::FeatureSetName(o.feature_set)) +
+        (perception::IsPerFrame(o.feature_set) ? std::string()
+                                               : internal::Concat(" (window ", o.window_s, " s)")) +
+        ", models " + o.models + ", frame stride " +
         (o.frame_stride > 0
              ? std::to_string(o.frame_stride)
              : "auto (at most " + std::to_string(o.auto_max_train_frames) + " training frames)") +
@@ -148,8 +150,8 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
     // The joint model's training data as libsvm sees it (standardised), for svm-train.
     learn::Matrix x(static_cast<int>(train.rows.size()), perception::FeatureDim(o.feature_set));
     for (size_t i = 0; i < train.rows.size(); ++i)
-      perception::FeatureVector(table.rows[train.rows[i]].features, o.feature_set, r_split,
-                                x.Row(static_cast<int>(i)));
+      perception::TableFeatureVector(table, train.rows[i], o.feature_set, r_split, o.window_s,
+                                     x.Row(static_cast<int>(i)));
     learn::Standardizer::Fit(x).Transform(&x);
     learn::WriteLibsvmProblem(f.export_libsvm, x, train.y);
     LogInfo("wrote the joint model's scaled training data to " + f.export_libsvm);
@@ -205,7 +207,9 @@ void RegisterTrain(CLI::App& app) {
                 "all, or none (final model only)")
       ->capture_default_str();
   c->add_option("--feature-set", f->feature_set,
-                "thesis (9 values) or quantised (§2.4.1 bins); overrides the config");
+                "thesis (9 values), quantised (§2.4.1 bins), cartesian (hands as body-frame xyz) "
+                "or windowed (cartesian + the hands' range and mean speed over the trailing "
+                "skeleton_train.window_s); overrides the config");
   c->add_option("--models", f->models,
                 "posture (sitting + standing models, and joint) or joint; overrides the config");
   c->add_option("--c", f->c, "fix C (with --gamma): no grid search")->check(CLI::PositiveNumber);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 
 #include "common/skeleton_test_data.h"
@@ -85,12 +86,120 @@ TEST(SkeletonClassifier, JsonRoundTripGivesTheSameProbabilities) {
   const SkeletonClassifier m = SkeletonClassifier::Train(t, all, kLabels, o, 400, 1, 1);
   const SkeletonClassifier r = SkeletonClassifier::FromJson(Json::parse(m.ToJson().dump()));
   EXPECT_EQ(r.feature_set(), perception::FeatureSet::kQuantised);
-  std::vector<double> p(3), q(3);
-  for (const auto& row : t.rows) {
-    m.Probabilities(row.features, p);
-    r.Probabilities(row.features, q);
+  std::vector<double> p(3), q(3), u(3);
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    m.Probabilities(t.rows[i].features, p);
+    r.Probabilities(t.rows[i].features, q);
     EXPECT_EQ(p, q);
+    // A per-frame set: the table overload is the single-frame one.
+    r.Probabilities(t, static_cast<int>(i), u);
+    EXPECT_EQ(u, q);
   }
+}
+
+TEST(SkeletonClassifier, WindowedModelRoundTripsThroughJson) {
+  const auto t = SyntheticTable(3, kActs, 20);
+  const LabelledFrames all = AllFrames(t);
+  SkeletonTrainOptions o = Fast();
+  o.feature_set = perception::FeatureSet::kWindowed;
+  o.window_s = 0.5;
+  const SkeletonClassifier m = SkeletonClassifier::Train(t, all, kLabels, o, 400, 1, 1);
+  const Json j = m.ToJson();
+  EXPECT_EQ(j["window_s"].get<double>(), 0.5);
+  const SkeletonClassifier r = SkeletonClassifier::FromJson(Json::parse(j.dump()));
+  EXPECT_EQ(r.feature_set(), perception::FeatureSet::kWindowed);
+  EXPECT_EQ(r.window_s(), 0.5);
+  EXPECT_EQ(r.ToJson().dump(), j.dump());
+  std::vector<double> p(3), q(3);
+  int correct = 0;
+  for (size_t i = 0; i < all.rows.size(); ++i) {
+    m.Probabilities(t, all.rows[i], p);
+    r.Probabilities(t, all.rows[i], q);
+    EXPECT_EQ(p, q);
+    EXPECT_NEAR(std::accumulate(p.begin(), p.end(), 0.0), 1.0, 1e-9);
+    correct += Argmax(p) == all.y[i];
+  }
+  EXPECT_EQ(correct, static_cast<int>(all.rows.size()));
+  // One frame alone has no window.
+  EXPECT_TRUE(ThrowsWith<UsageError>([&] { r.Probabilities(t.rows[0].features, p); },
+                                     {"windowed", "sequence"}));
+  // A stored window must be > 0.
+  Json bad = j;
+  bad["window_s"] = 0;
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { SkeletonClassifier::FromJson(bad); }, {"window_s"}));
+}
+
+TEST(SkeletonClassifier, ModelsWithoutWindowLoad) {
+  // Model files written before the windowed feature set have no "window_s".
+  const auto t = SyntheticTable(3, kActs, 10);
+  const SkeletonClassifier m =
+      SkeletonClassifier::Train(t, AllFrames(t), kLabels, Fast(), 400, 1, 1);
+  Json j = m.ToJson();
+  j.erase("window_s");
+  const SkeletonClassifier r = SkeletonClassifier::FromJson(j);
+  EXPECT_EQ(r.window_s(), 1.0);
+  std::vector<double> p(3), q(3);
+  m.Probabilities(t, 5, p);
+  r.Probabilities(t, 5, q);
+  EXPECT_EQ(p, q);
+}
+
+// Per person: "still" with the left hand low, "still" with it high, and "waving" between the
+// two every 5 frames (30 Hz). Each frame of a wave looks like one of a still hand; only the
+// recent past tells them apart.
+perception::FeatureTable WaveTable(int persons, int frames) {
+  perception::FeatureTable t;
+  int k = 0;
+  auto noise = [&k] { return 5 * std::sin(12.9898 * ++k); };
+  for (int p = 0; p < persons; ++p) {
+    const std::string person = "s0" + std::to_string(p + 1);
+    for (int kind = 0; kind < 3; ++kind) {
+      std::vector<perception::SkeletonFeatures> f(frames);
+      std::vector<long> num(frames);
+      std::vector<double> time(frames);
+      for (int i = 0; i < frames; ++i) {
+        const bool high = kind == 1 || (kind == 2 && (i / 5) % 2 == 1);
+        f[i].left_r_mm = (high ? 300 : 100) + noise();  // left x (θp = θa = 0)
+        f[i].right_r_mm = 400 + noise();
+        f[i].right_polar_deg = 90;
+        f[i].speed_mm_s = 20 + noise();
+        num[i] = i;
+        time[i] = i / 30.0;
+      }
+      const std::string activity = kind == 2 ? "waving" : "still";
+      t.Add({activity + std::to_string(kind) + "_" + person, person, activity}, num, time, f);
+    }
+  }
+  return t;
+}
+
+TEST(SkeletonClassifier, WindowedTellsAWaveFromStillHands) {
+  const LabelSet labels({"still", "waving"});
+  const auto t = WaveTable(3, 60);
+  LabelledFrames train, test;
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    const auto& s = t.sequences[t.rows[r].sequence];
+    LabelledFrames& dst = s.person == "s03" ? test : train;
+    dst.rows.push_back(static_cast<int>(r));
+    dst.y.push_back(labels.Index(s.activity));
+    dst.person.push_back(s.person);
+  }
+  auto accuracy = [&](perception::FeatureSet set) {
+    SkeletonTrainOptions o = Fast();
+    o.feature_set = set;
+    const SkeletonClassifier m = SkeletonClassifier::Train(t, train, labels, o, 400, 1, 1);
+    std::vector<double> p(2);
+    int correct = 0;
+    for (size_t i = 0; i < test.rows.size(); ++i) {
+      m.Probabilities(t, test.rows[i], p);
+      correct += Argmax(p) == test.y[i];
+    }
+    return static_cast<double>(correct) / test.rows.size();
+  };
+  const double per_frame = accuracy(perception::FeatureSet::kCartesian);
+  const double windowed = accuracy(perception::FeatureSet::kWindowed);
+  EXPECT_LT(per_frame, 0.8);
+  EXPECT_GT(windowed, 0.95);  // all but the first 5 frames of the wave
 }
 
 TEST(SkeletonClassifier, PostureModelsRouteSittingFrames) {
@@ -168,6 +277,14 @@ TEST(SkeletonClassifier, BadTrainingDataAndOptions) {
   EXPECT_TRUE(ThrowsWith<ConfigError>(
       [] { ReadSkeletonTrainOptions(Config::Parse("feature_set: hog\n", "t.yaml")); },
       {"t.yaml", "feature_set"}));
+  EXPECT_TRUE(ThrowsWith<ConfigError>(
+      [] { ReadSkeletonTrainOptions(Config::Parse("window_s: 0\n", "t.yaml")); },
+      {"window_s", "> 0"}));
+  const SkeletonTrainOptions windowed =
+      ReadSkeletonTrainOptions(Config::Parse("feature_set: windowed\nwindow_s: 2\n", "t.yaml"));
+  EXPECT_EQ(windowed.feature_set, perception::FeatureSet::kWindowed);
+  EXPECT_EQ(windowed.window_s, 2);
+  EXPECT_EQ(windowed.ToJson()["window_s"].get<double>(), 2);
   const SkeletonTrainOptions fixed =
       ReadSkeletonTrainOptions(Config::Parse("c: 3\ngamma: 0.5\ngrid: {c: [2]}\n", "t.yaml"));
   EXPECT_EQ(*fixed.c, 3);

@@ -105,5 +105,110 @@ TEST(FeatureTable, BadFilesNameTheLine) {
       ThrowsWith<DataError>([&] { WriteFeatureTable(dir.File("w.csv"), t); }, {"a,b", "comma"}));
 }
 
+// A frame whose left hand is `left_x` mm to the person's left and right hand `right_y` mm in
+// front (kCartesian's left_x and right_y), moving at `speed`.
+SkeletonFeatures HandsAt(double left_x, double right_y, double speed, bool valid = true) {
+  SkeletonFeatures f;
+  f.left_r_mm = left_x;  // θp = 0, θa = 0: along v1 (left)
+  f.right_r_mm = right_y;
+  f.right_polar_deg = 90;  // along v2 (forward)
+  f.speed_mm_s = speed;
+  f.valid = valid;
+  return f;
+}
+
+// Two sequences; times restart at 0 in the second, so only the sequence check keeps the first
+// one's rows out of the second one's windows.
+//   rows 0-2, "a": t 0, 0.5, 1.0; left_x 100, 200, 300.
+//   rows 3-7, "b": t 0, 0.4, 0.8, 1.2, 1.6; left_x 500, 900 (invalid), 400, 600, 700.
+FeatureTable WindowTable() {
+  FeatureTable t;
+  t.Add({"a", "s01", "wave"}, {0, 1, 2}, {0, 0.5, 1.0},
+        {HandsAt(100, 10, 1), HandsAt(200, 20, 2), HandsAt(300, 30, 3)});
+  t.Add({"b", "s01", "wave"}, {0, 1, 2, 3, 4}, {0, 0.4, 0.8, 1.2, 1.6},
+        {HandsAt(500, 50, 10), HandsAt(900, 1, 1000, false), HandsAt(400, 70, 20),
+         HandsAt(600, 80, 30), HandsAt(700, 90, 40)});
+  return t;
+}
+
+// (left_x min, left_x max, right_y min, right_y max, mean speed) of row `row`'s windowed vector,
+// after checking that its first 9 values are the row's kCartesian ones.
+std::vector<double> Window(const FeatureTable& t, int row, double window_s = 1.0) {
+  std::vector<double> v(FeatureDim(FeatureSet::kWindowed), -1);
+  TableFeatureVector(t, row, FeatureSet::kWindowed, 400, window_s, v);
+  std::vector<double> c(FeatureDim(FeatureSet::kCartesian));
+  FeatureVector(t.rows[row].features, FeatureSet::kCartesian, 400, c);
+  for (size_t i = 0; i < c.size(); ++i) EXPECT_EQ(v[i], c[i]) << "row " << row << " value " << i;
+  // Hand coordinates 0 (left x) and 4 (right y): min at 9 + 2c, max at 10 + 2c.
+  return {v[9], v[10], v[17], v[18], v[21]};
+}
+
+void ExpectNear(const std::vector<double>& got, const std::vector<double>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], 1e-9) << "value " << i;
+}
+
+TEST(TableFeatureVector, WindowedTakesTheRangeAndMeanSpeedOfTheTrailingWindow) {
+  const FeatureTable t = WindowTable();
+  ASSERT_EQ(FeatureDim(FeatureSet::kWindowed), 22);
+  // The first frame of a sequence: itself only.
+  ExpectNear(Window(t, 0), {100, 100, 10, 10, 1});
+  // The window is closed: row 0 at exactly t - 1 s is in.
+  ExpectNear(Window(t, 2), {100, 300, 10, 30, 2});
+  // Never into the previous sequence (whose rows 0-2 have times within 1 s of row 3's 0).
+  ExpectNear(Window(t, 3), {500, 500, 50, 50, 10});
+  // Invalid earlier frames are skipped (row 4's 900 mm and 1,000 mm/s).
+  ExpectNear(Window(t, 5), {400, 500, 50, 70, 15});
+  // Older frames drop out: row 7 (1.6 s) sees rows 5-7 only (rows 3 and 4 are more than 1 s
+  // older).
+  ExpectNear(Window(t, 7), {400, 700, 70, 90, 30});
+  // A shorter window.
+  ExpectNear(Window(t, 7, 0.5), {600, 700, 80, 90, 35});
+  // An invalid frame itself is described by its own values plus the earlier valid ones.
+  ExpectNear(Window(t, 4), {500, 900, 1, 50, 505});
+  // Its other hand coordinates: left y, left z, right x, right z stay ~0 here.
+  std::vector<double> v(22);
+  TableFeatureVector(t, 7, FeatureSet::kWindowed, 400, 1.0, v);
+  for (int c : {1, 2, 3, 5}) {
+    EXPECT_NEAR(v[9 + 2 * c], 0, 1e-9);
+    EXPECT_NEAR(v[10 + 2 * c], 0, 1e-9);
+  }
+}
+
+TEST(TableFeatureVector, PerFrameSetsAreTheRowsFeatureVector) {
+  const FeatureTable t = WindowTable();
+  for (FeatureSet set : {FeatureSet::kThesis, FeatureSet::kQuantised, FeatureSet::kCartesian}) {
+    std::vector<double> a(FeatureDim(set)), b(FeatureDim(set));
+    TableFeatureVector(t, 6, set, 400, 1.0, a);
+    FeatureVector(t.rows[6].features, set, 400, b);
+    EXPECT_EQ(a, b) << FeatureSetName(set);
+  }
+}
+
+TEST(TableFeatureVector, NamesAndErrors) {
+  const std::vector<std::string> n = FeatureNames(FeatureSet::kWindowed);
+  ASSERT_EQ(n.size(), 22u);
+  EXPECT_EQ(n[0], "left_x_mm");
+  EXPECT_EQ(n[8], "speed_mm_s");
+  EXPECT_EQ(n[9], "left_x_min_mm");
+  EXPECT_EQ(n[10], "left_x_max_mm");
+  EXPECT_EQ(n[20], "right_z_max_mm");
+  EXPECT_EQ(n[21], "speed_mean_mm_s");
+  EXPECT_EQ(ParseFeatureSet("windowed"), FeatureSet::kWindowed);
+  EXPECT_EQ(FeatureSetName(FeatureSet::kWindowed), "windowed");
+  EXPECT_FALSE(IsPerFrame(FeatureSet::kWindowed));
+  EXPECT_TRUE(IsPerFrame(FeatureSet::kCartesian));
+  // One frame cannot give a window.
+  std::vector<double> v(22);
+  EXPECT_TRUE(ThrowsWith<UsageError>(
+      [&] { FeatureVector(HandsAt(1, 2, 3), FeatureSet::kWindowed, 400, v); },
+      {"windowed", "sequence", "TableFeatureVector"}));
+  const FeatureTable t = WindowTable();
+  EXPECT_TRUE(ThrowsWith<UsageError>(
+      [&] { TableFeatureVector(t, 8, FeatureSet::kWindowed, 400, 1.0, v); }, {"row 8"}));
+  EXPECT_TRUE(ThrowsWith<UsageError>(
+      [&] { TableFeatureVector(t, 2, FeatureSet::kWindowed, 400, 0.0, v); }, {"window", "> 0"}));
+}
+
 }  // namespace
 }  // namespace hsm::perception

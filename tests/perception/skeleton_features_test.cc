@@ -341,8 +341,8 @@ TEST(SkeletonFeatures, OptionsFromConfigAreStrict) {
   EXPECT_TRUE(hsm::testing::ThrowsWith<ConfigError>(
       [] { ReadSkeletonFeatureOptions(Config::Parse("speed_window_s: 0\n", "t.yaml")); },
       {"speed_window_s", "> 0"}));
-  EXPECT_TRUE(hsm::testing::ThrowsWith<UsageError>([] { ParseFeatureSet("hog"); },
-                                                   {"hog", "thesis, quantised or cartesian"}));
+  EXPECT_TRUE(hsm::testing::ThrowsWith<UsageError>(
+      [] { ParseFeatureSet("hog"); }, {"hog", "thesis, quantised, cartesian or windowed"}));
 }
 
 }  // namespace

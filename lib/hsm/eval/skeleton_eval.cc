@@ -162,7 +162,7 @@ ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const Skel
       for (int i : fold.test) {
         const perception::FeatureRow& row = t.rows[all.rows[i]];
         const auto& features = row.features;
-        model.Probabilities(features, p, systems[si]);
+        model.Probabilities(t, all.rows[i], p, systems[si]);
         const int pred = Argmax(p);
         const int truth = all.y[i];
         cm.Add(truth, pred);

@@ -13,13 +13,16 @@ using perception::FeatureTable;
 using perception::Posture;
 
 Matrix FeatureMatrix(const FeatureTable& t, std::span<const int> rows, perception::FeatureSet set,
-                     double r_split_mm) {
+                     double r_split_mm, double window_s) {
   Matrix x(static_cast<int>(rows.size()), perception::FeatureDim(set));
   for (size_t i = 0; i < rows.size(); ++i)
-    perception::FeatureVector(t.rows.at(rows[i]).features, set, r_split_mm,
-                              x.Row(static_cast<int>(i)));
+    perception::TableFeatureVector(t, rows[i], set, r_split_mm, window_s,
+                                   x.Row(static_cast<int>(i)));
   return x;
 }
+
+// Room for the longest feature vector (the quantised set's 31 values).
+constexpr int kMaxFeatureDim = 64;
 
 int DistinctClasses(std::span<const int> y) {
   return static_cast<int>(std::set(y.begin(), y.end()).size());
@@ -28,6 +31,8 @@ int DistinctClasses(std::span<const int> y) {
 }  // namespace
 
 void SkeletonTrainOptions::Check() const {
+  HSM_CHECK(std::isfinite(window_s) && window_s > 0, ConfigError,
+            "skeleton_train.window_s must be > 0 (got ", window_s, ")");
   HSM_CHECK(models == "posture" || models == "joint", ConfigError,
             "skeleton_train.models must be posture or joint (got '", models, "')");
   HSM_CHECK(frame_stride >= 0, ConfigError,
@@ -66,6 +71,7 @@ void SkeletonTrainOptions::Check() const {
 
 Json SkeletonTrainOptions::ToJson() const {
   return Json{{"feature_set", perception::FeatureSetName(feature_set)},
+              {"window_s", window_s},
               {"models", models},
               {"frame_stride", frame_stride},
               {"auto_max_train_frames", auto_max_train_frames},
@@ -91,6 +97,7 @@ SkeletonTrainOptions ReadSkeletonTrainOptions(const Config& c) {
       throw ConfigError(c.Where("feature_set") + e.what());
     }
   }
+  c.Get("window_s", &o.window_s);
   c.Get("models", &o.models);
   c.Get("frame_stride", &o.frame_stride);
   c.Get("auto_max_train_frames", &o.auto_max_train_frames);
@@ -151,7 +158,7 @@ SkeletonClassifier::Part SkeletonClassifier::TrainPart(const FeatureTable& t,
                                                        double r_split_mm, uint64_t seed,
                                                        int threads) {
   Part p;
-  Matrix x = FeatureMatrix(t, frames.rows, o.feature_set, r_split_mm);
+  Matrix x = FeatureMatrix(t, frames.rows, o.feature_set, r_split_mm, o.window_s);
   p.scaler = Standardizer::Fit(x);
   p.scaler.Transform(&x);
   p.frames = static_cast<long>(frames.rows.size());
@@ -190,6 +197,7 @@ SkeletonClassifier SkeletonClassifier::Train(const FeatureTable& t, const Labell
   m.labels_ = labels;
   m.feature_set_ = o.feature_set;
   m.r_split_mm_ = r_split_mm;
+  m.window_s_ = o.window_s;
   m.models_ = o.models;
   m.joint_ = TrainPart(t, frames, labels.size(), o, r_split_mm, seed, threads);
   m.absent_ = Json::object();
@@ -230,15 +238,27 @@ const SkeletonClassifier::Part& SkeletonClassifier::Route(const perception::Skel
   return joint_;
 }
 
+void SkeletonClassifier::Score(const perception::SkeletonFeatures& f, std::span<double> x,
+                               std::span<double> out, SkeletonSystem system) const {
+  const Part& p = Route(f, system);
+  p.scaler.Transform(x);
+  p.svm.Probabilities(x, out);
+}
+
+void SkeletonClassifier::Probabilities(const FeatureTable& t, int row, std::span<double> out,
+                                       SkeletonSystem system) const {
+  double buf[kMaxFeatureDim];
+  const std::span<double> x(buf, static_cast<size_t>(perception::FeatureDim(feature_set_)));
+  perception::TableFeatureVector(t, row, feature_set_, r_split_mm_, window_s_, x);
+  Score(t.rows[row].features, x, out, system);
+}
+
 void SkeletonClassifier::Probabilities(const perception::SkeletonFeatures& f, std::span<double> out,
                                        SkeletonSystem system) const {
-  const Part& p = Route(f, system);
-  double x[64];
-  const int d = perception::FeatureDim(feature_set_);
-  std::span<double> row(x, static_cast<size_t>(d));
-  perception::FeatureVector(f, feature_set_, r_split_mm_, row);
-  p.scaler.Transform(row);
-  p.svm.Probabilities(row, out);
+  double buf[kMaxFeatureDim];
+  const std::span<double> x(buf, static_cast<size_t>(perception::FeatureDim(feature_set_)));
+  perception::FeatureVector(f, feature_set_, r_split_mm_, x);  // UsageError for windowed
+  Score(f, x, out, system);
 }
 
 Json SkeletonClassifier::PartToJson(const Part& p) {
@@ -285,6 +305,7 @@ Json SkeletonClassifier::ToJson() const {
   j["labels"] = labels_.names();
   j["feature_set"] = perception::FeatureSetName(feature_set_);
   j["r_split_mm"] = r_split_mm_;
+  j["window_s"] = window_s_;
   j["models"] = models_;
   j["absent"] = absent_;
   j["joint"] = PartToJson(joint_);
@@ -299,6 +320,7 @@ SkeletonClassifier SkeletonClassifier::FromJson(const Json& j) {
     m.labels_ = LabelSet(j.at("labels").get<std::vector<std::string>>());
     m.feature_set_ = perception::ParseFeatureSet(j.at("feature_set").get<std::string>());
     m.r_split_mm_ = j.at("r_split_mm").get<double>();
+    m.window_s_ = j.value("window_s", 1.0);  // absent in models older than the windowed set
     m.models_ = j.at("models").get<std::string>();
     m.absent_ = j.at("absent");
     m.joint_ = PartFromJson(j.at("joint"));
@@ -309,6 +331,8 @@ SkeletonClassifier SkeletonClassifier::FromJson(const Json& j) {
   } catch (const UsageError& e) {
     throw DataError(std::string("skeleton model: ") + e.what());
   }
+  HSM_CHECK(std::isfinite(m.window_s_) && m.window_s_ > 0, DataError,
+            "skeleton model: window_s must be > 0 (got ", m.window_s_, ")");
   const int d = perception::FeatureDim(m.feature_set_);
   for (const Part* p :
        {&m.joint_, m.sitting_ ? &*m.sitting_ : nullptr, m.standing_ ? &*m.standing_ : nullptr}) {

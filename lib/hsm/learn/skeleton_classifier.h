@@ -30,6 +30,7 @@ namespace hsm::learn {
 
 struct SkeletonTrainOptions {
   perception::FeatureSet feature_set = perception::FeatureSet::kThesis;
+  double window_s = 1.0;           // trailing window of the windowed feature set, seconds (> 0)
   std::string models = "posture";  // "posture" (sitting + standing + joint) or "joint"
   // Training keeps every n-th labelled frame of each sequence; 0 = auto: the smallest stride
   // that leaves at most auto_max_train_frames (consecutive frames at 30 Hz are near copies, and
@@ -77,15 +78,21 @@ class SkeletonClassifier {
 
   const LabelSet& labels() const { return labels_; }
   perception::FeatureSet feature_set() const { return feature_set_; }
+  double window_s() const { return window_s_; }
   bool has_posture_model(perception::Posture p) const;
-  // P(context | features) over labels(); kPosture routes by the frame's posture.
+  // P(context | features of t.rows[row]) over labels(); kPosture routes by the frame's posture.
+  // Works for every feature set (the windowed one reads the row's sequence in t).
+  void Probabilities(const perception::FeatureTable& t, int row, std::span<double> out,
+                     SkeletonSystem system = SkeletonSystem::kPosture) const;
+  // The same for one frame alone: per-frame feature sets only (UsageError for windowed).
   void Probabilities(const perception::SkeletonFeatures& f, std::span<double> out,
                      SkeletonSystem system = SkeletonSystem::kPosture) const;
   // Per model: frames, classes, chosen (C, gamma), inner accuracy, or why it is absent.
   Json Summary() const;
 
   // {"format": "hsm.skeleton-model", "version": 1, "labels", "feature_set", "r_split_mm",
-  //  "models", "joint", "sitting", "standing"} (absent posture models are null).
+  //  "window_s", "models", "joint", "sitting", "standing"} (absent posture models are null;
+  //  files without "window_s", written before the windowed feature set, read as 1.0).
   Json ToJson() const;
   static SkeletonClassifier FromJson(const Json& j);
   static SkeletonClassifier FromJsonFile(const std::string& path);
@@ -102,12 +109,16 @@ class SkeletonClassifier {
                         const SkeletonTrainOptions& o, double r_split_mm, uint64_t seed,
                         int threads);
   const Part& Route(const perception::SkeletonFeatures& f, SkeletonSystem system) const;
+  // Standardises the feature vector x of frame f (in place) and scores it with f's model.
+  void Score(const perception::SkeletonFeatures& f, std::span<double> x, std::span<double> out,
+             SkeletonSystem system) const;
   static Json PartToJson(const Part& p);
   static Part PartFromJson(const Json& j);
 
   LabelSet labels_;
   perception::FeatureSet feature_set_ = perception::FeatureSet::kThesis;
   double r_split_mm_ = 400;
+  double window_s_ = 1.0;
   std::string models_ = "posture";
   Part joint_;
   std::optional<Part> sitting_, standing_;

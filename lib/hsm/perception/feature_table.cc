@@ -60,6 +60,48 @@ void FeatureTable::Add(const FeatureSequenceInfo& info, const std::vector<long>&
     rows.push_back(FeatureRow{idx, frames[i], time_s[i], features[i]});
 }
 
+void TableFeatureVector(const FeatureTable& t, int row, FeatureSet set, double r_split_mm,
+                        double window_s, std::span<double> out) {
+  HSM_CHECK(row >= 0 && static_cast<size_t>(row) < t.rows.size(), UsageError, "feature table: row ",
+            row, " out of range (", t.rows.size(), " rows)");
+  const FeatureRow& r = t.rows[row];
+  if (IsPerFrame(set)) {
+    FeatureVector(r.features, set, r_split_mm, out);
+    return;
+  }
+  HSM_CHECK(std::isfinite(window_s) && window_s > 0, UsageError,
+            "the windowed feature set needs a window > 0 s (got ", window_s, ")");
+  HSM_CHECK(out.size() >= static_cast<size_t>(FeatureDim(set)), UsageError,
+            "feature vector: ", out.size(), " values for the ", FeatureDim(set), " of ",
+            FeatureSetName(set));
+  constexpr int kFrame = kThesisFeatureCount;  // the row's own kCartesian values
+  constexpr int kHand = 6;                     // hand coordinates: left xyz, right xyz
+  FeatureVector(r.features, FeatureSet::kCartesian, r_split_mm, out.first(kFrame));
+  double lo[kHand], hi[kHand];
+  std::copy(out.begin(), out.begin() + kHand, lo);
+  std::copy(out.begin(), out.begin() + kHand, hi);
+  double speed_sum = r.features.speed_mm_s;
+  int n = 1;
+  double past[kFrame];
+  for (int j = row - 1; j >= 0; --j) {
+    const FeatureRow& q = t.rows[j];
+    if (q.sequence != r.sequence || r.time_s - q.time_s > window_s) break;
+    if (!q.features.valid) continue;
+    FeatureVector(q.features, FeatureSet::kCartesian, r_split_mm, past);
+    for (int c = 0; c < kHand; ++c) {
+      lo[c] = std::min(lo[c], past[c]);
+      hi[c] = std::max(hi[c], past[c]);
+    }
+    speed_sum += q.features.speed_mm_s;
+    ++n;
+  }
+  for (int c = 0; c < kHand; ++c) {
+    out[kFrame + 2 * c] = lo[c];
+    out[kFrame + 2 * c + 1] = hi[c];
+  }
+  out[kFrame + 2 * kHand] = speed_sum / n;
+}
+
 void WriteFeatureTable(const std::string& path, const FeatureTable& t) {
   for (const auto& s : t.sequences) {
     HSM_CHECK(!s.id.empty(), DataError, "feature table: a sequence has an empty id");

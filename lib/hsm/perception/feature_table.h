@@ -11,6 +11,7 @@
 // timestamps (hsm skeleton logs), else seconds from the sequence's start. Rows of one sequence are
 // contiguous and in frame order. Sequence, person and activity names may not contain commas, quotes
 // or line breaks.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,15 @@ struct FeatureTable {
   void Add(const FeatureSequenceInfo& info, const std::vector<long>& frames,
            const std::vector<double>& time_s, const std::vector<SkeletonFeatures>& features);
 };
+
+// The feature vector (FeatureDim(set) values, perception/skeleton_features.h) of t.rows[row].
+// Per-frame sets: FeatureVector of the row's features. kWindowed: the row's kCartesian values,
+// then over the rows of the same sequence with time in [time_s - window_s, time_s] -- the row
+// itself, whether valid or not, and the earlier valid rows; never rows of another sequence nor
+// later ones -- the min and max of each hand coordinate and the mean speed. window_s (> 0) is
+// read by kWindowed only.
+void TableFeatureVector(const FeatureTable& t, int row, FeatureSet set, double r_split_mm,
+                        double window_s, std::span<double> out);
 
 // Atomic write (temporary file + rename).
 void WriteFeatureTable(const std::string& path, const FeatureTable& table);

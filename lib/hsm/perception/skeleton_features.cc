@@ -46,8 +46,9 @@ FeatureSet ParseFeatureSet(std::string_view name) {
   if (name == "thesis") return FeatureSet::kThesis;
   if (name == "quantised") return FeatureSet::kQuantised;
   if (name == "cartesian") return FeatureSet::kCartesian;
+  if (name == "windowed") return FeatureSet::kWindowed;
   throw UsageError(internal::Concat("unknown feature set '", name,
-                                    "' (expected thesis, quantised or cartesian)"));
+                                    "' (expected thesis, quantised, cartesian or windowed)"));
 }
 
 std::string_view FeatureSetName(FeatureSet f) {
@@ -58,6 +59,8 @@ std::string_view FeatureSetName(FeatureSet f) {
       return "quantised";
     case FeatureSet::kCartesian:
       return "cartesian";
+    case FeatureSet::kWindowed:
+      return "windowed";
   }
   return "?";
 }
@@ -106,7 +109,20 @@ SkeletonFeatureOptions ReadSkeletonFeatureOptions(const Config& c) {
   return o;
 }
 
-int FeatureDim(FeatureSet set) { return set == FeatureSet::kQuantised ? 31 : kThesisFeatureCount; }
+int FeatureDim(FeatureSet set) {
+  switch (set) {
+    case FeatureSet::kThesis:
+    case FeatureSet::kCartesian:
+      return kThesisFeatureCount;
+    case FeatureSet::kQuantised:
+      return 31;
+    case FeatureSet::kWindowed:
+      return kThesisFeatureCount + 13;  // + min and max of 6 hand coordinates, mean speed
+  }
+  return 0;
+}
+
+bool IsPerFrame(FeatureSet set) { return set != FeatureSet::kWindowed; }
 
 std::vector<std::string> FeatureNames(FeatureSet set) {
   std::vector<std::string> n;
@@ -115,9 +131,17 @@ std::vector<std::string> FeatureNames(FeatureSet set) {
          "right_azimuth_deg", "head_lean_deg",  "back_lean_deg",    "speed_mm_s"};
     return n;
   }
-  if (set == FeatureSet::kCartesian) {
+  if (set == FeatureSet::kCartesian || set == FeatureSet::kWindowed) {
     n = {"left_x_mm",  "left_y_mm",     "left_z_mm",     "right_x_mm", "right_y_mm",
          "right_z_mm", "head_lean_deg", "back_lean_deg", "speed_mm_s"};
+    if (set == FeatureSet::kWindowed) {
+      for (int c = 0; c < 6; ++c) {
+        const std::string base = n[c].substr(0, n[c].size() - 3);  // "left_x"
+        n.push_back(base + "_min_mm");
+        n.push_back(base + "_max_mm");
+      }
+      n.push_back("speed_mean_mm_s");
+    }
     return n;
   }
   for (const char* hand : {"left", "right"}) {
@@ -135,6 +159,9 @@ std::vector<std::string> FeatureNames(FeatureSet set) {
 
 void FeatureVector(const SkeletonFeatures& f, FeatureSet set, double r_split_mm,
                    std::span<double> out) {
+  HSM_CHECK(IsPerFrame(set), UsageError, "the ", FeatureSetName(set),
+            " feature set needs the frame's sequence, not a single frame (use "
+            "TableFeatureVector)");
   if (set == FeatureSet::kThesis) {
     const double v[kThesisFeatureCount] = {f.left_r_mm,     f.left_polar_deg,  f.left_azimuth_deg,
                                            f.right_r_mm,    f.right_polar_deg, f.right_azimuth_deg,

@@ -56,8 +56,15 @@ std::string_view PostureName(Posture p);  // "standing", "sitting"
 //               The same information without θp's jump from 359° to 0° -- which falls right
 //               where a hand hangs at the person's left side -- and without θp's arbitrariness
 //               when the hand is straight above or below the origin.
-enum class FeatureSet { kThesis, kQuantised, kCartesian };
-// "thesis", "quantised", "cartesian"; UsageError otherwise.
+//   kWindowed:  temporal: kCartesian's 9 values of the frame, then, over the trailing window of
+//               its sequence (the frame itself and the sequence's earlier valid frames with
+//               time in [t - window_s, t]), the min and max of each of the 6 hand coordinates
+//               (left_x_min, left_x_max, left_y_min, ...) and the mean speed (22 values): what
+//               the hands did over the recent past, which a single frame of a wave cannot show.
+//               Causal, so usable online. Needs the sequence: see TableFeatureVector
+//               (perception/feature_table.h); FeatureVector refuses it.
+enum class FeatureSet { kThesis, kQuantised, kCartesian, kWindowed };
+// "thesis", "quantised", "cartesian", "windowed"; UsageError otherwise.
 FeatureSet ParseFeatureSet(std::string_view name);
 std::string_view FeatureSetName(FeatureSet f);
 
@@ -87,9 +94,13 @@ struct SkeletonFeatures {
 
 inline constexpr int kThesisFeatureCount = 9;
 int FeatureDim(FeatureSet set);
-// Column names of FeatureVector's output ("left_r_mm", ... / "left_r_near", ...).
+// Column names of the feature vector ("left_r_mm", ... / "left_r_near", ... /
+// "left_x_min_mm", ...).
 std::vector<std::string> FeatureNames(FeatureSet set);
-// Writes FeatureDim(set) values.
+// True for the feature sets computed from one frame alone (all but kWindowed).
+bool IsPerFrame(FeatureSet set);
+// Writes FeatureDim(set) values of one frame. UsageError for kWindowed, which needs the
+// frame's sequence (TableFeatureVector).
 void FeatureVector(const SkeletonFeatures& f, FeatureSet set, double r_split_mm,
                    std::span<double> out);
 
