@@ -2,6 +2,7 @@
 // leave-one-person-out and/or leave-frames-out, and a final model trained on every person.
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "common.h"
 #include "hsm/core/error.h"
@@ -102,14 +103,14 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
   md += "Frames: " + lab.counts.dump() + "\n\n";
   Json protocols_json = Json::object();
   for (const std::string& p : protocols) {
-    Progress progress(p, 0);
+    std::optional<Progress> progress;  // made at the first report, which gives the fold count
     const eval::ProtocolResult r =
         eval::RunSkeletonProtocol(table, lab, p, o, r_split, f.common.seed, f.common.threads,
                                   sc.classify.window_s, [&](int done, int total) {
-                                    progress.Update(done);
-                                    (void)total;
+                                    if (!progress) progress.emplace(p + " folds", total);
+                                    progress->Update(done);
                                   });
-    progress.Finish();
+    if (progress) progress->Finish();
     protocols_json[p] = eval::ProtocolToJson(r, lab.labels);
     md += eval::ProtocolMarkdown(r, lab.labels);
     timing[p + "_s"] = r.seconds;

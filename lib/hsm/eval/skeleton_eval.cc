@@ -136,6 +136,7 @@ ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const Skel
     r.systems.push_back(std::move(sr));
   }
   std::vector<double> p(k);
+  if (progress) progress(0, static_cast<int>(folds.size()));
   for (size_t f = 0; f < folds.size(); ++f) {
     const learn::Fold& fold = folds[f];
     const learn::LabelledFrames train =

@@ -46,8 +46,8 @@ struct ProtocolResult {
   double seconds = 0;  // wall time (reported in timing.json only: reports stay deterministic)
 };
 
-// protocol "lopo" or "lfo". `progress` (may be empty) is called after each fold with
-// (folds done, folds).
+// protocol "lopo" or "lfo". `progress` (may be empty) is called before the first fold and after
+// each fold with (folds done, folds).
 ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t,
                                    const SkeletonLabelling& labelling, const std::string& protocol,
                                    const learn::SkeletonTrainOptions& options, double r_split_mm,
