@@ -89,7 +89,9 @@ void RunClassify(const ClassifyFlags& f) {
   long invalid = 0, classified = 0, correct = 0, scored = 0;
   std::vector<double> p(k);
   size_t r = 0;
-  double offset = f.start;  // added to the frames' times
+  double offset = f.start;   // added to the frames' times
+  double last_end = -1e300;  // latest frame time of the sequences so far
+  bool overlap_warned = false;
   while (r < table.rows.size()) {
     // One sequence: rows [r, end).
     const int seq = table.rows[r].sequence;
@@ -129,6 +131,14 @@ void RunClassify(const ClassifyFlags& f) {
       }
     }
     if (f.back_to_back) offset += table.rows[end - 1].time_s + 1.0;
+    // Sequences recorded at the same time at one place would mix: say so once.
+    if (!f.back_to_back && !overlap_warned && r > 0 && table.rows[r].time_s < last_end) {
+      LogWarning(internal::Concat("sequence '", table.sequences[seq].id,
+                                  "' overlaps the previous ones in time at place '", f.place,
+                                  "' (data-set sequences all start at 0: use --back-to-back)"));
+      overlap_warned = true;
+    }
+    last_end = std::max(last_end, table.rows[end - 1].time_s);
     r = end;
   }
   HSM_CHECK(classified > 0, DataError, f.features, ": no valid frame to classify (", invalid,
@@ -182,8 +192,10 @@ void RegisterClassify(CLI::App& app) {
   c->add_option("--start", f->start, "seconds added to every frame's time (default 0)");
   c->add_option("--mapping", f->mapping, "activity -> context mapping: adds 'truth'")
       ->check(CLI::ExistingFile);
-  c->add_option("--window-s", f->window_s, "smoothing window in seconds (0: none)");
-  c->add_option("--every-s", f->every_s, "seconds between smoothed records (0: every frame)");
+  c->add_option("--window-s", f->window_s, "smoothing window in seconds (0: none)")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--every-s", f->every_s, "seconds between smoothed records (0: every frame)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--source", f->source, "evidence source name (default skeleton)");
   c->add_option("--system", f->system, "posture (default) or joint");
   c->add_flag("--back-to-back", f->back_to_back,

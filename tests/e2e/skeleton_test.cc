@@ -208,7 +208,8 @@ TEST_F(Skeleton, Cad60ExampleWithLabels) {
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[1].rfind("0512164529,person1,still,1,0,1,standing,", 0), 0u) << lines[1];
   // Frame 3's right hand has confidence 0: kept, marked invalid.
-  EXPECT_EQ(lines[3].rfind("0512164529,person1,still,3,0.0666666667,0,", 0), 0u) << lines[3];
+  EXPECT_EQ(lines[3].rfind("0512164529,person1,still,3,0.06666666666666666", 0), 0u) << lines[3];
+  EXPECT_NE(lines[3].find(",0,standing,"), std::string::npos) << lines[3];
   EXPECT_EQ(ReadJson(P("x/sequences.json"))["invalid_frames"], 1);
   // Without the labels CSV: a usage/config error that says what is missing.
   r = Hsm({"extract", "skeleton", P("cad"), "--format", "cad60", "--out", P("y")});

@@ -247,6 +247,18 @@ TEST(SkeletonFeatures, SpeedOfTheTorsoOverTheWindow) {
   EXPECT_NEAR(f[59].speed_mm_s, 0, 1e-9);  // 20 frames still, window 15 frames
   // Half the window still: 7 of 15 frames moving.
   EXPECT_NEAR(f[47].speed_mm_s, 400.0 * 7 / 15, 1e-6);
+  // A lost torso (confidence 0, position a guess) does not fake a jump in its neighbours.
+  std::vector<Skeleton> still(40, Upright());
+  still[20][Joint::kTorso] = {0, 0, 0};
+  still[20].confidence[static_cast<int>(Joint::kTorso)] = 0;
+  const auto g = SequenceFeatures(Sequence(still, 30), kUp, opt);
+  EXPECT_FALSE(g[20].valid);
+  EXPECT_EQ(g[25].speed_mm_s, 0);
+  EXPECT_EQ(g[35].speed_mm_s, 0);
+  // An absurd coordinate makes the frame invalid rather than infinite-and-valid.
+  Skeleton huge = Upright();
+  huge[Joint::kLeftHand] = {1e200, 1e200, 1e200};
+  EXPECT_FALSE(FrameFeatures(huge, kUp, opt).valid);
   // One frame: no motion to measure.
   EXPECT_EQ(SequenceFeatures(Sequence({Upright()}, 30), kUp, opt)[0].speed_mm_s, 0);
 }

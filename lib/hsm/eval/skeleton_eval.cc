@@ -151,6 +151,15 @@ ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const Skel
     for (int c = 0; c < k; ++c)
       if (present[c] && !in_train[c]) missing.push_back(lab.labels.name(c));
     fj["classes_without_training_frames"] = missing;
+    int train_classes = 0;
+    for (int c = 0; c < k; ++c) train_classes += in_train[c];
+    if (train_classes < 2) {
+      // No classifier can be trained: the fold is reported as skipped, not scored.
+      fj["skipped"] = "its training frames show fewer than 2 classes";
+      r.folds.push_back(fj);
+      if (progress) progress(static_cast<int>(f + 1), static_cast<int>(folds.size()));
+      continue;
+    }
     const SkeletonClassifier model =
         SkeletonClassifier::Train(t, train, lab.labels, options, r_split_mm, seed, threads);
     fj["models"] = model.Summary();
@@ -207,7 +216,7 @@ Json ProtocolToJson(const ProtocolResult& r, const LabelSet& labels) {
     Json persons = Json::object();
     for (const auto& [name, cm] : s.per_person) persons[name] = cm.accuracy();
     systems[s.name] = {{"accuracy", MeanStdJson(s.fold_accuracy)},
-                       {"macro_f1", MeanStdJson(s.fold_macro_f1)},
+                       {"macro_f1_over_folds", MeanStdJson(s.fold_macro_f1)},
                        {"smoothed",
                         {{"accuracy", MeanStdJson(s.fold_smoothed_accuracy)},
                          {"pooled", s.smoothed.ToJson(labels.names())}}},
@@ -280,6 +289,13 @@ std::string ProtocolMarkdown(const ProtocolResult& r, const LabelSet& labels) {
       md += "\n";
     }
   }
+  // Folds that could not be trained.
+  std::string skipped;
+  for (const Json& f : r.folds)
+    if (f.contains("skipped"))
+      skipped +=
+          "- " + f["name"].get<std::string>() + ": " + f["skipped"].get<std::string>() + "\n";
+  if (!skipped.empty()) md += "\nSkipped folds (not in the figures above):\n\n" + skipped;
   // Folds whose training lacked a class.
   std::string missing;
   for (const Json& f : r.folds)

@@ -25,9 +25,10 @@ void CheckName(const std::string& s, const char* what, const std::string& seq) {
             " '", s, "' of sequence '", seq, "' contains a comma, quote or line break");
 }
 
-void AppendNumber(std::string* out, double v) {
-  char buf[32];
-  const int n = std::snprintf(buf, sizeof buf, "%.9g", v);
+// Features with 9 significant digits; times with 17 (absolute Unix times need them).
+void AppendNumber(std::string* out, double v, int digits = 9) {
+  char buf[40];
+  const int n = std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   out->append(buf, n);
 }
 
@@ -124,13 +125,15 @@ void WriteFeatureTable(const std::string& path, const FeatureTable& t) {
     out += ',';
     out += std::to_string(r.frame);
     out += ',';
-    AppendNumber(&out, r.time_s);
+    AppendNumber(&out, r.time_s, 17);
     out += f.valid ? ",1," : ",0,";
     out += PostureName(f.posture);
     const double v[] = {
         f.head_height_mm,  f.left_r_mm,         f.left_polar_deg, f.left_azimuth_deg, f.right_r_mm,
         f.right_polar_deg, f.right_azimuth_deg, f.head_lean_deg,  f.back_lean_deg,    f.speed_mm_s};
     for (double x : v) {
+      HSM_CHECK(std::isfinite(x), DataError, "feature table: sequence '", s.id, "' frame ", r.frame,
+                " has a non-finite feature");
       out += ',';
       AppendNumber(&out, x);
     }

@@ -6,7 +6,8 @@
 //   left_r_mm,left_polar_deg,left_azimuth_deg,right_r_mm,right_polar_deg,right_azimuth_deg,
 //   head_lean_deg,back_lean_deg,speed_mm_s
 //
-// (valid 0/1; posture "sitting" / "standing"; numbers with 9 significant digits), so it loads
+// (valid 0/1; posture "sitting" / "standing"; features with 9 significant digits, time_s with
+// 17), so it loads
 // directly into a spreadsheet or pandas. time_s is absolute seconds when the source has
 // timestamps (hsm skeleton logs), else seconds from the sequence's start. Rows of one sequence are
 // contiguous and in frame order. Sequence, person and activity names may not contain commas, quotes

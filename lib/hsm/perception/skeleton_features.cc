@@ -292,6 +292,16 @@ SkeletonFeatures FrameFeatures(const Skeleton& s, const Vector3d& up,
 
   const double foot = std::min(s[Joint::kLeftFoot].dot(up), s[Joint::kRightFoot].dot(up));
   f.head_height_mm = head.dot(up) - foot;
+  // A finite but absurd coordinate (1e200) can overflow to inf or NaN: such a frame is invalid,
+  // and its unusable values are written as 0.
+  for (double* v :
+       {&f.left_r_mm, &f.left_polar_deg, &f.left_azimuth_deg, &f.right_r_mm, &f.right_polar_deg,
+        &f.right_azimuth_deg, &f.head_lean_deg, &f.back_lean_deg, &f.head_height_mm}) {
+    if (!std::isfinite(*v)) {
+      f.valid = false;
+      *v = 0;
+    }
+  }
   f.posture =
       f.head_height_mm < opt.sitting_head_height_mm ? Posture::kSitting : Posture::kStanding;
   return f;
@@ -305,20 +315,30 @@ std::vector<SkeletonFeatures> SequenceFeatures(const geometry::SkeletonSequence&
             seq.time_s.size(), " timestamps");
   std::vector<SkeletonFeatures> out(n);
   for (size_t i = 0; i < n; ++i) out[i] = FrameFeatures(seq.frames[i], up, opt);
-  // Speed of the torso over a trailing window (the window ahead for the first frames).
+  // Speed of the torso over a trailing window, between frames whose torso is confident (a lost
+  // torso's guessed position would fake a jump). The first window of a track, which has no
+  // past of its full length, uses the span [first frame, first frame + window] instead.
   const double w = opt.speed_window_s;
-  size_t lo = 0, hi = 0;
-  for (size_t i = 0; i < n; ++i) {
-    while (seq.time_s[i] - seq.time_s[lo] > w) ++lo;
-    size_t a = lo, b = i;
-    if (a == i) {
-      if (hi < i) hi = i;
-      while (hi + 1 < n && seq.time_s[hi + 1] - seq.time_s[i] <= w) ++hi;
-      b = hi;
+  std::vector<size_t> idx;
+  for (size_t i = 0; i < n; ++i)
+    if (seq.frames[i].Confidence(Joint::kTorso) >= opt.min_confidence) idx.push_back(i);
+  size_t head_end = 0;  // last position of the first window
+  while (!idx.empty() && head_end + 1 < idx.size() &&
+         seq.time_s[idx[head_end + 1]] - seq.time_s[idx[0]] <= w)
+    ++head_end;
+  size_t lo = 0;
+  for (size_t m = 0; m < idx.size(); ++m) {
+    const double t = seq.time_s[idx[m]];
+    while (t - seq.time_s[idx[lo]] > w) ++lo;
+    size_t a = lo, b = m;
+    if (t - seq.time_s[idx[0]] < w) {
+      a = 0;
+      b = head_end;
     }
-    const double dt = seq.time_s[b] - seq.time_s[a];
-    out[i].speed_mm_s =
-        dt > 0 ? (seq.frames[b][Joint::kTorso] - seq.frames[a][Joint::kTorso]).norm() / dt : 0.0;
+    const double dt = seq.time_s[idx[b]] - seq.time_s[idx[a]];
+    out[idx[m]].speed_mm_s =
+        dt > 0 ? (seq.frames[idx[b]][Joint::kTorso] - seq.frames[idx[a]][Joint::kTorso]).norm() / dt
+               : 0.0;
   }
   return out;
 }
