@@ -888,3 +888,37 @@ TEST(RealSkeletons, Utkinect) {
 
 }  // namespace
 }  // namespace hsm::io
+
+namespace hsm::io {
+namespace {
+
+TEST(SkeletonLabelsCsv, AcceptsAUtf8ByteOrderMark) {
+  hsm::testing::TempDir dir;
+  std::string frame;
+  for (int j = 0; j < 15; ++j)
+    frame += std::to_string(10 * j) + " " + std::to_string(-j) + " 2500\n";
+  dir.Write("a14_s01_e01_realworld.txt", frame);
+  const std::string csv = dir.Write("labels.csv",
+                                    "\xEF\xBB\xBF"
+                                    "file,person,activity\na14_s01_e01_realworld.txt,p7,stroll\n");
+  const SkeletonDataset ds = LoadSkeletonDataset(dir.path(), SkeletonFormat::kKard, csv);
+  ASSERT_EQ(ds.sequences.size(), 1u);
+  EXPECT_EQ(ds.sequences[0].person, "p7");
+  EXPECT_EQ(ds.sequences[0].activity, "stroll");
+}
+
+TEST(SkeletonLog, NanLiteralErrorSaysToWriteNull) {
+  hsm::testing::TempDir dir;
+  const std::string path =
+      dir.Write("t.jsonl",
+                "{\"format\": \"hsm.skeletons\", \"version\": 1, \"units\": \"mm\", \"joints\": "
+                "[\"head\", \"neck\", \"torso\", \"left_shoulder\", \"left_elbow\", \"left_hand\", "
+                "\"right_shoulder\", \"right_elbow\", \"right_hand\", \"left_hip\", \"left_knee\", "
+                "\"left_foot\", \"right_hip\", \"right_knee\", \"right_foot\"]}\n"
+                "{\"t\": 0, \"track\": \"a\", \"frame\": 0, \"joints\": [[NaN, 0, 0, 1]]}\n");
+  EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
+      [&] { ReadSkeletonFile(path, SkeletonFormat::kHsm); }, {"t.jsonl", "null"}));
+}
+
+}  // namespace
+}  // namespace hsm::io

@@ -289,6 +289,24 @@ std::string ProtocolMarkdown(const ProtocolResult& r, const LabelSet& labels) {
       md += "\n";
     }
   }
+  // The parameters each fold's models chose.
+  md +=
+      "\n### Chosen (C, gamma) per fold\n\n| fold | train frames | stride | joint | sitting | "
+      "standing |\n| --- | ---: | ---: | --- | --- | --- |\n";
+  for (const Json& f : r.folds) {
+    md += "| " + f["name"].get<std::string>() + " |";
+    Cell(&md, std::to_string(f["train_frames"].get<long>()));
+    Cell(&md, std::to_string(f["frame_stride"].get<int>()));
+    for (const char* part : {"joint", "sitting", "standing"}) {
+      const Json* sel = nullptr;
+      if (f.contains("models") && f["models"][part].contains("selection"))
+        sel = &f["models"][part]["selection"];
+      Cell(&md, sel ? "C " + Fixed((*sel)["c"].get<double>(), 3) + ", gamma " +
+                          Fixed((*sel)["gamma"].get<double>(), 3)
+                    : std::string("-"));
+    }
+    md += "\n";
+  }
   // Folds that could not be trained.
   std::string skipped;
   for (const Json& f : r.folds)

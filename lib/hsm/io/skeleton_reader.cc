@@ -520,7 +520,14 @@ std::vector<SkeletonSequence> ReadHsm(const std::string& path, const std::string
     p = nl ? nl + 1 : end;
     if (s.empty()) continue;
     const std::string where = Where(path, line);
-    const Json j = ParseJsonLine(s, where);
+    Json j;
+    try {
+      j = ParseJsonLine(s, where);
+    } catch (const DataError& e) {
+      // JSON has no NaN / Infinity literals (Python's json.dumps writes them by default).
+      throw DataError(std::string(e.what()) +
+                      " (write a non-finite coordinate as null: its frame is then dropped)");
+    }
     if (!header) {
       ParseHsmHeader(j, path, line);
       header = true;
@@ -793,9 +800,10 @@ std::map<std::string, LabelRow> ReadLabels(
   while (pos < text.size()) {
     size_t e = text.find('\n', pos);
     if (e == std::string::npos) e = text.size();
-    const std::string_view s = Trim(std::string_view(text).substr(pos, e - pos));
+    std::string_view s = Trim(std::string_view(text).substr(pos, e - pos));
     pos = e + 1;
     ++line;
+    if (line == 1 && s.starts_with("\xEF\xBB\xBF")) s.remove_prefix(3);  // UTF-8 BOM (Excel)
     if (s.empty()) continue;
     std::vector<std::string_view> f;
     size_t b = 0;
