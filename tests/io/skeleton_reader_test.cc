@@ -837,6 +837,24 @@ TEST(RealSkeletons, Kard) {
   ExpectPosition(e.frames[37], Joint::kLeftKnee, -1.5113989e-4, -385.0724, 2851.7573);
 }
 
+// Persons, activities, frames, and frames whose left shoulder has the smaller x.
+struct DatasetSummary {
+  std::set<std::string> persons, activities;
+  long frames = 0, left_smaller = 0;
+};
+DatasetSummary Summarise(const SkeletonDataset& ds) {
+  DatasetSummary d;
+  for (const auto& s : ds.sequences) {
+    d.persons.insert(s.person);
+    d.activities.insert(s.activity);
+    for (const auto& f : s.frames) {
+      ++d.frames;
+      d.left_smaller += f[Joint::kLeftShoulder].x() < f[Joint::kRightShoulder].x();
+    }
+  }
+  return d;
+}
+
 TEST(RealSkeletons, Florence) {
   const std::string dir = SkeletonsDir() + "/florence";
   SKIP_WITHOUT(dir + "/a01_s1_id1.txt");
@@ -844,20 +862,11 @@ TEST(RealSkeletons, Florence) {
   EXPECT_EQ(ds.sequences.size(), 215u);
   EXPECT_EQ(ds.stats.frames_read, 3802);
   EXPECT_EQ(ds.stats.frames_dropped, 0);
-  std::set<std::string> persons, activities;
-  long frames = 0, left_smaller = 0;
-  for (const auto& s : ds.sequences) {
-    persons.insert(s.person);
-    activities.insert(s.activity);
-    for (const auto& f : s.frames) {
-      ++frames;
-      left_smaller += f[Joint::kLeftShoulder].x() < f[Joint::kRightShoulder].x();
-    }
-  }
-  EXPECT_EQ(persons.size(), 10u);
-  EXPECT_EQ(activities.size(), 9u);
-  EXPECT_TRUE(activities.count("drink_from_bottle"));
-  EXPECT_GE(static_cast<double>(left_smaller), 0.95 * static_cast<double>(frames));
+  const DatasetSummary d = Summarise(ds);
+  EXPECT_EQ(d.persons.size(), 10u);
+  EXPECT_EQ(d.activities.size(), 9u);
+  EXPECT_TRUE(d.activities.count("drink_from_bottle"));
+  EXPECT_GE(static_cast<double>(d.left_smaller), 0.95 * static_cast<double>(d.frames));
 }
 
 TEST(RealSkeletons, Utkinect) {
@@ -867,23 +876,18 @@ TEST(RealSkeletons, Utkinect) {
   EXPECT_EQ(ds.sequences.size(), 200u);
   EXPECT_EQ(ds.stats.frames_read, 6244);
   EXPECT_EQ(ds.stats.frames_dropped, 0);
-  std::set<std::string> persons, activities;
-  long frames = 0, left_smaller = 0;
   for (const auto& s : ds.sequences) {
-    persons.insert(s.person);
-    activities.insert(s.activity);
     for (const auto& f : s.frames) {
-      ++frames;
-      left_smaller += f[Joint::kLeftShoulder].x() < f[Joint::kRightShoulder].x();
       // Millimetres: z from 0.74 m to 4 m.
       EXPECT_GT(f[Joint::kTorso].z(), 500);
       EXPECT_LT(f[Joint::kTorso].z(), 4500);
     }
   }
-  EXPECT_EQ(persons.size(), 10u);
-  EXPECT_EQ(activities.size(), 10u);
-  EXPECT_TRUE(activities.count("wave_hands") && activities.count("carry"));
-  EXPECT_GE(static_cast<double>(left_smaller), 0.95 * static_cast<double>(frames));
+  const DatasetSummary d = Summarise(ds);
+  EXPECT_EQ(d.persons.size(), 10u);
+  EXPECT_EQ(d.activities.size(), 10u);
+  EXPECT_TRUE(d.activities.count("wave_hands") && d.activities.count("carry"));
+  EXPECT_GE(static_cast<double>(d.left_smaller), 0.95 * static_cast<double>(d.frames));
 }
 
 }  // namespace

@@ -71,14 +71,7 @@ CalibratedSvm CalibratedSvm::Train(const Matrix& x, std::span<const int> y, int 
   }
   HSM_CHECK(x.rows >= 2, DataError, "calibrated svm: calibration needs at least 2 samples, got ",
             x.rows);
-  std::vector<Fold> folds;
-  {
-    std::vector<std::string> distinct(groups.begin(), groups.end());
-    std::sort(distinct.begin(), distinct.end());
-    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-    folds = distinct.size() >= 2 ? GroupKFold(groups, options.calibration_folds, options.seed)
-                                 : StratifiedKFold(y, options.calibration_folds, options.seed);
-  }
+  const std::vector<Fold> folds = InnerFolds(y, groups, options.calibration_folds, options.seed);
   const int n_folds = static_cast<int>(folds.size());
   std::vector<SvmModel> models(n_folds + 1);  // [0] the full model, [f + 1] fold f's
   ParallelFor(n_folds + 1, options.threads, [&](int job) {

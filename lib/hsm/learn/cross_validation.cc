@@ -181,6 +181,14 @@ Json SvmSelection::ToJson() const {
       {"folds", folds}, {"table", t}};
 }
 
+std::vector<Fold> InnerFolds(std::span<const int> y, std::span<const std::string> groups, int k,
+                             uint64_t seed, std::string* protocol) {
+  std::vector<int> gi;
+  const bool grouped = !groups.empty() && DistinctGroups(groups, &gi).size() >= 2;
+  if (protocol) *protocol = grouped ? "group-k-fold" : "stratified-k-fold";
+  return grouped ? GroupKFold(groups, k, seed) : StratifiedKFold(y, k, seed);
+}
+
 SvmSelection SelectSvmParams(const Matrix& x, std::span<const int> y,
                              std::span<const std::string> groups, const SvmGrid& grid,
                              int inner_folds, uint64_t seed, int threads, const SvmOptions& base) {
@@ -195,15 +203,7 @@ SvmSelection SelectSvmParams(const Matrix& x, std::span<const int> y,
   const std::vector<double> gammas = SortedUnique(grid.gamma, "gamma");
 
   SvmSelection sel;
-  std::vector<int> gi;
-  if (!groups.empty() && DistinctGroups(groups, &gi).size() >= 2) {
-    sel.protocol = "group-k-fold";
-  } else {
-    sel.protocol = "stratified-k-fold";
-  }
-  const std::vector<Fold> folds = sel.protocol == "group-k-fold"
-                                      ? GroupKFold(groups, inner_folds, seed)
-                                      : StratifiedKFold(y, inner_folds, seed);
+  const std::vector<Fold> folds = InnerFolds(y, groups, inner_folds, seed, &sel.protocol);
   const int n_folds = static_cast<int>(folds.size());
   sel.folds = n_folds;
   std::vector<Matrix> train_x(n_folds);

@@ -47,6 +47,12 @@ std::vector<Fold> GroupKFold(std::span<const std::string> groups, int k, uint64_
 // k < 2.
 std::vector<Fold> StratifiedKFold(std::span<const int> y, int k, uint64_t seed);
 
+// k folds for inner cross-validation: GroupKFold when `groups` holds at least 2 distinct values
+// (so validation data are group-held-out), else StratifiedKFold on y. *protocol (if given) is
+// set to "group-k-fold" or "stratified-k-fold".
+std::vector<Fold> InnerFolds(std::span<const int> y, std::span<const std::string> groups, int k,
+                             uint64_t seed, std::string* protocol = nullptr);
+
 struct SvmGrid {
   std::vector<double> c = {0.1, 1, 10, 100};
   std::vector<double> gamma = {0.01, 0.03, 0.1, 0.3, 1};
