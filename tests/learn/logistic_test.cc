@@ -104,9 +104,9 @@ TEST(LogisticModel, FromConfig) {
 
 TEST(LogisticModel, FromConfigErrors) {
   const Config missing_b = Config::Parse("logistic:\n  posture: {w: [1, 0, -1]}\n", "m.yaml");
-  EXPECT_TRUE(
-      ThrowsWith<ConfigError>([&] { LogisticModel::FromConfig(missing_b.Child("logistic"), 3); },
-                              {"m.yaml: logistic.posture: needs both w and b lists"}));
+  EXPECT_TRUE(ThrowsWith<ConfigError>(
+      [&] { LogisticModel::FromConfig(missing_b.Child("logistic"), 3); },
+      {"m.yaml: logistic.posture: needs a w list and either a b or an intercept list"}));
   const Config typo =
       Config::Parse("logistic:\n  posture: {w: [1, 0, -1], b: [0, 0, 0], c: 1}\n", "t.yaml");
   LogisticModel::FromConfig(typo.Child("logistic"), 3);
@@ -141,6 +141,49 @@ TEST(LogisticModel, FromJsonFile) {
   EXPECT_TRUE(
       ThrowsWith<DataError>([&] { LogisticModel::FromJsonFile(dir.File("format.json"), labels); },
                             {"expected \"hsm.logistic\""}));
+}
+
+TEST(LogisticModel, InterceptsGiveTheSameModelAndAllowFlatContexts) {
+  LogisticModel m(3);
+  m.Set("thesis", {{1, 0, -1}, {0.5, 0.5, 0.5}, {}});
+  // a_e = -w_e b_e gives the same probabilities; the thresholds are derived back.
+  m.Set("intercept", {{1, 0, -1}, {}, {-0.5, 0.0, 0.5}});
+  std::vector<double> p1(3), p2(3);
+  for (double c : {-2.0, 0.0, 1.5, 4.0}) {
+    m.Predict("thesis", c, p1);
+    m.Predict("intercept", c, p2);
+    for (int e = 0; e < 3; ++e) EXPECT_NEAR(p1[e], p2[e], 1e-15);
+  }
+  EXPECT_NEAR(m.sources().at("intercept").b[0], 0.5, 1e-15);
+  EXPECT_TRUE(std::isnan(m.sources().at("intercept").b[1]));  // w = 0: no threshold
+  // A context with no slope but a higher base rate: not expressible as w (C - b).
+  m.Set("flat", {{0, 0, 0}, {}, {std::log(2.0), 0, 0}});
+  m.Predict("flat", 7.0, p1);
+  EXPECT_NEAR(p1[0], 0.5, 1e-15);
+  EXPECT_NEAR(p1[1], 0.25, 1e-15);
+  // JSON round trip keeps the intercepts; config form accepts them; both b and intercept is an
+  // error.
+  TempDir dir;
+  Json j = JsonHeader("logistic", 1);
+  j["labels"] = {"a", "b", "c"};
+  j["sources"] = m.ToJson();
+  EXPECT_EQ(j["sources"]["flat"].count("b"), 0u);
+  WriteJsonFile(dir.File("m.json"), j);
+  const LogisticModel r =
+      LogisticModel::FromJsonFile(dir.File("m.json"), LabelSet({"a", "b", "c"}));
+  r.Predict("flat", 7.0, p2);
+  EXPECT_NEAR(p2[0], 0.5, 1e-15);
+  const Config c = Config::Parse("l:\n  s: {w: [0, 1, 0], intercept: [1, 0, 0]}\n", "c.yaml");
+  EXPECT_NEAR(LogisticModel::FromConfig(c.Child("l"), 3).sources().at("s").intercept[0], 1.0, 0);
+  const Config both =
+      Config::Parse("l:\n  s: {w: [0, 1, 0], b: [0, 0, 0], intercept: [1, 0, 0]}\n", "c.yaml");
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { LogisticModel::FromConfig(both.Child("l"), 3); },
+                                      {"either a b or an intercept list"}));
+  EXPECT_TRUE(ThrowsWith<ConfigError>(
+      [&] {
+        m.Set("s", {{1, 1, 1}, {}, {0, 0}});
+      },
+      {"w and intercept need 3 values each, got 3 and 2"}));
 }
 
 }  // namespace
