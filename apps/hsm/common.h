@@ -42,5 +42,6 @@ void RegisterGenerate(CLI::App& app);
 void RegisterExtract(CLI::App& app);
 void RegisterTrain(CLI::App& app);
 void RegisterClassify(CLI::App& app);
+void RegisterFitLogistic(CLI::App& app);
 
 }  // namespace hsm::app

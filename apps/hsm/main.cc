@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   hsm::app::RegisterExtract(app);
   hsm::app::RegisterTrain(app);
   hsm::app::RegisterClassify(app);
+  hsm::app::RegisterFitLogistic(app);
   hsm::app::RegisterMapReplay(app);
   hsm::app::RegisterMapQuery(app);
   hsm::app::RegisterMapMerge(app);

@@ -85,6 +85,40 @@ std::string HersheyText(std::string_view s) {
   return out;
 }
 
+// A plot area: data x in [x0, x1], y in [0, 1], mapped into a rectangle of the image, with its
+// axes, ticks every 0.2 in y and at 5 even steps in x, axis labels and a title above.
+struct Plot {
+  cv::Rect area;
+  double x0 = 0, x1 = 1;
+  cv::Point At(double x, double y) const {
+    const double u = (x - x0) / (x1 - x0);
+    return {area.x + static_cast<int>(std::lround(u * area.width)),
+            area.y + area.height - static_cast<int>(std::lround(y * area.height))};
+  }
+  void Frame(cv::Mat& img, const std::string& title, const std::string& xlabel,
+             const std::string& ylabel) const {
+    cv::rectangle(img, area, kInk, 1);
+    char buf[32];
+    for (int i = 0; i <= 5; ++i) {
+      const double y = i / 5.0;
+      const cv::Point p = At(x0, y);
+      cv::line(img, p, p + cv::Point(-5, 0), kInk, 1);
+      std::snprintf(buf, sizeof buf, "%.1f", y);
+      Text(img, buf, p + cv::Point(-40, 5), 0.45, kInk);
+      const double x = x0 + (x1 - x0) * i / 5.0;
+      const cv::Point q = At(x, 0);
+      cv::line(img, q, q + cv::Point(0, 5), kInk, 1);
+      std::snprintf(buf, sizeof buf, "%.3g", x);
+      Text(img, buf, q + cv::Point(-TextWidth(buf, 0.45) / 2, 22), 0.45, kInk);
+    }
+    const std::string xl = HersheyText(xlabel), yl = HersheyText(ylabel), t = HersheyText(title);
+    Text(img, xl, {area.x + (area.width - TextWidth(xl, 0.55)) / 2, area.y + area.height + 45},
+         0.55, kInk);
+    Text(img, yl, {area.x - 40, area.y - 12}, 0.55, kInk);
+    Text(img, t, {std::max(5, area.x + (area.width - TextWidth(t, 0.6)) / 2), 28}, 0.6, kInk);
+  }
+};
+
 std::string Percent(double share) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f%%", 100.0 * share);
@@ -300,6 +334,70 @@ void RenderConfusionMatrix(const learn::ConfusionMatrix& cm, const std::vector<s
     }
     Text(img, bar_caption, cv::Point(bxx, y0 - 14), kCellText, kNote);
   }
+  WritePng(img, path);
+}
+
+void RenderReliabilityDiagram(const learn::Reliability& r, const std::string& title,
+                              const std::string& path) {
+  cv::Mat img(560, 620, CV_8UC3, kWhite);
+  const Plot plot{cv::Rect(80, 70, 440, 400), 0.0, 1.0};
+  const int n = static_cast<int>(r.bins.size());
+  int64_t most = 1;
+  for (const auto& b : r.bins) most = std::max(most, b.count);
+  for (int i = 0; i < n; ++i) {
+    const learn::ReliabilityBin& b = r.bins[i];
+    if (b.count == 0) continue;
+    // The bar: accuracy of the bin; its shade: how many samples it holds.
+    const double a = 0.25 + 0.75 * static_cast<double>(b.count) / static_cast<double>(most);
+    cv::rectangle(img, cv::Rect(plot.At(b.lo, b.accuracy), plot.At(b.hi, 0)),
+                  Tint(ContextColour(0), a), cv::FILLED);
+    cv::rectangle(img, cv::Rect(plot.At(b.lo, b.accuracy), plot.At(b.hi, 0)), kInk, 1);
+    // The gap to the bin's mean confidence.
+    cv::line(img, plot.At(b.lo, b.mean_confidence), plot.At(b.hi, b.mean_confidence),
+             Bgr(ContextColour(4)), 2, cv::LINE_AA);
+  }
+  cv::line(img, plot.At(0, 0), plot.At(1, 1), kNote, 1, cv::LINE_AA);  // perfect calibration
+  plot.Frame(img, title, "confidence (top class probability)", "accuracy");
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "ECE %.3f   MCE %.3f   %lld samples", r.ece, r.mce,
+                static_cast<long long>(r.samples));
+  Text(img, buf, {plot.area.x + 8, plot.area.y + 22}, 0.5, kInk);
+  Text(img, "bars: accuracy per bin (darker: more samples); red: mean confidence",
+       {plot.area.x - 60, 545}, 0.42, kNote);
+  WritePng(img, path);
+}
+
+void RenderEvidenceCurves(const learn::MultinomialLogistic& model,
+                          const std::vector<std::string>& classes, double x0, double x1,
+                          const std::vector<double>& sample_values,
+                          const std::vector<int>& sample_classes, const std::string& title,
+                          const std::string& xlabel, const std::string& path) {
+  HSM_CHECK(static_cast<int>(classes.size()) == model.k() && model.dim() == 1, ConfigError,
+            "evidence curves: ", classes.size(), " class names for a ", model.k(),
+            "-class model of dimension ", model.dim());
+  if (!(x1 > x0)) x1 = x0 + 1;
+  cv::Mat img(560, 680, CV_8UC3, kWhite);
+  const Plot plot{cv::Rect(80, 70, 440, 400), x0, x1};
+  // Sample ticks along the bottom (one row per class), so the fitted range is visible.
+  const int k = model.k();
+  for (size_t i = 0; i < sample_values.size() && i < sample_classes.size(); ++i) {
+    const double v = std::clamp(sample_values[i], x0, x1);
+    const cv::Point p = plot.At(v, 0) + cv::Point(0, -4 - 5 * sample_classes[i]);
+    cv::line(img, p, p + cv::Point(0, -3), Tint(ContextColour(sample_classes[i]), 0.5), 1);
+  }
+  std::vector<double> prob(k);
+  for (int c = 0; c < k; ++c) {
+    std::vector<cv::Point> line;
+    for (int s = 0; s <= 200; ++s) {
+      const double x = x0 + (x1 - x0) * s / 200.0;
+      model.Predict(std::span<const double>(&x, 1), prob);
+      line.push_back(plot.At(x, prob[c]));
+    }
+    cv::polylines(img, line, false, Bgr(ContextColour(c)), 2, cv::LINE_AA);
+    cv::rectangle(img, cv::Rect(535, 80 + 24 * c, 14, 14), Bgr(ContextColour(c)), cv::FILLED);
+    Text(img, HersheyText(classes[c]), {555, 92 + 24 * c}, 0.5, kInk);
+  }
+  plot.Frame(img, title, xlabel, "P(class | evidence)");
   WritePng(img, path);
 }
 

@@ -7,7 +7,9 @@
 
 #include "hsm/grid/occupancy_grid.h"
 #include "hsm/grid/places.h"
+#include "hsm/learn/calibration.h"
 #include "hsm/learn/metrics.h"
+#include "hsm/learn/multinomial_logistic.h"
 #include "hsm/mapping/context_mapper.h"
 
 namespace hsm::eval {
@@ -34,5 +36,21 @@ void RenderGridMap(const mapping::ContextMapper& mapper, const grid::PlaceSet& p
 // 0) to ContextColour(0) (share 1); a row with no support (a class only predicted) is grey.
 void RenderConfusionMatrix(const learn::ConfusionMatrix& cm, const std::vector<std::string>& labels,
                            const std::string& title, const std::string& path);
+
+// A reliability diagram (calibration): one bar per confidence bin at the bin's accuracy, shaded
+// by its sample count, the bin's mean confidence as a red line, the diagonal of perfect
+// calibration, and the ECE / MCE. Written atomically as PNG.
+void RenderReliabilityDiagram(const learn::Reliability& r, const std::string& title,
+                              const std::string& path);
+
+// A one-input logistic model's class probabilities against the evidence value over [x0, x1]
+// (thesis Fig. 2-2(c)), one coloured curve per class with a legend, and the samples as ticks
+// along the bottom (one row per class). ConfigError when classes.size() != model.k() or the
+// model's input is not one value.
+void RenderEvidenceCurves(const learn::MultinomialLogistic& model,
+                          const std::vector<std::string>& classes, double x0, double x1,
+                          const std::vector<double>& sample_values,
+                          const std::vector<int>& sample_classes, const std::string& title,
+                          const std::string& xlabel, const std::string& path);
 
 }  // namespace hsm::eval

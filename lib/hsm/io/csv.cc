@@ -1,0 +1,106 @@
+#include "hsm/io/csv.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+#include "hsm/core/error.h"
+#include "hsm/core/file.h"
+
+namespace hsm::io {
+namespace {
+
+std::string Trim(std::string_view s) {
+  size_t a = 0, b = s.size();
+  while (a < b && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
+  while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
+  return std::string(s.substr(a, b - a));
+}
+
+std::vector<std::string> SplitFields(std::string_view line) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = line.find(',', start);
+    out.push_back(
+        Trim(line.substr(start, comma == std::string_view::npos ? line.npos : comma - start)));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+int CsvTable::Column(const std::string& name) const {
+  for (size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  std::string have;
+  for (const auto& h : header) have += (have.empty() ? "" : ", ") + h;
+  throw DataError(path + ": no column '" + name + "' (columns: " + have + ")");
+}
+
+double CsvTable::Number(size_t r, int c) const {
+  const std::string& s = rows[r][static_cast<size_t>(c)];
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  HSM_CHECK(!s.empty() && end && *end == '\0' && std::isfinite(v), DataError, path, ":", lines[r],
+            ": column '", header[static_cast<size_t>(c)], "': '", s, "' is not a finite number");
+  return v;
+}
+
+CsvTable ReadCsv(const std::string& path) {
+  const std::string text = ReadTextFile(path);
+  CsvTable t;
+  t.path = path;
+  size_t pos = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+  long line_no = 0;
+  while (pos <= text.size()) {
+    size_t nl = text.find('\n', pos);
+    if (nl == std::string::npos) nl = text.size();
+    const std::string_view line(text.data() + pos, nl - pos);
+    pos = nl + 1;
+    ++line_no;
+    if (Trim(line).empty()) continue;
+    std::vector<std::string> fields = SplitFields(line);
+    if (t.header.empty()) {
+      std::set<std::string> seen;
+      for (const auto& h : fields) {
+        HSM_CHECK(!h.empty(), DataError, path, ":", line_no, ": empty column name in the header");
+        HSM_CHECK(seen.insert(h).second, DataError, path, ":", line_no, ": column '", h,
+                  "' appears twice in the header");
+      }
+      t.header = std::move(fields);
+      continue;
+    }
+    HSM_CHECK(fields.size() == t.header.size(), DataError, path, ":", line_no, ": ", fields.size(),
+              " fields, the header has ", t.header.size());
+    t.rows.push_back(std::move(fields));
+    t.lines.push_back(line_no);
+  }
+  HSM_CHECK(!t.header.empty(), DataError, path, ": empty file (expected a CSV header row)");
+  return t;
+}
+
+void WriteCsv(const std::string& path, std::span<const std::string> header,
+              const std::vector<std::vector<std::string>>& rows) {
+  std::ostringstream out;
+  auto line = [&](std::span<const std::string> fields, size_t row) {
+    for (size_t i = 0; i < fields.size(); ++i) {
+      HSM_CHECK(fields[i].find_first_of(",\n\r") == std::string::npos, DataError, path, ": row ",
+                row, ": field '", fields[i], "' contains a comma or a line break");
+      out << (i ? "," : "") << fields[i];
+    }
+    out << '\n';
+  };
+  line(header, 0);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    HSM_CHECK(rows[r].size() == header.size(), DataError, path, ": row ", r + 1, " has ",
+              rows[r].size(), " fields for ", header.size(), " columns");
+    line(rows[r], r + 1);
+  }
+  AtomicWriteFile(path, out.str());
+}
+
+}  // namespace hsm::io
