@@ -30,4 +30,5 @@ mapping:
     nearby_radius_m: 0.5       # R of eq. 2.1: a person's evidence reaches cells within R
     # empty_cell: {neutral: 0.75, ...}   likelihood for visible cells with nobody in them
   logistic: {}                 # eq. 2.5 per scalar evidence source: {H: {w: [..K..], b: [..K..]}}
-  # logistic_model: model.json # or a model written by hsm fit-logistic (format hsm.logistic)
+  # logistic_model: model.json # or model(s) written by hsm fit-logistic (hsm.logistic; a list
+  #                            # merges them, e.g. [fit/logistic.json, objects-logistic.json])

@@ -185,9 +185,17 @@ TEST(ReadMappingOptions, LogisticModelFileIsRelativeToTheBaseDir) {
   j["sources"] = {{"posture", {{"w", {1, 2, 3, 4, 5, 6}}, {"b", {0, 0, 0, 0, 0, 0}}}}};
   WriteJsonFile(dir.File("model.json"), j);
   const MappingOptions o = Read("logistic_model: model.json\n", dir.path());
-  EXPECT_EQ(o.logistic_model_path, "model.json");
+  EXPECT_EQ(o.logistic_model_paths, (std::vector<std::string>{"model.json"}));
   ASSERT_TRUE(o.logistic.Has("posture"));
   EXPECT_EQ(o.logistic.sources().at("posture").w, (std::vector<double>{1, 2, 3, 4, 5, 6}));
+  // A list of models: sources from both, the later file winning a shared source.
+  j["sources"] = {{"H.mprox", {{"w", {0, 0, 0, 0, 2, 0}}, {"intercept", {0, 0, 0, 0, -1, 0}}}},
+                  {"posture", {{"w", {6, 5, 4, 3, 2, 1}}, {"b", {0, 0, 0, 0, 0, 0}}}}};
+  WriteJsonFile(dir.File("h.json"), j);
+  const MappingOptions two = Read("logistic_model: [model.json, h.json]\n", dir.path());
+  EXPECT_EQ(two.logistic_model_paths.size(), 2u);
+  ASSERT_TRUE(two.logistic.Has("H.mprox"));
+  EXPECT_EQ(two.logistic.sources().at("posture").w[0], 6);
 }
 
 TEST(MappingOptionsJson, RoundTripIsEqual) {

@@ -143,8 +143,16 @@ MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir,
 
   o.logistic = learn::LogisticModel(k);
   if (c.Has("logistic")) o.logistic = learn::LogisticModel::FromConfig(c.Child("logistic"), k);
-  if (c.Get("logistic_model", &o.logistic_model_path) && !o.logistic_model_path.empty()) {
-    std::string path = o.logistic_model_path;
+  // One model file or a list of them (e.g. a fitted H model and the Table 2-1 object prior);
+  // a source in several files takes the last one's parameters.
+  if (c.Has("logistic_model")) {
+    std::string one;
+    if (c.node()["logistic_model"].IsSequence())
+      c.Get("logistic_model", &o.logistic_model_paths);
+    else if (c.Get("logistic_model", &one) && !one.empty())
+      o.logistic_model_paths = {one};
+  }
+  for (std::string path : o.logistic_model_paths) {
     if (!path.empty() && path[0] != '/') path = JoinPath(base_dir, path);
     learn::LogisticModel m = learn::LogisticModel::FromJsonFile(path, o.labels);
     for (const auto& [src, p] : m.sources()) o.logistic.Set(src, p);

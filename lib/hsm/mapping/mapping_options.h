@@ -50,8 +50,8 @@ struct MappingOptions {
   std::string historical_update_from = "posterior";
   FusionOptions fusion;
   ObservationModelOptions observation;
-  learn::LogisticModel logistic;  // eq. 2.5 parameters per scalar evidence source
-  std::string logistic_model_path;
+  learn::LogisticModel logistic;                  // eq. 2.5 parameters per scalar evidence source
+  std::vector<std::string> logistic_model_paths;  // hsm.logistic files (config logistic_model)
 
   void Check() const;
   Json ToJson() const;
