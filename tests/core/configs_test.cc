@@ -12,6 +12,7 @@
 #include "hsm/core/file.h"
 #include "hsm/eval/skeleton_config.h"
 #include "hsm/mapping/mapping_options.h"
+#include "hsm/perception/human_evidence.h"
 
 namespace hsm {
 namespace {
@@ -30,6 +31,8 @@ mapping::MappingOptions ReadRepoConfig(const std::string& path) {
   const Config c = Config::LoadFile(path);
   mapping::MappingOptions o = mapping::ReadMappingOptions(c.Child("mapping"), DirName(path));
   eval::ReadSkeletonConfig(c);
+  perception::ReadHumanEvidenceOptions(c.Child("human_evidence"));
+  perception::ReadObjectContextTable(c.Child("object_contexts")).ToLogistic(o.labels, "L.");
   c.Finish();
   return o;
 }
@@ -68,6 +71,30 @@ TEST(RepoConfigFiles, SkeletonYamlHoldsExactlyTheDefaults) {
   EXPECT_EQ(read.features.ToJson().dump(1), def.features.ToJson().dump(1));
   EXPECT_EQ(read.train.ToJson().dump(1), def.train.ToJson().dump(1));
   EXPECT_EQ(read.classify.ToJson().dump(1), def.classify.ToJson().dump(1));
+}
+
+TEST(RepoConfigFiles, HumanEvidenceYamlHoldsExactlyTheDefaultsAndTable2_1) {
+  const Config c = Config::LoadFile(ConfigsDir() + "/human-evidence.yaml");
+  const perception::HumanEvidenceOptions read =
+      perception::ReadHumanEvidenceOptions(c.Child("human_evidence"));
+  const perception::ObjectContextTable table =
+      perception::ReadObjectContextTable(c.Child("object_contexts"));
+  c.Finish();
+  EXPECT_EQ(read.ToJson().dump(1), perception::HumanEvidenceOptions{}.ToJson().dump(1));
+  EXPECT_EQ(table.slope, perception::ObjectContextTable{}.slope);
+  EXPECT_EQ(table.threshold, perception::ObjectContextTable{}.threshold);
+  // Table 2-1: monitors speak for concentrating and tired, sofas for relaxed and social.
+  EXPECT_EQ(table.classes.at("monitor").contexts,
+            (std::vector<std::string>{"concentrating", "tired"}));
+  EXPECT_EQ(table.classes.at("sofa").contexts, (std::vector<std::string>{"relaxed", "social"}));
+  EXPECT_EQ(table.classes.size(), 13u);
+  const perception::ObjectContextTable thesis = perception::ObjectContextTable::Thesis();
+  ASSERT_EQ(table.classes.size(), thesis.classes.size());
+  for (const auto& [name, e] : thesis.classes) {
+    ASSERT_TRUE(table.classes.count(name)) << name;
+    EXPECT_EQ(table.classes.at(name).contexts, e.contexts) << name;
+    EXPECT_EQ(table.classes.at(name).oriented, e.oriented) << name;
+  }
 }
 
 }  // namespace
