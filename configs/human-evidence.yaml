@@ -1,18 +1,19 @@
 # hsm scene evidence (hsm extract groups --config): every key with its default. Unknown keys are
 # errors. Equation numbers are the thesis' (reference/thesis.md, §2.2, §2.3.3, §2.5).
 human_evidence:
-  nearby_radius_m: 3.0         # R of eq. 2.1: people and objects within R (and in sight) count
+  nearby_radius_m: 1.5         # R of eq. 2.1: people and objects within R (and in sight) count
   unknown_blocks: false        # unknown map cells block the line of sight too
   proximity:                   # eq. 2.3 / 2.4 (sigma = the Gaussians' standard deviation)
     sigma_d_m: 1.0             # distance scale, metres
     sigma_a_rad: 0.7853981633974483  # angular scale, radians (pi / 4)
   line_cover:                  # N_line of eq. 2.15 (minimum line cover)
     tolerance_m: 0.3           # delta: a person within this distance of a line lies on it
-    exact_max_people: 48       # exact branch and bound up to this many people in NR (<= 64)
+    exact_max_people: 32       # exact branch and bound up to this many people in NR (<= 64)
     node_limit: 100000         # search nodes before the best cover found is used (exact: false)
   sources:                     # evidence source names written to the observation log
     mprox: H.mprox             # eq. 2.14
     ord: H.ord                 # eq. 2.15
+    maxprox: H.maxprox         # hsm: the person's own best partner (inner term of eq. 2.14)
     object_prefix: "L."        # eq. 2.12: one source per object class, e.g. L.monitor
 # Thesis Table 2-1: the contexts each object class relates to. `hsm extract groups --objects`
 # turns it into a default eq. 2.5 model per class (logistic.json beside the evidence): slope w on

@@ -159,6 +159,7 @@ void RegisterEval(CLI::App& app) {
                 "and the likelihood column C[.][j]")
       ->capture_default_str();
   t->callback([f] { RunEvalTimeline(*f); });
+  RegisterEvalGroups(eval);
 }
 
 }  // namespace hsm::app

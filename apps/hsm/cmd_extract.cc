@@ -111,9 +111,10 @@ void RunExtractSkeleton(const ExtractSkeletonFlags& f) {
 }  // namespace
 
 void RegisterExtract(CLI::App& app) {
-  CLI::App* extract = AddCommand(&app, "extract",
-                                 "Extract per-frame features from recordings (skeleton).\n"
-                                 "Run 'hsm extract skeleton --help' for the skeleton features.");
+  CLI::App* extract =
+      AddCommand(&app, "extract",
+                 "Extract per-frame features from recordings (skeleton, groups).\n"
+                 "Run 'hsm extract skeleton --help' or 'hsm extract groups --help'.");
   extract->require_subcommand(1);
 
   static ExtractSkeletonFlags flags;
@@ -145,6 +146,7 @@ void RegisterExtract(CLI::App& app) {
                 "where 'up' comes from: hint (the data set's y axis) or legs (estimated per "
                 "sequence from the shanks, for a tilted camera); overrides the config");
   c->callback([f] { RunExtractSkeleton(*f); });
+  RegisterExtractGroups(extract);
 }
 
 }  // namespace hsm::app

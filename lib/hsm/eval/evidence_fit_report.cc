@@ -64,7 +64,7 @@ std::vector<EvidenceSample> ReadEvidenceSamplesCsv(const std::string& path,
   for (size_t r = 0; r < t.rows.size(); ++r) {
     const std::string where = path + ":" + std::to_string(t.lines[r]) + ": ";
     const std::string& label = t.rows[r][lc];
-    HSM_CHECK(!label.empty(), DataError, where, "empty label (column '", label_column, "')");
+    if (label.empty()) continue;  // unlabelled (e.g. an unannotated frame)
     for (size_t s = 0; s < vc.size(); ++s) {
       if (t.rows[r][vc[s]].empty()) continue;
       out.push_back(

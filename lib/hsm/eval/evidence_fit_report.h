@@ -22,8 +22,9 @@ struct EvidenceSample {
 };
 
 // A CSV with a header: `label_column`, the value columns (each becomes the source of its name)
-// and optionally `group_column` (empty: none). Empty value fields are skipped (a row may carry
-// some sources only); other non-numbers are DataErrors naming file, line and column.
+// and optionally `group_column` (empty: none). Rows with an empty label are unlabelled and
+// skipped; empty value fields are skipped (a row may carry some sources only); other
+// non-numbers are DataErrors naming file, line and column.
 std::vector<EvidenceSample> ReadEvidenceSamplesCsv(const std::string& path,
                                                    const std::string& label_column,
                                                    const std::vector<std::string>& value_columns,

@@ -42,9 +42,10 @@ namespace hsm::geometry {
 struct LineCoverOptions {
   // delta: a person is on a line when within this distance of it, metres; finite, >= 0.
   double tolerance_m = 0.3;
-  // Exact branch and bound up to this many people (0..64: bitmasks); greedy beyond. 48 keeps
-  // random rooms exact within the default node limit.
-  int exact_max_people = 48;
+  // Exact branch and bound up to this many people (0..64: bitmasks); greedy beyond. 32 (office
+  // groups and meetings) stays exact within ~1 000 nodes (~2 ms) on random rooms; 48 is still
+  // exact within the default node limit but can take ~50 ms.
+  int exact_max_people = 32;
   // Branch-and-bound nodes before giving up exactness (the best cover found is returned); >= 1.
   // 100000 nodes: a few hundred ms at worst.
   long node_limit = 100000;

@@ -93,6 +93,12 @@ std::vector<PersonEvidence> ComputeHumanEvidence(const std::vector<ScenePerson>&
     } else {
       e = out[it->second];
     }
+    e.max_prox = 0;
+    const geometry::Party self = AsParty(people[i]);
+    for (size_t j = 0; j < people.size(); ++j)
+      if (j != i && std::find(members.begin(), members.end(), static_cast<int>(j)) != members.end())
+        e.max_prox =
+            std::max(e.max_prox, geometry::Proximity(self, AsParty(people[j]), o.proximity));
     for (const auto& cls : classes) e.objects[cls] = 0.0;
     for (const auto& b : objects) {  // eq. 2.12
       const Eigen::Vector2d q(b.x, b.y);
@@ -170,6 +176,7 @@ HumanEvidenceOptions ReadHumanEvidenceOptions(const Config& c) {
   const Config s = c.Child("sources");
   s.Get("mprox", &o.mprox_source);
   s.Get("ord", &o.ord_source);
+  s.Get("maxprox", &o.maxprox_source);
   s.Get("object_prefix", &o.object_source_prefix);
   o.Check();
   return o;

@@ -4,6 +4,9 @@
 // sight through the occupancy grid, when one is given),
 //   H.mprox   mean proximity of the people in NR (eq. 2.14, the person included),
 //   H.ord     orderliness C(N_ppl, 2) / N_line of the people in NR (eq. 2.15),
+//   H.maxprox (hsm) the person's own highest proximity to another person in NR: the inner term
+//             of eq. 2.14 for this person. mprox describes the region, so everyone near a
+//             conversation shares it; maxprox tells the person in it from the one beside it.
 //   L.<class> for each object class, the sum over its instances in NR of the highest proximity
 //             of a person in NR to it (eq. 2.12; eq. 2.3 for an object with a facing direction,
 //             eq. 2.4 without).
@@ -27,10 +30,14 @@ namespace hsm::perception {
 struct HumanEvidenceOptions {
   geometry::ProximityOptions proximity;
   geometry::LineCoverOptions line_cover;
-  double nearby_radius_m = 3.0;          // R of eq. 2.1 for H and L, metres (> 0; inf: everyone)
+  // R of eq. 2.1 for H and L, metres (> 0; inf: everyone). 1.5 m: on the group data sets the mean
+  // proximity over 1.5 m tells social from not-social (held-out log-likelihood); over 3 m, where
+  // everyone near a conversation shares it, it does not.
+  double nearby_radius_m = 1.5;
   bool unknown_blocks = false;           // unknown map cells block line of sight
   std::string mprox_source = "H.mprox";  // evidence source names written to the log
   std::string ord_source = "H.ord";
+  std::string maxprox_source = "H.maxprox";
   std::string object_source_prefix = "L.";
   void Check() const;  // ConfigError naming the bad field
   Json ToJson() const;
@@ -49,11 +56,12 @@ struct SceneObject {
 };
 
 struct PersonEvidence {
-  int nearby = 0;                         // N_ppl: people in NR, the person included
-  double mprox = 0;                       // eq. 2.14
-  int lines = 0;                          // N_line
-  bool exact = true;                      // N_line is the minimum (see geometry::MinLineCover)
-  double ord = 0;                         // eq. 2.15
+  int nearby = 0;       // N_ppl: people in NR, the person included
+  double mprox = 0;     // eq. 2.14
+  double max_prox = 0;  // max over the others in NR of prox(person, other); 0 when alone
+  int lines = 0;        // N_line
+  bool exact = true;    // N_line is the minimum (see geometry::MinLineCover)
+  double ord = 0;       // eq. 2.15
   std::map<std::string, double> objects;  // class -> L_i of eq. 2.12 (every class of the scene)
 };
 
@@ -87,7 +95,8 @@ ObjectContextTable ReadObjectContextTable(const Config& c);
 
 // Options from a config's `human_evidence:` section (every key optional; unknown keys are
 // errors): nearby_radius_m, unknown_blocks, proximity {sigma_d_m, sigma_a_rad},
-// line_cover {tolerance_m, exact_max_people, node_limit}, sources {mprox, ord, object_prefix}.
+// line_cover {tolerance_m, exact_max_people, node_limit}, sources {mprox, ord, maxprox,
+// object_prefix}.
 HumanEvidenceOptions ReadHumanEvidenceOptions(const Config& c);
 
 }  // namespace hsm::perception

@@ -1,0 +1,370 @@
+#include "hsm/eval/group_eval.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <set>
+
+#include "hsm/core/error.h"
+#include "hsm/eval/report.h"
+#include "hsm/learn/parallel.h"
+
+namespace hsm::eval {
+namespace {
+
+using perception::GroupDetectionOptions;
+using perception::GroupMethod;
+using perception::Groups;
+
+constexpr double kMatchTolerance = 1e-9;
+
+std::vector<int> Sorted(std::vector<int> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+Json CountsJson(const GroupCounts& c) {
+  return {{"tp", c.tp},           {"fp", c.fp},  {"fn", c.fn}, {"precision", c.Precision()},
+          {"recall", c.Recall()}, {"f1", c.F1()}};
+}
+
+// The cross-validation objective of one set's score.
+double SetObjective(const GroupScore& s) { return 0.5 * (s.loose.F1() + s.strict.F1()); }
+
+}  // namespace
+
+double GroupCounts::Precision() const {
+  return tp + fp == 0 ? 1.0 : static_cast<double>(tp) / static_cast<double>(tp + fp);
+}
+double GroupCounts::Recall() const {
+  return tp + fn == 0 ? 1.0 : static_cast<double>(tp) / static_cast<double>(tp + fn);
+}
+double GroupCounts::F1() const {
+  const double p = Precision(), r = Recall();
+  return p + r == 0 ? 0.0 : 2 * p * r / (p + r);
+}
+GroupCounts& GroupCounts::operator+=(const GroupCounts& o) {
+  tp += o.tp;
+  fp += o.fp;
+  fn += o.fn;
+  return *this;
+}
+
+GroupScore& GroupScore::operator+=(const GroupScore& o) {
+  loose += o.loose;
+  strict += o.strict;
+  return *this;
+}
+Json GroupScore::ToJson() const {
+  return {{"t2_3", CountsJson(loose)}, {"t1", CountsJson(strict)}};
+}
+
+bool GroupsMatch(const std::vector<int>& detected, const std::vector<int>& truth,
+                 double threshold) {
+  if (detected.empty() || truth.empty()) return false;
+  const std::vector<int> a = Sorted(detected), b = Sorted(truth);
+  std::vector<int> common;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
+  const double ratio =
+      static_cast<double>(common.size()) / static_cast<double>(std::max(a.size(), b.size()));
+  return ratio >= threshold - kMatchTolerance;
+}
+
+GroupCounts MatchGroups(const Groups& detected, const Groups& truth, double threshold) {
+  HSM_CHECK(std::isfinite(threshold) && threshold > 0 && threshold <= 1, ConfigError,
+            "group match threshold must be in (0, 1], got ", threshold);
+  std::vector<const std::vector<int>*> det, gt;
+  for (const auto& g : detected)
+    if (g.size() >= 2) det.push_back(&g);
+  for (const auto& g : truth)
+    if (g.size() >= 2) gt.push_back(&g);
+  const size_t nd = det.size(), ng = gt.size();
+  std::vector<std::vector<int>> adj(nd);
+  for (size_t i = 0; i < nd; ++i)
+    for (size_t j = 0; j < ng; ++j)
+      if (GroupsMatch(*det[i], *gt[j], threshold)) adj[i].push_back(static_cast<int>(j));
+  // Maximum bipartite matching (augmenting paths; frames hold a handful of groups).
+  std::vector<int> match_of_gt(ng, -1);
+  std::function<bool(int, std::vector<char>&)> augment = [&](int i, std::vector<char>& seen) {
+    for (int j : adj[i]) {
+      if (seen[j]) continue;
+      seen[j] = 1;
+      if (match_of_gt[j] < 0 || augment(match_of_gt[j], seen)) {
+        match_of_gt[j] = i;
+        return true;
+      }
+    }
+    return false;
+  };
+  long matched = 0;
+  for (size_t i = 0; i < nd; ++i) {
+    std::vector<char> seen(ng, 0);
+    if (augment(static_cast<int>(i), seen)) ++matched;
+  }
+  GroupCounts c;
+  c.tp = matched;
+  c.fp = static_cast<long>(nd) - matched;
+  c.fn = static_cast<long>(ng) - matched;
+  return c;
+}
+
+GroupScore ScoreFrame(const Groups& detected, const Groups& truth) {
+  GroupScore s;
+  s.loose = MatchGroups(detected, truth, kGroupLooseThreshold);
+  s.strict = MatchGroups(detected, truth, kGroupStrictThreshold);
+  return s;
+}
+
+GroupScore EvaluateGroupSequence(const io::GroupSequence& seq,
+                                 const GroupDetectionOptions& options) {
+  options.Check();
+  GroupScore total;
+  for (const auto& f : seq.frames) {
+    if (!f.annotated) continue;
+    total += ScoreFrame(perception::DetectGroups(f.people, options), f.groups);
+  }
+  return total;
+}
+
+std::vector<GroupSet> GroupSetsOf(std::vector<io::GroupSequence> sequences) {
+  std::vector<GroupSet> sets;
+  for (auto& s : sequences) {
+    const std::string set = s.name.substr(0, s.name.find('/'));
+    auto it =
+        std::find_if(sets.begin(), sets.end(), [&](const GroupSet& g) { return g.name == set; });
+    if (it == sets.end()) {
+      sets.push_back(GroupSet{set, {}});
+      it = sets.end() - 1;
+    }
+    it->sequences.push_back(std::move(s));
+  }
+  return sets;
+}
+
+std::vector<GroupSet> LoadGroupSets(const std::string& root, const io::GroupReadOptions& options) {
+  return GroupSetsOf(io::LoadGroupSequences(root, options));
+}
+
+std::vector<GroupGrid> DefaultGroupGrids() {
+  constexpr double kPi = std::numbers::pi;
+  std::vector<GroupGrid> grids(3);
+  grids[0].name = "proximity";
+  for (double sd : {0.25, 0.5, 0.75, 1.0, 1.5, 2.0})
+    for (double sa : {kPi / 8, kPi / 4, 3 * kPi / 8, kPi / 2, 3 * kPi / 4, kPi})
+      for (double thr : {0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7}) {
+        GroupDetectionOptions o;
+        o.method = GroupMethod::kProximity;
+        o.proximity.sigma_d_m = sd;
+        o.proximity.sigma_a_rad = sa;
+        o.proximity_threshold = thr;
+        grids[0].candidates.push_back(o);
+      }
+  grids[1].name = "gcff";
+  grids[2].name = "ospace";
+  for (double stride : {0.2, 0.3, 0.4, 0.5, 0.6, 0.7})
+    for (double mdl : {0.1, 0.2, 0.4, 0.8, 1.6, 3.2})
+      for (double vis : {0.0, 0.5}) {
+        GroupDetectionOptions o;
+        o.method = GroupMethod::kOspace;
+        o.stride_m = stride;
+        o.mdl_m2 = mdl;
+        o.visibility_cost_m2 = vis;
+        GroupDetectionOptions gcff = o;
+        gcff.crowding_exponent = 0;
+        gcff.max_heading_offset_rad = kPi;
+        grids[1].candidates.push_back(gcff);
+        for (double crowding : {0.0, 0.5, 1.0, 1.5, 2.0}) {
+          o.crowding_exponent = crowding;
+          grids[2].candidates.push_back(o);
+        }
+      }
+  return grids;
+}
+
+GroupCvResult RunGroupCrossValidation(const std::vector<GroupSet>& sets,
+                                      const GroupCvOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  HSM_CHECK(sets.size() >= 2, DataError, "group cross-validation needs at least 2 data sets, got ",
+            sets.size());
+  std::vector<const io::GroupSequence*> seqs;
+  std::vector<int> set_of;  // per sequence
+  for (size_t s = 0; s < sets.size(); ++s) {
+    long annotated = 0;
+    for (const auto& q : sets[s].sequences) {
+      seqs.push_back(&q);
+      set_of.push_back(static_cast<int>(s));
+      annotated += q.AnnotatedFrames();
+    }
+    HSM_CHECK(annotated > 0, DataError, "group data set '", sets[s].name,
+              "' has no annotated frame");
+  }
+  const std::vector<GroupGrid> grids = options.grids.empty() ? DefaultGroupGrids() : options.grids;
+  std::vector<GroupDetectionOptions> grid;
+  std::vector<std::pair<int, int>> ranges;  // per grid: [begin, end) in `grid`
+  for (const auto& g : grids) {
+    HSM_CHECK(!g.candidates.empty(), ConfigError, "group parameter grid '", g.name, "' is empty");
+    ranges.emplace_back(static_cast<int>(grid.size()),
+                        static_cast<int>(grid.size() + g.candidates.size()));
+    grid.insert(grid.end(), g.candidates.begin(), g.candidates.end());
+  }
+  for (const auto& o : grid) o.Check();
+
+  // Every candidate on every sequence.
+  const int nc = static_cast<int>(grid.size());
+  std::vector<std::vector<GroupScore>> by_seq(nc, std::vector<GroupScore>(seqs.size()));
+  learn::ParallelFor(nc, options.threads, [&](int c) {
+    for (size_t q = 0; q < seqs.size(); ++q)
+      by_seq[c][q] = EvaluateGroupSequence(*seqs[q], grid[c]);
+  });
+  std::vector<std::vector<GroupScore>> by_set(nc, std::vector<GroupScore>(sets.size()));
+  for (int c = 0; c < nc; ++c)
+    for (size_t q = 0; q < seqs.size(); ++q) by_set[c][set_of[q]] += by_seq[c][q];
+
+  // Mean objective over the sets except `held_out` (-1: all sets).
+  auto objective = [&](int c, int held_out) {
+    double sum = 0;
+    int n = 0;
+    for (size_t s = 0; s < sets.size(); ++s) {
+      if (static_cast<int>(s) == held_out) continue;
+      sum += SetObjective(by_set[c][s]);
+      ++n;
+    }
+    return sum / n;
+  };
+  auto select = [&](int begin, int end, int held_out) {
+    int best = begin;
+    double best_obj = -1;
+    for (int c = begin; c < end; ++c) {
+      const double o = objective(c, held_out);
+      if (o > best_obj + 1e-12) best = c, best_obj = o;
+    }
+    return best;
+  };
+
+  GroupCvResult r;
+  for (const auto& s : sets) r.sets.push_back(s.name);
+  r.candidates = nc;
+  struct Method {
+    std::string name;
+    int begin, end;
+  };
+  std::vector<Method> methods;
+  for (size_t g = 0; g < grids.size(); ++g)
+    methods.push_back({grids[g].name, ranges[g].first, ranges[g].second});
+  methods.push_back({"best", 0, nc});
+  for (const auto& m : methods) {
+    GroupMethodCv mc;
+    mc.method = m.name;
+    for (size_t s = 0; s < sets.size(); ++s) {
+      const int h = static_cast<int>(s);
+      const int c = select(m.begin, m.end, h);
+      GroupFold f;
+      f.held_out = sets[s].name;
+      f.chosen = grid[c];
+      f.train_objective = objective(c, h);
+      f.held_out_score = by_set[c][s];
+      for (size_t q = 0; q < seqs.size(); ++q)
+        if (set_of[q] == h) f.sequences.emplace_back(seqs[q]->name, by_seq[c][q]);
+      mc.pooled_held_out += f.held_out_score;
+      mc.folds.push_back(std::move(f));
+    }
+    const int c = select(m.begin, m.end, -1);
+    mc.final_choice = grid[c];
+    mc.final_objective = objective(c, -1);
+    for (size_t s = 0; s < sets.size(); ++s)
+      mc.final_scores.emplace_back(sets[s].name, by_set[c][s]);
+    r.methods.push_back(std::move(mc));
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+Json GroupCvToJson(const GroupCvResult& r) {
+  Json j = JsonHeader("groups-eval", 1);
+  j["metric"] =
+      "F-formation match |G n H| / max(|G|, |H|) >= T, one-to-one; TP/FP/FN pooled over the "
+      "annotated frames; t2_3: T = 2/3, t1: T = 1";
+  j["protocol"] =
+      "leave-one-set-out; parameters maximise the mean over the other sets of "
+      "(F1 at T = 2/3 + F1 at T = 1) / 2";
+  j["sets"] = r.sets;
+  j["candidates"] = r.candidates;
+  Json ms = Json::array();
+  for (const auto& m : r.methods) {
+    Json jm;
+    jm["method"] = m.method;
+    Json folds = Json::array();
+    for (const auto& f : m.folds) {
+      Json jf;
+      jf["held_out"] = f.held_out;
+      jf["chosen"] = f.chosen.ToJson();
+      jf["train_objective"] = f.train_objective;
+      jf["held_out_score"] = f.held_out_score.ToJson();
+      Json sq = Json::object();
+      for (const auto& [name, s] : f.sequences) sq[name] = s.ToJson();
+      jf["sequences"] = sq;
+      folds.push_back(jf);
+    }
+    jm["folds"] = folds;
+    jm["pooled_held_out"] = m.pooled_held_out.ToJson();
+    Json fin;
+    fin["chosen"] = m.final_choice.ToJson();
+    fin["objective"] = m.final_objective;
+    Json fs = Json::object();
+    for (const auto& [name, s] : m.final_scores) fs[name] = s.ToJson();
+    fin["sets_in_sample"] = fs;
+    jm["final"] = fin;
+    ms.push_back(jm);
+  }
+  j["methods"] = ms;
+  return j;
+}
+
+std::string GroupCvMarkdown(const GroupCvResult& r) {
+  std::string md = "# Conversational-group detection: leave-one-set-out\n\n";
+  md +=
+      "Parameters chosen on the other sets (mean of (F1@2/3 + F1@1) / 2 over sets), scored on "
+      "the held-out set; TP/FP/FN pooled over its annotated frames.\n\n";
+  std::vector<std::vector<std::string>> rows;
+  auto cells = [](const GroupScore& s) {
+    return std::vector<std::string>{Fixed(s.loose.Precision(), 3), Fixed(s.loose.Recall(), 3),
+                                    Fixed(s.loose.F1(), 3),        Fixed(s.strict.Precision(), 3),
+                                    Fixed(s.strict.Recall(), 3),   Fixed(s.strict.F1(), 3)};
+  };
+  for (const auto& m : r.methods) {
+    for (const auto& f : m.folds) {
+      std::vector<std::string> row = {m.method, f.held_out};
+      const auto c = cells(f.held_out_score);
+      row.insert(row.end(), c.begin(), c.end());
+      row.push_back(f.chosen.Describe());
+      rows.push_back(row);
+    }
+    std::vector<std::string> row = {m.method, "all (pooled)"};
+    const auto c = cells(m.pooled_held_out);
+    row.insert(row.end(), c.begin(), c.end());
+    row.push_back("");
+    rows.push_back(row);
+  }
+  md += MarkdownTable({"method", "held-out set", "P@2/3", "R@2/3", "F1@2/3", "P@1", "R@1", "F1@1",
+                       "chosen on the other sets"},
+                      rows);
+  md += "\n## Final parameters (chosen on all sets)\n\n";
+  rows.clear();
+  for (const auto& m : r.methods) {
+    for (const auto& [name, s] : m.final_scores) {
+      std::vector<std::string> row = {m.method, name};
+      const auto c = cells(s);
+      row.insert(row.end(), c.begin(), c.end());
+      rows.push_back(row);
+    }
+    md += "- " + m.method + ": " + m.final_choice.Describe() + " (objective " +
+          Fixed(m.final_objective, 3) + ")\n";
+  }
+  md += "\nIn-sample scores of the final parameters:\n\n";
+  md += MarkdownTable({"method", "set", "P@2/3", "R@2/3", "F1@2/3", "P@1", "R@1", "F1@1"}, rows);
+  return md;
+}
+
+}  // namespace hsm::eval

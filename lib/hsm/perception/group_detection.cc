@@ -1,0 +1,308 @@
+#include "hsm/perception/group_detection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <numeric>
+#include <set>
+
+#include "hsm/core/error.h"
+#include "hsm/geometry/pose.h"
+
+namespace hsm::perception {
+namespace {
+
+using geometry::Pose2;
+
+// Sorted members, groups sorted by first member.
+Groups Canonical(Groups g) {
+  for (auto& m : g) std::sort(m.begin(), m.end());
+  std::sort(g.begin(), g.end());
+  return g;
+}
+
+// ---- Proximity baseline ------------------------------------------------------------------------
+
+Groups DetectByProximity(std::span<const io::GroupPerson> people, const GroupDetectionOptions& o) {
+  const int n = static_cast<int>(people.size());
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (int i = 0; i < n; ++i) {
+    const Pose2 pi{people[i].x_m, people[i].y_m, people[i].theta_rad};
+    for (int j = i + 1; j < n; ++j) {
+      const Pose2 pj{people[j].x_m, people[j].y_m, people[j].theta_rad};
+      if (geometry::Proximity(pi, pj, o.proximity) >= o.proximity_threshold)
+        parent[find(i)] = find(j);
+    }
+  }
+  std::map<int, std::vector<int>> components;
+  for (int i = 0; i < n; ++i) components[find(i)].push_back(people[i].id);
+  Groups out;
+  for (auto& [root, ids] : components)
+    if (ids.size() >= 2) out.push_back(std::move(ids));
+  return Canonical(std::move(out));
+}
+
+// ---- O-space voting ----------------------------------------------------------------------------
+
+class OspaceSolver {
+ public:
+  OspaceSolver(std::span<const io::GroupPerson> people, const GroupDetectionOptions& o)
+      : people_(people), o_(o), vx_(people.size()), vy_(people.size()) {
+    for (size_t i = 0; i < people.size(); ++i) {
+      vx_[i] = people[i].x_m + o.stride_m * std::cos(people[i].theta_rad);
+      vy_[i] = people[i].y_m + o.stride_m * std::sin(people[i].theta_rad);
+    }
+  }
+
+  Groups Solve() {
+    const int n = static_cast<int>(people_.size());
+    std::vector<std::vector<int>> groups(n);  // member indices, sorted
+    std::vector<double> cost(n);
+    for (int i = 0; i < n; ++i) {
+      groups[i] = {i};
+      cost[i] = Cost(groups[i]);
+    }
+    constexpr double kEps = 1e-12;  // a move must lower E by more than rounding
+    for (int step = 0; step < o_.max_moves; ++step) {
+      double best = -kEps;
+      int ba = -1, bb = -1, bi = -1;  // merge a and b, or move person bi from a to b
+      const int k = static_cast<int>(groups.size());
+      for (int a = 0; a < k; ++a)
+        for (int b = a + 1; b < k; ++b) {
+          const double d = Cost(Union(groups[a], groups[b])) - cost[a] - cost[b];
+          if (d < best) best = d, ba = a, bb = b;
+        }
+      // Moves of one person out of a group of >= 2 (moving a singleton is a merge); b == k:
+      // out alone.
+      for (int a = 0; a < k; ++a) {
+        if (groups[a].size() < 2) continue;
+        for (int i : groups[a]) {
+          const double base = Cost(Without(groups[a], i)) - cost[a];
+          for (int b = 0; b <= k; ++b) {
+            if (b == a) continue;
+            const double d =
+                b == k ? base + Cost({i}) : base + Cost(Union(groups[b], {i})) - cost[b];
+            if (d < best) best = d, ba = a, bb = b, bi = i;
+          }
+        }
+      }
+      if (ba < 0) break;  // no move lowers E: a local minimum
+      if (bi < 0) {
+        groups[ba] = Union(groups[ba], groups[bb]);
+        cost[ba] = Cost(groups[ba]);
+        groups.erase(groups.begin() + bb);
+        cost.erase(cost.begin() + bb);
+        continue;
+      }
+      groups[ba] = Without(groups[ba], bi);
+      cost[ba] = Cost(groups[ba]);
+      if (bb == k) {
+        groups.push_back({bi});
+        cost.push_back(Cost({bi}));
+      } else {
+        groups[bb] = Union(groups[bb], {bi});
+        cost[bb] = Cost(groups[bb]);
+      }
+    }
+    Groups out;
+    for (const auto& g : groups) {
+      if (g.size() < 2) continue;
+      std::vector<int> ids;
+      for (int i : g) ids.push_back(people_[i].id);
+      out.push_back(std::move(ids));
+    }
+    return Canonical(std::move(out));
+  }
+
+ private:
+  static std::vector<int> Union(const std::vector<int>& a, const std::vector<int>& b) {
+    std::vector<int> u;
+    u.reserve(a.size() + b.size());
+    std::merge(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(u));
+    return u;
+  }
+  static std::vector<int> Without(const std::vector<int>& a, int i) {
+    std::vector<int> r;
+    r.reserve(a.size());
+    for (int x : a)
+      if (x != i) r.push_back(x);
+    return r;
+  }
+
+  // mdl(G) at centre (cx, cy): mdl_m2 (k_ref / n)^gamma, n = people within the crowding
+  // radius, at least 2.
+  double Mdl(double cx, double cy) const {
+    if (o_.crowding_exponent == 0) return o_.mdl_m2;
+    const double r2 = o_.crowding_radius_m * o_.crowding_radius_m;
+    double n = 0;
+    for (const auto& p : people_)
+      if ((p.x_m - cx) * (p.x_m - cx) + (p.y_m - cy) * (p.y_m - cy) <= r2) ++n;
+    return o_.mdl_m2 *
+           std::pow(o_.crowding_reference_people / std::max(2.0, n), o_.crowding_exponent);
+  }
+
+  // The cost of one group (sorted member indices), cached: mdl + vote scatter + visibility.
+  double Cost(const std::vector<int>& g) {
+    if (g.empty()) return 0.0;
+    const auto it = cache_.find(g);
+    if (it != cache_.end()) return it->second;
+    double cx = 0, cy = 0;
+    for (int i : g) cx += vx_[i], cy += vy_[i];
+    cx /= static_cast<double>(g.size());
+    cy /= static_cast<double>(g.size());
+    double cost = Mdl(cx, cy);
+    for (int i : g) cost += (vx_[i] - cx) * (vx_[i] - cx) + (vy_[i] - cy) * (vy_[i] - cy);
+    if (o_.visibility_cost_m2 > 0 && g.size() >= 2)
+      for (int i : g)
+        if (Occluded(i, cx, cy)) cost += o_.visibility_cost_m2;
+    if (g.size() >= 2 && o_.max_heading_offset_rad < std::numbers::pi)
+      for (int i : g)
+        if (FacesAway(i, cx, cy)) cost = std::numeric_limits<double>::infinity();
+    cache_.emplace(g, cost);
+    return cost;
+  }
+
+  // Person i's heading is more than max_heading_offset_rad from the direction to (cx, cy).
+  bool FacesAway(int i, double cx, double cy) const {
+    const auto& p = people_[i];
+    const double dx = cx - p.x_m, dy = cy - p.y_m;
+    if (dx == 0 && dy == 0) return false;
+    return std::abs(geometry::WrapToPi(std::atan2(dy, dx) - p.theta_rad)) >
+           o_.max_heading_offset_rad;
+  }
+
+  // Another person of the frame stands between person i and (cx, cy), within body_radius_m of
+  // the line of sight.
+  bool Occluded(int i, double cx, double cy) const {
+    const auto& p = people_[i];
+    const double sx = cx - p.x_m, sy = cy - p.y_m;
+    const double len = std::hypot(sx, sy);
+    if (len == 0) return false;
+    const double ux = sx / len, uy = sy / len;
+    for (size_t j = 0; j < people_.size(); ++j) {
+      if (static_cast<int>(j) == i) continue;
+      const double qx = people_[j].x_m - p.x_m, qy = people_[j].y_m - p.y_m;
+      const double along = qx * ux + qy * uy;
+      if (along <= 0 || along >= len) continue;
+      if (std::abs(qx * uy - qy * ux) < o_.body_radius_m) return true;
+    }
+    return false;
+  }
+
+  std::span<const io::GroupPerson> people_;
+  const GroupDetectionOptions& o_;
+  std::vector<double> vx_, vy_;  // votes, metres
+  std::map<std::vector<int>, double> cache_;
+};
+
+}  // namespace
+
+std::string_view GroupMethodName(GroupMethod m) {
+  switch (m) {
+    case GroupMethod::kProximity:
+      return "proximity";
+    case GroupMethod::kOspace:
+      return "ospace";
+  }
+  return "?";
+}
+
+GroupMethod ParseGroupMethod(std::string_view name) {
+  if (name == "proximity") return GroupMethod::kProximity;
+  if (name == "ospace") return GroupMethod::kOspace;
+  throw ConfigError(internal::Concat("unknown group detection method '", name,
+                                     "' (expected proximity or ospace)"));
+}
+
+void GroupDetectionOptions::Check() const {
+  HSM_CHECK(method == GroupMethod::kProximity || method == GroupMethod::kOspace, ConfigError,
+            "group detection method must be proximity or ospace, got ", static_cast<int>(method));
+  proximity.Check();
+  HSM_CHECK(
+      std::isfinite(proximity_threshold) && proximity_threshold > 0 && proximity_threshold <= 1,
+      ConfigError, "group detection proximity_threshold must be in (0, 1], got ",
+      proximity_threshold);
+  HSM_CHECK(std::isfinite(stride_m) && stride_m > 0, ConfigError,
+            "group detection stride_m must be a positive number of metres, got ", stride_m);
+  HSM_CHECK(std::isfinite(mdl_m2) && mdl_m2 > 0, ConfigError,
+            "group detection mdl_m2 must be a positive number of square metres, got ", mdl_m2);
+  HSM_CHECK(std::isfinite(crowding_exponent) && crowding_exponent >= 0, ConfigError,
+            "group detection crowding_exponent must be >= 0, got ", crowding_exponent);
+  HSM_CHECK(std::isfinite(crowding_radius_m) && crowding_radius_m > 0, ConfigError,
+            "group detection crowding_radius_m must be a positive number of metres, got ",
+            crowding_radius_m);
+  HSM_CHECK(std::isfinite(crowding_reference_people) && crowding_reference_people >= 1, ConfigError,
+            "group detection crowding_reference_people must be >= 1, got ",
+            crowding_reference_people);
+  HSM_CHECK(std::isfinite(visibility_cost_m2) && visibility_cost_m2 >= 0, ConfigError,
+            "group detection visibility_cost_m2 must be >= 0 square metres, got ",
+            visibility_cost_m2);
+  HSM_CHECK(std::isfinite(body_radius_m) && body_radius_m > 0, ConfigError,
+            "group detection body_radius_m must be a positive number of metres, got ",
+            body_radius_m);
+  HSM_CHECK(std::isfinite(max_heading_offset_rad) && max_heading_offset_rad > 0 &&
+                max_heading_offset_rad <= std::numbers::pi,
+            ConfigError, "group detection max_heading_offset_rad must be in (0, pi] radians, got ",
+            max_heading_offset_rad);
+  HSM_CHECK(max_moves > 0, ConfigError, "group detection max_moves must be > 0, got ", max_moves);
+}
+
+Json GroupDetectionOptions::ToJson() const {
+  Json j;
+  j["method"] = std::string(GroupMethodName(method));
+  if (method == GroupMethod::kProximity) {
+    j["sigma_d_m"] = proximity.sigma_d_m;
+    j["sigma_a_rad"] = proximity.sigma_a_rad;
+    j["proximity_threshold"] = proximity_threshold;
+  } else {
+    j["stride_m"] = stride_m;
+    j["mdl_m2"] = mdl_m2;
+    j["crowding_exponent"] = crowding_exponent;
+    j["crowding_radius_m"] = crowding_radius_m;
+    j["crowding_reference_people"] = crowding_reference_people;
+    j["visibility_cost_m2"] = visibility_cost_m2;
+    j["body_radius_m"] = body_radius_m;
+    j["max_heading_offset_rad"] = max_heading_offset_rad;
+  }
+  return j;
+}
+
+std::string GroupDetectionOptions::Describe() const {
+  if (method == GroupMethod::kProximity)
+    return internal::Concat("proximity sigma_d=", proximity.sigma_d_m,
+                            " m, sigma_a=", proximity.sigma_a_rad,
+                            " rad, threshold=", proximity_threshold);
+  std::string s = internal::Concat("ospace stride=", stride_m, " m, mdl=", mdl_m2, " m2");
+  if (crowding_exponent > 0)
+    s += internal::Concat(", crowding=", crowding_exponent, " (", crowding_radius_m, " m, ",
+                          crowding_reference_people, " people)");
+  if (visibility_cost_m2 > 0)
+    s += internal::Concat(", visibility=", visibility_cost_m2, " m2 (", body_radius_m, " m)");
+  if (max_heading_offset_rad < std::numbers::pi)
+    s += internal::Concat(", max heading offset=", max_heading_offset_rad, " rad");
+  return s;
+}
+
+Groups DetectGroups(std::span<const io::GroupPerson> people, const GroupDetectionOptions& options) {
+  options.Check();
+  std::set<int> ids;
+  for (const auto& p : people) {
+    HSM_CHECK(ids.insert(p.id).second, DataError, "group detection: person id ", p.id,
+              " appears twice in the frame");
+    HSM_CHECK(std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.theta_rad), DataError,
+              "group detection: person ", p.id, " has a non-finite pose");
+  }
+  if (people.size() < 2) return {};
+  if (options.method == GroupMethod::kProximity) return DetectByProximity(people, options);
+  return OspaceSolver(people, options).Solve();
+}
+
+}  // namespace hsm::perception

@@ -1,0 +1,107 @@
+#pragma once
+// Conversational-group (F-formation) detection from one frame of people seen from above
+// (positions in metres, orientations in radians, e.g. io::GroupFrame::people).
+//
+// Methods (GroupDetectionOptions::method):
+//
+//   kProximity  the thesis' proximity index (eq. 2.3, geometry::Proximity): people i and j are
+//               linked when prox(p_i, p_j) >= proximity_threshold; groups are the connected
+//               components with >= 2 members. Simple, but transitive: a chain of pairwise links
+//               becomes one group, and it ignores the shared o-space that defines an
+//               F-formation.
+//
+//   kOspace     o-space voting with a minimum-description-length prior, after GCFF (Setti,
+//               Russell, Bassetti, Cristani, "F-formation detection: individuating
+//               free-standing conversational groups in images", PLoS One 2015). Each person i
+//               votes for an o-space centre `stride_m` in front of them,
+//               v_i = p_i + stride (cos theta_i, sin theta_i). A partition of the people into
+//               groups (singletons included) costs
+//                 E = sum over groups G of [ mdl(G) + sum_{i in G} |v_i - c_G|^2 + vis(G) ],
+//               c_G = the mean of the members' votes (the centre that minimises the scatter).
+//               A singleton costs mdl alone, so two people join when their votes are closer
+//               than about sqrt(2 mdl). The partition minimising E is found by a
+//               deterministic local search (from singletons, apply the best of: merging two
+//               groups, moving one person to another group or out alone, while E falls); GCFF
+//               uses graph cuts over candidate centres for the same energy. During development
+//               an exhaustive search over partitions (frames of up to 14 people, this energy
+//               without the facing constraint) matched it within 0.005 in F1 at T = 2/3 on
+//               every sequence but Coffee Break seq1 (0.746 against 0.735), at 30 times the
+//               run time.
+//               vis(G): GCFF's visibility constraint as a fixed penalty: visibility_cost_m2 for
+//               each member whose line of sight to c_G passes within body_radius_m of another
+//               person of the frame standing between them (0 = off).
+//               Facing constraint (hsm's addition): a group in which a member's heading is more
+//               than max_heading_offset_rad (3 pi / 4) from the direction to c_G is not an
+//               F-formation (Kendon: every member faces the shared o-space); 3 pi / 4 allows
+//               pi / 2 for a member at the side of the o-space plus the pi / 4 of the data
+//               sets' heading quantisation. Without it the crowding prior below groups two
+//               people standing back to back in an empty room, which the annotations of GDet
+//               (noisy headings) would reward: under cross-validation the constraint costs
+//               0.01 (T = 2/3) to 0.02 (T = 1) in pooled held-out F1, a price paid for the
+//               definition.
+//               Crowding-adaptive prior (hsm's addition): mdl(G) = mdl_m2 (k_ref / n)^gamma,
+//               n = the number of people of the frame within crowding_radius_m of the group's
+//               centre (of a singleton's vote), at least 2; k_ref = crowding_reference_people,
+//               gamma = crowding_exponent (0 = GCFF's constant mdl). Where few people are
+//               around, forming a group is cheap (few alternatives explain the arrangement);
+//               in a crowd, a group must fit better. GCFF's authors tuned mdl per sequence
+//               (0.6 to 9 m^2 for these sets, larger in the sparse GDet scenes); the prior lets
+//               one parameter set serve sparse and crowded scenes, and it wins under
+//               leave-one-set-out cross-validation (eval/group_eval.h).
+//
+// Defaults are the parameters chosen by eval::RunGroupCrossValidation on all three data sets
+// (Coffee Break, GDet, Synthetic): the o-space method, and for the proximity fields the
+// baseline's own choice.
+#include <numbers>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hsm/core/json.h"
+#include "hsm/geometry/proximity.h"
+#include "hsm/io/group_dataset.h"
+
+namespace hsm::perception {
+
+enum class GroupMethod { kProximity, kOspace };
+std::string_view GroupMethodName(GroupMethod m);  // "proximity", "ospace"
+// "proximity" or "ospace"; ConfigError listing the choices otherwise.
+GroupMethod ParseGroupMethod(std::string_view name);
+
+struct GroupDetectionOptions {
+  GroupMethod method = GroupMethod::kOspace;
+
+  // kProximity.
+  // sigma_d_m (metres), sigma_a_rad (radians) of eq. 2.3: 1 m and pi (the angular terms weigh
+  // little: the data sets' orientations are coarse and noisy).
+  geometry::ProximityOptions proximity{1.0, std::numbers::pi};
+  double proximity_threshold = 0.5;  // link when prox >= this, in (0, 1]
+
+  // kOspace.
+  double stride_m = 0.5;                 // person to o-space centre, metres (> 0)
+  double mdl_m2 = 0.8;                   // cost of one group (or singleton), m^2 (> 0)
+  double crowding_exponent = 1.5;        // gamma of the crowding prior (>= 0; 0 = off)
+  double crowding_radius_m = 4.0;        // people counted around a centre, metres (> 0)
+  double crowding_reference_people = 8;  // k_ref: mdl(G) = mdl_m2 at this count (>= 1)
+  double visibility_cost_m2 = 0.5;       // per occluded member, m^2 (>= 0; 0 = off)
+  double body_radius_m = 0.2;            // occluder half-width, metres (> 0)
+  // A group is invalid when a member's heading is further than this from the direction to the
+  // group's centre, radians, in (0, pi] (pi = no constraint); 3 pi / 4 = facing away.
+  double max_heading_offset_rad = 3 * std::numbers::pi / 4;
+  int max_moves = 1000;  // local-search moves per frame (> 0)
+
+  void Check() const;            // ConfigError naming the bad field and value
+  Json ToJson() const;           // the fields of the chosen method (and "method")
+  std::string Describe() const;  // one line, e.g. "ospace stride=0.6 m mdl=0.8 m2 ..."
+};
+
+// Groups of one frame: member ids, each group sorted, groups sorted by their first member.
+using Groups = std::vector<std::vector<int>>;
+
+// Detects the conversational groups (>= 2 members) among `people`. Ids must be distinct and
+// poses finite (DataError otherwise); bad options: ConfigError. Deterministic, independent of
+// the order of `people`; fewer than two people give no group.
+Groups DetectGroups(std::span<const io::GroupPerson> people, const GroupDetectionOptions& options);
+
+}  // namespace hsm::perception
