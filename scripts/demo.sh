@@ -7,6 +7,10 @@
 #  5. when $HSM_DATA (default ../shared/data) has it, the same on the real aruba timeline
 #  6. when $HSM_DATA has it, the skeleton context classifier on the real Florence 3D skeletons:
 #     extract, train with leave-one-person-out and leave-frames-out, classify, replay the evidence
+#  7. when $HSM_DATA has them, human-human evidence on the real F-formation group data sets:
+#     extract groups (mean proximity, orderliness, detected groups), fit-logistic of the evidence
+#     against social / not social, the detector's cross-validated evaluation, and a context map
+#     of a coffee break replayed with the fitted model
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -64,6 +68,23 @@ else
   echo "== 6. skipped: no Florence skeletons under $DATA (set HSM_DATA to run it)"
 fi
 
+if [ -f "$DATA/groups/coffeebreak/seq1/features.txt" ]; then
+  echo "== 7. human-human evidence and conversational groups ($DATA/groups)"
+  $HSM extract groups "$DATA/groups" --alone-label neutral --out "$OUT.tmp/groups"
+  sed -n '/^| sequence/,/^$/p' "$OUT.tmp/groups/summary.md"
+  $HSM fit-logistic --csv "$OUT.tmp/groups/people.csv" --source H.mprox --source H.ord \
+    --source H.maxprox --group alone=concentrating,tired,relaxed,napping,neutral \
+    --out "$OUT.tmp/groups-logistic"
+  sed -n '/^| source/,/^$/p' "$OUT.tmp/groups-logistic/fit-report.md"
+  $HSM eval groups "$DATA/groups" --threads "$threads" --out "$OUT.tmp/groups-eval"
+  printf 'mapping:\n  logistic_model: logistic.json\n' > "$OUT.tmp/groups-logistic/mapping.yaml"
+  $HSM map-replay --log "$OUT.tmp/groups/coffeebreak/seq1/evidence.jsonl" \
+    --map "$OUT.tmp/groups/coffeebreak/seq1/scene.yaml" --cell-size 0.5 \
+    --config "$OUT.tmp/groups-logistic/mapping.yaml" --out "$OUT.tmp/groups-coffeebreak-map"
+else
+  echo "== 7. skipped: no group data sets under $DATA (set HSM_DATA to run it)"
+fi
+
 rm -rf "$OUT" && mv "$OUT.tmp" "$OUT"
 echo
 echo "Outputs in $OUT/:"
@@ -73,4 +94,6 @@ echo "  office-places/     people-staying-location maps: maps.json, replay.json"
 echo "  eval-office-p0/    timeline-report.md / .json on the generated timeline"
 [ -d "$OUT/eval-aruba" ] && echo "  aruba-maps/, eval-aruba/   the real aruba replay and the ECAI-2016 report"
 [ -d "$OUT/florence-model" ] && echo "  florence-*/        skeleton features, model + report.md + confusion-*.png, evidence, maps"
+[ -d "$OUT/groups" ] && echo "  groups*/           H evidence logs + people.csv, fitted eq. 2.5 model (reliability-*.png,
+                     curves-*.png), groups-eval.md, the coffee-break context map (maps.png)"
 exit 0
