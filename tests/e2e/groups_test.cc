@@ -169,6 +169,67 @@ TEST_F(Groups, BadGroupFilesAreClearErrorsOrDocumentedBehaviour) {
   EXPECT_EQ(ReadLines(P("o4/people.csv")).size(), 401u);
 }
 
+TEST_F(Groups, ObservationLogsGetHAndLEvidenceAndReplayWithTheTable2_1Prior) {
+  Generate("office", 3, 1, 2);
+  // A monitor on desk_0 facing its user (the person sits at y = 11.6 facing +y) and a sofa.
+  WriteFile(P("objects.yaml"),
+            "objects:\n  - {class: monitor, x: 3.0, y: 12.1, theta: -1.5708}\n"
+            "  - {class: sofa, x: 14.5, y: 4.5}\n");
+  RunResult r =
+      Hsm({"extract", "groups", P("office/observations.jsonl"), "--map", P("office/office.yaml"),
+           "--objects", P("objects.yaml"), "--out", P("ev"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const std::vector<std::string> in = ReadLines(P("office/observations.jsonl"));
+  const std::vector<std::string> out = ReadLines(P("ev/observations.evidence.jsonl"));
+  ASSERT_EQ(in.size(), out.size());
+  // Every person keeps their S term and gains H.mprox, H.ord, H.maxprox, L.monitor, L.sofa.
+  long people = 0, at_desk0 = 0;
+  for (size_t i = 1; i < out.size(); ++i) {
+    const Json rec = Json::parse(out[i]);
+    if (!rec.contains("people")) continue;
+    for (const Json& p : rec["people"]) {
+      ++people;
+      std::vector<std::string> sources;
+      for (const Json& e : p["evidence"]) sources.push_back(e["source"]);
+      EXPECT_EQ(sources, (std::vector<std::string>{"S", "H.mprox", "H.ord", "H.maxprox",
+                                                   "L.monitor", "L.sofa"}))
+          << out[i];
+      if (p["x"] == 3.0 && p["y"] == 11.6) {
+        ++at_desk0;
+        EXPECT_GT(p["evidence"][4]["value"].get<double>(), 0.8);  // facing the monitor at 0.5 m
+        EXPECT_EQ(p["evidence"][5]["value"].get<double>(), 0.0);  // the sofa is far away
+      }
+    }
+  }
+  EXPECT_GT(people, 0);
+  EXPECT_GT(at_desk0, 0);
+  // The Table 2-1 prior model covers the object sources; a mapping config merges it with a
+  // flat model of the H sources, and the log replays.
+  const Json prior = ReadJson(P("ev/objects-logistic.json"));
+  EXPECT_EQ(prior["sources"]["L.monitor"]["w"][0], 4.0);  // concentrating
+  EXPECT_EQ(prior["sources"]["L.monitor"]["w"][4], 0.0);  // social
+  WriteFile(P("cfg.yaml"), "mapping:\n  logistic_model: " + P("ev/objects-logistic.json") +
+                               "\n  logistic:\n"
+                               "    H.mprox: {w: [0, 0, 0, 0, 0, 0], b: [0, 0, 0, 0, 0, 0]}\n"
+                               "    H.ord: {w: [0, 0, 0, 0, 0, 0], b: [0, 0, 0, 0, 0, 0]}\n"
+                               "    H.maxprox: {w: [0, 0, 0, 0, 0, 0], b: [0, 0, 0, 0, 0, 0]}\n");
+  r = Hsm({"map-replay", "--log", P("ev/observations.evidence.jsonl"), "--map",
+           P("office/office.yaml"), "--places", P("office/places.yaml"), "--config", P("cfg.yaml"),
+           "--out", P("map"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  // Objects without theta of a class with a facing side, and unknown classes, are config errors.
+  WriteFile(P("bad.yaml"), "objects:\n  - {class: monitor, x: 1, y: 1}\n");
+  r = Hsm({"extract", "groups", P("office/observations.jsonl"), "--objects", P("bad.yaml"), "--out",
+           P("ev2"), "--quiet"});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("give its theta"), std::string::npos) << r;
+  WriteFile(P("bad2.yaml"), "objects:\n  - {class: spaceship, x: 1, y: 1}\n");
+  r = Hsm({"extract", "groups", P("office/observations.jsonl"), "--objects", P("bad2.yaml"),
+           "--out", P("ev3"), "--quiet"});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("'spaceship'"), std::string::npos) << r;
+}
+
 TEST_F(Groups, RealDataSetsMeanProximityFitsSocialAgainstNotSocial) {
   const std::string data = DataDir() + "/groups";
   if (!Exists(data + "/coffeebreak/seq1/features.txt"))
