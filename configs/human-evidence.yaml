@@ -36,3 +36,21 @@ object_contexts:
     sofa: {contexts: [relaxed, social]}
     fruit: {contexts: [relaxed]}              # apple, banana
     drink: {contexts: [relaxed, social]}      # soda, beer
+# Conversational-group (F-formation) detection (perception/group_detection.h): the parameters
+# chosen by leave-one-set-out cross-validation (hsm eval groups) on Coffee Break, GDet, Synthetic.
+group_detection:
+  method: ospace               # ospace (o-space voting, GCFF-style) or proximity (eq. 2.3 links)
+  proximity:                   # method proximity: eq. 2.3
+    sigma_d_m: 1.0             # distance scale, metres
+    sigma_a_rad: 3.141592653589793  # angular scale, radians (pi)
+  proximity_threshold: 0.5     # link two people when prox >= this, in (0, 1]
+  stride_m: 0.3                # person to the o-space centre he or she votes for, metres
+  mdl_m2: 0.8                  # cost of one group (or singleton), m^2
+  crowding_exponent: 2.0       # gamma of the crowding prior mdl (k_ref / n)^gamma (0 = off)
+  crowding_radius_m: 4.0       # n = people within this radius of the group's centre, metres
+  crowding_reference_people: 8 # k_ref: the group cost is mdl_m2 at this many people around
+  visibility_cost_m2: 0.5      # per member whose view of the centre another person blocks, m^2
+  body_radius_m: 0.2           # half-width of such an occluder, metres
+  max_heading_offset_rad: 2.356194490192345  # facing further from the centre: no group (3 pi/4)
+  max_moves: 1000              # local-search moves per frame
+  temporal_bonus_m2: 0.8       # per pair grouped together in the previous frame, m^2 (0 = off)

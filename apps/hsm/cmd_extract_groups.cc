@@ -36,6 +36,7 @@ void RunExtractGroups(const ExtractGroupsFlags& f) {
   const perception::ObjectContextTable table =
       cfg.Has("object_contexts") ? perception::ReadObjectContextTable(cfg.Child("object_contexts"))
                                  : perception::ObjectContextTable::Thesis();
+  o.detection = perception::ReadGroupDetectionOptions(cfg.Child("group_detection"));
   cfg.Finish();
   if (!f.method.empty()) o.detection.method = perception::ParseGroupMethod(f.method);
   o.fps = f.fps;

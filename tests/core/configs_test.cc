@@ -12,6 +12,7 @@
 #include "hsm/core/file.h"
 #include "hsm/eval/skeleton_config.h"
 #include "hsm/mapping/mapping_options.h"
+#include "hsm/perception/group_detection.h"
 #include "hsm/perception/human_evidence.h"
 
 namespace hsm {
@@ -32,6 +33,7 @@ mapping::MappingOptions ReadRepoConfig(const std::string& path) {
   mapping::MappingOptions o = mapping::ReadMappingOptions(c.Child("mapping"), DirName(path));
   eval::ReadSkeletonConfig(c);
   perception::ReadHumanEvidenceOptions(c.Child("human_evidence"));
+  perception::ReadGroupDetectionOptions(c.Child("group_detection"));
   perception::ReadObjectContextTable(c.Child("object_contexts")).ToLogistic(o.labels, "L.");
   c.Finish();
   return o;
@@ -79,6 +81,7 @@ TEST(RepoConfigFiles, HumanEvidenceYamlHoldsExactlyTheDefaultsAndTable2_1) {
       perception::ReadHumanEvidenceOptions(c.Child("human_evidence"));
   const perception::ObjectContextTable table =
       perception::ReadObjectContextTable(c.Child("object_contexts"));
+  perception::ReadGroupDetectionOptions(c.Child("group_detection"));  // its own test below
   c.Finish();
   EXPECT_EQ(read.ToJson().dump(1), perception::HumanEvidenceOptions{}.ToJson().dump(1));
   EXPECT_EQ(table.slope, perception::ObjectContextTable{}.slope);
@@ -95,6 +98,18 @@ TEST(RepoConfigFiles, HumanEvidenceYamlHoldsExactlyTheDefaultsAndTable2_1) {
     EXPECT_EQ(table.classes.at(name).contexts, e.contexts) << name;
     EXPECT_EQ(table.classes.at(name).oriented, e.oriented) << name;
   }
+}
+
+TEST(RepoConfigFiles, HumanEvidenceYamlHoldsExactlyTheGroupDetectionDefaults) {
+  const Config c = Config::LoadFile(ConfigsDir() + "/human-evidence.yaml");
+  ASSERT_TRUE(c.Has("group_detection"));
+  const perception::GroupDetectionOptions read =
+      perception::ReadGroupDetectionOptions(c.Child("group_detection"));
+  perception::ReadHumanEvidenceOptions(c.Child("human_evidence"));
+  perception::ReadObjectContextTable(c.Child("object_contexts"));
+  c.Finish();
+  // Every field (ToJson writes only the chosen method's).
+  EXPECT_EQ(read.FullJson().dump(1), perception::GroupDetectionOptions{}.FullJson().dump(1));
 }
 
 }  // namespace

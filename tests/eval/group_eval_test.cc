@@ -152,7 +152,7 @@ TEST(GroupEval, DefaultGridsAreValidAndModest) {
     for (const auto& o : g.candidates) EXPECT_NO_THROW(o.Check());
     n += g.candidates.size();
   }
-  EXPECT_LE(n, 1000u);
+  EXPECT_LE(n, 2000u);
   // The defaults are in the full method's grid.
   bool found = false;
   for (const auto& o : grids[2].candidates) found |= o.ToJson() == GroupDetectionOptions{}.ToJson();
@@ -230,8 +230,9 @@ TEST(GroupEval, CrossValidationRejectsBadInput) {
 }
 
 // Leave-one-set-out on the real data ($HSM_DATA/groups). Floors: the measured held-out F1
-// (ospace: Coffee Break 0.835 / 0.565, GDet 0.624 / 0.436, Synthetic 0.877 / 0.596 at
-// T = 2/3 / T = 1; proximity pooled 0.641 / 0.419) minus a margin of 0.03.
+// (ospace with the temporal prior in its grid: Coffee Break 0.870 / 0.695, GDet 0.549 / 0.357,
+// Synthetic 0.904 / 0.759 at T = 2/3 / T = 1, pooled 0.755 / 0.581; proximity pooled
+// 0.641 / 0.419) minus a margin of 0.03.
 TEST(GroupEvalRealData, LeaveOneSetOutRegression) {
   const std::string root = testing::DataDir() + "/groups";
   if (!std::filesystem::exists(root))
@@ -247,14 +248,14 @@ TEST(GroupEvalRealData, LeaveOneSetOutRegression) {
   struct Floor {
     double loose, strict;
   };
-  const Floor floors[] = {{0.805, 0.535}, {0.594, 0.406}, {0.847, 0.566}};
+  const Floor floors[] = {{0.840, 0.665}, {0.519, 0.327}, {0.874, 0.729}};
   for (size_t s = 0; s < 3; ++s) {
     const GroupScore& sc = ospace.folds[s].held_out_score;
     EXPECT_GE(sc.loose.F1(), floors[s].loose) << r.sets[s];
     EXPECT_GE(sc.strict.F1(), floors[s].strict) << r.sets[s];
   }
-  EXPECT_GE(ospace.pooled_held_out.loose.F1(), 0.73);
-  EXPECT_GE(ospace.pooled_held_out.strict.F1(), 0.49);
+  EXPECT_GE(ospace.pooled_held_out.loose.F1(), 0.725);
+  EXPECT_GE(ospace.pooled_held_out.strict.F1(), 0.55);
   EXPECT_GE(prox.pooled_held_out.loose.F1(), 0.61);
   // The method beats the thesis baseline held out, at both thresholds.
   EXPECT_GT(ospace.pooled_held_out.loose.F1(), prox.pooled_held_out.loose.F1() + 0.08);

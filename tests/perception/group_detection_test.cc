@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
 #include "common/test_util.h"
+#include "hsm/core/config.h"
 #include "hsm/core/error.h"
 
 namespace hsm::perception {
@@ -55,8 +57,8 @@ TEST(GroupDetection, BackToBackDoNot) {
 }
 
 TEST(GroupDetection, FacingConstraintKeepsBackToBackApartDespiteTheCrowdingPrior) {
-  // Alone in the scene, the crowding prior makes a group cheap (mdl 0.8 (8/2)^1.5 = 6.4 m^2
-  // against a vote scatter of 2 m^2): only the facing constraint keeps them apart.
+  // Alone in the scene, the crowding prior makes a group cheap (mdl 0.8 (8/2)^2 = 12.8 m^2
+  // against a vote scatter of 1.28 m^2): only the facing constraint keeps them apart.
   const std::vector<GroupPerson> people = {{1, 0, 0, kPi}, {2, 1, 0, 0}};
   GroupDetectionOptions o;
   o.max_heading_offset_rad = kPi;
@@ -177,6 +179,7 @@ TEST(GroupDetection, RejectsDuplicateIdsAndBadOptions) {
   EXPECT_TRUE(bad([](auto& o) { o.max_heading_offset_rad = 4; }, "max_heading_offset_rad"));
   EXPECT_TRUE(bad([](auto& o) { o.proximity_threshold = 1.5; }, "proximity_threshold"));
   EXPECT_TRUE(bad([](auto& o) { o.proximity.sigma_d_m = 0; }, "sigma_d_m"));
+  EXPECT_TRUE(bad([](auto& o) { o.temporal_bonus_m2 = -0.1; }, "temporal_bonus_m2"));
   EXPECT_NO_THROW(GroupDetectionOptions{}.Check());
 }
 
@@ -190,6 +193,102 @@ TEST(GroupDetection, MethodNames) {
   EXPECT_EQ(j["stride_m"], GroupDetectionOptions{}.stride_m);
   EXPECT_EQ(Proximity().ToJson()["method"], "proximity");
   EXPECT_FALSE(Proximity().ToJson().contains("stride_m"));
+}
+
+// GCFF's plain energy (mdl 0.8 m^2, stride 0.5 m): two people whose votes are D apart join when
+// D^2 / 2 < mdl. Person 2 at the origin faces +y (vote (0, 0.5)); 1 on the left faces +x, 3 on
+// the right faces -x, both at y = 0.5, their votes d1 and d3 from 2's.
+GroupDetectionOptions PlainEnergy() {
+  GroupDetectionOptions o;
+  o.stride_m = 0.5;
+  o.crowding_exponent = 0;
+  o.visibility_cost_m2 = 0;
+  o.temporal_bonus_m2 = 0;
+  return o;
+}
+io::GroupFrame Triple(long t, double d1, double d3) {
+  io::GroupFrame f;
+  f.t = t;
+  f.people = {{1, -d1 - 0.5, 0.5, 0}, {2, 0, 0, kPi / 2}, {3, d3 + 0.5, 0.5, kPi}};
+  return f;
+}
+
+TEST(GroupDetection, TemporalPriorResolvesAnAmbiguousFrame) {
+  // Frame 1: 2 with 1 (votes 0.5 m apart), 3 far. Frame 2: 2 between 1 (1.05 m) and 3 (0.95 m):
+  // alone, 3 wins narrowly; having been with 1 a frame ago, 2 stays with 1.
+  io::GroupSequence seq;
+  seq.name = "triple";
+  seq.frames = {Triple(1, 0.5, 2.5), Triple(2, 1.05, 0.95), Triple(3, 1.05, 0.95)};
+  GroupDetectionOptions o = PlainEnergy();
+  EXPECT_EQ(DetectGroups(seq.frames[1].people, o), (Groups{{2, 3}}));
+  std::vector<Groups> off = DetectGroupsSequence(seq, o);
+  EXPECT_EQ(off, (std::vector<Groups>{{{1, 2}}, {{2, 3}}, {{2, 3}}}));  // 0 = off: per frame
+  o.temporal_bonus_m2 = 0.3;
+  EXPECT_EQ(DetectGroups(seq.frames[0].people, o), (Groups{{1, 2}}));  // no previous frame
+  EXPECT_EQ(DetectGroups(seq.frames[1].people, o), (Groups{{2, 3}}));
+  EXPECT_EQ(DetectGroups(seq.frames[1].people, o, Groups{{1, 2}}), (Groups{{1, 2}}));
+  EXPECT_EQ(DetectGroups(seq.frames[1].people, o, Groups{{2, 3}}), (Groups{{2, 3}}));
+  // Absent ids in `previous` are ignored.
+  EXPECT_EQ(DetectGroups(seq.frames[1].people, o, Groups{{2, 99}}), (Groups{{2, 3}}));
+  const std::vector<Groups> on = DetectGroupsSequence(seq, o);
+  EXPECT_EQ(on, (std::vector<Groups>{{{1, 2}}, {{1, 2}}, {{1, 2}}}));
+  // Deterministic, and causal: a prefix of the sequence gives the prefix of the result, and
+  // changing a later frame does not change earlier ones.
+  EXPECT_EQ(DetectGroupsSequence(seq, o), on);
+  EXPECT_EQ(DetectGroupsSequence(seq, o, 2), (std::vector<Groups>{on[0], on[1]}));
+  io::GroupSequence changed = seq;
+  changed.frames[2] = Triple(3, 3, 0.2);
+  const std::vector<Groups> c = DetectGroupsSequence(changed, o);
+  EXPECT_EQ(c[0], on[0]);
+  EXPECT_EQ(c[1], on[1]);
+  EXPECT_EQ(c[2], (Groups{{2, 3}}));  // the prior does not hold a clear change back
+  // The order of the people does not matter.
+  io::GroupSequence reversed = seq;
+  for (auto& f : reversed.frames) std::reverse(f.people.begin(), f.people.end());
+  EXPECT_EQ(DetectGroupsSequence(reversed, o), on);
+  // The proximity method ignores the prior.
+  GroupDetectionOptions p = Proximity();
+  p.temporal_bonus_m2 = 0.3;
+  EXPECT_EQ(DetectGroups(seq.frames[1].people, p, Groups{{1, 3}}),
+            DetectGroups(seq.frames[1].people, p));
+  EXPECT_EQ(DetectGroupsSequence(seq, o, 0).size(), 0u);
+}
+
+TEST(GroupDetection, ReadsEveryOptionFromAConfig) {
+  const Config c = Config::Parse(
+      "method: proximity\nproximity: {sigma_d_m: 0.7, sigma_a_rad: 1.5}\n"
+      "proximity_threshold: 0.2\nstride_m: 0.6\nmdl_m2: 1.6\ncrowding_exponent: 1\n"
+      "crowding_radius_m: 3\ncrowding_reference_people: 6\nvisibility_cost_m2: 0\n"
+      "body_radius_m: 0.25\nmax_heading_offset_rad: 3\nmax_moves: 50\n"
+      "temporal_bonus_m2: 0.2\n",
+      "test");
+  const GroupDetectionOptions o = ReadGroupDetectionOptions(c);
+  c.Finish();
+  EXPECT_EQ(o.method, GroupMethod::kProximity);
+  EXPECT_EQ(o.proximity.sigma_d_m, 0.7);
+  EXPECT_EQ(o.proximity.sigma_a_rad, 1.5);
+  EXPECT_EQ(o.proximity_threshold, 0.2);
+  EXPECT_EQ(o.stride_m, 0.6);
+  EXPECT_EQ(o.mdl_m2, 1.6);
+  EXPECT_EQ(o.crowding_exponent, 1);
+  EXPECT_EQ(o.crowding_radius_m, 3);
+  EXPECT_EQ(o.crowding_reference_people, 6);
+  EXPECT_EQ(o.visibility_cost_m2, 0);
+  EXPECT_EQ(o.body_radius_m, 0.25);
+  EXPECT_EQ(o.max_heading_offset_rad, 3);
+  EXPECT_EQ(o.max_moves, 50);
+  EXPECT_EQ(o.temporal_bonus_m2, 0.2);
+  // Absent keys keep the defaults; unknown keys and bad values are errors.
+  const Config empty = Config::Parse("{}", "test");
+  EXPECT_EQ(ReadGroupDetectionOptions(empty).FullJson(), GroupDetectionOptions{}.FullJson());
+  const Config typo = Config::Parse("stride: 0.5\n", "test");
+  ReadGroupDetectionOptions(typo);
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { typo.Finish(); }, {"stride"}));
+  EXPECT_TRUE(ThrowsWith<ConfigError>(
+      [] { ReadGroupDetectionOptions(Config::Parse("method: gcff\n", "test")); }, {"'gcff'"}));
+  EXPECT_TRUE(ThrowsWith<ConfigError>(
+      [] { ReadGroupDetectionOptions(Config::Parse("temporal_bonus_m2: -1\n", "test")); },
+      {"temporal_bonus_m2"}));
 }
 
 }  // namespace

@@ -120,11 +120,14 @@ GroupScore ScoreFrame(const Groups& detected, const Groups& truth) {
 GroupScore EvaluateGroupSequence(const io::GroupSequence& seq,
                                  const GroupDetectionOptions& options) {
   options.Check();
+  // Frames after the last annotated one cannot change the score (detection is causal).
+  long last = -1;
+  for (size_t k = 0; k < seq.frames.size(); ++k)
+    if (seq.frames[k].annotated) last = static_cast<long>(k);
+  const std::vector<Groups> detected = perception::DetectGroupsSequence(seq, options, last + 1);
   GroupScore total;
-  for (const auto& f : seq.frames) {
-    if (!f.annotated) continue;
-    total += ScoreFrame(perception::DetectGroups(f.people, options), f.groups);
-  }
+  for (long k = 0; k <= last; ++k)
+    if (seq.frames[k].annotated) total += ScoreFrame(detected[k], seq.frames[k].groups);
   return total;
 }
 
@@ -174,11 +177,14 @@ std::vector<GroupGrid> DefaultGroupGrids() {
         GroupDetectionOptions gcff = o;
         gcff.crowding_exponent = 0;
         gcff.max_heading_offset_rad = kPi;
+        gcff.temporal_bonus_m2 = 0;
         grids[1].candidates.push_back(gcff);
-        for (double crowding : {0.0, 0.5, 1.0, 1.5, 2.0}) {
-          o.crowding_exponent = crowding;
-          grids[2].candidates.push_back(o);
-        }
+        for (double crowding : {0.0, 0.5, 1.0, 1.5, 2.0})
+          for (double temporal : {0.0, 0.2, 0.4, 0.8}) {
+            o.crowding_exponent = crowding;
+            o.temporal_bonus_m2 = temporal;
+            grids[2].candidates.push_back(o);
+          }
       }
   return grids;
 }

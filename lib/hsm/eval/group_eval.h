@@ -63,7 +63,9 @@ struct GroupScore {
 // Score of one frame's detections against its ground truth.
 GroupScore ScoreFrame(const perception::Groups& detected, const perception::Groups& truth);
 
-// Detects every annotated frame of `seq` with `options` and pools the scores.
+// Detects the frames of `seq` in order with perception::DetectGroupsSequence (causal: the temporal
+// prior sees the previous frame's detections, annotated or not) and pools the scores of the
+// annotated frames.
 GroupScore EvaluateGroupSequence(const io::GroupSequence& seq,
                                  const perception::GroupDetectionOptions& options);
 
@@ -82,12 +84,13 @@ struct GroupGrid {
   std::string name;
   std::vector<perception::GroupDetectionOptions> candidates;
 };
-// The grids of the protocol (modest: 700 candidates in all, a few seconds on 2 cores):
+// The grids of the protocol (modest: 1800 candidates in all, about 10 s on 2 cores):
 //   "proximity"  the thesis baseline: sigma_d x sigma_a x threshold (6 x 6 x 8);
 //   "gcff"       o-space voting with GCFF's energy only (no crowding prior, no facing
 //                constraint): stride x mdl x visibility (6 x 6 x 2), an ablation;
-//   "ospace"     the full method: stride x mdl x crowding exponent x visibility (6 x 6 x 5 x 2),
-//                the facing constraint at its default.
+//   "ospace"     the full method: stride x mdl x visibility x crowding exponent x temporal bonus
+//                (6 x 6 x 2 x 5 x 4; the bonus 0, 0.2, 0.4, 0.8 m^2, 0 = frames independent), the
+//                facing constraint at its default.
 std::vector<GroupGrid> DefaultGroupGrids();
 
 struct GroupCvOptions {

@@ -133,13 +133,15 @@ GroupExtractSummary ExtractGroupSequence(const io::GroupSequence& seq, const Lab
 
   io::ObservationLogWriter log(JoinPath(dir, "evidence.jsonl"), labels);
   std::string groups_jsonl;
+  perception::Groups previous;  // the temporal prior: last frame's detections
   for (const io::GroupFrame& f : seq.frames) {
     ++s.frames;
     s.people += static_cast<long>(f.people.size());
     const std::vector<perception::ScenePerson> people = SceneOf(f);
     const std::vector<perception::PersonEvidence> ev =
         perception::ComputeHumanEvidence(people, {}, nullptr, o.evidence);
-    const perception::Groups detected = perception::DetectGroups(f.people, o.detection);
+    const perception::Groups detected = perception::DetectGroups(f.people, o.detection, previous);
+    previous = detected;
     if (f.annotated) {
       ++s.annotated_frames;
       s.detection += ScoreFrame(detected, f.groups);

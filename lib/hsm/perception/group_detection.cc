@@ -54,11 +54,25 @@ Groups DetectByProximity(std::span<const io::GroupPerson> people, const GroupDet
 
 class OspaceSolver {
  public:
-  OspaceSolver(std::span<const io::GroupPerson> people, const GroupDetectionOptions& o)
-      : people_(people), o_(o), vx_(people.size()), vy_(people.size()) {
+  OspaceSolver(std::span<const io::GroupPerson> people, const GroupDetectionOptions& o,
+               const Groups& previous)
+      : people_(people),
+        o_(o),
+        vx_(people.size()),
+        vy_(people.size()),
+        previous_group_(people.size(), -1) {
     for (size_t i = 0; i < people.size(); ++i) {
       vx_[i] = people[i].x_m + o.stride_m * std::cos(people[i].theta_rad);
       vy_[i] = people[i].y_m + o.stride_m * std::sin(people[i].theta_rad);
+    }
+    if (o.temporal_bonus_m2 > 0) {
+      std::map<int, int> group_of_id;
+      for (size_t g = 0; g < previous.size(); ++g)
+        for (int id : previous[g]) group_of_id[id] = static_cast<int>(g);
+      for (size_t i = 0; i < people.size(); ++i) {
+        const auto it = group_of_id.find(people[i].id);
+        if (it != group_of_id.end()) previous_group_[i] = it->second;
+      }
     }
   }
 
@@ -163,6 +177,13 @@ class OspaceSolver {
     if (o_.visibility_cost_m2 > 0 && g.size() >= 2)
       for (int i : g)
         if (Occluded(i, cx, cy)) cost += o_.visibility_cost_m2;
+    if (o_.temporal_bonus_m2 > 0) {
+      int kept = 0;
+      for (size_t a = 0; a < g.size(); ++a)
+        for (size_t b = a + 1; b < g.size(); ++b)
+          if (previous_group_[g[a]] >= 0 && previous_group_[g[a]] == previous_group_[g[b]]) ++kept;
+      cost -= o_.temporal_bonus_m2 * kept;
+    }
     if (g.size() >= 2 && o_.max_heading_offset_rad < std::numbers::pi)
       for (int i : g)
         if (FacesAway(i, cx, cy)) cost = std::numeric_limits<double>::infinity();
@@ -199,7 +220,8 @@ class OspaceSolver {
 
   std::span<const io::GroupPerson> people_;
   const GroupDetectionOptions& o_;
-  std::vector<double> vx_, vy_;  // votes, metres
+  std::vector<double> vx_, vy_;      // votes, metres
+  std::vector<int> previous_group_;  // per person: group index in the previous frame, or -1
   std::map<std::vector<int>, double> cache_;
 };
 
@@ -253,6 +275,9 @@ void GroupDetectionOptions::Check() const {
             ConfigError, "group detection max_heading_offset_rad must be in (0, pi] radians, got ",
             max_heading_offset_rad);
   HSM_CHECK(max_moves > 0, ConfigError, "group detection max_moves must be > 0, got ", max_moves);
+  HSM_CHECK(std::isfinite(temporal_bonus_m2) && temporal_bonus_m2 >= 0, ConfigError,
+            "group detection temporal_bonus_m2 must be >= 0 square metres, got ",
+            temporal_bonus_m2);
 }
 
 Json GroupDetectionOptions::ToJson() const {
@@ -271,7 +296,26 @@ Json GroupDetectionOptions::ToJson() const {
     j["visibility_cost_m2"] = visibility_cost_m2;
     j["body_radius_m"] = body_radius_m;
     j["max_heading_offset_rad"] = max_heading_offset_rad;
+    j["temporal_bonus_m2"] = temporal_bonus_m2;
   }
+  return j;
+}
+
+Json GroupDetectionOptions::FullJson() const {
+  Json j;
+  j["method"] = std::string(GroupMethodName(method));
+  j["proximity"] = {{"sigma_d_m", proximity.sigma_d_m}, {"sigma_a_rad", proximity.sigma_a_rad}};
+  j["proximity_threshold"] = proximity_threshold;
+  j["stride_m"] = stride_m;
+  j["mdl_m2"] = mdl_m2;
+  j["crowding_exponent"] = crowding_exponent;
+  j["crowding_radius_m"] = crowding_radius_m;
+  j["crowding_reference_people"] = crowding_reference_people;
+  j["visibility_cost_m2"] = visibility_cost_m2;
+  j["body_radius_m"] = body_radius_m;
+  j["max_heading_offset_rad"] = max_heading_offset_rad;
+  j["max_moves"] = max_moves;
+  j["temporal_bonus_m2"] = temporal_bonus_m2;
   return j;
 }
 
@@ -288,10 +332,16 @@ std::string GroupDetectionOptions::Describe() const {
     s += internal::Concat(", visibility=", visibility_cost_m2, " m2 (", body_radius_m, " m)");
   if (max_heading_offset_rad < std::numbers::pi)
     s += internal::Concat(", max heading offset=", max_heading_offset_rad, " rad");
+  if (temporal_bonus_m2 > 0) s += internal::Concat(", temporal=", temporal_bonus_m2, " m2");
   return s;
 }
 
 Groups DetectGroups(std::span<const io::GroupPerson> people, const GroupDetectionOptions& options) {
+  return DetectGroups(people, options, Groups{});
+}
+
+Groups DetectGroups(std::span<const io::GroupPerson> people, const GroupDetectionOptions& options,
+                    const Groups& previous) {
   options.Check();
   std::set<int> ids;
   for (const auto& p : people) {
@@ -302,7 +352,41 @@ Groups DetectGroups(std::span<const io::GroupPerson> people, const GroupDetectio
   }
   if (people.size() < 2) return {};
   if (options.method == GroupMethod::kProximity) return DetectByProximity(people, options);
-  return OspaceSolver(people, options).Solve();
+  return OspaceSolver(people, options, previous).Solve();
+}
+
+std::vector<Groups> DetectGroupsSequence(const io::GroupSequence& seq,
+                                         const GroupDetectionOptions& options, long frames) {
+  options.Check();
+  const size_t n =
+      frames < 0 ? seq.frames.size() : std::min(seq.frames.size(), static_cast<size_t>(frames));
+  std::vector<Groups> out;
+  out.reserve(n);
+  for (size_t k = 0; k < n; ++k)
+    out.push_back(DetectGroups(seq.frames[k].people, options, k == 0 ? Groups{} : out[k - 1]));
+  return out;
+}
+
+GroupDetectionOptions ReadGroupDetectionOptions(const Config& c) {
+  GroupDetectionOptions o;
+  std::string method(GroupMethodName(o.method));
+  if (c.Get("method", &method)) o.method = ParseGroupMethod(method);
+  const Config p = c.Child("proximity");
+  p.Get("sigma_d_m", &o.proximity.sigma_d_m);
+  p.Get("sigma_a_rad", &o.proximity.sigma_a_rad);
+  c.Get("proximity_threshold", &o.proximity_threshold);
+  c.Get("stride_m", &o.stride_m);
+  c.Get("mdl_m2", &o.mdl_m2);
+  c.Get("crowding_exponent", &o.crowding_exponent);
+  c.Get("crowding_radius_m", &o.crowding_radius_m);
+  c.Get("crowding_reference_people", &o.crowding_reference_people);
+  c.Get("visibility_cost_m2", &o.visibility_cost_m2);
+  c.Get("body_radius_m", &o.body_radius_m);
+  c.Get("max_heading_offset_rad", &o.max_heading_offset_rad);
+  c.Get("max_moves", &o.max_moves);
+  c.Get("temporal_bonus_m2", &o.temporal_bonus_m2);
+  o.Check();
+  return o;
 }
 
 }  // namespace hsm::perception

@@ -49,6 +49,17 @@
 //               one parameter set serve sparse and crowded scenes, and it wins under
 //               leave-one-set-out cross-validation (eval/group_eval.h).
 //
+//               Temporal prior (hsm's addition, beyond the thesis): people keep their ids over a
+//               sequence, and groups last. Detecting frame t, each pair that the detector grouped
+//               at frame t - 1 (the previous frame of the sequence, annotated or not) lowers the
+//               cost of a group holding both by temporal_bonus_m2 (E gains -bonus per kept
+//               pair). Causal: only the past detections are used, never the ground truth. It
+//               cannot keep an invalid group (the facing constraint stays), and a clear change
+//               of the scene overrides it. Under leave-one-set-out CV it raises the pooled
+//               held-out F1 at T = 1 from 0.522 to 0.581 (T = 2/3: 0.762 to 0.755; Coffee Break
+//               and Synthetic gain, GDet, sampled every 1 to 2 s, loses under the parameters
+//               the other two sets choose for it).
+//
 // Defaults are the parameters chosen by eval::RunGroupCrossValidation on all three data sets
 // (Coffee Break, GDet, Synthetic): the o-space method, and for the proximity fields the
 // baseline's own choice.
@@ -58,6 +69,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hsm/core/config.h"
 #include "hsm/core/json.h"
 #include "hsm/geometry/proximity.h"
 #include "hsm/io/group_dataset.h"
@@ -79,9 +91,9 @@ struct GroupDetectionOptions {
   double proximity_threshold = 0.5;  // link when prox >= this, in (0, 1]
 
   // kOspace.
-  double stride_m = 0.5;                 // person to o-space centre, metres (> 0)
+  double stride_m = 0.3;                 // person to o-space centre, metres (> 0)
   double mdl_m2 = 0.8;                   // cost of one group (or singleton), m^2 (> 0)
-  double crowding_exponent = 1.5;        // gamma of the crowding prior (>= 0; 0 = off)
+  double crowding_exponent = 2.0;        // gamma of the crowding prior (>= 0; 0 = off)
   double crowding_radius_m = 4.0;        // people counted around a centre, metres (> 0)
   double crowding_reference_people = 8;  // k_ref: mdl(G) = mdl_m2 at this count (>= 1)
   double visibility_cost_m2 = 0.5;       // per occluded member, m^2 (>= 0; 0 = off)
@@ -90,9 +102,16 @@ struct GroupDetectionOptions {
   // group's centre, radians, in (0, pi] (pi = no constraint); 3 pi / 4 = facing away.
   double max_heading_offset_rad = 3 * std::numbers::pi / 4;
   int max_moves = 1000;  // local-search moves per frame (> 0)
+  // Temporal prior (hsm's addition, DetectGroupsSequence): when detecting a frame, every pair of
+  // people whom the detector put in one group in the previous frame of the sequence lowers the
+  // cost of a group holding both by this much, m^2 (>= 0; 0 = off, frames independent). Only
+  // DetectGroups with `previous` / DetectGroupsSequence use it; single-frame DetectGroups
+  // behaves as for the first frame of a sequence.
+  double temporal_bonus_m2 = 0.8;
 
   void Check() const;            // ConfigError naming the bad field and value
   Json ToJson() const;           // the fields of the chosen method (and "method")
+  Json FullJson() const;         // every field, nested as in a config's group_detection section
   std::string Describe() const;  // one line, e.g. "ospace stride=0.6 m mdl=0.8 m2 ..."
 };
 
@@ -103,5 +122,25 @@ using Groups = std::vector<std::vector<int>>;
 // poses finite (DataError otherwise); bad options: ConfigError. Deterministic, independent of
 // the order of `people`; fewer than two people give no group.
 Groups DetectGroups(std::span<const io::GroupPerson> people, const GroupDetectionOptions& options);
+
+// The same with the temporal prior: `previous` = the groups detected in the previous frame of
+// the sequence (ids of people absent now are ignored; empty = none, as for the first frame).
+// With temporal_bonus_m2 = 0, or the proximity method, `previous` is ignored.
+Groups DetectGroups(std::span<const io::GroupPerson> people, const GroupDetectionOptions& options,
+                    const Groups& previous);
+
+// Every frame of `seq` in order (annotated or not), causally: frame k sees the groups detected in
+// frame k - 1 (DetectGroups with `previous`), never later frames. One Groups per frame.
+// `frames` limits the work to the first `frames` frames (-1 = all; the result then has that
+// many entries).
+std::vector<Groups> DetectGroupsSequence(const io::GroupSequence& seq,
+                                         const GroupDetectionOptions& options, long frames = -1);
+
+// Reads a config's group_detection section: method (proximity or ospace), proximity
+// {sigma_d_m, sigma_a_rad}, proximity_threshold, stride_m, mdl_m2, crowding_exponent,
+// crowding_radius_m, crowding_reference_people, visibility_cost_m2, body_radius_m,
+// max_heading_offset_rad, max_moves, temporal_bonus_m2; absent keys keep their defaults. Checks
+// the result (ConfigError).
+GroupDetectionOptions ReadGroupDetectionOptions(const Config& c);
 
 }  // namespace hsm::perception
