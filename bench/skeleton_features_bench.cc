@@ -30,6 +30,7 @@
 #include "hsm/geometry/skeleton.h"
 #include "hsm/io/skeleton_reader.h"
 #include "hsm/perception/skeleton_features.h"
+#include "summary_main.h"
 
 namespace {
 
@@ -272,22 +273,4 @@ class SummaryReporter : public benchmark::ConsoleReporter {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  // Another output format asked for: the library's own reporter, no summary.
-  bool console = true;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a.starts_with("--benchmark_format") && a != "--benchmark_format=console") console = false;
-  }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  if (!console) {
-    benchmark::RunSpecifiedBenchmarks();
-  } else {
-    SummaryReporter reporter;
-    benchmark::RunSpecifiedBenchmarks(&reporter);
-    reporter.PrintSummary();
-  }
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return hsm::bench::RunWithSummary<SummaryReporter>(argc, argv); }
