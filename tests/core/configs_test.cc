@@ -14,6 +14,8 @@
 #include "hsm/mapping/mapping_options.h"
 #include "hsm/perception/group_detection.h"
 #include "hsm/perception/human_evidence.h"
+#include "hsm/planning/behaviour_table.h"
+#include "hsm/planning/planner.h"
 
 namespace hsm {
 namespace {
@@ -35,6 +37,8 @@ mapping::MappingOptions ReadRepoConfig(const std::string& path) {
   perception::ReadHumanEvidenceOptions(c.Child("human_evidence"));
   perception::ReadGroupDetectionOptions(c.Child("group_detection"));
   perception::ReadObjectContextTable(c.Child("object_contexts")).ToLogistic(o.labels, "L.");
+  planning::ReadBehaviourTable(c.Child("behaviours"));
+  planning::ReadPlannerOptions(c.Child("planner"));
   c.Finish();
   return o;
 }
