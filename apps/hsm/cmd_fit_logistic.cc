@@ -97,7 +97,7 @@ void RegisterFitLogistic(CLI::App& app) {
       "For each evidence source C (a CSV value column, or the 'value' terms of observation logs\n"
       "whose record or person carries a 'truth'), fits w_e and b_e of thesis eq. 2.5 by\n"
       "L2-regularised multinomial logistic regression (Newton; reference class fixed). A sample\n"
-      "label is a context or a --group of contexts (e.g. not-social=...), whose probability is\n"
+      "label is a context or a --group of contexts (e.g. alone=...), whose probability is\n"
       "shared evenly among its contexts. Writes <out>/logistic.json (format hsm.logistic: give\n"
       "it to hsm map-replay as the mapping config's logistic_model), fit-report.md / .json with\n"
       "held-out log-likelihood, accuracy and expected calibration error, and per source\n"
@@ -106,9 +106,8 @@ void RegisterFitLogistic(CLI::App& app) {
       "model is refitted on every sample.\n\n"
       "Examples:\n"
       "  hsm fit-logistic --csv out/groups/people.csv --source H.mprox --source H.ord \\\n"
-      "      --group-column sequence --group "
-      "not-social=concentrating,tired,relaxed,napping,neutral\n"
-      "      --out out/fit\n"
+      "      --group alone=concentrating,tired,relaxed,napping,neutral --out out/fit\n"
+      "  (people.csv labels people 'social' or 'alone'; alone is every other context)\n"
       "  hsm fit-logistic --log evidence.jsonl --source H.mprox --allow-absent --out out/fit");
   AddCommonFlags(c, &f->common, "out/fit-logistic", kSeedFlag);
   c->add_option("--csv", f->csv, "labelled samples: CSV with a header")->check(CLI::ExistingFile);
