@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   hsm::app::RegisterMapMerge(app);
   hsm::app::RegisterEval(app);
   hsm::app::RegisterGenerate(app);
+  hsm::app::RegisterSimulate(app);
+  hsm::app::RegisterPlan(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,1259 @@
+#include "hsm/sim/simulator.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <numeric>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "hsm/core/error.h"
+#include "hsm/core/file.h"
+#include "hsm/core/progress.h"
+#include "hsm/core/time.h"
+#include "hsm/grid/path_planner.h"
+#include "hsm/grid/ray.h"
+#include "hsm/mapping/map_file.h"
+#include "hsm/mapping/replay.h"
+#include "hsm/planning/mode.h"
+
+namespace hsm::sim {
+namespace {
+
+using planning::Candidate;
+using planning::Forecast;
+using planning::MotionPrimitive;
+using planning::PlanningProblem;
+using planning::Priority;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Mixes integers into one 64-bit seed (SplitMix64 finaliser over a running hash).
+uint64_t Mix(uint64_t a, uint64_t b) {
+  uint64_t z = a ^ (b + 0x9e3779b97f4a7c15ULL + (a << 6) + (a >> 2));
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+std::optional<Segment> SegmentAt(const PersonDay& d, double sod) {
+  if (d.absent) return std::nullopt;
+  for (const Segment& s : d.segments)
+    if (sod >= s.from_s && sod < s.to_s) return s;
+  return std::nullopt;
+}
+
+std::string Clock(double sod) {
+  const int m = static_cast<int>(std::floor(sod / 60.0 + 1e-9));
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%02d:%02d", (m / 60) % 100, m % 60);
+  return buf;
+}
+
+double ParseClock(const std::string& s, const std::string& where) {
+  int h = 0, m = 0;
+  char c = 0;
+  std::istringstream in(s);
+  if ((in >> h >> c >> m) && c == ':' && in.peek() == EOF && h >= 0 && h < 24 && m >= 0 && m < 60)
+    return h * 3600.0 + m * 60.0;
+  throw ConfigError(where + "expected \"HH:MM\", got '" + s + "'");
+}
+
+// A call of the day, resolved to PSLs (shared by every policy).
+struct DayCall {
+  double sod = 0;  // seconds since midnight
+  int caller = -1, receiver = -1;
+  int pickup_psl = -1, target_psl = -1;
+  std::string task;
+  Priority priority = Priority::kNormal;
+};
+
+struct DayData {
+  std::vector<PersonDay> people;
+  std::vector<DayCall> calls;  // sorted by time, scripted before random ones at equal times
+};
+
+}  // namespace
+
+const char* PolicyName(Policy p) {
+  switch (p) {
+    case Policy::kHsm:
+      return "hsm";
+    case Policy::kPassive:
+      return "passive";
+    case Policy::kNoHistory:
+      return "no-history";
+    case Policy::kOracle:
+      return "oracle";
+  }
+  return "?";
+}
+
+std::vector<Policy> ParsePolicies(const std::string& s) {
+  if (s == "all") return {Policy::kHsm, Policy::kPassive, Policy::kNoHistory, Policy::kOracle};
+  for (Policy p : {Policy::kHsm, Policy::kPassive, Policy::kNoHistory, Policy::kOracle})
+    if (s == PolicyName(p)) return {p};
+  throw UsageError("--policy '" + s + "': expected all, hsm, passive, no-history or oracle");
+}
+
+void SimulateOptions::Check() const {
+  HSM_CHECK(days >= 1, ConfigError, "simulate.days must be >= 1, got ", days);
+  HSM_CHECK(threads >= 1, ConfigError, "simulate.threads must be >= 1, got ", threads);
+  HSM_CHECK(!policies.empty(), ConfigError, "simulate.policies is empty");
+  HSM_CHECK(horizon >= 1 && horizon <= 32, ConfigError, "simulate.horizon must be in 1..32, got ",
+            horizon);
+  HSM_CHECK(std::isfinite(forecast_window_s) && forecast_window_s >= 0, ConfigError,
+            "simulate.forecast_window_s must be >= 0, got ", forecast_window_s);
+  HSM_CHECK(max_candidates >= 1 && max_candidates <= 63, ConfigError,
+            "simulate.max_candidates must be in 1..63, got ", max_candidates);
+  HSM_CHECK(std::isfinite(entropy_threshold) && entropy_threshold >= 0, ConfigError,
+            "simulate.entropy_threshold must be >= 0 (nats), got ", entropy_threshold);
+  HSM_CHECK(mode_entropy == "forecast" || mode_entropy == "instant", ConfigError,
+            "simulate.mode_entropy must be forecast or instant, got '", mode_entropy, "'");
+  HSM_CHECK(std::isfinite(presence_slot_s) && presence_slot_s > 0 && presence_slot_s <= 86400,
+            ConfigError, "simulate.presence_slot_s must be in (0, 86400], got ", presence_slot_s);
+  HSM_CHECK(std::isfinite(presence_prior_present) && presence_prior_present > 0, ConfigError,
+            "simulate.presence_prior_present must be > 0, got ", presence_prior_present);
+  HSM_CHECK(std::isfinite(presence_prior_absent) && presence_prior_absent > 0, ConfigError,
+            "simulate.presence_prior_absent must be > 0, got ", presence_prior_absent);
+  HSM_CHECK(std::isfinite(presence_memory_s) && presence_memory_s > 0, ConfigError,
+            "simulate.presence_memory_s must be > 0, got ", presence_memory_s);
+  HSM_CHECK(std::isfinite(repeat_cooldown_s) && repeat_cooldown_s >= 0, ConfigError,
+            "simulate.repeat_cooldown_s must be >= 0, got ", repeat_cooldown_s);
+  HSM_CHECK(std::isfinite(dwell_s) && dwell_s > 0, ConfigError,
+            "simulate.dwell_s must be > 0, got ", dwell_s);
+  for (double t : snapshot_times_s)
+    HSM_CHECK(std::isfinite(t) && t >= 0 && t <= 86400, ConfigError, "simulate.snapshot_times: ", t,
+              " is not a time of day in seconds");
+}
+
+Json SimulateOptions::ToJson() const {
+  Json p = Json::array();
+  for (Policy x : policies) p.push_back(PolicyName(x));
+  return {{"days", days},
+          {"seed", seed},
+          {"policies", p},
+          {"horizon", horizon},
+          {"forecast_window_s", forecast_window_s},
+          {"max_candidates", max_candidates},
+          {"entropy_threshold", entropy_threshold},
+          {"mode_entropy", mode_entropy},
+          {"presence_slot_s", presence_slot_s},
+          {"presence_prior_present", presence_prior_present},
+          {"presence_prior_absent", presence_prior_absent},
+          {"presence_memory_s", presence_memory_s},
+          {"repeat_cooldown_s", repeat_cooldown_s},
+          {"dwell_s", dwell_s},
+          {"snapshot_times_s", snapshot_times_s}};
+}
+
+void ReadSimulateOptions(const Config& c, SimulateOptions* o) {
+  c.Get("days", &o->days);
+  c.Get("horizon", &o->horizon);
+  c.Get("forecast_window_s", &o->forecast_window_s);
+  c.Get("max_candidates", &o->max_candidates);
+  c.Get("entropy_threshold", &o->entropy_threshold);
+  c.Get("mode_entropy", &o->mode_entropy);
+  c.Get("presence_slot_s", &o->presence_slot_s);
+  c.Get("presence_prior_present", &o->presence_prior_present);
+  c.Get("presence_prior_absent", &o->presence_prior_absent);
+  c.Get("presence_memory_s", &o->presence_memory_s);
+  c.Get("repeat_cooldown_s", &o->repeat_cooldown_s);
+  c.Get("dwell_s", &o->dwell_s);
+  std::vector<std::string> times;
+  if (c.Get("snapshot_times", &times)) {
+    o->snapshot_times_s.clear();
+    for (const auto& s : times)
+      o->snapshot_times_s.push_back(ParseClock(s, c.Where("snapshot_times")));
+  }
+}
+
+Json TaskRecord::ToJson() const {
+  return {{"day", day},
+          {"start", Clock(start_s - day * kSecondsPerDay)},
+          {"finish", Clock(finish_s - day * kSecondsPerDay)},
+          {"start_s", start_s},
+          {"finish_s", finish_s},
+          {"task", task},
+          {"target", target},
+          {"person", person},
+          {"reward", reward},
+          {"context", context},
+          {"requested", requested},
+          {"disturbance", disturbance},
+          {"mode", mode}};
+}
+
+const PolicyResult* SimulationResult::Find(Policy p) const {
+  for (const auto& r : policies)
+    if (r.policy == p) return &r;
+  return nullptr;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Planning graph.
+
+PlanningGraph BuildPlanningGraph(
+    const World& w, const planning::BehaviourTable& table,
+    const std::vector<std::pair<std::string, Eigen::Vector2d>>& extra) {
+  PlanningGraph g;
+  g.nodes.push_back("start");
+  g.positions.push_back({w.robot.start.x, w.robot.start.y});
+  g.headings.push_back(w.robot.start.theta);
+  g.first_psl = 1;
+  g.num_psls = static_cast<int>(w.psls.size());
+  std::vector<grid::Place> places;
+  for (const Psl& p : w.psls) {
+    HSM_CHECK(!p.serve_poses.empty(), ConfigError, w.path, ": PSL '", p.name,
+              "' has no serve pose");
+    g.nodes.push_back(p.name);
+    // A PSL is located at its first serve pose (the first allowed side).
+    g.positions.push_back({p.serve_poses[0].x, p.serve_poses[0].y});
+    g.headings.push_back(p.serve_poses[0].theta);
+    places.push_back({p.name, p.pose, {}});
+  }
+  for (const ServicePoint& s : w.service_points) {
+    g.nodes.push_back(s.name);
+    g.positions.push_back({s.pose.x, s.pose.y});
+    g.headings.push_back(s.pose.theta);
+  }
+  for (const auto& [name, xy] : extra) {
+    g.nodes.push_back(name);
+    g.positions.push_back(xy);
+    g.headings.push_back(0);
+  }
+  for (size_t i = 0; i < g.nodes.size(); ++i)
+    for (size_t j = i + 1; j < g.nodes.size(); ++j)
+      HSM_CHECK(g.nodes[i] != g.nodes[j], ConfigError, w.path, ": the name '", g.nodes[i],
+                "' is used twice (PSLs, service points and 'start' share one namespace)");
+  g.places = grid::PlaceSet::Named(std::move(places));
+  grid::PathOptions po;
+  po.robot_radius_m = w.robot.radius_m;
+  grid::PathPlanner planner(w.map, po);
+  const Eigen::MatrixXd d = planner.DistanceMatrix(g.positions);
+  const size_t n = g.nodes.size();
+  g.travel_s.assign(n, std::vector<double>(n, 0.0));
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      HSM_CHECK(std::isfinite(d(i, j)), DataError, w.path, ": '", g.nodes[j],
+                "' is not reachable from '", g.nodes[i], "' on the inflated map");
+      g.travel_s[i][j] = d(i, j) / w.robot.speed_m_s;
+    }
+  // Task sources: a node of that name, else the service point offering the item (also as a
+  // plural: "snack" from a point offering "snacks").
+  g.table = table;
+  for (auto& [name, spec] : g.table.tasks) {
+    if (spec.source.empty() || spec.source == "pickup") continue;
+    if (std::find(g.nodes.begin(), g.nodes.end(), spec.source) != g.nodes.end()) continue;
+    std::string found;
+    for (const ServicePoint& s : w.service_points)
+      for (const std::string& it : s.items)
+        if (found.empty() && !spec.item.empty() &&
+            (it == spec.item || it == spec.item + "s" || it + "s" == spec.item))
+          found = s.name;
+    HSM_CHECK(!found.empty(), ConfigError, w.path, ": task '", name, "' fetches '", spec.item,
+              "' from '", spec.source, "', but no service point is called so or offers it");
+    spec.source = found;
+  }
+  return g;
+}
+
+bool MapperForecast(const mapping::ContextMapper& m, grid::CellId cell, double now, int steps,
+                    Forecast* out) {
+  out->contexts.clear();
+  out->presence.clear();
+  std::vector<double> p(m.k());
+  for (int i = 0; i <= steps; ++i) {
+    if (!m.Predict(cell, now, i, p)) return false;
+    out->contexts.emplace_back(p.begin(), p.end());
+  }
+  return true;
+}
+
+std::vector<Candidate> ActiveCandidates(
+    const PlanningProblem& p, const planning::BehaviourTable& table, const PlanningGraph& g,
+    const std::vector<Candidate>& requested, int max_candidates,
+    const std::function<bool(const std::string&, int)>& excluded) {
+  struct Scored {
+    double value;
+    Candidate c;
+  };
+  std::vector<Scored> scored;
+  const int k = table.labels.size();
+  for (int i = 0; i < g.num_psls; ++i) {
+    const int node = g.first_psl + i;
+    if (node >= static_cast<int>(p.forecasts.size())) continue;
+    const Forecast& f = p.forecasts[node];
+    if (f.contexts.empty()) continue;
+    for (const auto& [name, spec] : table.tasks) {
+      if (spec.is_message()) continue;
+      bool positive = false;
+      for (int e = 0; e < k; ++e) positive |= table.Utility(spec, e, Priority::kNormal) > 0;
+      if (!positive) continue;
+      bool dup = false;
+      for (const Candidate& r : requested) dup |= r.task == name && r.target == node;
+      if (dup || (excluded && excluded(name, i))) continue;
+      double best = 0;
+      for (size_t s = 0; s < f.contexts.size(); ++s) {
+        double eu = 0;
+        for (int e = 0; e < k; ++e)
+          eu += f.contexts[s][e] * table.Utility(spec, e, Priority::kNormal);
+        const double pres = f.presence.empty() ? 1.0 : f.presence[s];
+        best = std::max(best, pres * eu);
+      }
+      if (best <= 1e-9) continue;
+      Candidate c;
+      c.task = name;
+      c.target = node;
+      c.id = name + "@" + g.nodes[node];
+      scored.push_back({best, c});
+    }
+  }
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const Scored& a, const Scored& b) { return a.value > b.value; });
+  // The planner takes at most 63 candidates: the oldest requests first, then the best others.
+  std::vector<Candidate> out(requested.begin(),
+                             requested.begin() + std::min<size_t>(requested.size(), 63));
+  const int room = std::max(0, std::min(max_candidates, 63 - static_cast<int>(out.size())));
+  for (int i = 0; i < static_cast<int>(scored.size()) && i < room; ++i) out.push_back(scored[i].c);
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// One policy's episode.
+
+namespace {
+
+struct Shared {
+  const World* w;
+  const SimulationConfig* cfg;
+  const SimulateOptions* o;
+  const PlanningGraph* g;
+  const std::vector<DayData>* days;
+  std::vector<int> tour;  // PSL nodes in patrol order
+};
+
+class Runner {
+ public:
+  Runner(const Shared& s, Policy policy, bool log, const SnapshotFn* snapshot,
+         std::atomic<long long>* progress)
+      : s_(s),
+        w_(*s.w),
+        g_(*s.g),
+        table_(s.g->table),
+        policy_(policy),
+        log_(log),
+        snapshot_(snapshot),
+        progress_(progress),
+        mapping_options_(s.cfg->mapping),
+        path_planner_(w_.map, [&] {
+          grid::PathOptions po;
+          po.robot_radius_m = w_.robot.radius_m;
+          return po;
+        }()) {
+    if (policy_ == Policy::kNoHistory) mapping_options_.periodicities.clear();
+    mapper_ = std::make_unique<mapping::ContextMapper>(mapping_options_);
+    replayer_ = std::make_unique<mapping::Replayer>(mapper_.get(), &g_.places, &w_.map);
+    const int slots = static_cast<int>(std::ceil(kSecondsPerDay / s.o->presence_slot_s));
+    seen_.assign(g_.num_psls, std::vector<int>(slots, 0));
+    present_.assign(g_.num_psls, std::vector<int>(slots, 0));
+    result_.policy = policy;
+  }
+
+  PolicyResult Run(SimulationResult* logged) {
+    for (int d = 0; d < s_.o->days; ++d) {
+      RunDay(d, (*s_.days)[d]);
+      if (progress_) ++*progress_;
+    }
+    if (logged) {
+      logged->observations = std::move(observations_);
+      logged->truth = std::move(truth_);
+      mapper_->FlushHistorical();
+      logged->maps = mapping::MapsToJson(*mapper_, g_.places, replayer_->stats(), w_.map_yaml);
+    }
+    return std::move(result_);
+  }
+
+ private:
+  struct CallState {
+    DayCall call;
+    bool received = false, done = false;
+    double retry_after = -kInf;
+  };
+  struct Exec {
+    Candidate cand;
+    int call = -1;  // index into calls_
+    double start = 0;
+    std::string token;   // item token carried for the task ("" none)
+    int pickup_at = -1;  // primitive index at whose start the item is carried
+    std::string mode;
+  };
+
+  // ----- the day loop
+  void RunDay(int day, const DayData& dd) {
+    day_ = day;
+    dd_ = &dd;
+    node_ = 0;
+    x_ = g_.positions[0];
+    heading_ = w_.robot.start.theta;
+    carried_.clear();
+    prims_.clear();
+    pi_ = 0;
+    elapsed_ = 0;
+    started_ = false;
+    exec_.reset();
+    path_today_.clear();
+    path_today_.push_back(x_);
+    last_target_ = -1;
+    streak_ = 0;
+    last_seen_.assign(g_.num_psls, {-kInf, false});
+    calls_.clear();
+    for (const DayCall& c : dd.calls) calls_.push_back({c});
+    DayStats st;
+    st.day = day;
+    stats_ = &st;
+    const double base = day * kSecondsPerDay;
+    const double step = w_.step_s;
+    std::vector<bool> snapped(s_.o->snapshot_times_s.size(), false);
+    long tick = 0;
+    for (double sod = w_.day_start_s; sod < w_.day_end_s - 1e-9;
+         sod = w_.day_start_s + (++tick) * step) {
+      const double t = base + sod;
+      tick_ = tick;
+      for (CallState& c : calls_)
+        if (!c.received && c.call.sod <= sod + 1e-9) {
+          c.received = true;
+          ++st.calls;
+        }
+      Sense(t, sod);
+      WriteTruth(t, sod);
+      mode_ = CurrentMode(t);
+      if (tick == 0) result_.mean_entropy_start_of_day.push_back(MeanEntropy(t));
+      (mode_ == planning::Mode::kActive ? st.active_ticks : st.passive_ticks)++;
+      for (size_t i = 0; i < snapped.size(); ++i)
+        if (!snapped[i] && s_.o->snapshot_times_s[i] < sod + step - 1e-9 &&
+            s_.o->snapshot_times_s[i] >= sod - 1e-9) {
+          snapped[i] = true;
+          Snapshot(t);
+        }
+      Execute(t, base + std::min(sod + step, w_.day_end_s));
+    }
+    if (s_.o->snapshot_times_s.empty()) Snapshot(base + w_.day_end_s);
+    result_.mean_entropy_end_of_day.push_back(MeanEntropy(base + w_.day_end_s));
+    result_.days.push_back(st);
+    stats_ = nullptr;
+  }
+
+  void Snapshot(double t) {
+    if (!log_ || !snapshot_ || !*snapshot_) return;
+    SnapshotView v;
+    v.world = &w_;
+    v.policy = policy_;
+    v.day = day_;
+    v.t = t;
+    v.mapper = mapper_.get();
+    v.places = &g_.places;
+    v.robot = {x_.x(), x_.y(), heading_};
+    v.path_today = &path_today_;
+    (*snapshot_)(v);
+  }
+
+  // ----- truth
+  // The lowest-index person at PSL i at sod (-1: nobody).
+  int PersonAt(int psl, double sod, int* context) const {
+    for (size_t p = 0; p < dd_->people.size(); ++p) {
+      auto s = SegmentAt(dd_->people[p], sod);
+      if (s && s->psl == psl) {
+        if (context) *context = s->context;
+        return static_cast<int>(p);
+      }
+    }
+    return -1;
+  }
+
+  void WriteTruth(double t, double sod) {
+    if (!log_) return;
+    Json people = Json::array();
+    for (size_t p = 0; p < dd_->people.size(); ++p) {
+      auto s = SegmentAt(dd_->people[p], sod);
+      Json j = {{"person", w_.people[p].name}};
+      if (s) {
+        j["psl"] = w_.psls[s->psl].name;
+        j["context"] = w_.labels.name(s->context);
+      } else {
+        j["psl"] = nullptr;
+        j["context"] = "away";
+      }
+      people.push_back(j);
+    }
+    truth_.push_back({{"t", t}, {"day", day_}, {"time", Clock(sod)}, {"people", people}});
+  }
+
+  // ----- sensing
+  geometry::Pose2 PoseNow() const { return {x_.x(), x_.y(), heading_}; }
+
+  void Sense(double t, double sod) {
+    const geometry::Pose2 pose = PoseNow();
+    io::Observation o;
+    o.t = t;
+    o.robot = "robot";
+    o.pose = pose;
+    o.fov_rad = w_.robot.fov_rad;
+    o.range_m = w_.robot.range_m;
+    const std::vector<grid::CellId> visible =
+        grid::VisibleCells(w_.map, g_.places, pose, w_.robot.fov_rad, w_.robot.range_m);
+    const int k = w_.labels.size();
+    const int slot = Slot(sod);
+    const uint64_t seed = Mix(Mix(s_.o->seed, 0x5e75e + static_cast<uint64_t>(policy_)), day_);
+    for (grid::CellId c : visible) {
+      bool any = false;
+      for (size_t p = 0; p < dd_->people.size(); ++p) {
+        auto s = SegmentAt(dd_->people[p], sod);
+        if (!s || s->psl != c) continue;
+        any = true;
+        const double u = HashUniform01(seed, static_cast<uint64_t>(tick_) * 4096 + p);
+        const int j = SampleIndex(w_.robot.sensing[s->context], u);
+        Distribution ev(k);
+        double sum = 0;
+        for (int i = 0; i < k; ++i) sum += ev[i] = w_.robot.sensing[i][j];
+        for (double& v : ev) v = sum > 0 ? v / sum : 1.0 / k;
+        io::PersonObservation po;
+        po.id = w_.people[p].name;
+        po.x = w_.psls[c].pose.x;
+        po.y = w_.psls[c].pose.y;
+        po.theta = w_.psls[c].pose.theta;
+        po.evidence.push_back({"S", ev, std::nullopt});
+        po.truth = w_.labels.name(s->context);
+        o.people.push_back(std::move(po));
+        ++stats_->observations;
+      }
+      ++seen_[c][slot];
+      if (any) ++present_[c][slot];
+      last_seen_[c] = {t, any};
+    }
+    replayer_->Apply(o, "simulate");
+    if (log_) observations_.push_back(std::move(o));
+  }
+
+  int Slot(double sod) const {
+    const int n = static_cast<int>(seen_.empty() ? 1 : seen_[0].size());
+    return std::clamp(static_cast<int>(std::floor(sod / s_.o->presence_slot_s)), 0, n - 1);
+  }
+
+  // The mode switch's uncertainty: the mean over PSLs (ln K for a PSL without information) of
+  // the entropy of the Instant map at t ("instant"), or averaged over the forecast window at
+  // five evenly spaced steps ("forecast": the map must also predict, which needs history).
+  double MeanEntropy(double t) const {
+    const int k = w_.labels.size();
+    if (g_.num_psls == 0) return 0;
+    std::vector<double> p(k);
+    // The window ends with the simulated day (nobody is served after it).
+    const double left = std::max(0.0, day_ * kSecondsPerDay + w_.day_end_s - t);
+    const int steps = static_cast<int>(
+        std::floor(std::min(s_.o->forecast_window_s, left) / mapping_options_.fusion.step_s));
+    const bool forecast = s_.o->mode_entropy == "forecast" && steps > 0;
+    double sum = 0;
+    int n = 0;
+    for (int i = 0; i < g_.num_psls; ++i)
+      for (int q = 0; q <= (forecast ? 4 : 0); ++q) {
+        const int st = forecast ? q * steps / 4 : 0;
+        sum += mapper_->Predict(i, t, st, p) ? Entropy(p) : std::log(static_cast<double>(k));
+        ++n;
+      }
+    return sum / n;
+  }
+
+  planning::Mode CurrentMode(double t) const {
+    switch (policy_) {
+      case Policy::kPassive:
+        return planning::Mode::kPassive;
+      case Policy::kHsm:
+        return planning::ChooseMode(MeanEntropy(t), s_.o->entropy_threshold);
+      default:
+        return planning::Mode::kActive;
+    }
+  }
+
+  // ----- forecasts
+  double Presence(int psl, double t) const {
+    const SimulateOptions& o = *s_.o;
+    const double sod = t - day_ * kSecondsPerDay;
+    if (sod >= w_.day_end_s) return 0;
+    double hist = o.presence_prior_present / (o.presence_prior_present + o.presence_prior_absent);
+    if (policy_ != Policy::kNoHistory) {
+      const int slot = Slot(sod);
+      hist = (present_[psl][slot] + o.presence_prior_present) /
+             (seen_[psl][slot] + o.presence_prior_present + o.presence_prior_absent);
+    }
+    const auto& [t_last, was] = last_seen_[psl];
+    if (!std::isfinite(t_last)) return hist;
+    const double wgt = std::exp(-std::max(0.0, t - t_last) / o.presence_memory_s);
+    return wgt * (was ? 1.0 : 0.0) + (1 - wgt) * hist;
+  }
+
+  PlanningProblem Problem(double now) const {
+    PlanningProblem p;
+    p.now_s = now;
+    p.nodes = g_.nodes;
+    p.travel_s = g_.travel_s;
+    p.robot_node = node_;
+    p.carried = carried_;
+    p.last_target = last_target_;
+    p.streak = streak_;
+    p.step_s = mapping_options_.fusion.step_s;
+    const int steps = static_cast<int>(std::ceil(s_.o->forecast_window_s / p.step_s));
+    p.forecasts.assign(p.nodes.size(), {});
+    const int k = w_.labels.size();
+    for (int i = 0; i < g_.num_psls; ++i) {
+      Forecast& f = p.forecasts[g_.first_psl + i];
+      if (policy_ == Policy::kOracle) {
+        for (int s = 0; s <= steps; ++s) {
+          const double sod = now + s * p.step_s - day_ * kSecondsPerDay;
+          int e = -1;
+          const bool here = sod < w_.day_end_s && PersonAt(i, sod, &e) >= 0;
+          Distribution d(k, 0.0);
+          if (here) {
+            d[e] = 1.0;
+          } else {
+            d.assign(k, 1.0 / k);
+          }
+          f.contexts.push_back(d);
+          f.presence.push_back(here ? 1.0 : 0.0);
+        }
+        continue;
+      }
+      if (!MapperForecast(*mapper_, i, now, steps, &f)) {
+        f = {};
+        continue;
+      }
+      for (int s = 0; s <= steps; ++s) f.presence.push_back(Presence(i, now + s * p.step_s));
+    }
+    return p;
+  }
+
+  // The requested candidates of the pending calls.
+  std::vector<Candidate> Requested(double now, std::vector<int>* call_of) const {
+    std::vector<Candidate> out;
+    for (size_t i = 0; i < calls_.size(); ++i) {
+      const CallState& c = calls_[i];
+      if (!c.received || c.done || now < c.retry_after) continue;
+      out.push_back(CallCandidate(static_cast<int>(i)));
+      call_of->push_back(static_cast<int>(i));
+    }
+    return out;
+  }
+
+  Candidate CallCandidate(int i) const {
+    const DayCall& c = calls_[i].call;
+    Candidate cand;
+    cand.task = c.task;
+    cand.target = g_.first_psl + c.target_psl;
+    cand.pickup = g_.first_psl + c.pickup_psl;
+    cand.priority = c.priority;
+    cand.requested = true;
+    const planning::TaskSpec& spec = table_.Task(c.task);
+    if (spec.source == "pickup" && !spec.item.empty())
+      cand.item = std::string(spec.item)
+                      .append("#")
+                      .append(std::to_string(day_))
+                      .append(".")
+                      .append(std::to_string(i));
+    cand.id = std::string("call ").append(std::to_string(i));
+    return cand;
+  }
+
+  // ----- decisions and execution
+  void Decide(double now) {
+    if (mode_ == planning::Mode::kPassive) {
+      // MPS: calls in the order they came, else the next leg of the patrol.
+      for (size_t i = 0; i < calls_.size(); ++i) {
+        const CallState& c = calls_[i];
+        if (!c.received || c.done || now < c.retry_after) continue;
+        StartTask(now, CallCandidate(static_cast<int>(i)), static_cast<int>(i));
+        return;
+      }
+      TourLeg();
+      return;
+    }
+    PlanningProblem p = Problem(now);
+    std::vector<int> call_of;
+    std::vector<Candidate> req = Requested(now, &call_of);
+    auto excluded = [&](const std::string& task, int psl) {
+      auto it = last_done_.find({task, psl});
+      return it != last_done_.end() && now - it->second < s_.o->repeat_cooldown_s;
+    };
+    p.candidates = ActiveCandidates(p, table_, g_, req, s_.o->max_candidates, excluded);
+    // Requested candidates whose target has no forecast get the uniform one (the planner needs
+    // one for every target it may serve).
+    for (const Candidate& c : p.candidates)
+      if (p.forecasts[c.target].contexts.empty()) {
+        const int steps = static_cast<int>(std::ceil(s_.o->forecast_window_s / p.step_s));
+        p.forecasts[c.target].contexts.assign(
+            steps + 1, Distribution(w_.labels.size(), 1.0 / w_.labels.size()));
+      }
+    if (p.candidates.empty()) {
+      TourLeg();
+      return;
+    }
+    const planning::Plan plan =
+        planning::PlanBranchAndBound(p, table_, s_.cfg->planner, s_.o->horizon);
+    if (plan.steps.empty()) {
+      TourLeg();
+      return;
+    }
+    const planning::PlanStep& first = plan.steps.front();
+    if (first.candidate < 0) {
+      const double wait = s_.cfg->planner.wait_s > 0 ? s_.cfg->planner.wait_s : p.step_s;
+      prims_ = {{"wait", node_, wait}};
+      pi_ = 0;
+      return;
+    }
+    const Candidate& c = p.candidates[first.candidate];
+    int call = -1;
+    if (c.requested && first.candidate < static_cast<int>(call_of.size()))
+      call = call_of[first.candidate];
+    StartTask(now, c, call);
+  }
+
+  void TourLeg() {
+    if (s_.tour.empty()) return;
+    const int target = s_.tour[tour_pos_];
+    tour_pos_ = (tour_pos_ + 1) % s_.tour.size();
+    prims_.clear();
+    if (target != node_) prims_.push_back({"go_to", target, g_.travel_s[node_][target]});
+    prims_.push_back({"observe", target, s_.o->dwell_s});
+    pi_ = 0;
+  }
+
+  void StartTask(double now, const Candidate& c, int call) {
+    PlanningProblem p;
+    p.nodes = g_.nodes;
+    p.travel_s = g_.travel_s;
+    p.robot_node = node_;
+    p.candidates = {c};
+    prims_ = planning::ExpandTask(p, table_, c, node_, carried_);
+    pi_ = 0;
+    Exec e;
+    e.cand = c;
+    e.call = call;
+    e.start = now;
+    e.mode = planning::ModeName(mode_);
+    const planning::TaskSpec& spec = table_.Task(c.task);
+    e.token = c.item.empty() ? spec.item : c.item;
+    if (!e.token.empty() &&
+        std::find(carried_.begin(), carried_.end(), e.token) == carried_.end()) {
+      // The item is picked up where the robot leaves for the target (or starts serving there).
+      int n = static_cast<int>(prims_.size()) - static_cast<int>(spec.serve.size());
+      if (n > 0 && prims_[n - 1].action == "go_to" && prims_[n - 1].node == c.target) --n;
+      e.pickup_at = std::max(0, n);
+    }
+    exec_ = e;
+    if (prims_.empty()) FinishTask(now);  // nothing to do (cannot happen with a serve step)
+  }
+
+  void Execute(double now, double end) {
+    int guard = 0;
+    while (now < end - 1e-9) {
+      if (pi_ >= prims_.size()) {
+        prims_.clear();
+        pi_ = 0;
+        if (++guard > 1000) break;  // zero-length decisions only: idle until the next tick
+        Decide(now);
+        if (prims_.empty()) break;  // nothing to do until the next tick
+      }
+      if (!started_) StartPrimitive();
+      const MotionPrimitive& m = prims_[pi_];
+      const double rem = m.duration_s - elapsed_;
+      if (now + rem <= end + 1e-9) {
+        now += std::max(0.0, rem);
+        FinishPrimitive(now);
+      } else {
+        elapsed_ += end - now;
+        now = end;
+        UpdateMovingPose();
+      }
+    }
+  }
+
+  void StartPrimitive() {
+    started_ = true;
+    elapsed_ = 0;
+    const MotionPrimitive& m = prims_[pi_];
+    if (exec_ && exec_->pickup_at == static_cast<int>(pi_)) carried_.push_back(exec_->token);
+    if (m.action == "go_to") {
+      auto key = std::make_pair(node_, m.node);
+      auto it = paths_.find(key);
+      if (it == paths_.end())
+        it = paths_.emplace(key, path_planner_.Path(g_.positions[node_], g_.positions[m.node]))
+                 .first;
+      path_ = &it->second;
+      cum_.assign(1, 0.0);
+      for (size_t i = 1; i < path_->size(); ++i)
+        cum_.push_back(cum_.back() + ((*path_)[i] - (*path_)[i - 1]).norm());
+      path_today_.insert(path_today_.end(), path_->begin(), path_->end());
+    } else {
+      heading_ = g_.headings[node_];
+    }
+  }
+
+  void UpdateMovingPose() {
+    const MotionPrimitive& m = prims_[pi_];
+    if (m.action != "go_to" || !path_ || path_->size() < 2 || m.duration_s <= 0) return;
+    const double s = std::clamp(elapsed_ / m.duration_s, 0.0, 1.0) * cum_.back();
+    size_t i = 1;
+    while (i + 1 < cum_.size() && cum_[i] < s) ++i;
+    const Eigen::Vector2d a = (*path_)[i - 1], b = (*path_)[i];
+    const double seg = cum_[i] - cum_[i - 1];
+    const double f = seg > 0 ? std::clamp((s - cum_[i - 1]) / seg, 0.0, 1.0) : 1.0;
+    x_ = a + f * (b - a);
+    if ((b - a).norm() > 0) heading_ = std::atan2(b.y() - a.y(), b.x() - a.x());
+  }
+
+  void FinishPrimitive(double now) {
+    const MotionPrimitive m = prims_[pi_];
+    if (m.action == "go_to") {
+      node_ = m.node;
+      x_ = g_.positions[node_];
+      heading_ = g_.headings[node_];
+      path_ = nullptr;
+    }
+    ++pi_;
+    started_ = false;
+    elapsed_ = 0;
+    if (pi_ >= prims_.size() && exec_) FinishTask(now);
+  }
+
+  void FinishTask(double now) {
+    const Exec e = *exec_;
+    exec_.reset();
+    const int psl = e.cand.target - g_.first_psl;
+    const double sod = now - day_ * kSecondsPerDay;
+    TaskRecord r;
+    r.day = day_;
+    r.start_s = e.start;
+    r.finish_s = now;
+    r.task = e.cand.task;
+    r.target = g_.nodes[e.cand.target];
+    r.requested = e.cand.requested;
+    r.mode = e.mode;
+    int context = -1, person = -1;
+    if (e.call >= 0) {
+      // The receiver (or the caller) must be at the target PSL.
+      const int who = calls_[e.call].call.receiver;
+      auto s = SegmentAt(dd_->people[who], sod);
+      if (s && s->psl == psl) {
+        person = who;
+        context = s->context;
+      }
+    } else {
+      person = PersonAt(psl, sod, &context);
+    }
+    const bool keep_item = e.call >= 0 && person < 0 && table_.Task(e.cand.task).source == "pickup";
+    if (!e.token.empty() && !keep_item) {
+      auto it = std::find(carried_.begin(), carried_.end(), e.token);
+      if (it != carried_.end()) carried_.erase(it);
+    }
+    if (person >= 0) {
+      r.person = w_.people[person].name;
+      r.context = w_.labels.name(context);
+      r.reward = table_.Utility(e.cand.task, context, e.cand.priority);
+    } else {
+      r.context = "away";
+    }
+    r.disturbance = r.reward < 0;
+    if (e.call >= 0) {
+      if (keep_item) {
+        calls_[e.call].retry_after = now + 300;  // try again in five minutes
+      } else {
+        calls_[e.call].done = true;
+        ++stats_->calls_served;
+      }
+    }
+    stats_->reward += r.reward;
+    ++stats_->tasks;
+    if (r.disturbance) ++stats_->disturbances;
+    last_done_[{e.cand.task, psl}] = now;
+    if (e.cand.target == last_target_) {
+      ++streak_;
+    } else {
+      last_target_ = e.cand.target;
+      streak_ = 1;
+    }
+    result_.tasks.push_back(std::move(r));
+  }
+
+  const Shared& s_;
+  const World& w_;
+  const PlanningGraph& g_;
+  const planning::BehaviourTable& table_;
+  Policy policy_;
+  bool log_;
+  const SnapshotFn* snapshot_;
+  std::atomic<long long>* progress_;
+  mapping::MappingOptions mapping_options_;
+  grid::PathPlanner path_planner_;
+  std::unique_ptr<mapping::ContextMapper> mapper_;
+  std::unique_ptr<mapping::Replayer> replayer_;
+  PolicyResult result_;
+  std::vector<io::Observation> observations_;
+  std::vector<Json> truth_;
+
+  // Presence history: per PSL and time-of-day slot, ticks seen and ticks someone was there.
+  std::vector<std::vector<int>> seen_, present_;
+  std::vector<std::pair<double, bool>> last_seen_;           // today's last sighting per PSL
+  std::map<std::pair<std::string, int>, double> last_done_;  // (task, PSL) -> finish time
+  std::map<std::pair<int, int>, std::vector<Eigen::Vector2d>> paths_;
+  size_t tour_pos_ = 0;
+
+  // The day.
+  int day_ = 0;
+  long tick_ = 0;
+  const DayData* dd_ = nullptr;
+  DayStats* stats_ = nullptr;
+  planning::Mode mode_ = planning::Mode::kPassive;
+  std::vector<CallState> calls_;
+  // The robot.
+  int node_ = 0;
+  Eigen::Vector2d x_ = Eigen::Vector2d::Zero();
+  double heading_ = 0;
+  std::vector<std::string> carried_;
+  std::vector<MotionPrimitive> prims_;
+  size_t pi_ = 0;
+  double elapsed_ = 0;
+  bool started_ = false;
+  std::optional<Exec> exec_;
+  const std::vector<Eigen::Vector2d>* path_ = nullptr;
+  std::vector<double> cum_;
+  std::vector<Eigen::Vector2d> path_today_;
+  int last_target_ = -1, streak_ = 0;
+};
+
+// Patrol: the PSLs in depth-first preorder of the nearest-neighbour (Prim) spanning tree over
+// travel times from the start node, children visited nearest first.
+std::vector<int> PatrolTour(const PlanningGraph& g) {
+  const int n = g.num_psls;
+  std::vector<int> nodes = {0};
+  for (int i = 0; i < n; ++i) nodes.push_back(g.first_psl + i);
+  const int m = static_cast<int>(nodes.size());
+  std::vector<int> parent(m, -1);
+  std::vector<double> best(m, kInf);
+  std::vector<bool> in(m, false);
+  best[0] = 0;
+  std::vector<std::vector<int>> children(m);
+  for (int it = 0; it < m; ++it) {
+    int u = -1;
+    for (int v = 0; v < m; ++v)
+      if (!in[v] && (u < 0 || best[v] < best[u])) u = v;
+    in[u] = true;
+    if (parent[u] >= 0) children[parent[u]].push_back(u);
+    for (int v = 0; v < m; ++v)
+      if (!in[v] && g.travel_s[nodes[u]][nodes[v]] < best[v]) {
+        best[v] = g.travel_s[nodes[u]][nodes[v]];
+        parent[v] = u;
+      }
+  }
+  std::vector<int> tour;
+  std::function<void(int)> dfs = [&](int u) {
+    if (u != 0) tour.push_back(nodes[u]);
+    auto ch = children[u];
+    std::stable_sort(ch.begin(), ch.end(), [&](int a, int b) {
+      return g.travel_s[nodes[u]][nodes[a]] < g.travel_s[nodes[u]][nodes[b]];
+    });
+    for (int c : ch) dfs(c);
+  };
+  dfs(0);
+  return tour;
+}
+
+std::vector<DayData> SampleDays(const World& w, const SimulationConfig& cfg,
+                                const SimulateOptions& o, const DaySampler& sampler) {
+  std::vector<DayData> out(o.days);
+  const planning::BehaviourTable& table = cfg.behaviours;
+  for (int d = 0; d < o.days; ++d) {
+    DayData& dd = out[d];
+    dd.people = sampler ? sampler(d) : SampleDay(w, d, o.seed);
+    HSM_CHECK(dd.people.size() == w.people.size(), DataError, "day ", d, ": the sampler gave ",
+              dd.people.size(), " people, the world has ", w.people.size());
+    // A person's PSL around sod: the segment at sod, else the one nearest in time (jittered
+    // block edges may leave a scripted 13:00 call a few seconds before the caller sits down);
+    // -1 when the person is away all day.
+    auto psl_near = [&](int person, double sod) {
+      const PersonDay& pd = dd.people[person];
+      if (pd.absent) return -1;
+      int best = -1;
+      double gap = kInf;
+      for (const Segment& s : pd.segments) {
+        const double g = sod < s.from_s ? s.from_s - sod : (sod >= s.to_s ? sod - s.to_s : 0.0);
+        if (g < gap) {
+          gap = g;
+          best = s.psl;
+        }
+      }
+      return best;
+    };
+    auto resolve = [&](DayCall c) {
+      c.pickup_psl = psl_near(c.caller, c.sod);
+      if (c.receiver < 0) c.receiver = c.caller;
+      c.target_psl = psl_near(c.receiver, c.sod);
+      if (c.pickup_psl < 0 || c.target_psl < 0) return;  // caller or receiver away all day
+      dd.calls.push_back(c);
+    };
+    for (const Call& c : w.calls) {
+      if (c.day != d) continue;
+      table.Task(c.task);  // DataError for an unknown task
+      DayCall dc;
+      dc.sod = c.time_s;
+      dc.caller = c.caller;
+      dc.receiver = c.to;
+      dc.task = c.task;
+      dc.priority = planning::ParsePriority(c.priority, w.path + ": calls: ");
+      resolve(dc);
+    }
+    if (w.call_rate_per_hour > 0) {
+      // Each present person calls with probability rate * step per tick, for the task of
+      // highest utility in their true context (none when nothing has a positive utility).
+      const double pr = w.call_rate_per_hour * w.step_s / 3600.0;
+      const uint64_t seed = Mix(Mix(o.seed, 0xca11), d);
+      long tick = 0;
+      for (double sod = w.day_start_s; sod < w.day_end_s - 1e-9;
+           sod = w.day_start_s + (++tick) * w.step_s) {
+        for (size_t p = 0; p < w.people.size(); ++p) {
+          auto s = SegmentAt(dd.people[p], sod);
+          if (!s || HashUniform01(seed, tick * 4096 + p) >= pr) continue;
+          std::string best;
+          double bu = 0;
+          for (const auto& [name, spec] : table.tasks) {
+            if (spec.is_message()) continue;
+            const double u = table.Utility(spec, s->context, Priority::kNormal);
+            if (u > bu) {
+              bu = u;
+              best = name;
+            }
+          }
+          if (best.empty()) continue;
+          DayCall dc;
+          dc.sod = sod;
+          dc.caller = static_cast<int>(p);
+          dc.task = best;
+          resolve(dc);
+        }
+      }
+    }
+    std::stable_sort(dd.calls.begin(), dd.calls.end(),
+                     [](const DayCall& a, const DayCall& b) { return a.sod < b.sod; });
+  }
+  return out;
+}
+
+}  // namespace
+
+SimulationResult Simulate(const World& w, const SimulationConfig& cfg, const SimulateOptions& o,
+                          const SnapshotFn& snapshot, const DaySampler& sampler) {
+  o.Check();
+  cfg.planner.Check();
+  cfg.mapping.Check();
+  cfg.behaviours.Check();
+  HSM_CHECK(cfg.mapping.labels == w.labels, ConfigError,
+            "the mapping labels differ from the world's labels");
+  HSM_CHECK(cfg.behaviours.labels == w.labels, ConfigError,
+            "the behaviour table's labels differ from the world's labels");
+  HSM_CHECK(w.step_s > 0 && w.day_end_s > w.day_start_s, ConfigError, w.path,
+            ": the simulated day is empty or the step is not positive");
+  const int k = w.labels.size();
+  HSM_CHECK(static_cast<int>(w.robot.sensing.size()) == k, ConfigError, w.path,
+            ": robot.sensing must be ", k, " x ", k);
+  for (const auto& row : w.robot.sensing)
+    HSM_CHECK(static_cast<int>(row.size()) == k, ConfigError, w.path, ": robot.sensing must be ", k,
+              " x ", k);
+  HSM_CHECK(w.robot.speed_m_s > 0, ConfigError, w.path, ": robot.speed_m_s must be > 0");
+
+  const PlanningGraph g = BuildPlanningGraph(w, cfg.behaviours);
+  const std::vector<DayData> days = SampleDays(w, cfg, o, sampler);
+  Shared s{&w, &cfg, &o, &g, &days, PatrolTour(g)};
+
+  SimulationResult result;
+  result.policies.resize(o.policies.size());
+  size_t logged = 0;
+  for (size_t i = 0; i < o.policies.size(); ++i)
+    if (o.policies[i] == Policy::kHsm) logged = i;
+  result.logged_policy = o.policies[logged];
+
+  std::atomic<long long> done{0};
+  std::atomic<size_t> next{0};
+  std::mutex error_mu;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      const size_t i = next++;
+      if (i >= o.policies.size()) return;
+      try {
+        Runner r(s, o.policies[i], i == logged, &snapshot, &done);
+        result.policies[i] = r.Run(i == logged ? &result : nullptr);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mu);
+        if (!error) error = std::current_exception();
+        return;
+      }
+    }
+  };
+  const int n_threads = std::min<int>(o.threads, static_cast<int>(o.policies.size()));
+  std::vector<std::thread> threads;
+  for (int i = 0; i < n_threads; ++i) threads.emplace_back(worker);
+  {
+    Progress bar("simulate", o.progress ? static_cast<long long>(o.days) * o.policies.size() : 0);
+    while (done.load() < static_cast<long long>(o.days * o.policies.size())) {
+      {
+        std::lock_guard<std::mutex> lock(error_mu);
+        if (error) break;
+      }
+      if (o.progress) bar.Update(done.load());
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    for (auto& t : threads) t.join();
+    if (o.progress && !error) bar.Finish();
+  }
+  if (error) std::rethrow_exception(error);
+  return result;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Outputs.
+
+Json SimulationSummaryJson(const SimulationResult& r, const SimulateOptions& o) {
+  Json j = JsonHeader("simulation", 1);
+  j["options"] = o.ToJson();
+  const PolicyResult* oracle = r.Find(Policy::kOracle);
+  Json pols = Json::object();
+  for (const PolicyResult& p : r.policies) {
+    Json days = Json::array();
+    double total = 0, oracle_total = 0;
+    int tasks = 0, dist = 0, obs = 0, calls = 0, served = 0;
+    for (size_t d = 0; d < p.days.size(); ++d) {
+      const DayStats& s = p.days[d];
+      Json dj = {{"day", s.day},
+                 {"reward", s.reward},
+                 {"tasks", s.tasks},
+                 {"disturbances", s.disturbances},
+                 {"observations", s.observations},
+                 {"active_ticks", s.active_ticks},
+                 {"passive_ticks", s.passive_ticks},
+                 {"calls", s.calls},
+                 {"calls_served", s.calls_served},
+                 {"mean_entropy_start_of_day", p.mean_entropy_start_of_day.at(d)},
+                 {"mean_entropy_end_of_day", p.mean_entropy_end_of_day.at(d)}};
+      if (oracle) {
+        const double orw = oracle->days[d].reward;
+        dj["ratio_to_oracle"] = orw > 0 ? Json(s.reward / orw) : Json(nullptr);
+        oracle_total += orw;
+      }
+      total += s.reward;
+      tasks += s.tasks;
+      dist += s.disturbances;
+      obs += s.observations;
+      calls += s.calls;
+      served += s.calls_served;
+      days.push_back(dj);
+    }
+    Json pj = {{"days", days},          {"total_reward", total}, {"tasks", tasks},
+               {"disturbances", dist},  {"observations", obs},   {"calls", calls},
+               {"calls_served", served}};
+    if (oracle)
+      pj["ratio_to_oracle"] = oracle_total > 0 ? Json(total / oracle_total) : Json(nullptr);
+    pols[PolicyName(p.policy)] = pj;
+  }
+  j["policies"] = pols;
+  return j;
+}
+
+namespace {
+
+std::string Fixed(double v, int digits = 2) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+void WriteSimulationOutputs(const SimulationResult& r, const SimulateOptions& o, const World& w,
+                            const std::string& dir) {
+  const Json summary = SimulationSummaryJson(r, o);
+  WriteJsonFile(JoinPath(dir, "summary.json"), summary);
+  const PolicyResult* oracle = r.Find(Policy::kOracle);
+  auto ratio = [&](double v, double orw) { return orw > 0 ? Fixed(v / orw, 3) : std::string(); };
+  // days.csv
+  std::string csv =
+      "day,policy,reward,ratio_to_oracle,tasks,disturbances,observations,active_ticks,"
+      "passive_ticks,calls,calls_served\n";
+  for (int d = 0; d < o.days; ++d)
+    for (const PolicyResult& p : r.policies) {
+      const DayStats& s = p.days[d];
+      csv += std::to_string(d) + "," + PolicyName(p.policy) + "," + Fixed(s.reward, 3) + "," +
+             (oracle ? ratio(s.reward, oracle->days[d].reward) : std::string()) + "," +
+             std::to_string(s.tasks) + "," + std::to_string(s.disturbances) + "," +
+             std::to_string(s.observations) + "," + std::to_string(s.active_ticks) + "," +
+             std::to_string(s.passive_ticks) + "," + std::to_string(s.calls) + "," +
+             std::to_string(s.calls_served) + "\n";
+    }
+  AtomicWriteFile(JoinPath(dir, "days.csv"), csv);
+  // summary.md
+  std::string md = "# hsm simulate: " + w.path + "\n\n";
+  md += std::to_string(o.days) + " days, seed " + std::to_string(o.seed) + ", horizon " +
+        std::to_string(o.horizon) + ", entropy threshold " + Fixed(o.entropy_threshold, 3) +
+        " nats.\n\n## Totals\n\n| policy | reward | ratio to oracle | tasks | disturbances | "
+        "calls served |\n|---|---|---|---|---|---|\n";
+  for (const PolicyResult& p : r.policies) {
+    const Json& pj = summary["policies"][PolicyName(p.policy)];
+    md += std::string("| ") + PolicyName(p.policy) + " | " +
+          Fixed(pj["total_reward"].get<double>()) + " | " +
+          (pj.contains("ratio_to_oracle") && pj["ratio_to_oracle"].is_number()
+               ? Fixed(pj["ratio_to_oracle"].get<double>(), 3)
+               : std::string("-")) +
+          " | " + std::to_string(pj["tasks"].get<int>()) + " | " +
+          std::to_string(pj["disturbances"].get<int>()) + " | " +
+          std::to_string(pj["calls_served"].get<int>()) + "/" +
+          std::to_string(pj["calls"].get<int>()) + " |\n";
+  }
+  md += "\n## Per day (reward / ratio to oracle / tasks / disturbances)\n\n| day |";
+  for (const PolicyResult& p : r.policies) md += std::string(" ") + PolicyName(p.policy) + " |";
+  md += "\n|---|";
+  for (size_t i = 0; i < r.policies.size(); ++i) md += "---|";
+  md += "\n";
+  for (int d = 0; d < o.days; ++d) {
+    md += "| " + std::to_string(d) + " |";
+    for (const PolicyResult& p : r.policies) {
+      const DayStats& s = p.days[d];
+      const std::string rt = oracle ? ratio(s.reward, oracle->days[d].reward) : std::string();
+      md += " " + Fixed(s.reward, 1) + " / " + (rt.empty() ? std::string("-") : rt) + " / " +
+            std::to_string(s.tasks) + " / " + std::to_string(s.disturbances) + " |";
+    }
+    md += "\n";
+  }
+  AtomicWriteFile(JoinPath(dir, "summary.md"), md);
+  // tasks.jsonl: every policy's finished tasks, policy by policy, in time order.
+  std::string tasks;
+  for (const PolicyResult& p : r.policies)
+    for (const TaskRecord& t : p.tasks) {
+      Json j = t.ToJson();
+      j["policy"] = PolicyName(p.policy);
+      tasks += j.dump() + "\n";
+    }
+  AtomicWriteFile(JoinPath(dir, "tasks.jsonl"), tasks);
+  // The logged policy's observation log, ground truth and maps.
+  io::ObservationLogWriter log(JoinPath(dir, "observations.jsonl"), w.labels);
+  for (const io::Observation& ob : r.observations) log.Write(ob);
+  log.Close();
+  std::string truth;
+  for (const Json& t : r.truth) truth += t.dump() + "\n";
+  AtomicWriteFile(JoinPath(dir, "truth.jsonl"), truth);
+  WriteJsonFile(JoinPath(dir, "maps.json"), r.maps, false);
+}
+
+}  // namespace hsm::sim

@@ -1,0 +1,224 @@
+// The episode runner on a small office built in code: two rooms joined by a gap in a wall, a PSL
+// in each, a kitchen.
+#include "hsm/sim/simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "hsm/grid/ray.h"
+
+namespace hsm::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// 20 m x 10 m at 0.1 m; a wall at x = 10 m from y = 0 to 7 m (passage above it).
+grid::OccupancyGrid TwoRooms() {
+  const int w = 200, h = 100;
+  std::vector<int8_t> c(w * h, 0);
+  for (int iy = 0; iy < h; ++iy)
+    for (int ix = 0; ix < w; ++ix) {
+      const bool border = ix == 0 || iy == 0 || ix == w - 1 || iy == h - 1;
+      const bool wall = ix >= 99 && ix <= 100 && iy < 70;
+      if (border || wall) c[iy * w + ix] = 100;
+    }
+  return grid::OccupancyGrid(w, h, 0.1, geometry::Pose2{0, 0, 0}, c);
+}
+
+World SmallWorld() {
+  World w;
+  w.path = "small-world";
+  w.labels = LabelSet::OfficeContexts();
+  w.map = TwoRooms();
+  w.day_start_s = 8 * 3600.0;
+  w.day_end_s = 9 * 3600.0;
+  w.step_s = 60;
+  Psl a{"A", {4.0, 5.0, -kPi / 2}, {ServeSide::kLeft}, 0.7, {{4.0, 5.7, -kPi / 2}}};
+  Psl b{"B", {15.0, 5.0, -kPi / 2}, {ServeSide::kLeft}, 0.7, {{15.0, 5.7, -kPi / 2}}};
+  w.psls = {a, b};
+  w.service_points = {{"K", {17.0, 2.0, 0.0}, {"coffee", "snack"}}};
+  Person p0, p1;
+  p0.name = "alice";
+  p1.name = "bob";
+  w.people = {p0, p1};
+  w.robot.start = {2.0, 2.0, 0.0};
+  w.robot.speed_m_s = 0.5;
+  w.robot.fov_rad = 1.2;
+  w.robot.range_m = 6.0;
+  const int k = w.labels.size();
+  w.robot.sensing.assign(k, std::vector<double>(k, 0.1 / (k - 1)));
+  for (int i = 0; i < k; ++i) w.robot.sensing[i][i] = 0.9;
+  return w;
+}
+
+const int kConcentrating = 0, kRelaxed = 2, kNapping = 3;
+
+// alice at A concentrating all day; bob at B napping until 08:30, relaxed until 08:50, away after.
+std::vector<PersonDay> Truth(int /*day*/) {
+  PersonDay a, b;
+  a.segments = {{8 * 3600.0, 9 * 3600.0, 0, kConcentrating}};
+  b.segments = {{8 * 3600.0, 8.5 * 3600.0, 1, kNapping},
+                {8.5 * 3600.0, 8 * 3600.0 + 3000, 1, kRelaxed}};
+  return {a, b};
+}
+
+std::optional<Segment> TruthAt(int person, double t) {
+  const auto days = Truth(0);
+  const double sod = std::fmod(t, 86400.0);
+  for (const Segment& s : days[person].segments)
+    if (sod >= s.from_s && sod < s.to_s) return s;
+  return std::nullopt;
+}
+
+SimulationResult RunSim(const World& w, int days, int threads,
+                        std::vector<Policy> policies = {Policy::kHsm, Policy::kPassive,
+                                                        Policy::kNoHistory, Policy::kOracle}) {
+  SimulationConfig cfg;
+  cfg.mapping.labels = w.labels;
+  SimulateOptions o;
+  o.days = days;
+  o.threads = threads;
+  o.policies = std::move(policies);
+  o.progress = false;
+  o.seed = 7;
+  return Simulate(w, cfg, o, {}, Truth);
+}
+
+TEST(Simulator, SensesOnlyPeopleInViewAndLineOfSight) {
+  const World w = SmallWorld();
+  const SimulationResult r = RunSim(w, 2, 1, {Policy::kPassive});
+  const grid::PlaceSet places = BuildPlanningGraph(w, planning::BehaviourTable::Thesis()).places;
+  ASSERT_EQ(r.observations.size(), 2u * 60u);  // one pose record per tick
+  int hidden_present = 0, seen = 0;
+  for (const io::Observation& o : r.observations) {
+    ASSERT_TRUE(o.pose.has_value());
+    const auto visible = grid::VisibleCells(w.map, places, *o.pose, o.fov_rad, o.range_m);
+    std::set<int> expected;
+    for (int p = 0; p < 2; ++p) {
+      auto s = TruthAt(p, o.t);
+      if (!s) continue;
+      if (std::find(visible.begin(), visible.end(), s->psl) != visible.end())
+        expected.insert(s->psl);
+      else
+        ++hidden_present;
+    }
+    std::set<int> got;
+    for (const auto& po : o.people) got.insert(po.x < 10 ? 0 : 1);
+    EXPECT_EQ(got, expected) << "t = " << o.t;
+    seen += static_cast<int>(got.size());
+  }
+  EXPECT_GT(seen, 0);            // the patrol sees people ...
+  EXPECT_GT(hidden_present, 0);  // ... and misses those out of view or behind the wall
+}
+
+TEST(Simulator, PaysTheTrueContextAtFinish) {
+  const World w = SmallWorld();
+  const SimulationResult r = RunSim(w, 3, 2);
+  const planning::BehaviourTable table = planning::BehaviourTable::Thesis();
+  int checked = 0, away = 0;
+  for (const PolicyResult& p : r.policies) {
+    double total = 0;
+    int disturbances = 0;
+    for (const TaskRecord& t : p.tasks) {
+      const int psl = t.target == "A" ? 0 : 1;
+      auto s = TruthAt(psl, t.finish_s);
+      if (!s) {
+        EXPECT_EQ(t.context, "away");
+        EXPECT_EQ(t.reward, 0.0);
+        ++away;
+      } else {
+        EXPECT_EQ(t.context, w.labels.name(s->context)) << t.task << " at " << t.finish_s;
+        EXPECT_EQ(t.reward, table.Utility(t.task, s->context)) << t.task;
+      }
+      EXPECT_EQ(t.disturbance, t.reward < 0);
+      EXPECT_LE(t.start_s, t.finish_s);
+      total += t.reward;
+      disturbances += t.disturbance;
+      ++checked;
+    }
+    double day_total = 0;
+    int day_dist = 0;
+    for (const DayStats& d : p.days) {
+      day_total += d.reward;
+      day_dist += d.disturbances;
+    }
+    EXPECT_DOUBLE_EQ(day_total, total);
+    EXPECT_EQ(day_dist, disturbances);
+  }
+  EXPECT_GT(checked, 10);
+}
+
+TEST(Simulator, PassiveDeliveryToANappingPersonIsADisturbance) {
+  World w = SmallWorld();
+  Call c;
+  c.day = 0;
+  c.time_s = 8 * 3600.0;
+  c.caller = 0;
+  c.task = "deliver_document";
+  c.to = 1;
+  w.calls = {c};
+  const SimulationResult r = RunSim(w, 1, 1, {Policy::kPassive, Policy::kOracle});
+  const PolicyResult& passive = *r.Find(Policy::kPassive);
+  ASSERT_EQ(passive.tasks.size(), 1u);
+  EXPECT_EQ(passive.tasks[0].task, "deliver_document");
+  EXPECT_EQ(passive.tasks[0].context, "napping");
+  EXPECT_EQ(passive.tasks[0].reward, -10.0);
+  EXPECT_EQ(passive.days[0].disturbances, 1);
+  EXPECT_EQ(passive.days[0].calls_served, 1);
+  // The oracle waits for bob to wake up (08:30) before delivering.
+  const PolicyResult& oracle = *r.Find(Policy::kOracle);
+  bool delivered = false;
+  for (const TaskRecord& t : oracle.tasks)
+    if (t.task == "deliver_document") {
+      delivered = true;
+      EXPECT_EQ(t.context, "relaxed");
+      EXPECT_EQ(t.reward, 6.0);
+      EXPECT_GE(t.finish_s, 8.5 * 3600.0);
+    }
+  EXPECT_TRUE(delivered);
+  EXPECT_EQ(oracle.days[0].disturbances, 0);
+}
+
+TEST(Simulator, DeterministicWhateverTheThreadCount) {
+  const World w = SmallWorld();
+  SimulateOptions o;
+  o.days = 3;
+  o.seed = 7;
+  const std::string one = SimulationSummaryJson(RunSim(w, 3, 1), o).dump();
+  const std::string two = SimulationSummaryJson(RunSim(w, 3, 2), o).dump();
+  const std::string four = SimulationSummaryJson(RunSim(w, 3, 4), o).dump();
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(one, four);
+}
+
+TEST(Simulator, OracleEarnsAtLeastTheOthersOnAverage) {
+  const World w = SmallWorld();
+  const SimulationResult r = RunSim(w, 4, 2);
+  auto total = [&](Policy p) {
+    double s = 0;
+    for (const DayStats& d : r.Find(p)->days) s += d.reward;
+    return s;
+  };
+  const double oracle = total(Policy::kOracle);
+  EXPECT_GT(oracle, 0);
+  EXPECT_GE(oracle, total(Policy::kHsm));
+  EXPECT_GE(oracle, total(Policy::kPassive));
+  EXPECT_GE(oracle, total(Policy::kNoHistory));
+}
+
+TEST(Simulator, OptionsCheckNamesTheField) {
+  SimulateOptions o;
+  o.horizon = 0;
+  try {
+    o.Check();
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("horizon"), std::string::npos);
+  }
+  EXPECT_THROW(ParsePolicies("greedy"), UsageError);
+}
+
+}  // namespace
+}  // namespace hsm::sim
