@@ -335,15 +335,19 @@ std::optional<double> PathPlanner::Distance(const Eigen::Vector2d& a,
 std::vector<Eigen::Vector2d> PathPlanner::Path(const Eigen::Vector2d& a,
                                                const Eigen::Vector2d& b) const {
   const int32_t start = CellOf(a, "start"), goal = CellOf(b, "goal");
-  std::vector<Eigen::Vector2d> out;
   if (component_[start] != component_[goal]) {
     stats_ = {};
-    return out;
+    return {};
   }
-  if (!AStar(start, goal)) return out;
+  if (!AStar(start, goal)) return {};
+  return PathTo(goal);
+}
+
+std::vector<Eigen::Vector2d> PathPlanner::PathTo(int32_t goal) const {
   std::vector<int32_t> cells;
   for (int32_t c = goal; c >= 0; c = parent_[c]) cells.push_back(c);
   std::reverse(cells.begin(), cells.end());
+  std::vector<Eigen::Vector2d> out;
   if (!options_.smooth || cells.size() <= 2) {
     out.reserve(cells.size());
     for (const int32_t c : cells) out.push_back(CenterOf(c));
@@ -357,6 +361,28 @@ std::vector<Eigen::Vector2d> PathPlanner::Path(const Eigen::Vector2d& a,
     while (j + 1 < cells.size() && LineOfSightCells(cells[i], cells[j + 1])) ++j;
     out.push_back(CenterOf(cells[j]));
     i = j;
+  }
+  return out;
+}
+
+std::vector<std::vector<Eigen::Vector2d>> PathPlanner::PathsFrom(
+    const Eigen::Vector2d& a, std::span<const Eigen::Vector2d> goals,
+    std::vector<double>* lengths) const {
+  const int32_t start = CellOf(a, "start");
+  std::vector<int32_t> goal_cells(goals.size()), reachable;
+  for (size_t i = 0; i < goals.size(); ++i) {
+    goal_cells[i] = CellOf(goals[i], "goal");
+    if (component_[goal_cells[i]] == component_[start]) reachable.push_back(goal_cells[i]);
+  }
+  std::sort(reachable.begin(), reachable.end());
+  reachable.erase(std::unique(reachable.begin(), reachable.end()), reachable.end());
+  Dijkstra(start, reachable);
+  std::vector<std::vector<Eigen::Vector2d>> out(goals.size());
+  if (lengths) lengths->assign(goals.size(), kInf);
+  for (size_t i = 0; i < goals.size(); ++i) {
+    if (component_[goal_cells[i]] != component_[start]) continue;
+    out[i] = PathTo(goal_cells[i]);
+    if (lengths) (*lengths)[i] = LengthOf(goal_cells[i]);
   }
   return out;
 }

@@ -104,6 +104,14 @@ class PathPlanner {
   // unreachable. Throws as Distance.
   std::vector<Eigen::Vector2d> Path(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
 
+  // Shortest paths (as Path, but of one Dijkstra's tree, so ties between equally short paths may
+  // be broken differently) from a to every goal: one Dijkstra for all; empty for unreachable goals.
+  // `lengths` (optional) gets the metres to each goal, exactly as DistancesFrom. Throws as
+  // DistancesFrom.
+  std::vector<std::vector<Eigen::Vector2d>> PathsFrom(const Eigen::Vector2d& a,
+                                                      std::span<const Eigen::Vector2d> goals,
+                                                      std::vector<double>* lengths = nullptr) const;
+
   // One Dijkstra from a, stopped when every reachable goal is settled: metres to each goal, +inf
   // for unreachable ones (those in another component, which never prolong the search). Throws
   // as Distance for a and for every goal (before searching).
@@ -165,6 +173,8 @@ class PathPlanner {
   bool AStar(int32_t start, int32_t goal) const;
   // Dijkstra from start until every cell of `goals` (sorted, unique) is settled.
   void Dijkstra(int32_t start, const std::vector<int32_t>& goals) const;
+  // The path to `goal` along the parent pointers of the last search (smoothed if asked).
+  std::vector<Eigen::Vector2d> PathTo(int32_t goal) const;
   // Grid-path length of a settled cell, metres.
   double LengthOf(int32_t cell) const;
   bool LineOfSightCells(int32_t a, int32_t b) const;

@@ -200,9 +200,9 @@ const PolicyResult* SimulationResult::Find(Policy p) const {
 // ---------------------------------------------------------------------------------------------
 // Planning graph.
 
-PlanningGraph BuildPlanningGraph(
-    const World& w, const planning::BehaviourTable& table,
-    const std::vector<std::pair<std::string, Eigen::Vector2d>>& extra) {
+PlanningGraph BuildPlanningGraph(const World& w, const planning::BehaviourTable& table,
+                                 const std::vector<std::pair<std::string, Eigen::Vector2d>>& extra,
+                                 bool with_paths) {
   PlanningGraph g;
   g.nodes.push_back("start");
   g.positions.push_back({w.robot.start.x, w.robot.start.y});
@@ -237,8 +237,17 @@ PlanningGraph BuildPlanningGraph(
   grid::PathOptions po;
   po.robot_radius_m = w.robot.radius_m;
   grid::PathPlanner planner(w.map, po);
-  const Eigen::MatrixXd d = planner.DistanceMatrix(g.positions);
   const size_t n = g.nodes.size();
+  Eigen::MatrixXd d(n, n);
+  if (with_paths) {  // one Dijkstra per node gives its row and its paths
+    std::vector<double> row;
+    for (size_t i = 0; i < n; ++i) {
+      g.paths.push_back(planner.PathsFrom(g.positions[i], g.positions, &row));
+      for (size_t j = 0; j < n; ++j) d(i, j) = row[j];
+    }
+  } else {
+    d = planner.DistanceMatrix(g.positions);
+  }
   g.travel_s.assign(n, std::vector<double>(n, 0.0));
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j < n; ++j) {
@@ -352,12 +361,7 @@ class Runner {
         log_(log),
         snapshot_(snapshot),
         progress_(progress),
-        mapping_options_(s.cfg->mapping),
-        path_planner_(w_.map, [&] {
-          grid::PathOptions po;
-          po.robot_radius_m = w_.robot.radius_m;
-          return po;
-        }()) {
+        mapping_options_(s.cfg->mapping) {
     if (policy_ == Policy::kNoHistory) mapping_options_.periodicities.clear();
     mapper_ = std::make_unique<mapping::ContextMapper>(mapping_options_);
     replayer_ = std::make_unique<mapping::Replayer>(mapper_.get(), &g_.places, &w_.map);
@@ -788,12 +792,7 @@ class Runner {
     const MotionPrimitive& m = prims_[pi_];
     if (exec_ && exec_->pickup_at == static_cast<int>(pi_)) carried_.push_back(exec_->token);
     if (m.action == "go_to") {
-      auto key = std::make_pair(node_, m.node);
-      auto it = paths_.find(key);
-      if (it == paths_.end())
-        it = paths_.emplace(key, path_planner_.Path(g_.positions[node_], g_.positions[m.node]))
-                 .first;
-      path_ = &it->second;
+      path_ = &g_.paths.at(node_).at(m.node);
       cum_.assign(1, 0.0);
       for (size_t i = 1; i < path_->size(); ++i)
         cum_.push_back(cum_.back() + ((*path_)[i] - (*path_)[i - 1]).norm());
@@ -898,7 +897,6 @@ class Runner {
   const SnapshotFn* snapshot_;
   std::atomic<long long>* progress_;
   mapping::MappingOptions mapping_options_;
-  grid::PathPlanner path_planner_;
   std::unique_ptr<mapping::ContextMapper> mapper_;
   std::unique_ptr<mapping::Replayer> replayer_;
   PolicyResult result_;
@@ -909,7 +907,6 @@ class Runner {
   std::vector<std::vector<int>> seen_, present_;
   std::vector<std::pair<double, bool>> last_seen_;           // today's last sighting per PSL
   std::map<std::pair<std::string, int>, double> last_done_;  // (task, PSL) -> finish time
-  std::map<std::pair<int, int>, std::vector<Eigen::Vector2d>> paths_;
   size_t tour_pos_ = 0;
 
   // The day.
@@ -1074,7 +1071,7 @@ SimulationResult Simulate(const World& w, const SimulationConfig& cfg, const Sim
               " x ", k);
   HSM_CHECK(w.robot.speed_m_s > 0, ConfigError, w.path, ": robot.speed_m_s must be > 0");
 
-  const PlanningGraph g = BuildPlanningGraph(w, cfg.behaviours);
+  const PlanningGraph g = BuildPlanningGraph(w, cfg.behaviours, {}, /*with_paths=*/true);
   const std::vector<DayData> days = SampleDays(w, cfg, o, sampler);
   Shared s{&w, &cfg, &o, &g, &days, PatrolTour(g)};
 

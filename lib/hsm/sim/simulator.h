@@ -179,12 +179,16 @@ struct PlanningGraph {
   int first_psl = 1, num_psls = 0;            // PSL i is node first_psl + i
   planning::BehaviourTable table;             // sources renamed to service-point nodes
   grid::PlaceSet places;                      // named PSLs with poses, CellId = PSL index
+  // paths[i][j]: the robot's path from node i to node j (map metres), when built with paths.
+  std::vector<std::vector<std::vector<Eigen::Vector2d>>> paths;
 };
 // Builds the graph (distance matrix on the inflated map of robot.radius_m). `extra` adds nodes
-// (e.g. "robot" for hsm plan) after the service points.
+// (e.g. "robot" for hsm plan) after the service points. with_paths: also every node-to-node path
+// (one Dijkstra per node), which the simulator's runs share.
 PlanningGraph BuildPlanningGraph(
     const World& w, const planning::BehaviourTable& table,
-    const std::vector<std::pair<std::string, Eigen::Vector2d>>& extra = {});
+    const std::vector<std::pair<std::string, Eigen::Vector2d>>& extra = {},
+    bool with_paths = false);
 
 // The forecast of one PSL from a context mapper: P(E) at now + i * step for i = 0..steps
 // (false when the mapper knows nothing of the cell).
