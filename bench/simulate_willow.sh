@@ -8,6 +8,7 @@ hsm="${1:-$here/build/hsm}"
 out="${2:-$(mktemp -d /tmp/hsm-sim-willow-XXXXXX)}"
 start=$(date +%s.%N)
 "$hsm" simulate --world "$here/configs/worlds/willow/world.yaml" --days 30 --threads 2 \
+  --config "$here/configs/simulate-large-office.yaml" \
   --no-snapshots --quiet --out "$out"
 end=$(date +%s.%N)
 python3 - "$out/summary.json" "$start" "$end" <<'PY'

@@ -11,6 +11,9 @@
 #     extract groups (mean proximity, orderliness, detected groups), fit-logistic of the evidence
 #     against social / not social, the detector's cross-validated evaluation, and a context map
 #     of a coffee break replayed with the fitted model
+#  8. a simulated week of the office service robot (hsm simulate): the real Willow Garage floor
+#     with 24 people when $HSM_DATA has its map, else the bundled drawn office; the hsm policy
+#     beside the passive, no-history and oracle baselines, with daily PNG snapshots
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -85,6 +88,16 @@ else
   echo "== 7. skipped: no group data sets under $DATA (set HSM_DATA to run it)"
 fi
 
+if [ -f "$DATA/maps/willow/willow-full-0.05.yaml" ]; then
+  world=configs/worlds/willow/world.yaml
+else
+  world=configs/worlds/drawn-office/world.yaml
+fi
+echo "== 8. a simulated week of service ($world)"
+HSM_DATA="$DATA" $HSM simulate --world "$world" --config configs/simulate-large-office.yaml --days 7 \
+  --threads "$threads" --out "$OUT.tmp/simulate-week"
+sed -n '/^| policy/,/^$/p' "$OUT.tmp/simulate-week/summary.md"
+
 rm -rf "$OUT" && mv "$OUT.tmp" "$OUT"
 echo
 echo "Outputs in $OUT/:"
@@ -96,4 +109,6 @@ echo "  eval-office-p0/    timeline-report.md / .json on the generated timeline"
 [ -d "$OUT/florence-model" ] && echo "  florence-*/        skeleton features, model + report.md + confusion-*.png, evidence, maps"
 [ -d "$OUT/groups" ] && echo "  groups*/           H evidence logs + people.csv, fitted eq. 2.5 model (reliability-*.png,
                      curves-*.png), groups-eval.md, the coffee-break context map (maps.png)"
+echo "  simulate-week/     a simulated week: summary.md, days.csv, tasks.jsonl, observations.jsonl +
+                     truth.jsonl (a replay dataset), maps.json, snapshots/day*.png"
 exit 0

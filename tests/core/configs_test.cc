@@ -16,6 +16,7 @@
 #include "hsm/perception/human_evidence.h"
 #include "hsm/planning/behaviour_table.h"
 #include "hsm/planning/planner.h"
+#include "hsm/sim/simulator.h"
 
 namespace hsm {
 namespace {
@@ -39,6 +40,8 @@ mapping::MappingOptions ReadRepoConfig(const std::string& path) {
   perception::ReadObjectContextTable(c.Child("object_contexts")).ToLogistic(o.labels, "L.");
   planning::ReadBehaviourTable(c.Child("behaviours"));
   planning::ReadPlannerOptions(c.Child("planner"));
+  sim::SimulateOptions so;
+  sim::ReadSimulateOptions(c.Child("simulate"), &so);
   c.Finish();
   return o;
 }

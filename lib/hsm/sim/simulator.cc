@@ -115,8 +115,9 @@ void SimulateOptions::Check() const {
             "simulate.max_candidates must be in 1..63, got ", max_candidates);
   HSM_CHECK(std::isfinite(entropy_threshold) && entropy_threshold >= 0, ConfigError,
             "simulate.entropy_threshold must be >= 0 (nats), got ", entropy_threshold);
-  HSM_CHECK(mode_entropy == "forecast" || mode_entropy == "instant", ConfigError,
-            "simulate.mode_entropy must be forecast or instant, got '", mode_entropy, "'");
+  HSM_CHECK(mode_entropy == "forecast" || mode_entropy == "instant" || mode_entropy == "local",
+            ConfigError, "simulate.mode_entropy must be forecast, instant or local, got '",
+            mode_entropy, "'");
   HSM_CHECK(std::isfinite(presence_slot_s) && presence_slot_s > 0 && presence_slot_s <= 86400,
             ConfigError, "simulate.presence_slot_s must be in (0, 86400], got ", presence_slot_s);
   HSM_CHECK(std::isfinite(presence_prior_present) && presence_prior_present > 0, ConfigError,
@@ -555,23 +556,37 @@ class Runner {
   // the entropy of the Instant map at t ("instant"), or averaged over the forecast window at
   // five evenly spaced steps ("forecast": the map must also predict, which needs history).
   double MeanEntropy(double t) const {
-    const int k = w_.labels.size();
     if (g_.num_psls == 0) return 0;
+    double sum = 0;
+    for (int i = 0; i < g_.num_psls; ++i) sum += PslEntropy(i, t);
+    return sum / g_.num_psls;
+  }
+
+  // One PSL's entropy as MeanEntropy averages it ("local" uses the forecast's).
+  double PslEntropy(int i, double t) const {
+    const int k = w_.labels.size();
     std::vector<double> p(k);
     // The window ends with the simulated day (nobody is served after it).
     const double left = std::max(0.0, day_ * kSecondsPerDay + w_.day_end_s - t);
     const int steps = static_cast<int>(
         std::floor(std::min(s_.o->forecast_window_s, left) / mapping_options_.fusion.step_s));
-    const bool forecast = s_.o->mode_entropy == "forecast" && steps > 0;
+    const bool forecast = s_.o->mode_entropy != "instant" && steps > 0;
     double sum = 0;
     int n = 0;
-    for (int i = 0; i < g_.num_psls; ++i)
-      for (int q = 0; q <= (forecast ? 4 : 0); ++q) {
-        const int st = forecast ? q * steps / 4 : 0;
-        sum += mapper_->Predict(i, t, st, p) ? Entropy(p) : std::log(static_cast<double>(k));
-        ++n;
-      }
+    for (int q = 0; q <= (forecast ? 4 : 0); ++q) {
+      const int st = forecast ? q * steps / 4 : 0;
+      sum += mapper_->Predict(i, t, st, p) ? Entropy(p) : std::log(static_cast<double>(k));
+      ++n;
+    }
     return sum / n;
+  }
+
+  // "local": the PSLs confident enough to serve actively at t (empty: passive).
+  std::vector<char> ConfidentPsls(double t) const {
+    std::vector<char> ok(g_.num_psls, 0);
+    for (int i = 0; i < g_.num_psls; ++i)
+      ok[i] = PslEntropy(i, t) < s_.o->entropy_threshold ? 1 : 0;
+    return ok;
   }
 
   planning::Mode CurrentMode(double t) const {
@@ -579,6 +594,12 @@ class Runner {
       case Policy::kPassive:
         return planning::Mode::kPassive;
       case Policy::kHsm:
+        if (s_.o->mode_entropy == "local") {
+          confident_ = ConfidentPsls(t);
+          return std::find(confident_.begin(), confident_.end(), 1) != confident_.end()
+                     ? planning::Mode::kActive
+                     : planning::Mode::kPassive;
+        }
         return planning::ChooseMode(MeanEntropy(t), s_.o->entropy_threshold);
       default:
         return planning::Mode::kActive;
@@ -689,7 +710,9 @@ class Runner {
     PlanningProblem p = Problem(now);
     std::vector<int> call_of;
     std::vector<Candidate> req = Requested(now, &call_of);
+    const bool local = policy_ == Policy::kHsm && s_.o->mode_entropy == "local";
     auto excluded = [&](const std::string& task, int psl) {
+      if (local && !confident_.at(psl)) return true;  // not known well enough to serve unasked
       auto it = last_done_.find({task, psl});
       return it != last_done_.end() && now - it->second < s_.o->repeat_cooldown_s;
     };
@@ -915,6 +938,7 @@ class Runner {
   const DayData* dd_ = nullptr;
   DayStats* stats_ = nullptr;
   planning::Mode mode_ = planning::Mode::kPassive;
+  mutable std::vector<char> confident_;  // "local": PSLs below the entropy threshold
   std::vector<CallState> calls_;
   // The robot.
   int node_ = 0;

@@ -65,7 +65,10 @@ struct SimulateOptions {
   // What the entropy is of: "forecast" (the Instant map predicted over the forecast window, at
   // 5 evenly spaced steps: without history the prediction fades to the transition model's
   // stationary distribution, so only a map that can predict switches to active service) or
-  // "instant" (the Instant map at the decision time only).
+  // "instant" (the Instant map at the decision time only). "local" (hsm, for offices larger than
+  // the robot can watch): the forecast entropy per PSL; hsm is active when some PSL is below
+  // the threshold and then serves only those PSLs (and calls); the global mean of a large office
+  // stays high however well the robot knows the places it visits.
   std::string mode_entropy = "forecast";
   double presence_slot_s = 900;       // seconds per time-of-day slot of the presence history
   double presence_prior_present = 1;  // a of the Beta(a, b) presence prior, > 0
