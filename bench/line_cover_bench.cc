@@ -155,19 +155,11 @@ void BM_GreedyFallback(benchmark::State& state) {
 BENCHMARK(BM_GreedyFallback)->ArgName("n")->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond);
 
 // The console reporter, keeping each run's time per iteration (ms) for the summary.
-class SummaryReporter : public benchmark::ConsoleReporter {
+class SummaryReporter : public hsm::bench::KeepingReporter {
  public:
-  SummaryReporter() : ConsoleReporter(::isatty(STDOUT_FILENO) ? OO_Color : OO_None) {}
-
-  void ReportRuns(const std::vector<Run>& reports) override {
-    for (const Run& r : reports) {
-      if (r.error_occurred) continue;
-      const bool mean = r.run_type == Run::RT_Aggregate && r.aggregate_name == "mean";
-      if (r.run_type != Run::RT_Iteration && !mean) continue;
-      ms_[r.run_name.function_name + "/" + r.run_name.args] =
-          r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit) * 1e3;
-    }
-    ConsoleReporter::ReportRuns(reports);
+  void Keep(const Run& r) override {
+    ms_[r.run_name.function_name + "/" + r.run_name.args] =
+        r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit) * 1e3;
   }
 
   void PrintSummary() const {

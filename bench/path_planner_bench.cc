@@ -205,22 +205,14 @@ void BM_ScratchAlloc(benchmark::State& state) {
 BENCHMARK(BM_ScratchAlloc)->Unit(benchmark::kMillisecond);
 
 // The console reporter, keeping each run's time per iteration (ms) and counters for the summary.
-class SummaryReporter : public benchmark::ConsoleReporter {
+class SummaryReporter : public hsm::bench::KeepingReporter {
  public:
-  SummaryReporter() : ConsoleReporter(::isatty(STDOUT_FILENO) ? OO_Color : OO_None) {}
-
-  void ReportRuns(const std::vector<Run>& reports) override {
-    for (const Run& r : reports) {
-      if (r.error_occurred) continue;
-      const bool mean = r.run_type == Run::RT_Aggregate && r.aggregate_name == "mean";
-      if (r.run_type != Run::RT_Iteration && !mean) continue;
-      const std::string name = r.run_name.function_name;
-      // CPU time: these machines are shared, and the wall time counts other processes' load.
-      ms_[name] = r.GetAdjustedCPUTime() / benchmark::GetTimeUnitMultiplier(r.time_unit) * 1e3;
-      if (const auto it = r.counters.find("expansions"); it != r.counters.end())
-        expansions_[name] = it->second.value;
-    }
-    ConsoleReporter::ReportRuns(reports);
+  void Keep(const Run& r) override {
+    const std::string name = r.run_name.function_name;
+    // CPU time: these machines are shared, and the wall time counts other processes' load.
+    ms_[name] = r.GetAdjustedCPUTime() / benchmark::GetTimeUnitMultiplier(r.time_unit) * 1e3;
+    if (const auto it = r.counters.find("expansions"); it != r.counters.end())
+      expansions_[name] = it->second.value;
   }
 
   void PrintSummary() const {

@@ -225,21 +225,11 @@ BENCHMARK_CAPTURE(BM_CopySkeletonBaseline, kard, Source::kKard);
 BENCHMARK_CAPTURE(BM_CopySkeletonBaseline, synthetic, Source::kSynthetic);
 
 // The console reporter, keeping each benchmark's frames/s for the summary.
-class SummaryReporter : public benchmark::ConsoleReporter {
+class SummaryReporter : public hsm::bench::KeepingReporter {
  public:
-  // Colour on a terminal, as the library's default reporter does.
-  SummaryReporter() : ConsoleReporter(::isatty(STDOUT_FILENO) ? OO_Color : OO_None) {}
-
-  void ReportRuns(const std::vector<Run>& reports) override {
-    for (const Run& r : reports) {
-      if (r.error_occurred) continue;
-      // Without repetitions the one iteration run; with them, the mean.
-      const bool mean = r.run_type == Run::RT_Aggregate && r.aggregate_name == "mean";
-      if (r.run_type != Run::RT_Iteration && !mean) continue;
-      if (auto it = r.counters.find("frames_per_s"); it != r.counters.end())
-        frames_per_s_[r.benchmark_name()] = it->second.value;
-    }
-    ConsoleReporter::ReportRuns(reports);
+  void Keep(const Run& r) override {
+    if (auto it = r.counters.find("frames_per_s"); it != r.counters.end())
+      frames_per_s_[r.benchmark_name()] = it->second.value;
   }
 
   void PrintSummary() const {

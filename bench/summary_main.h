@@ -4,10 +4,33 @@
 // benchmark::ConsoleReporter subclass with PrintSummary(). Another --benchmark_format gets the
 // library's own reporter and no summary.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <string>
+#include <vector>
 
 namespace hsm::bench {
+
+// The console reporter (colour on a terminal, as the library's default) that also hands every
+// kept run to Keep(): the one iteration run, or with repetitions their mean; failed runs are not
+// kept. Subclasses gather what their PrintSummary() needs.
+class KeepingReporter : public benchmark::ConsoleReporter {
+ public:
+  KeepingReporter() : ConsoleReporter(::isatty(STDOUT_FILENO) ? OO_Color : OO_None) {}
+
+  void ReportRuns(const std::vector<Run>& reports) override {
+    for (const Run& r : reports) {
+      if (r.error_occurred) continue;
+      const bool mean = r.run_type == Run::RT_Aggregate && r.aggregate_name == "mean";
+      if (r.run_type != Run::RT_Iteration && !mean) continue;
+      Keep(r);
+    }
+    ConsoleReporter::ReportRuns(reports);
+  }
+
+ protected:
+  virtual void Keep(const Run& r) = 0;
+};
 
 template <typename Reporter>
 int RunWithSummary(int argc, char** argv) {

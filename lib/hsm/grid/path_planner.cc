@@ -226,16 +226,11 @@ E HeapPop(std::vector<E>& heap) {
 }
 }  // namespace
 
-bool PathPlanner::AStar(int32_t start, int32_t goal) const {
-  BeginQuery();
+// The best-first search both queries share: settles cells in order of g + h (h = 0: Dijkstra)
+// from `start` until settle(cell) returns true (returns true then) or the heap runs dry.
+template <typename Heuristic, typename Settle>
+bool PathPlanner::Search(int32_t start, Heuristic&& h, Settle&& settle) const {
   const uint32_t open = gen_, closed = gen_ + 1;
-  const int gx = goal % width_, gy = goal / width_;
-  const bool diagonal = options_.diagonal;
-  const auto h = [&](int ix, int iy) {
-    const int dx = std::abs(ix - gx), dy = std::abs(iy - gy);
-    return diagonal ? std::max(dx, dy) + (kSqrt2 - 1) * std::min(dx, dy)
-                    : static_cast<double>(dx + dy);
-  };
   visit_[start] = open;
   steps_[start] = {0, 0};
   parent_[start] = -1;
@@ -247,7 +242,7 @@ bool PathPlanner::AStar(int32_t start, int32_t goal) const {
     visit_[e.cell] = closed;
     const Steps here = steps_[e.cell];
     ++stats_.expansions;
-    if (e.cell == goal) return true;
+    if (settle(e.cell)) return true;
     const int ix = e.cell % width_, iy = e.cell / width_;
     for (unsigned m = moves_[e.cell]; m != 0; m &= m - 1) {
       const int k = std::countr_zero(m);
@@ -268,39 +263,27 @@ bool PathPlanner::AStar(int32_t start, int32_t goal) const {
   return false;
 }
 
+bool PathPlanner::AStar(int32_t start, int32_t goal) const {
+  BeginQuery();
+  const int gx = goal % width_, gy = goal / width_;
+  const bool diagonal = options_.diagonal;
+  const auto octile = [&](int ix, int iy) {
+    const int dx = std::abs(ix - gx), dy = std::abs(iy - gy);
+    return diagonal ? std::max(dx, dy) + (kSqrt2 - 1) * std::min(dx, dy)
+                    : static_cast<double>(dx + dy);
+  };
+  return Search(start, octile, [&](int32_t cell) { return cell == goal; });
+}
+
 void PathPlanner::Dijkstra(int32_t start, const std::vector<int32_t>& goals) const {
   BeginQuery();
   if (goals.empty()) return;
-  const uint32_t open = gen_, closed = gen_ + 1;
   size_t remaining = goals.size();
-  visit_[start] = open;
-  steps_[start] = {0, 0};
-  parent_[start] = -1;
-  heap_.push_back({0.0, 0.0f, start});
-  ++stats_.pushes;
-  while (!heap_.empty()) {
-    const HeapEntry e = HeapPop(heap_);
-    if (visit_[e.cell] == closed) continue;
-    visit_[e.cell] = closed;
-    const Steps here = steps_[e.cell];
-    ++stats_.expansions;
-    if (std::binary_search(goals.begin(), goals.end(), e.cell) && --remaining == 0) return;
-    for (unsigned m = moves_[e.cell]; m != 0; m &= m - 1) {
-      const int k = std::countr_zero(m);
-      const int32_t d = e.cell + delta_[k];
-      const uint32_t v = visit_[d];
-      if (v == closed) continue;
-      const bool diag = k >= 4;
-      const int32_t ns = here.n_straight + (diag ? 0 : 1), nd = here.n_diagonal + (diag ? 1 : 0);
-      const double g = ns + kSqrt2 * nd;
-      if (v == open && g >= steps_[d].n_straight + kSqrt2 * steps_[d].n_diagonal) continue;
-      visit_[d] = open;
-      steps_[d] = {ns, nd};
-      parent_[d] = e.cell;
-      HeapPush(heap_, HeapEntry{g, static_cast<float>(g), d});
-      ++stats_.pushes;
-    }
-  }
+  Search(
+      start, [](int, int) { return 0.0; },
+      [&](int32_t cell) {
+        return std::binary_search(goals.begin(), goals.end(), cell) && --remaining == 0;
+      });
 }
 
 double PathPlanner::LengthOf(int32_t cell) const {

@@ -171,6 +171,8 @@ class PathPlanner {
   // A* from start to goal (both traversable, same component); true when found (always, given
   // the components), leaving the parents in the scratch.
   bool AStar(int32_t start, int32_t goal) const;
+  template <typename Heuristic, typename Settle>
+  bool Search(int32_t start, Heuristic&& h, Settle&& settle) const;
   // Dijkstra from start until every cell of `goals` (sorted, unique) is settled.
   void Dijkstra(int32_t start, const std::vector<int32_t>& goals) const;
   // The path to `goal` along the parent pointers of the last search (smoothed if asked).
