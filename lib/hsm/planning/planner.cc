@@ -143,10 +143,11 @@ class Compiled {
       const int steps = static_cast<int>(f.contexts.size());
       cc.term.resize(steps);
       cc.suffix.resize(steps);
+      std::vector<double> u(table.labels.size());  // U(T, e), looked up once per candidate
+      for (int e = 0; e < table.labels.size(); ++e) u[e] = table.Utility(task, e, cand.priority);
       for (int j = 0; j < steps; ++j) {
         double eu = cand.requested ? o.request_bonus : 0.0;
-        for (int e = 0; e < table.labels.size(); ++e)
-          eu += f.contexts[j][e] * table.Utility(task, e, cand.priority);
+        for (int e = 0; e < table.labels.size(); ++e) eu += f.contexts[j][e] * u[e];
         const double presence = f.presence.empty() ? 1.0 : f.presence[j];
         cc.term[j] = presence * eu;
         max_abs_term_ = std::max(max_abs_term_, std::abs(cc.term[j]));

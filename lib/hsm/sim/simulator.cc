@@ -304,8 +304,12 @@ std::vector<Candidate> ActiveCandidates(
     if (f.contexts.empty()) continue;
     for (const auto& [name, spec] : table.tasks) {
       if (spec.is_message()) continue;
+      std::vector<double> u(k);  // U(T, e), looked up once per task
       bool positive = false;
-      for (int e = 0; e < k; ++e) positive |= table.Utility(spec, e, Priority::kNormal) > 0;
+      for (int e = 0; e < k; ++e) {
+        u[e] = table.Utility(spec, e, Priority::kNormal);
+        positive |= u[e] > 0;
+      }
       if (!positive) continue;
       bool dup = false;
       for (const Candidate& r : requested) dup |= r.task == name && r.target == node;
@@ -313,8 +317,7 @@ std::vector<Candidate> ActiveCandidates(
       double best = 0;
       for (size_t s = 0; s < f.contexts.size(); ++s) {
         double eu = 0;
-        for (int e = 0; e < k; ++e)
-          eu += f.contexts[s][e] * table.Utility(spec, e, Priority::kNormal);
+        for (int e = 0; e < k; ++e) eu += f.contexts[s][e] * u[e];
         const double pres = f.presence.empty() ? 1.0 : f.presence[s];
         best = std::max(best, pres * eu);
       }
