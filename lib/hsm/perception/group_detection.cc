@@ -281,23 +281,18 @@ void GroupDetectionOptions::Check() const {
 }
 
 Json GroupDetectionOptions::ToJson() const {
-  Json j;
-  j["method"] = std::string(GroupMethodName(method));
+  // FullJson's fields of the chosen method only, the proximity scales flat.
+  Json j = FullJson();
+  const Json prox = j["proximity"];
+  j.erase("proximity");
+  j.erase("max_moves");
   if (method == GroupMethod::kProximity) {
-    j["sigma_d_m"] = proximity.sigma_d_m;
-    j["sigma_a_rad"] = proximity.sigma_a_rad;
-    j["proximity_threshold"] = proximity_threshold;
-  } else {
-    j["stride_m"] = stride_m;
-    j["mdl_m2"] = mdl_m2;
-    j["crowding_exponent"] = crowding_exponent;
-    j["crowding_radius_m"] = crowding_radius_m;
-    j["crowding_reference_people"] = crowding_reference_people;
-    j["visibility_cost_m2"] = visibility_cost_m2;
-    j["body_radius_m"] = body_radius_m;
-    j["max_heading_offset_rad"] = max_heading_offset_rad;
-    j["temporal_bonus_m2"] = temporal_bonus_m2;
+    Json out = {{"method", j["method"]}, {"proximity_threshold", j["proximity_threshold"]}};
+    out["sigma_d_m"] = prox["sigma_d_m"];
+    out["sigma_a_rad"] = prox["sigma_a_rad"];
+    return out;
   }
+  j.erase("proximity_threshold");
   return j;
 }
 
