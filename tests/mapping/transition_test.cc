@@ -186,6 +186,29 @@ TEST(TransitionModel, PredictStepsEqualsRepeatedSingleSteps) {
   }
 }
 
+TEST(TransitionModel, PredictStepsByPowersEqualsIterationAtEveryBitPattern) {
+  // The boosted model composes T^(2^j) for n >= 8: check every n up to 600 (all bit patterns
+  // below 2^9 and the switch from iteration to powers) and the converged shortcut, also with
+  // p = 1, where relaxed absorbs and the chain never mixes.
+  for (double p : {0.9, 0.5, 1.0}) {
+    TransitionOptions o;
+    o.stay_probability = p;
+    o.boost = 0.1;
+    const TransitionModel t(o, LabelSet::OfficeContexts());
+    Rng rng(29);
+    const std::vector<double> x = RandomDistribution(rng, 6);
+    std::vector<double> step = x, got(6);
+    for (long long n = 1; n <= 600; ++n) {
+      t.Predict(step, step);
+      t.PredictSteps(x, got, n);
+      for (int e = 0; e < 6; ++e) ASSERT_NEAR(got[e], step[e], 1e-13) << "p " << p << " n " << n;
+    }
+    for (int i = 0; i < 20000; ++i) t.Predict(step, step);
+    t.PredictSteps(x, got, 20600);
+    for (int e = 0; e < 6; ++e) EXPECT_NEAR(got[e], step[e], 1e-12) << "p " << p;
+  }
+}
+
 TEST(TransitionModel, PredictStepsClosedFormByHand) {
   // K = 3, p = 0.9: T = 0.85 I + 0.05 11^T, T^2 x = 0.7225 x + 0.2775 / 3.
   const TransitionModel t(NoBoost(0.9), LabelSet({"a", "b", "c"}));

@@ -39,6 +39,34 @@ TransitionModel::TransitionModel(const TransitionOptions& o, const LabelSet& lab
   // Each row f gains its boosts, then is renormalised to sum 1 (thesis: "increase by eps_p and
   // normalize it afterwards").
   for (int f = 0; f < k_; ++f) inv_row_norm_[f] = 1.0 / (1.0 + out_boost[f]);
+  if (edges_.empty()) return;  // the closed form needs no powers
+  // Repeated squaring T^(2^(j+1)) = T^(2^j) T^(2^j) until the columns agree (the chain is
+  // irreducible and aperiodic when p < 1; 40 squarings are 2^40 steps, beyond kMaxSteps anyway).
+  std::vector<double> t(static_cast<size_t>(k_) * k_);
+  for (int f = 0; f < k_; ++f)
+    for (int e = 0; e < k_; ++e) t[e + k_ * f] = Prob(e, f);
+  powers_.push_back(t);
+  for (int j = 0; j < 40; ++j) {
+    const std::vector<double>& a = powers_.back();
+    double spread = 0;
+    for (int f = 1; f < k_; ++f)
+      for (int e = 0; e < k_; ++e) spread = std::max(spread, std::abs(a[e + k_ * f] - a[e]));
+    if (spread < 1e-15) break;
+    std::vector<double> sq(a.size(), 0.0);
+    for (int f = 0; f < k_; ++f)
+      for (int m = 0; m < k_; ++m) {
+        const double amf = a[m + k_ * f];
+        for (int e = 0; e < k_; ++e) sq[e + k_ * f] += a[e + k_ * m] * amf;
+      }
+    // Every column of a power of T sums to 1; renormalising stops rounding from accumulating
+    // over the squarings.
+    for (int f = 0; f < k_; ++f) {
+      double sum = 0;
+      for (int e = 0; e < k_; ++e) sum += sq[e + k_ * f];
+      for (int e = 0; e < k_; ++e) sq[e + k_ * f] /= sum;
+    }
+    powers_.push_back(std::move(sq));
+  }
 }
 
 double TransitionModel::Prob(int e, int f) const {
@@ -78,13 +106,31 @@ void TransitionModel::PredictSteps(std::span<const double> in, std::span<double>
   }
   Scratch scratch(k_);
   std::span<double> next = scratch.span();
-  for (long long i = 0; i < n; ++i) {
-    Predict(out, next);
-    double diff = 0;
-    for (int e = 0; e < k_; ++e) diff = std::max(diff, std::abs(next[e] - out[e]));
-    std::copy(next.begin(), next.end(), out.begin());
-    if (diff < 1e-15) break;  // reached the stationary distribution
+  constexpr long long kIterateBelow = 8;  // a few O(K + edges) steps beat K^2 products
+  if (n < kIterateBelow) {
+    for (long long i = 0; i < n; ++i) {
+      Predict(out, next);
+      std::copy(next.begin(), next.end(), out.begin());
+    }
+    return;
   }
+  // n = sum of bits 2^j: apply T^(2^j) for each set bit (the powers commute). Past the last,
+  // converged power, T^n = T^(2^J) for every n >= 2^J.
+  const int levels = static_cast<int>(powers_.size());
+  auto apply = [&](const std::vector<double>& a) {
+    for (int e = 0; e < k_; ++e) next[e] = 0;
+    for (int f = 0; f < k_; ++f) {
+      const double v = out[f];
+      for (int e = 0; e < k_; ++e) next[e] += a[e + k_ * f] * v;
+    }
+    std::copy(next.begin(), next.end(), out.begin());
+  };
+  if (n >= (1LL << (levels - 1))) {
+    apply(powers_.back());
+    return;
+  }
+  for (int j = 0; j < levels && (n >> j) != 0; ++j)
+    if ((n >> j) & 1) apply(powers_[j]);
 }
 
 }  // namespace hsm::mapping

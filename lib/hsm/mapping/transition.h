@@ -33,7 +33,9 @@ class TransitionModel {
   double Prob(int e, int f) const;
   // out = T in (one step of prediction): out[e] = sum_f T(e|f) in[f]. `out` may alias `in`.
   void Predict(std::span<const double> in, std::span<double> out) const;
-  // n steps; closed form without boosts, otherwise iterated until it converges.
+  // n steps; closed form without boosts. With boosts: iterated for a few steps, otherwise
+  // composed from the cached powers T^(2^j) (O(K^2 log n); T^(2^j) converges to the stationary
+  // distribution in every column, after which larger powers are not stored).
   void PredictSteps(std::span<const double> in, std::span<double> out, long long n) const;
 
  private:
@@ -42,6 +44,9 @@ class TransitionModel {
   std::vector<double> inv_row_norm_;        // 1 / (1 + sum of boosts leaving f)
   std::vector<std::pair<int, int>> edges_;  // (from, to) indices
   double boost_ = 0;
+  // powers_[j]: T^(2^j), column-major K x K (entry e + K f = T^(2^j)(e | f)); the last one has
+  // converged (every column equal to within 1e-15), so it also stands for every larger power.
+  std::vector<std::vector<double>> powers_;
 };
 
 }  // namespace hsm::mapping
