@@ -104,6 +104,7 @@ planner:
   max_consecutive_per_person: 2   # tasks in a row for one person (§4.3); 0: no limit
   requested_only: false           # passive mode (§4.3 MPS): serve requested instances only
   request_bonus: 0.0              # utility added to a requested instance's EU, >= 0
+  discount_per_hour: 0.1          # utility lost per hour of delay, [0, 1): serve sooner on ties
   volume_threshold: 0.2           # lowest volume among contexts at least this likely, (0, 1]
   interrupt_threshold: 0.5        # may interrupt when P(rule allows the priority) >= this
   dfs_max_sequences: 50000000     # DFS refuses when moves^horizon exceeds this

@@ -98,6 +98,47 @@ TEST(Planner, OfficeScenarioServesCoffeeFirstThenTheDocumentAfterTheBossWakes) {
   EXPECT_EQ(Tasks(waits, now), (std::vector<std::string>{"wait", "wait", "deliver_document@B"}));
 }
 
+TEST(Planner, DiscountServesNowRatherThanBehindAFreeWait) {
+  // One coffee for a person concentrating all hour, the robot carrying coffee at the person:
+  // undiscounted, "wait then serve" and "serve now" score the same, so a replanning robot may
+  // put it off forever; any discount makes serving now strictly better.
+  const BehaviourTable table = BehaviourTable::Thesis();
+  PlanningProblem p;
+  p.now_s = 9 * 3600.0;
+  p.step_s = 60;
+  p.nodes = {"A", "kitchen"};
+  p.travel_s = {{0, 100}, {100, 0}};
+  p.robot_node = 0;
+  p.carried = {"coffee"};
+  p.forecasts.resize(2);
+  p.forecasts[0] = Switching("concentrating", "concentrating", 0, 60);
+  p.candidates = {{"serve_coffee", 0, -1, Priority::kNormal, false, "", "coffee-A"}};
+  PlannerOptions flat;
+  flat.discount_per_hour = 0;
+  const Plan a = PlanBranchAndBound(p, table, flat, 3);
+  const Plan b = PlanBranchAndBound(p, table, {}, 3);
+  // EU: 8 (concentrating 0.9, tired 0.02) - 10 (napping 0.02); served within the first step.
+  EXPECT_NEAR(a.score, 8 * 0.92 - 10 * 0.02, 1e-12);
+  ASSERT_FALSE(b.steps.empty());
+  EXPECT_EQ(b.steps[0].candidate, 0) << "serve first";
+  EXPECT_EQ(b.score, a.score);
+  EXPECT_EQ(b.steps[0].discount, 1.0);
+  // Put off by a wait, the same coffee is worth less.
+  PlanningProblem later = p;
+  later.forecasts[0] = Switching("neutral", "concentrating", 1, 60);  // worth it from step 1
+  const Plan c = PlanBranchAndBound(later, table, {}, 3);
+  ASSERT_EQ(c.steps.size(), 2u);
+  EXPECT_EQ(c.steps[0].candidate, -1);
+  EXPECT_NEAR(c.steps[1].discount, std::pow(0.9, 60.0 / 3600), 1e-15);
+  // DFS sees the same discounted terms.
+  const Plan d = PlanDepthLimitedDfs(p, table, {}, 3);
+  EXPECT_EQ(d.score, b.score);
+  EXPECT_EQ(d.sequence, b.sequence);
+  PlannerOptions bad;
+  bad.discount_per_hour = 1;
+  EXPECT_THROW(bad.Check(), ConfigError);
+}
+
 TEST(Planner, ConsecutiveRuleChangesThePlanWhenItBinds) {
   const BehaviourTable table = BehaviourTable::Thesis();
   PlanningProblem p = OfficeScenario();
@@ -150,6 +191,7 @@ TEST(Planner, DfsAndBranchAndBoundAgreeOnRandomInstances) {
       PlannerOptions o;
       o.max_consecutive_per_person = static_cast<int>(seed % 3);  // 0 = off, 1, 2
       o.allow_wait = seed % 4 != 0;
+      o.discount_per_hour = seed % 5 == 0 ? 0.0 : 0.1 * (seed % 5);  // thesis sum and discounts
       SCOPED_TRACE(::testing::Message() << "seed " << seed << " horizon " << horizon);
       const Plan dfs = PlanDepthLimitedDfs(p, table, o, horizon);
       const Plan bnb = PlanBranchAndBound(p, table, o, horizon);
@@ -203,7 +245,9 @@ TEST(Planner, PlanStepsReplayTheMotionPrimitives) {
   double score = 0;
   for (const PlanStep& s : plan.steps) {
     EXPECT_GE(s.finish_s, s.start_s);
-    EXPECT_DOUBLE_EQ(s.score_term, s.success_probability * s.expected_utility);
+    EXPECT_DOUBLE_EQ(s.score_term, s.discount * s.success_probability * s.expected_utility);
+    EXPECT_LE(s.discount, 1.0);
+    EXPECT_GT(s.discount, 0.0);
     score += s.score_term;
   }
   EXPECT_NEAR(score, plan.score, 1e-9);

@@ -45,6 +45,11 @@ constexpr int kMaxItemCount = 15;
 
 int64_t Ms(double s) { return std::llround(s * 1000.0); }
 
+// The delay discount of forecast step j: (1 - discount_per_hour)^(j step_s / 3600).
+double Discount(const PlannerOptions& o, double step_s, int j) {
+  return o.discount_per_hour == 0 ? 1.0 : std::pow(1.0 - o.discount_per_hour, j * step_s / 3600.0);
+}
+
 struct CompiledCandidate {
   int target = -1;
   int source = -1;  // node of the item's source; -1: none
@@ -146,10 +151,11 @@ class Compiled {
       std::vector<double> u(table.labels.size());  // U(T, e), looked up once per candidate
       for (int e = 0; e < table.labels.size(); ++e) u[e] = table.Utility(task, e, cand.priority);
       for (int j = 0; j < steps; ++j) {
+        const double discount = Discount(o, p.step_s, j);
         double eu = cand.requested ? o.request_bonus : 0.0;
         for (int e = 0; e < table.labels.size(); ++e) eu += f.contexts[j][e] * u[e];
         const double presence = f.presence.empty() ? 1.0 : f.presence[j];
-        cc.term[j] = presence * eu;
+        cc.term[j] = discount * presence * eu;
         max_abs_term_ = std::max(max_abs_term_, std::abs(cc.term[j]));
       }
       double m = 0;
@@ -435,6 +441,7 @@ Plan BuildPlan(const PlanningProblem& p, const BehaviourTable& table, const Plan
           lowest = std::min(lowest, static_cast<int>(table.contexts[e].volume));
       }
       step.score_term = term;
+      step.discount = Discount(o, p.step_s, j);
       step.volume = lowest < 3 ? static_cast<Volume>(lowest) : table.contexts[Argmax(pe)].volume;
       step.may_interrupt = step.interrupt_probability >= o.interrupt_threshold;
       if (first) {
@@ -528,6 +535,8 @@ void PlannerOptions::Check() const {
             "planner.wait_s must be >= 0 s, got ", wait_s);
   HSM_CHECK(max_consecutive_per_person >= 0, ConfigError,
             "planner.max_consecutive_per_person must be >= 0, got ", max_consecutive_per_person);
+  HSM_CHECK(std::isfinite(discount_per_hour) && discount_per_hour >= 0 && discount_per_hour < 1,
+            ConfigError, "planner.discount_per_hour must be in [0, 1), got ", discount_per_hour);
   HSM_CHECK(std::isfinite(request_bonus) && request_bonus >= 0, ConfigError,
             "planner.request_bonus must be >= 0, got ", request_bonus);
   HSM_CHECK(volume_threshold > 0 && volume_threshold <= 1, ConfigError,
@@ -546,6 +555,7 @@ PlannerOptions ReadPlannerOptions(const Config& c) {
   c.Get("max_consecutive_per_person", &o.max_consecutive_per_person);
   c.Get("requested_only", &o.requested_only);
   c.Get("request_bonus", &o.request_bonus);
+  c.Get("discount_per_hour", &o.discount_per_hour);
   c.Get("volume_threshold", &o.volume_threshold);
   c.Get("interrupt_threshold", &o.interrupt_threshold);
   c.Get("dfs_max_sequences", &o.dfs_max_sequences);
@@ -643,6 +653,7 @@ Json PlanToJson(const Plan& plan, const PlanningProblem& problem) {
     js["expected_utility"] = s.expected_utility;
     js["success_probability"] = s.success_probability;
     js["score_term"] = s.score_term;
+    js["discount"] = s.discount;
     steps.push_back(js);
   }
   j["steps"] = steps;

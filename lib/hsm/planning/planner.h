@@ -76,6 +76,12 @@ struct PlannerOptions {
   int max_consecutive_per_person = 2;  // tasks in a row for one target; 0: no limit
   bool requested_only = false;         // passive mode: only requested candidates (and wait)
   double request_bonus = 0;            // utility added to EU of a requested instance (>= 0)
+  // A step's term presence * EU is scaled by (1 - discount_per_hour)^(hours from now to the
+  // forecast step of its finish): among otherwise equal plans the one that serves sooner wins,
+  // so a replanning robot does not put a task off behind a free wait again and again. 0: the
+  // thesis' undiscounted sum (eq. 2.22). Terms stay sample-and-hold per step, so the B&B bound
+  // and DFS see the same values.
+  double discount_per_hour = 0.1;
   // Volume of a step: the lowest volume among the contexts whose probability at the finish time
   // is >= volume_threshold (quiet wins when a quiet context is plausible); the most likely
   // context's volume when none reaches it.
@@ -115,7 +121,8 @@ struct PlanStep {
   double start_s = 0, finish_s = 0;  // seconds, same epoch as now_s
   double expected_utility = 0;       // EU at finish_s (over P(E), before presence)
   double success_probability = 1;    // P(b_i | b_{i-1}): target presence at finish_s
-  double score_term = 0;             // success_probability * expected_utility
+  double discount = 1;               // delay discount of the finish's forecast step
+  double score_term = 0;             // discount * success_probability * expected_utility
   Volume volume = Volume::kMedium;   // speaker volume at the target (rule in PlannerOptions)
   double interrupt_probability = 1;  // P(context lets the step's priority through)
   bool may_interrupt = true;         // interrupt_probability >= interrupt_threshold
