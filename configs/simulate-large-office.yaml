@@ -1,10 +1,27 @@
 # hsm simulate on offices larger than the robot can watch (configs/worlds/willow, drawn-office).
-# The thesis switches to active service when the Instant map's mean entropy over all places
-# drops below a threshold; in a 24-person office the mean stays near ln K however well the robot
-# knows the places it visits, so hsm would stay passive. "local" switches per PSL: the robot
-# serves actively the PSLs whose forecast entropy is below the threshold (and calls), and
-# patrols otherwise. Measured (30 days, Willow, seed 1): hsm 0.497 of the oracle's reward with
-# this file against 0.406 (= passive) with the defaults.
+#
+# Mode switch: the thesis switches to active service when the Instant map's mean entropy over
+# all places drops below a threshold; in a 24-person office the mean stays near ln K however
+# well the robot knows the places it visits, so hsm would stay passive (0.40 of the oracle's
+# reward, = passive). "local" switches per PSL: the robot serves actively the PSLs whose
+# forecast entropy is below the threshold (and calls), and patrols otherwise. 1.7 nats (ln 6 is
+# 1.79) keeps out only the PSLs the map knows almost nothing about.
+#
+# Transition: office contexts last a quarter of an hour to two hours, so a context stays with
+# 0.98 per 60 s step (mean stay 50 min) rather than the default 0.9 (10 min), which forgets a
+# person's context within minutes of the last look.
+#
+# Arrival looks: the robot fuses three detections of the person on arriving at a target before
+# it serves (one misdetection in five with sensing diagonal 0.8 is too many for a -10 mistake).
+# hsm's ratio to the oracle with 1 / 2 / 3 / 4 looks: 0.751 / 0.814 / 0.833 / 0.831 (seed 1).
+#
+# Measured (30 days, Willow, bench/simulate_willow.sh), ratio to the oracle's reward: see the
+# README ("hsm simulate"). With the defaults instead (global forecast entropy 1.2, stay 0.9)
+# hsm never leaves passive service and earns what passive does.
 simulate:
   mode_entropy: local
-  entropy_threshold: 1.5
+  entropy_threshold: 1.7
+  arrival_looks: 3
+mapping:
+  transition:
+    stay_probability: 0.98

@@ -27,6 +27,7 @@ struct PlanFlags {
   int horizon = 4;
   int max_candidates = 24;
   double forecast_window_s = 3600;
+  double min_utility = sim::SimulateOptions{}.min_utility;
 };
 
 double ParseDayTime(const std::string& s) {
@@ -122,7 +123,9 @@ void RunPlan(const PlanFlags& f) {
           steps + 1, Distribution(world.labels.size(), 1.0 / world.labels.size()));
     requested.push_back(c);
   }
-  p.candidates = sim::ActiveCandidates(p, table, g, requested, f.max_candidates);
+  HSM_CHECK(std::isfinite(f.min_utility) && f.min_utility >= 0, UsageError,
+            "--min-utility must be >= 0, got ", f.min_utility);
+  p.candidates = sim::ActiveCandidates(p, table, g, requested, f.max_candidates, {}, f.min_utility);
   HSM_CHECK(f.method == "bnb" || f.method == "dfs", UsageError, "--method must be bnb or dfs");
   const planning::Plan plan = f.method == "dfs"
                                   ? planning::PlanDepthLimitedDfs(p, table, popt, f.horizon)
@@ -179,6 +182,10 @@ void RegisterPlan(CLI::App& app) {
   c->add_option("--method", f->method, "bnb (branch and bound) or dfs (thesis' search)")
       ->capture_default_str();
   c->add_option("--max-candidates", f->max_candidates, "unrequested candidates kept")
+      ->capture_default_str();
+  c->add_option("--min-utility", f->min_utility,
+                "unrequested candidates need a best presence * EU over the window of at least "
+                "this (simulate.min_utility)")
       ->capture_default_str();
   c->add_option("--forecast-window", f->forecast_window_s, "seconds of forecast")
       ->capture_default_str();

@@ -123,7 +123,9 @@ void RegisterSimulate(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   c->add_option("--days", f->days, "simulated days (default: simulate.days, 7)");
-  c->add_option("--policy", f->policy, "all | hsm | passive | no-history | oracle")
+  c->add_option(
+       "--policy", f->policy,
+       "all, or a comma-separated list of hsm, passive, no-history, oracle (e.g. hsm,oracle)")
       ->capture_default_str();
   c->add_option("--horizon", f->horizon, "planner horizon N_p, tasks (default 4)");
   c->add_option("--entropy-threshold", f->entropy_threshold,

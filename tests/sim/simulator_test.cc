@@ -181,6 +181,76 @@ TEST(Simulator, PassiveDeliveryToANappingPersonIsADisturbance) {
   EXPECT_EQ(oracle.days[0].disturbances, 0);
 }
 
+TEST(Simulator, ActiveServiceLooksOnArrivalAndDefersADocumentIntoANap) {
+  World w = SmallWorld();
+  Call c;
+  c.day = 0;
+  c.time_s = 8 * 3600.0;
+  c.caller = 0;
+  c.task = "deliver_document";
+  c.to = 1;
+  c.priority = "important";  // worth going at once on a uniform belief (only a nap forbids it)
+  w.calls = {c};
+  // no-history has no map of bob at 08:00, so it sets off at once; on arrival it sees him napping
+  // and puts the document off until he is awake.
+  SimulationConfig cfg;
+  cfg.mapping.labels = w.labels;
+  SimulateOptions o;
+  o.days = 1;
+  o.policies = {Policy::kNoHistory};
+  o.progress = false;
+  o.seed = 7;
+  const SimulationResult r = Simulate(w, cfg, o, {}, Truth);
+  const PolicyResult& nh = *r.Find(Policy::kNoHistory);
+  EXPECT_GE(nh.days[0].deferred, 1);
+  bool delivered = false;
+  for (const TaskRecord& t : nh.tasks)
+    if (t.task == "deliver_document") {
+      delivered = true;
+      EXPECT_EQ(t.context, "relaxed");
+      EXPECT_GT(t.reward, 0.0);
+      ASSERT_FALSE(t.route.empty());
+      EXPECT_EQ(t.route.back(), "B");
+    }
+  EXPECT_TRUE(delivered);
+  for (const TaskRecord& t : nh.dropped) {
+    EXPECT_NE(t.outcome, "done");
+    if (t.outcome == "deferred") {
+      EXPECT_EQ(t.context, "napping");
+    }
+  }
+  // Without the look it delivers into the nap.
+  o.arrival_check = false;
+  const SimulationResult blind = Simulate(w, cfg, o, {}, Truth);
+  const PolicyResult& b = *blind.Find(Policy::kNoHistory);
+  EXPECT_EQ(b.days[0].deferred, 0);
+  bool disturbed = false;
+  for (const TaskRecord& t : b.tasks)
+    disturbed |= t.task == "deliver_document" && t.context == "napping" && t.reward < 0;
+  EXPECT_TRUE(disturbed);
+}
+
+TEST(Simulator, ACallIsContextEvidenceAtTheCallersPsl) {
+  World w = SmallWorld();
+  w.call_rate_per_hour = 6;  // alice (concentrating) asks for coffee now and then
+  const SimulationResult r = RunSim(w, 1, 1, {Policy::kHsm});
+  int calls = 0;
+  for (const io::Observation& o : r.observations) {
+    if (!o.place) continue;
+    ASSERT_EQ(o.evidence.size(), 1u);
+    EXPECT_EQ(o.evidence[0].source, "call");
+    ASSERT_TRUE(o.evidence[0].dist.has_value());
+    const Distribution& like = *o.evidence[0].dist;
+    if (*o.place != "A") continue;
+    ++calls;
+    // Coffee is the best task when concentrating or tired: 1 there, 0.1 elsewhere, normalised.
+    const double hi = 1 / (2 + 4 * 0.1), lo = 0.1 * hi;
+    for (int e = 0; e < w.labels.size(); ++e)
+      EXPECT_NEAR(like[e], e == kConcentrating || e == 1 ? hi : lo, 1e-12) << e;
+  }
+  EXPECT_GT(calls, 0);
+}
+
 TEST(Simulator, DeterministicWhateverTheThreadCount) {
   const World w = SmallWorld();
   SimulateOptions o;
@@ -218,6 +288,10 @@ TEST(Simulator, OptionsCheckNamesTheField) {
     EXPECT_NE(std::string(e.what()).find("horizon"), std::string::npos);
   }
   EXPECT_THROW(ParsePolicies("greedy"), UsageError);
+  EXPECT_EQ(ParsePolicies("oracle,hsm"), (std::vector<Policy>{Policy::kOracle, Policy::kHsm}));
+  EXPECT_THROW(ParsePolicies("hsm,hsm"), UsageError);
+  EXPECT_THROW(ParsePolicies("hsm,"), UsageError);
+  EXPECT_THROW(ParsePolicies(""), UsageError);
 }
 
 }  // namespace

@@ -98,9 +98,25 @@ const char* PolicyName(Policy p) {
 
 std::vector<Policy> ParsePolicies(const std::string& s) {
   if (s == "all") return {Policy::kHsm, Policy::kPassive, Policy::kNoHistory, Policy::kOracle};
-  for (Policy p : {Policy::kHsm, Policy::kPassive, Policy::kNoHistory, Policy::kOracle})
-    if (s == PolicyName(p)) return {p};
-  throw UsageError("--policy '" + s + "': expected all, hsm, passive, no-history or oracle");
+  std::vector<Policy> out;
+  std::stringstream in(s);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    bool found = false;
+    for (Policy p : {Policy::kHsm, Policy::kPassive, Policy::kNoHistory, Policy::kOracle})
+      if (name == PolicyName(p)) {
+        HSM_CHECK(std::find(out.begin(), out.end(), p) == out.end(), UsageError, "--policy '", s,
+                  "': ", name, " is listed twice");
+        out.push_back(p);
+        found = true;
+      }
+    if (!found)
+      throw UsageError("--policy '" + s +
+                       "': expected all, or a comma-separated list of hsm, passive, no-history, "
+                       "oracle");
+  }
+  if (out.empty() || s.back() == ',') throw UsageError("--policy '" + s + "': an empty name");
+  return out;
 }
 
 void SimulateOptions::Check() const {
@@ -124,12 +140,27 @@ void SimulateOptions::Check() const {
             "simulate.presence_prior_present must be > 0, got ", presence_prior_present);
   HSM_CHECK(std::isfinite(presence_prior_absent) && presence_prior_absent > 0, ConfigError,
             "simulate.presence_prior_absent must be > 0, got ", presence_prior_absent);
+  HSM_CHECK(std::isfinite(presence_pooling_ticks) && presence_pooling_ticks > 0, ConfigError,
+            "simulate.presence_pooling_ticks must be > 0, got ", presence_pooling_ticks);
+  HSM_CHECK(
+      std::isfinite(call_evidence_floor) && call_evidence_floor > 0 && call_evidence_floor <= 1,
+      ConfigError, "simulate.call_evidence_floor must be in (0, 1], got ", call_evidence_floor);
   HSM_CHECK(std::isfinite(presence_memory_s) && presence_memory_s > 0, ConfigError,
             "simulate.presence_memory_s must be > 0, got ", presence_memory_s);
   HSM_CHECK(std::isfinite(repeat_cooldown_s) && repeat_cooldown_s >= 0, ConfigError,
             "simulate.repeat_cooldown_s must be >= 0, got ", repeat_cooldown_s);
   HSM_CHECK(std::isfinite(dwell_s) && dwell_s > 0, ConfigError,
             "simulate.dwell_s must be > 0, got ", dwell_s);
+  HSM_CHECK(std::isfinite(min_utility) && min_utility >= 0, ConfigError,
+            "simulate.min_utility must be >= 0, got ", min_utility);
+  HSM_CHECK(arrival_looks >= 1 && arrival_looks <= 16, ConfigError,
+            "simulate.arrival_looks must be in 1..16, got ", arrival_looks);
+  HSM_CHECK(std::isfinite(arrival_wait_s) && arrival_wait_s >= 0, ConfigError,
+            "simulate.arrival_wait_s must be >= 0, got ", arrival_wait_s);
+  HSM_CHECK(std::isfinite(arrival_defer_s) && arrival_defer_s > 0, ConfigError,
+            "simulate.arrival_defer_s must be > 0, got ", arrival_defer_s);
+  HSM_CHECK(std::isfinite(arrival_switch_margin) && arrival_switch_margin >= 0, ConfigError,
+            "simulate.arrival_switch_margin must be >= 0, got ", arrival_switch_margin);
   for (double t : snapshot_times_s)
     HSM_CHECK(std::isfinite(t) && t >= 0 && t <= 86400, ConfigError, "simulate.snapshot_times: ", t,
               " is not a time of day in seconds");
@@ -149,9 +180,17 @@ Json SimulateOptions::ToJson() const {
           {"presence_slot_s", presence_slot_s},
           {"presence_prior_present", presence_prior_present},
           {"presence_prior_absent", presence_prior_absent},
+          {"presence_pooling_ticks", presence_pooling_ticks},
           {"presence_memory_s", presence_memory_s},
+          {"call_evidence_floor", call_evidence_floor},
           {"repeat_cooldown_s", repeat_cooldown_s},
           {"dwell_s", dwell_s},
+          {"min_utility", min_utility},
+          {"arrival_check", arrival_check},
+          {"arrival_defer_s", arrival_defer_s},
+          {"arrival_wait_s", arrival_wait_s},
+          {"arrival_looks", arrival_looks},
+          {"arrival_switch_margin", arrival_switch_margin},
           {"snapshot_times_s", snapshot_times_s}};
 }
 
@@ -165,9 +204,17 @@ void ReadSimulateOptions(const Config& c, SimulateOptions* o) {
   c.Get("presence_slot_s", &o->presence_slot_s);
   c.Get("presence_prior_present", &o->presence_prior_present);
   c.Get("presence_prior_absent", &o->presence_prior_absent);
+  c.Get("presence_pooling_ticks", &o->presence_pooling_ticks);
   c.Get("presence_memory_s", &o->presence_memory_s);
+  c.Get("call_evidence_floor", &o->call_evidence_floor);
   c.Get("repeat_cooldown_s", &o->repeat_cooldown_s);
   c.Get("dwell_s", &o->dwell_s);
+  c.Get("min_utility", &o->min_utility);
+  c.Get("arrival_check", &o->arrival_check);
+  c.Get("arrival_defer_s", &o->arrival_defer_s);
+  c.Get("arrival_wait_s", &o->arrival_wait_s);
+  c.Get("arrival_looks", &o->arrival_looks);
+  c.Get("arrival_switch_margin", &o->arrival_switch_margin);
   std::vector<std::string> times;
   if (c.Get("snapshot_times", &times)) {
     o->snapshot_times_s.clear();
@@ -189,7 +236,11 @@ Json TaskRecord::ToJson() const {
           {"context", context},
           {"requested", requested},
           {"disturbance", disturbance},
-          {"mode", mode}};
+          {"mode", mode},
+          {"route", route},
+          {"item_from", item_from},
+          {"item_from_s", item_from_s},
+          {"outcome", outcome}};
 }
 
 const PolicyResult* SimulationResult::Find(Policy p) const {
@@ -290,7 +341,7 @@ bool MapperForecast(const mapping::ContextMapper& m, grid::CellId cell, double n
 std::vector<Candidate> ActiveCandidates(
     const PlanningProblem& p, const planning::BehaviourTable& table, const PlanningGraph& g,
     const std::vector<Candidate>& requested, int max_candidates,
-    const std::function<bool(const std::string&, int)>& excluded) {
+    const std::function<bool(const std::string&, int)>& excluded, double min_value) {
   struct Scored {
     double value;
     Candidate c;
@@ -321,7 +372,7 @@ std::vector<Candidate> ActiveCandidates(
         const double pres = f.presence.empty() ? 1.0 : f.presence[s];
         best = std::max(best, pres * eu);
       }
-      if (best <= 1e-9) continue;
+      if (best <= 1e-9 || best < min_value) continue;
       Candidate c;
       c.task = name;
       c.target = node;
@@ -370,8 +421,10 @@ class Runner {
     mapper_ = std::make_unique<mapping::ContextMapper>(mapping_options_);
     replayer_ = std::make_unique<mapping::Replayer>(mapper_.get(), &g_.places, &w_.map);
     const int slots = static_cast<int>(std::ceil(kSecondsPerDay / s.o->presence_slot_s));
-    seen_.assign(g_.num_psls, std::vector<int>(slots, 0));
-    present_.assign(g_.num_psls, std::vector<int>(slots, 0));
+    seen_.assign(g_.num_psls, std::vector<int>(7 * slots, 0));
+    present_.assign(g_.num_psls, std::vector<int>(7 * slots, 0));
+    seen_total_.assign(g_.num_psls, 0);
+    present_total_.assign(g_.num_psls, 0);
     result_.policy = policy;
   }
 
@@ -401,6 +454,10 @@ class Runner {
     double start = 0;
     std::string token;   // item token carried for the task ("" none)
     int pickup_at = -1;  // primitive index at whose start the item is carried
+    int serve_at = -1;   // index of the first serve primitive (the arrival check runs before it)
+    bool checked = false;
+    double waited_s = 0;             // seconds the arrival check has waited at the target
+    std::vector<std::string> route;  // the nodes the task's go_to primitives lead to
     std::string mode;
   };
 
@@ -412,6 +469,7 @@ class Runner {
     x_ = g_.positions[0];
     heading_ = w_.robot.start.theta;
     carried_.clear();
+    carried_from_.clear();
     prims_.clear();
     pi_ = 0;
     elapsed_ = 0;
@@ -435,12 +493,17 @@ class Runner {
          sod = w_.day_start_s + (++tick) * step) {
       const double t = base + sod;
       tick_ = tick;
-      for (CallState& c : calls_)
+      std::vector<int> heard;
+      for (size_t i = 0; i < calls_.size(); ++i) {
+        CallState& c = calls_[i];
         if (!c.received && c.call.sod <= sod + 1e-9) {
           c.received = true;
           ++st.calls;
+          heard.push_back(static_cast<int>(i));
         }
+      }
       Sense(t, sod);
+      for (int i : heard) HearCall(t, calls_[i].call);
       WriteTruth(t, sod);
       mode_ = CurrentMode(t);
       if (tick == 0) result_.mean_entropy_start_of_day.push_back(MeanEntropy(t));
@@ -507,7 +570,9 @@ class Runner {
   // ----- sensing
   geometry::Pose2 PoseNow() const { return {x_.x(), x_.y(), heading_}; }
 
-  void Sense(double t, double sod) {
+  // Observes every PSL in view at t; `stream` separates the sensing draws of the tick (0) from
+  // those of an arrival check (1) in the same tick. Returns the PSLs seen.
+  std::vector<grid::CellId> Sense(double t, double sod, uint64_t stream = 0) {
     const geometry::Pose2 pose = PoseNow();
     io::Observation o;
     o.t = t;
@@ -519,7 +584,8 @@ class Runner {
         grid::VisibleCells(w_.map, g_.places, pose, w_.robot.fov_rad, w_.robot.range_m);
     const int k = w_.labels.size();
     const int slot = Slot(sod);
-    const uint64_t seed = Mix(Mix(s_.o->seed, 0x5e75e + static_cast<uint64_t>(policy_)), day_);
+    const uint64_t tick_seed = Mix(Mix(s_.o->seed, 0x5e75e + static_cast<uint64_t>(policy_)), day_);
+    const uint64_t seed = stream == 0 ? tick_seed : Mix(tick_seed, stream);
     for (grid::CellId c : visible) {
       bool any = false;
       for (size_t p = 0; p < dd_->people.size(); ++p) {
@@ -542,18 +608,57 @@ class Runner {
         o.people.push_back(std::move(po));
         ++stats_->observations;
       }
-      ++seen_[c][slot];
-      if (any) ++present_[c][slot];
+      ++seen_[c][WeekSlot(slot)];
+      ++seen_total_[c];
+      if (any) {
+        ++present_[c][WeekSlot(slot)];
+        ++present_total_[c];
+      }
       last_seen_[c] = {t, any};
     }
+    replayer_->Apply(o, "simulate");
+    if (log_) observations_.push_back(std::move(o));
+    return visible;
+  }
+
+  // The time-of-day slot of sod, and its index among the week's slots (day 0 is a Monday).
+  int SlotsPerDay() const { return static_cast<int>(seen_.empty() ? 1 : seen_[0].size() / 7); }
+  // A person asking for a service says something about their context: Table 3-2 has them ask
+  // for the task of highest utility in it. The call enters the map as an observation-log place
+  // record at the caller's PSL (source "call"): likelihood 1 for the contexts in which the task
+  // is the best one, call_evidence_floor for the others (1: calls carry no evidence). Calls for
+  // someone else (a document for B) and message tasks say nothing of the caller.
+  void HearCall(double t, const DayCall& c) {
+    const planning::TaskSpec& spec = table_.Task(c.task);
+    if (spec.is_message() || c.receiver != c.caller || s_.o->call_evidence_floor >= 1) return;
+    const int k = w_.labels.size();
+    Distribution like(k, s_.o->call_evidence_floor);
+    bool any = false;
+    for (int e = 0; e < k; ++e) {
+      const double u = table_.Utility(spec, e, c.priority);
+      double best = 0;
+      for (const auto& [name, other] : table_.tasks)
+        if (!other.is_message()) best = std::max(best, table_.Utility(other, e, Priority::kNormal));
+      if (u > 0 && u >= best - 1e-9) like[e] = 1, any = true;
+    }
+    if (!any) return;
+    double sum = 0;
+    for (double v : like) sum += v;
+    for (double& v : like) v /= sum;
+    io::Observation o;
+    o.t = t;
+    o.robot = "robot";
+    o.place = w_.psls[c.target_psl].name;
+    o.evidence.push_back({"call", like, std::nullopt});
     replayer_->Apply(o, "simulate");
     if (log_) observations_.push_back(std::move(o));
   }
 
   int Slot(double sod) const {
-    const int n = static_cast<int>(seen_.empty() ? 1 : seen_[0].size());
-    return std::clamp(static_cast<int>(std::floor(sod / s_.o->presence_slot_s)), 0, n - 1);
+    return std::clamp(static_cast<int>(std::floor(sod / s_.o->presence_slot_s)), 0,
+                      SlotsPerDay() - 1);
   }
+  int WeekSlot(int slot) const { return (day_ % 7) * SlotsPerDay() + slot; }
 
   // The mode switch's uncertainty: the mean over PSLs (ln K for a PSL without information) of
   // the entropy of the Instant map at t ("instant"), or averaged over the forecast window at
@@ -616,9 +721,21 @@ class Runner {
     if (sod >= w_.day_end_s) return 0;
     double hist = o.presence_prior_present / (o.presence_prior_present + o.presence_prior_absent);
     if (policy_ != Policy::kNoHistory) {
-      const int slot = Slot(sod);
-      hist = (present_[psl][slot] + o.presence_prior_present) /
-             (seen_[psl][slot] + o.presence_prior_present + o.presence_prior_absent);
+      // Pooled estimates, each the prior of the next with presence_pooling_ticks pseudo-ticks:
+      // the PSL at any time (Beta(a, b) prior), this time of day on any day, this time of day on
+      // this weekday.
+      const int slot = Slot(sod), n = SlotsPerDay();
+      hist = (present_total_[psl] + o.presence_prior_present) /
+             (seen_total_[psl] + o.presence_prior_present + o.presence_prior_absent);
+      int seen_day = 0, present_day = 0;
+      for (int d = 0; d < 7; ++d) {
+        seen_day += seen_[psl][d * n + slot];
+        present_day += present_[psl][d * n + slot];
+      }
+      const double m = o.presence_pooling_ticks;
+      hist = (present_day + m * hist) / (seen_day + m);
+      const int ws = WeekSlot(slot);
+      hist = (present_[psl][ws] + m * hist) / (seen_[psl][ws] + m);
     }
     const auto& [t_last, was] = last_seen_[psl];
     if (!std::isfinite(t_last)) return hist;
@@ -716,10 +833,10 @@ class Runner {
     const bool local = policy_ == Policy::kHsm && s_.o->mode_entropy == "local";
     auto excluded = [&](const std::string& task, int psl) {
       if (local && !confident_.at(psl)) return true;  // not known well enough to serve unasked
-      auto it = last_done_.find({task, psl});
-      return it != last_done_.end() && now - it->second < s_.o->repeat_cooldown_s;
+      return CoolingDown(task, psl, now);
     };
-    p.candidates = ActiveCandidates(p, table_, g_, req, s_.o->max_candidates, excluded);
+    p.candidates =
+        ActiveCandidates(p, table_, g_, req, s_.o->max_candidates, excluded, s_.o->min_utility);
     // Requested candidates whose target has no forecast get the uniform one (the planner needs
     // one for every target it may serve).
     for (const Candidate& c : p.candidates)
@@ -784,6 +901,9 @@ class Runner {
       if (n > 0 && prims_[n - 1].action == "go_to" && prims_[n - 1].node == c.target) --n;
       e.pickup_at = std::max(0, n);
     }
+    e.serve_at = static_cast<int>(prims_.size()) - static_cast<int>(spec.serve.size());
+    for (const MotionPrimitive& m : prims_)
+      if (m.action == "go_to") e.route.push_back(g_.nodes[m.node]);
     exec_ = e;
     if (prims_.empty()) FinishTask(now);  // nothing to do (cannot happen with a serve step)
   }
@@ -798,7 +918,15 @@ class Runner {
         Decide(now);
         if (prims_.empty()) break;  // nothing to do until the next tick
       }
-      if (!started_) StartPrimitive();
+      if (!started_) {
+        if (exec_ && !exec_->checked && static_cast<int>(pi_) == exec_->serve_at) {
+          exec_->checked = true;
+          // Active service only: the passive robot (MPS) serves what it was asked, as asked.
+          if (s_.o->arrival_check && exec_->mode == "active" && !ArrivalCheck(now))
+            continue;  // dropped or deferred: decide again
+        }
+        StartPrimitive(now);
+      }
       const MotionPrimitive& m = prims_[pi_];
       const double rem = m.duration_s - elapsed_;
       if (now + rem <= end + 1e-9) {
@@ -812,11 +940,133 @@ class Runner {
     }
   }
 
-  void StartPrimitive() {
+  // Active service: the robot at the target, facing the person, looks before it serves (the
+  // task's FSM: go_to, perceive, serve). The fresh observation is fused into the map, and the
+  // task goes on only if it still makes sense in the policy's belief:
+  //  * a requested task whose expected utility is negative (a disturbance, e.g. a document for
+  //    someone napping) is deferred by arrival_defer_s; otherwise it is served as asked;
+  //  * an unrequested one is dropped when nobody is there, when its expected utility is below
+  //    min_utility (or not positive), or when another task doable here now is better by
+  //    arrival_switch_margin; the planner then decides again from here, items carried stay
+  //    carried. Before dropping, the robot waits at the PSL (one mapping step at a time, at most
+  //    arrival_wait_s per task) when the map predicts the task becomes worth it within that
+  //    time: a snack brought ahead of a social block is served when the block starts.
+  // False when the task was dropped or deferred.
+  bool ArrivalCheck(double now) {
+    Exec& e = *exec_;
+    const int psl = e.cand.target - g_.first_psl;
+    if (psl < 0 || psl >= g_.num_psls) return true;
+    const double sod = now - day_ * kSecondsPerDay;
+    // arrival_looks detections (frames of the moment of arrival, each its own sensing draw).
+    for (int look = 1; look <= s_.o->arrival_looks; ++look) {
+      const std::vector<grid::CellId> seen = Sense(now, sod, /*stream=*/look);
+      if (std::find(seen.begin(), seen.end(), psl) == seen.end()) return true;  // cannot see
+    }
+    const bool present = last_seen_[psl].second;
+    const int k = w_.labels.size();
+    // The policy's belief about the person at now + n mapping steps.
+    const double step = mapping_options_.fusion.step_s;
+    auto belief_at = [&](int n) {
+      std::vector<double> b(k, 1.0 / k);
+      if (policy_ == Policy::kOracle) {
+        int ctx = -1;
+        if (PersonAt(psl, sod + n * step, &ctx) >= 0) b.assign(k, 0.0), b[ctx] = 1.0;
+      } else if (!mapper_->Predict(psl, now, n, b)) {
+        b.assign(k, 1.0 / k);
+      }
+      return b;
+    };
+    auto eu = [&](const std::vector<double>& b, const planning::TaskSpec& spec, Priority prio) {
+      double v = 0;
+      for (int c = 0; c < k; ++c) v += b[c] * table_.Utility(spec, c, prio);
+      return v;
+    };
+    const std::vector<double> belief = belief_at(0);
+    const planning::TaskSpec& spec = table_.Task(e.cand.task);
+    const double current = eu(belief, spec, e.cand.priority);
+    if (e.call >= 0) {
+      if (!present || current >= 0) return true;  // an absent receiver: FinishTask's rules
+      calls_[e.call].retry_after = now + s_.o->arrival_defer_s;
+      DropTask(now, "deferred");
+      return false;
+    }
+    // The best other task doable here and now: no item, or an item the robot carries.
+    double best_other = -kInf;
+    for (const auto& [name, other] : table_.tasks) {
+      if (other.is_message() || name == e.cand.task) continue;
+      if (!other.item.empty() &&
+          std::find(carried_.begin(), carried_.end(), other.item) == carried_.end())
+        continue;
+      if (CoolingDown(name, psl, now)) continue;
+      best_other = std::max(best_other, eu(belief, other, Priority::kNormal));
+    }
+    const double worth = std::max(s_.o->min_utility, 1e-9);
+    auto good = [&](double v) {
+      return v >= worth && v + s_.o->arrival_switch_margin >= best_other;
+    };
+    if (present && good(current)) return true;
+    if (present) {
+      const int steps = static_cast<int>(std::floor((s_.o->arrival_wait_s - e.waited_s) / step));
+      for (int n = 1; n <= steps; ++n)
+        if (good(eu(belief_at(n), spec, e.cand.priority))) {
+          prims_.insert(prims_.begin() + pi_, MotionPrimitive{"wait", node_, step});
+          if (e.pickup_at >= static_cast<int>(pi_)) ++e.pickup_at;
+          ++e.serve_at;
+          e.waited_s += step;
+          e.checked = false;  // look again after the wait
+          return true;
+        }
+    }
+    last_done_[{e.cand.task, psl}] = now;  // as if done: not a candidate for the cooldown
+    DropTask(now, present ? "switched" : "away");
+    return false;
+  }
+
+  // A (task, PSL) pair done (or dropped at arrival) within repeat_cooldown_s is not a candidate.
+  bool CoolingDown(const std::string& task, int psl, double now) const {
+    auto it = last_done_.find({task, psl});
+    return it != last_done_.end() && now - it->second < s_.o->repeat_cooldown_s;
+  }
+
+  // Ends the current task without serving (ArrivalCheck), recorded with its outcome.
+  void DropTask(double now, const char* why) {
+    ++stats_->dropped;
+    if (std::string(why) == "deferred") ++stats_->deferred;
+    const Exec& e = *exec_;
+    TaskRecord r;
+    r.day = day_;
+    r.start_s = e.start;
+    r.finish_s = now;
+    r.task = e.cand.task;
+    r.target = g_.nodes[e.cand.target];
+    r.requested = e.cand.requested;
+    r.mode = e.mode;
+    r.route = e.route;
+    r.outcome = why;
+    int context = -1;
+    const int who = PersonAt(e.cand.target - g_.first_psl, now - day_ * kSecondsPerDay, &context);
+    if (who >= 0) {
+      r.person = w_.people[who].name;
+      r.context = w_.labels.name(context);
+    } else {
+      r.context = "away";
+    }
+    result_.dropped.push_back(std::move(r));
+    exec_.reset();
+    prims_.clear();
+    pi_ = 0;
+    started_ = false;
+    elapsed_ = 0;
+  }
+
+  void StartPrimitive(double now) {
     started_ = true;
     elapsed_ = 0;
     const MotionPrimitive& m = prims_[pi_];
-    if (exec_ && exec_->pickup_at == static_cast<int>(pi_)) carried_.push_back(exec_->token);
+    if (exec_ && exec_->pickup_at == static_cast<int>(pi_)) {
+      carried_.push_back(exec_->token);
+      carried_from_.push_back({g_.nodes[node_], now});
+    }
     if (m.action == "go_to") {
       path_ = &g_.paths.at(node_).at(m.node);
       cum_.assign(1, 0.0);
@@ -868,6 +1118,7 @@ class Runner {
     r.target = g_.nodes[e.cand.target];
     r.requested = e.cand.requested;
     r.mode = e.mode;
+    r.route = e.route;
     int context = -1, person = -1;
     if (e.call >= 0) {
       // The receiver (or the caller) must be at the target PSL.
@@ -883,7 +1134,13 @@ class Runner {
     const bool keep_item = e.call >= 0 && person < 0 && table_.Task(e.cand.task).source == "pickup";
     if (!e.token.empty() && !keep_item) {
       auto it = std::find(carried_.begin(), carried_.end(), e.token);
-      if (it != carried_.end()) carried_.erase(it);
+      if (it != carried_.end()) {
+        const size_t i = static_cast<size_t>(it - carried_.begin());
+        r.item_from = carried_from_[i].first;
+        r.item_from_s = carried_from_[i].second;
+        carried_.erase(it);
+        carried_from_.erase(carried_from_.begin() + static_cast<long>(i));
+      }
     }
     if (person >= 0) {
       r.person = w_.people[person].name;
@@ -930,7 +1187,8 @@ class Runner {
   std::vector<Json> truth_;
 
   // Presence history: per PSL and time-of-day slot, ticks seen and ticks someone was there.
-  std::vector<std::vector<int>> seen_, present_;
+  std::vector<std::vector<int>> seen_, present_;             // [PSL][weekday * slots + slot]
+  std::vector<int> seen_total_, present_total_;              // [PSL]
   std::vector<std::pair<double, bool>> last_seen_;           // today's last sighting per PSL
   std::map<std::pair<std::string, int>, double> last_done_;  // (task, PSL) -> finish time
   size_t tour_pos_ = 0;
@@ -948,6 +1206,7 @@ class Runner {
   Eigen::Vector2d x_ = Eigen::Vector2d::Zero();
   double heading_ = 0;
   std::vector<std::string> carried_;
+  std::vector<std::pair<std::string, double>> carried_from_;  // per item: node, pickup time
   std::vector<MotionPrimitive> prims_;
   size_t pi_ = 0;
   double elapsed_ = 0;
@@ -1158,7 +1417,7 @@ Json SimulationSummaryJson(const SimulationResult& r, const SimulateOptions& o) 
   for (const PolicyResult& p : r.policies) {
     Json days = Json::array();
     double total = 0, oracle_total = 0;
-    int tasks = 0, dist = 0, obs = 0, calls = 0, served = 0;
+    int tasks = 0, dist = 0, obs = 0, calls = 0, served = 0, dropped = 0, deferred = 0;
     for (size_t d = 0; d < p.days.size(); ++d) {
       const DayStats& s = p.days[d];
       Json dj = {{"day", s.day},
@@ -1170,6 +1429,8 @@ Json SimulationSummaryJson(const SimulationResult& r, const SimulateOptions& o) 
                  {"passive_ticks", s.passive_ticks},
                  {"calls", s.calls},
                  {"calls_served", s.calls_served},
+                 {"dropped", s.dropped},
+                 {"deferred", s.deferred},
                  {"mean_entropy_start_of_day", p.mean_entropy_start_of_day.at(d)},
                  {"mean_entropy_end_of_day", p.mean_entropy_end_of_day.at(d)}};
       if (oracle) {
@@ -1183,11 +1444,13 @@ Json SimulationSummaryJson(const SimulationResult& r, const SimulateOptions& o) 
       obs += s.observations;
       calls += s.calls;
       served += s.calls_served;
+      dropped += s.dropped;
+      deferred += s.deferred;
       days.push_back(dj);
     }
-    Json pj = {{"days", days},          {"total_reward", total}, {"tasks", tasks},
-               {"disturbances", dist},  {"observations", obs},   {"calls", calls},
-               {"calls_served", served}};
+    Json pj = {{"days", days},           {"total_reward", total}, {"tasks", tasks},
+               {"disturbances", dist},   {"observations", obs},   {"calls", calls},
+               {"calls_served", served}, {"dropped", dropped},    {"deferred", deferred}};
     if (oracle)
       pj["ratio_to_oracle"] = oracle_total > 0 ? Json(total / oracle_total) : Json(nullptr);
     pols[PolicyName(p.policy)] = pj;
@@ -1215,7 +1478,7 @@ void WriteSimulationOutputs(const SimulationResult& r, const SimulateOptions& o,
   // days.csv
   std::string csv =
       "day,policy,reward,ratio_to_oracle,tasks,disturbances,observations,active_ticks,"
-      "passive_ticks,calls,calls_served\n";
+      "passive_ticks,calls,calls_served,dropped,deferred\n";
   for (int d = 0; d < o.days; ++d)
     for (const PolicyResult& p : r.policies) {
       const DayStats& s = p.days[d];
@@ -1224,7 +1487,8 @@ void WriteSimulationOutputs(const SimulationResult& r, const SimulateOptions& o,
              std::to_string(s.tasks) + "," + std::to_string(s.disturbances) + "," +
              std::to_string(s.observations) + "," + std::to_string(s.active_ticks) + "," +
              std::to_string(s.passive_ticks) + "," + std::to_string(s.calls) + "," +
-             std::to_string(s.calls_served) + "\n";
+             std::to_string(s.calls_served) + "," + std::to_string(s.dropped) + "," +
+             std::to_string(s.deferred) + "\n";
     }
   AtomicWriteFile(JoinPath(dir, "days.csv"), csv);
   // summary.md
@@ -1261,14 +1525,16 @@ void WriteSimulationOutputs(const SimulationResult& r, const SimulateOptions& o,
     md += "\n";
   }
   AtomicWriteFile(JoinPath(dir, "summary.md"), md);
-  // tasks.jsonl: every policy's finished tasks, policy by policy, in time order.
+  // tasks.jsonl: every policy's finished tasks, then its dropped and deferred ones, policy by
+  // policy, each list in time order.
   std::string tasks;
   for (const PolicyResult& p : r.policies)
-    for (const TaskRecord& t : p.tasks) {
-      Json j = t.ToJson();
-      j["policy"] = PolicyName(p.policy);
-      tasks += j.dump() + "\n";
-    }
+    for (const auto* list : {&p.tasks, &p.dropped})
+      for (const TaskRecord& t : *list) {
+        Json j = t.ToJson();
+        j["policy"] = PolicyName(p.policy);
+        tasks += j.dump() + "\n";
+      }
   AtomicWriteFile(JoinPath(dir, "tasks.jsonl"), tasks);
   // The logged policy's observation log, ground truth and maps.
   io::ObservationLogWriter log(JoinPath(dir, "observations.jsonl"), w.labels);

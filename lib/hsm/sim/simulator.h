@@ -23,10 +23,13 @@
 //    direction of travel, and faces the person (the serve pose's theta) at a PSL.
 //  * Planning nodes: "start", every PSL (located at its first serve pose), every service point.
 //    Travel times are the grid path lengths (grid::PathPlanner, robot radius) over speed_m_s.
-//  * Presence forecast of a PSL at time s: w * last_seen + (1 - w) * P_hist(slot(s)), with
-//    w = exp(-(s - t_last) / presence_memory_s) for the state seen at t_last today, and
-//    P_hist = (present + a) / (seen + a + b) over this policy's past observations of the PSL in
-//    the same time-of-day slot (presence_slot_s), Beta(a, b) prior. no-history uses a / (a + b).
+//  * Presence forecast of a PSL at time s: w * last_seen + (1 - w) * P_hist(s), with
+//    w = exp(-(s - t_last) / presence_memory_s) for the state seen at t_last today. P_hist pools
+//    this policy's past observations (ticks seen, ticks someone was there) at three levels, each
+//    the prior of the next with m = presence_pooling_ticks pseudo-ticks: the PSL at any time,
+//    P0 = (present + a) / (seen + a + b) with a Beta(a, b) prior; the same time-of-day slot
+//    (presence_slot_s) on any day, P1 = (present + m P0) / (seen + m); the same slot on the same
+//    weekday, P_hist = (present + m P1) / (seen + m). no-history uses a / (a + b).
 //  * A (task, PSL) pair done once is not a candidate again for repeat_cooldown_s, so the robot
 //    cannot farm the same coffee every two minutes.
 #include <Eigen/Core>
@@ -49,7 +52,8 @@ namespace hsm::sim {
 
 enum class Policy : int { kHsm = 0, kPassive = 1, kNoHistory = 2, kOracle = 3 };
 const char* PolicyName(Policy p);  // hsm, passive, no-history, oracle
-// "all" gives the four; else one name. UsageError otherwise.
+// "all" gives the four; else a comma-separated list of names ("hsm,oracle"). UsageError
+// otherwise (unknown or repeated names).
 std::vector<Policy> ParsePolicies(const std::string& s);
 
 struct SimulateOptions {
@@ -73,9 +77,25 @@ struct SimulateOptions {
   double presence_slot_s = 900;       // seconds per time-of-day slot of the presence history
   double presence_prior_present = 1;  // a of the Beta(a, b) presence prior, > 0
   double presence_prior_absent = 1;   // b, > 0
+  double presence_pooling_ticks = 5;  // pseudo-ticks of each pooled presence level (header)
   double presence_memory_s = 600;     // seconds over which today's last sighting fades
-  double repeat_cooldown_s = 1200;    // seconds before a (task, PSL) pair is a candidate again
-  double dwell_s = 20;                // seconds the patrol looks at each PSL of its tour
+  // A call as context evidence (simulator.cc, HearCall): the likelihood of the contexts in
+  // which the called-for task is not the best one; 1: calls carry no evidence.
+  double call_evidence_floor = 0.1;
+  double repeat_cooldown_s = 1200;  // seconds before a (task, PSL) pair is a candidate again
+  double dwell_s = 20;              // seconds the patrol looks at each PSL of its tour
+  // In active service the robot looks at the person on arriving at a task's target and drops
+  // (unrequested) or defers (requested) a task its fresh belief says is wrong (simulator.cc,
+  // ArrivalCheck). Passive service (MPS) serves calls as asked.
+  bool arrival_check = true;
+  // Unrequested work must be worth it: a candidate's best presence * EU over the forecast window,
+  // and its EU on arrival, must reach min_utility (else the robot does something else or
+  // patrols). 0: anything with a positive value.
+  double min_utility = 1;
+  double arrival_defer_s = 300;      // seconds a deferred call waits before it is tried again
+  double arrival_wait_s = 180;       // seconds the robot may wait at a target for a context
+  int arrival_looks = 2;             // detections fused on arrival (each a sensing draw)
+  double arrival_switch_margin = 1;  // utility by which another task here must be better
   // Seconds since midnight at which the hsm policy's snapshot callback fires each day; empty:
   // at the end of each day.
   std::vector<double> snapshot_times_s;
@@ -101,6 +121,14 @@ struct TaskRecord {
   bool requested = false;
   bool disturbance = false;  // reward < 0 (the interruption / disturbance rule)
   std::string mode;          // passive | active
+  // done; or, for tasks the arrival check gave up at the target (no reward): away (nobody
+  // there), switched (another task here was better), deferred (a call put off, tried again)
+  std::string outcome = "done";
+  std::vector<std::string> route;  // the nodes the task went to (service point, pickup, target)
+  // The item handed over: where and when (absolute seconds) the robot picked it up, possibly in
+  // an earlier task that was dropped ("" / 0: no item).
+  std::string item_from;
+  double item_from_s = 0;
   Json ToJson() const;
 };
 
@@ -114,12 +142,15 @@ struct DayStats {
   int passive_ticks = 0;  // ticks spent in passive mode
   int calls = 0;          // calls received
   int calls_served = 0;   // requested tasks finished
+  int dropped = 0;        // tasks given up at the target by the arrival check (incl. deferred)
+  int deferred = 0;       // of which calls put off because serving now would disturb
 };
 
 struct PolicyResult {
   Policy policy = Policy::kHsm;
   std::vector<DayStats> days;
-  std::vector<TaskRecord> tasks;
+  std::vector<TaskRecord> tasks;    // finished
+  std::vector<TaskRecord> dropped;  // given up or deferred at the target (outcome != done)
   std::vector<double> mean_entropy_start_of_day;  // nats (the mode switch's measure), per day
   std::vector<double> mean_entropy_end_of_day;
 };
@@ -201,10 +232,11 @@ bool MapperForecast(const mapping::ContextMapper& m, grid::CellId cell, double n
 // Active-service candidates: for every PSL with a forecast, each non-message task whose
 // utility is positive in some context, ranked by max_i presence_i * EU_i (> 0 only), the best
 // max_candidates kept, plus `requested` (always kept, in order; an unrequested duplicate of a
-// requested (task, target) is dropped). `excluded(task, psl)` filters (cooldown).
+// requested (task, target) is dropped). `excluded(task, psl)` filters (cooldown); unrequested
+// instances whose value is below min_value are left out.
 std::vector<planning::Candidate> ActiveCandidates(
     const planning::PlanningProblem& p, const planning::BehaviourTable& table,
     const PlanningGraph& g, const std::vector<planning::Candidate>& requested, int max_candidates,
-    const std::function<bool(const std::string&, int)>& excluded = {});
+    const std::function<bool(const std::string&, int)>& excluded = {}, double min_value = 0);
 
 }  // namespace hsm::sim
