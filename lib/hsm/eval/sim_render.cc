@@ -18,7 +18,7 @@ namespace {
 
 const cv::Scalar kInk(0, 0, 0);
 const cv::Scalar kNoInfo(170, 170, 170);
-const cv::Scalar kRobot(0, 140, 255);  // orange (BGR)
+const cv::Scalar kRobot(160, 160, 0);  // teal (BGR): no context colour uses it
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 cv::Scalar Tinted(const std::array<uint8_t, 3>& rgb, double a) {
