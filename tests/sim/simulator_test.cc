@@ -150,7 +150,8 @@ TEST(Simulator, PaysTheTrueContextAtFinish) {
   EXPECT_GT(checked, 10);
 }
 
-TEST(Simulator, PassiveDeliveryToANappingPersonIsADisturbance) {
+// SmallWorld with alice asking at 08:00 for a document to be taken to bob (napping until 08:30).
+World WithDocumentCall(const std::string& priority = "normal") {
   World w = SmallWorld();
   Call c;
   c.day = 0;
@@ -158,7 +159,13 @@ TEST(Simulator, PassiveDeliveryToANappingPersonIsADisturbance) {
   c.caller = 0;
   c.task = "deliver_document";
   c.to = 1;
+  c.priority = priority;
   w.calls = {c};
+  return w;
+}
+
+TEST(Simulator, PassiveDeliveryToANappingPersonIsADisturbance) {
+  const World w = WithDocumentCall();
   const SimulationResult r = RunSim(w, 1, 1, {Policy::kPassive, Policy::kOracle});
   const PolicyResult& passive = *r.Find(Policy::kPassive);
   ASSERT_EQ(passive.tasks.size(), 1u);
@@ -182,15 +189,8 @@ TEST(Simulator, PassiveDeliveryToANappingPersonIsADisturbance) {
 }
 
 TEST(Simulator, ActiveServiceLooksOnArrivalAndDefersADocumentIntoANap) {
-  World w = SmallWorld();
-  Call c;
-  c.day = 0;
-  c.time_s = 8 * 3600.0;
-  c.caller = 0;
-  c.task = "deliver_document";
-  c.to = 1;
-  c.priority = "important";  // worth going at once on a uniform belief (only a nap forbids it)
-  w.calls = {c};
+  // Important: worth going at once on a uniform belief (only a nap forbids it).
+  const World w = WithDocumentCall("important");
   // no-history has no map of bob at 08:00, so it sets off at once; on arrival it sees him napping
   // and puts the document off until he is awake.
   SimulationConfig cfg;

@@ -1028,11 +1028,8 @@ class Runner {
     return it != last_done_.end() && now - it->second < s_.o->repeat_cooldown_s;
   }
 
-  // Ends the current task without serving (ArrivalCheck), recorded with its outcome.
-  void DropTask(double now, const char* why) {
-    ++stats_->dropped;
-    if (std::string(why) == "deferred") ++stats_->deferred;
-    const Exec& e = *exec_;
+  // The task log entry of `e` ending at `now` (outcome, person, context and reward still to set).
+  TaskRecord RecordOf(const Exec& e, double now) const {
     TaskRecord r;
     r.day = day_;
     r.start_s = e.start;
@@ -1042,6 +1039,15 @@ class Runner {
     r.requested = e.cand.requested;
     r.mode = e.mode;
     r.route = e.route;
+    return r;
+  }
+
+  // Ends the current task without serving (ArrivalCheck), recorded with its outcome.
+  void DropTask(double now, const char* why) {
+    ++stats_->dropped;
+    if (std::string(why) == "deferred") ++stats_->deferred;
+    const Exec& e = *exec_;
+    TaskRecord r = RecordOf(e, now);
     r.outcome = why;
     int context = -1;
     const int who = PersonAt(e.cand.target - g_.first_psl, now - day_ * kSecondsPerDay, &context);
@@ -1110,15 +1116,7 @@ class Runner {
     exec_.reset();
     const int psl = e.cand.target - g_.first_psl;
     const double sod = now - day_ * kSecondsPerDay;
-    TaskRecord r;
-    r.day = day_;
-    r.start_s = e.start;
-    r.finish_s = now;
-    r.task = e.cand.task;
-    r.target = g_.nodes[e.cand.target];
-    r.requested = e.cand.requested;
-    r.mode = e.mode;
-    r.route = e.route;
+    TaskRecord r = RecordOf(e, now);
     int context = -1, person = -1;
     if (e.call >= 0) {
       // The receiver (or the caller) must be at the target PSL.
