@@ -108,16 +108,25 @@ void RegisterSimulate(CLI::App& app) {
       "  passive     mapping and passive service only (patrol, calls served in order)\n"
       "  no-history  active service with mapping options without periodicities\n"
       "  oracle      active service with the true contexts and presence as forecasts\n"
+      "In active service the robot looks at the person on arriving at a target, then serves,\n"
+      "waits for the context the map predicts, drops the task or (a call that would disturb)\n"
+      "defers it. A call is context evidence for the caller's place.\n"
       "--config YAML may hold mapping:, behaviours:, planner: and simulate: sections\n"
       "(simulate: days, horizon, forecast_window_s, max_candidates, entropy_threshold,\n"
-      "presence_slot_s, presence_prior_present, presence_prior_absent, presence_memory_s,\n"
-      "repeat_cooldown_s, dwell_s, snapshot_times: [\"13:30\", ...]).\n"
-      "Outputs in --out: days.csv, summary.json (hsm.simulation), summary.md, tasks.jsonl,\n"
+      "mode_entropy (forecast | instant | local), presence_slot_s, presence_prior_present,\n"
+      "presence_prior_absent, presence_pooling_ticks, presence_memory_s, call_evidence_floor,\n"
+      "repeat_cooldown_s, dwell_s, min_utility, arrival_check, arrival_looks, arrival_wait_s,\n"
+      "arrival_defer_s, arrival_switch_margin, snapshot_times: [\"13:30\", ...]; every key in\n"
+      "lib/hsm/sim/simulator.h).\n"
+      "Outputs in --out: days.csv, summary.json (hsm.simulation), summary.md, tasks.jsonl\n"
+      "(finished tasks, and those dropped or deferred at the target with their outcome),\n"
       "observations.jsonl + truth.jsonl (a replay dataset of the hsm policy), maps.json,\n"
       "snapshots/dayNNN-HHMM.png, effective-config.json, VERSION.\n\n"
       "Examples:\n"
-      "  hsm simulate --world configs/worlds/thesis-4.3/world.yaml --days 3 --out out/sim\n"
-      "  hsm simulate --world configs/worlds/willow/world.yaml --days 30 --threads 4 --out out/w");
+      "  hsm simulate --world configs/worlds/thesis-4.3/world.yaml --days 3 \\\n"
+      "      --config configs/worlds/thesis-4.3/simulate.yaml --out out/sim\n"
+      "  hsm simulate --world configs/worlds/willow/world.yaml --days 30 --threads 2 \\\n"
+      "      --config configs/simulate-large-office.yaml --out out/w");
   AddCommonFlags(c, &f->common, "out/simulate");
   c->add_option("--world", f->world, "world file (YAML, lib/hsm/sim/world.h)")
       ->required()
