@@ -1,0 +1,318 @@
+#include "hsm/io/rgbd_sequence.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <utility>
+
+#include "hsm/core/error.h"
+#include "hsm/core/file.h"
+
+namespace hsm::io {
+
+void CameraConfig::Check() const {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  HSM_CHECK(positive(fx), ConfigError, "camera.fx (focal length, pixels) must be > 0, got ", fx);
+  HSM_CHECK(positive(fy), ConfigError, "camera.fy (focal length, pixels) must be > 0, got ", fy);
+  HSM_CHECK(width > 0 && width <= 16384, ConfigError, "camera.width must be in 1..16384, got ",
+            width);
+  HSM_CHECK(height > 0 && height <= 16384, ConfigError, "camera.height must be in 1..16384, got ",
+            height);
+  HSM_CHECK(std::isfinite(cx), ConfigError, "camera.cx must be finite, got ", cx);
+  HSM_CHECK(std::isfinite(cy), ConfigError, "camera.cy must be finite, got ", cy);
+  HSM_CHECK(positive(depth_scale), ConfigError,
+            "camera.depth_scale (PNG units per metre) must be > 0, got ", depth_scale);
+  HSM_CHECK(positive(height_m), ConfigError, "camera.height_m must be > 0 (metres), got ",
+            height_m);
+  HSM_CHECK(std::isfinite(pitch_deg) && std::abs(pitch_deg) < 90, ConfigError,
+            "camera.pitch_deg must be in (-90, 90), got ", pitch_deg);
+  HSM_CHECK(std::isfinite(roll_deg) && std::abs(roll_deg) < 90, ConfigError,
+            "camera.roll_deg must be in (-90, 90), got ", roll_deg);
+  HSM_CHECK(positive(max_difference_s), ConfigError,
+            "camera.max_difference_s must be > 0 (seconds), got ", max_difference_s);
+}
+
+Json CameraConfig::ToJson() const {
+  return {{"fx", fx},
+          {"fy", fy},
+          {"cx", cx},
+          {"cy", cy},
+          {"width", width},
+          {"height", height},
+          {"depth_scale", depth_scale},
+          {"height_m", height_m},
+          {"pitch_deg", pitch_deg},
+          {"roll_deg", roll_deg},
+          {"max_difference_s", max_difference_s}};
+}
+
+void ReadCameraConfig(const Config& c, CameraConfig* o) {
+  c.Get("fx", &o->fx);
+  c.Get("fy", &o->fy);
+  c.Get("cx", &o->cx);
+  c.Get("cy", &o->cy);
+  c.Get("width", &o->width);
+  c.Get("height", &o->height);
+  c.Get("depth_scale", &o->depth_scale);
+  c.Get("height_m", &o->height_m);
+  c.Get("pitch_deg", &o->pitch_deg);
+  c.Get("roll_deg", &o->roll_deg);
+  c.Get("max_difference_s", &o->max_difference_s);
+}
+
+CameraConfig CameraConfigOfSequence(const std::string& dir, const CameraConfig& fallback) {
+  const std::string path = JoinPath(dir, "camera.yaml");
+  if (!FileExists(path)) return fallback;
+  const Config c = Config::LoadFile(path);
+  CameraConfig cam = fallback;
+  ReadCameraConfig(c.Child("camera"), &cam);
+  c.Finish();
+  try {
+    cam.Check();
+  } catch (const ConfigError& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+  return cam;
+}
+
+std::string RgbdFrame::Name(size_t index) const {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "frame %zu (t %.6f)", index, t_rgb);
+  return buf;
+}
+
+namespace {
+
+struct Entry {
+  double t;
+  std::string file;
+};
+
+// One TUM list: "timestamp filename" lines, '#' comments.
+std::vector<Entry> ReadList(const std::string& path) {
+  HSM_CHECK(FileExists(path), IoError, path, ": no such file (a TUM RGB-D folder has rgb.txt and ",
+            "depth.txt)");
+  std::ifstream in(path);
+  HSM_CHECK(in.good(), IoError, path, ": cannot be read");
+  std::vector<Entry> out;
+  std::map<double, long> seen;
+  std::string line;
+  long n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream fields(line);
+    std::string ts, file, extra;
+    fields >> ts >> file;
+    const std::string where = path + ":" + std::to_string(n) + ": ";
+    HSM_CHECK(!file.empty() && !(fields >> extra), DataError, where,
+              "expected \"timestamp filename\", got '", line, "'");
+    double t = 0;
+    size_t used = 0;
+    try {
+      t = std::stod(ts, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    HSM_CHECK(used == ts.size() && std::isfinite(t), DataError, where, "timestamp '", ts,
+              "' is not a finite number");
+    HSM_CHECK(file[0] != '/', DataError, where, "file name '", file,
+              "' must be relative to the sequence folder");
+    auto [it, fresh] = seen.emplace(t, n);
+    HSM_CHECK(fresh, DataError, where, "timestamp ", ts, " repeats line ", it->second);
+    out.push_back({t, file});
+  }
+  return out;
+}
+
+}  // namespace
+
+RgbdSequence OpenRgbdSequence(const std::string& dir, const CameraConfig& camera) {
+  camera.Check();
+  RgbdSequence seq;
+  seq.dir = dir;
+  seq.camera = camera;
+  const std::vector<Entry> rgb = ReadList(JoinPath(dir, "rgb.txt"));
+  const std::vector<Entry> depth = ReadList(JoinPath(dir, "depth.txt"));
+  seq.rgb_listed = static_cast<int>(rgb.size());
+  seq.depth_listed = static_cast<int>(depth.size());
+  // Candidate pairs within the window (both lists sorted, a sliding window keeps this
+  // O(n log n + pairs)), then greedy by increasing difference, as associate.py does.
+  std::vector<size_t> ri(rgb.size()), di(depth.size());
+  for (size_t i = 0; i < ri.size(); ++i) ri[i] = i;
+  for (size_t i = 0; i < di.size(); ++i) di[i] = i;
+  std::sort(ri.begin(), ri.end(), [&](size_t a, size_t b) { return rgb[a].t < rgb[b].t; });
+  std::sort(di.begin(), di.end(), [&](size_t a, size_t b) { return depth[a].t < depth[b].t; });
+  struct Pair {
+    double diff;
+    size_t r, d;
+  };
+  std::vector<Pair> pairs;
+  size_t lo = 0;
+  const double w = camera.max_difference_s;
+  for (size_t r : ri) {
+    while (lo < di.size() && depth[di[lo]].t < rgb[r].t - w) ++lo;
+    for (size_t k = lo; k < di.size() && depth[di[k]].t <= rgb[r].t + w; ++k)
+      pairs.push_back({std::abs(rgb[r].t - depth[di[k]].t), r, di[k]});
+  }
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
+    return a.diff != b.diff ? a.diff < b.diff : (a.r != b.r ? a.r < b.r : a.d < b.d);
+  });
+  std::vector<char> r_used(rgb.size(), 0), d_used(depth.size(), 0);
+  for (const Pair& p : pairs) {
+    if (r_used[p.r] || d_used[p.d]) continue;
+    r_used[p.r] = d_used[p.d] = 1;
+    seq.frames.push_back({rgb[p.r].t, depth[p.d].t, rgb[p.r].file, depth[p.d].file});
+  }
+  std::sort(seq.frames.begin(), seq.frames.end(),
+            [](const RgbdFrame& a, const RgbdFrame& b) { return a.t_rgb < b.t_rgb; });
+  seq.rgb_unmatched = seq.rgb_listed - static_cast<int>(seq.frames.size());
+  seq.depth_unmatched = seq.depth_listed - static_cast<int>(seq.frames.size());
+  HSM_CHECK(!seq.frames.empty(), DataError, dir, ": no rgb / depth pair within ", w,
+            " s (rgb.txt lists ", seq.rgb_listed, ", depth.txt ", seq.depth_listed, ")");
+  return seq;
+}
+
+RgbdImages LoadRgbdFrame(const RgbdSequence& seq, size_t i) {
+  HSM_CHECK(i < seq.frames.size(), DataError, seq.dir, ": frame ", i, " out of range (",
+            seq.frames.size(), " frames)");
+  const RgbdFrame& f = seq.frames[i];
+  const std::string name = seq.dir + ": " + f.Name(i) + ": ";
+  const CameraConfig& cam = seq.camera;
+  const std::string rgb_path = JoinPath(seq.dir, f.rgb_path);
+  const std::string depth_path = JoinPath(seq.dir, f.depth_path);
+  HSM_CHECK(FileExists(rgb_path), DataError, name, f.rgb_path, ": no such file");
+  HSM_CHECK(FileExists(depth_path), DataError, name, f.depth_path, ": no such file");
+  RgbdImages out;
+  cv::Mat rgb = cv::imread(rgb_path, cv::IMREAD_UNCHANGED);
+  HSM_CHECK(!rgb.empty(), DataError, name, f.rgb_path, ": not a readable image");
+  HSM_CHECK(rgb.depth() == CV_8U, DataError, name, f.rgb_path,
+            ": colour must be 8 bits per channel");
+  if (rgb.channels() == 1)
+    cv::cvtColor(rgb, rgb, cv::COLOR_GRAY2BGR);
+  else if (rgb.channels() == 4)
+    cv::cvtColor(rgb, rgb, cv::COLOR_BGRA2BGR);
+  HSM_CHECK(rgb.channels() == 3, DataError, name, f.rgb_path, ": ", rgb.channels(),
+            " channels (expected 1, 3 or 4)");
+  const cv::Mat depth = cv::imread(depth_path, cv::IMREAD_UNCHANGED);
+  HSM_CHECK(!depth.empty(), DataError, name, f.depth_path, ": not a readable image");
+  HSM_CHECK(depth.depth() == CV_16U && depth.channels() == 1, DataError, name, f.depth_path,
+            ": depth must be a 16-bit single-channel PNG (got ",
+            depth.depth() == CV_8U ? "8" : "non-16", "-bit, ", depth.channels(), " channel",
+            depth.channels() == 1 ? "" : "s", ")");
+  HSM_CHECK(rgb.size() == depth.size(), DataError, name, "rgb is ", rgb.cols, "x", rgb.rows,
+            ", depth ", depth.cols, "x", depth.rows);
+  HSM_CHECK(rgb.cols == cam.width && rgb.rows == cam.height, DataError, name, "images are ",
+            rgb.cols, "x", rgb.rows, ", the camera config says ", cam.width, "x", cam.height);
+  out.valid_depth = cv::countNonZero(depth);
+  HSM_CHECK(out.valid_depth > 0, DataError, name, f.depth_path, ": no valid depth pixel");
+  depth.convertTo(out.depth_m, CV_32F, 1.0 / cam.depth_scale);
+  out.rgb = std::move(rgb);
+  return out;
+}
+
+FrameScan ForEachRgbdFrame(const RgbdSequence& seq, bool skip_bad,
+                           const std::function<void(size_t, const RgbdImages&)>& fn) {
+  FrameScan scan;
+  for (size_t i = 0; i < seq.frames.size(); ++i) {
+    RgbdImages img;
+    try {
+      img = LoadRgbdFrame(seq, i);
+    } catch (const DataError& e) {
+      if (!skip_bad) throw;
+      ++scan.skipped;
+      scan.skipped_reasons.push_back(e.what());
+      continue;
+    }
+    ++scan.loaded;
+    fn(i, img);
+  }
+  return scan;
+}
+
+cv::Mat EncodeDepth(const cv::Mat& depth_m, double depth_scale) {
+  HSM_CHECK(depth_m.type() == CV_32FC1, DataError, "depth must be CV_32FC1 metres");
+  HSM_CHECK(std::isfinite(depth_scale) && depth_scale > 0, DataError,
+            "depth_scale must be > 0, got ", depth_scale);
+  cv::Mat out(depth_m.size(), CV_16UC1);
+  for (int y = 0; y < depth_m.rows; ++y) {
+    const float* s = depth_m.ptr<float>(y);
+    uint16_t* d = out.ptr<uint16_t>(y);
+    for (int x = 0; x < depth_m.cols; ++x) {
+      const double v = s[x];
+      d[x] = !(std::isfinite(v) && v > 0)
+                 ? 0
+                 : static_cast<uint16_t>(std::min(65535.0, std::round(v * depth_scale)));
+    }
+  }
+  return out;
+}
+
+RgbdSequenceWriter::RgbdSequenceWriter(const std::string& dir, const CameraConfig& camera)
+    : dir_(dir), camera_(camera) {
+  camera_.Check();
+  MakeDirs(JoinPath(dir_, "rgb"));
+  MakeDirs(JoinPath(dir_, "depth"));
+}
+
+namespace {
+
+std::string Stamp(double t) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6f", t);
+  return buf;
+}
+
+void WritePng(const std::string& path, const cv::Mat& img) {
+  std::vector<uchar> buf;
+  HSM_CHECK(cv::imencode(".png", img, buf), IoError, path, ": PNG encoding failed");
+  AtomicWriteFile(path, std::string_view(reinterpret_cast<const char*>(buf.data()), buf.size()));
+}
+
+}  // namespace
+
+void RgbdSequenceWriter::Write(double t, const cv::Mat& bgr, const cv::Mat& depth_m) {
+  HSM_CHECK(!closed_, DataError, dir_, ": the writer is closed");
+  HSM_CHECK(std::isfinite(t), DataError, dir_, ": timestamp ", t, " is not finite");
+  HSM_CHECK(times_.empty() || Stamp(t) > Stamp(times_.back()) || t > times_.back() + 1e-6,
+            DataError, dir_, ": timestamp ", Stamp(t), " does not follow ", Stamp(times_.back()));
+  HSM_CHECK(bgr.type() == CV_8UC3 || bgr.type() == CV_8UC1, DataError, dir_, ": frame at ",
+            Stamp(t), ": colour must be CV_8UC3 or CV_8UC1");
+  HSM_CHECK(bgr.cols == camera_.width && bgr.rows == camera_.height && depth_m.size() == bgr.size(),
+            DataError, dir_, ": frame at ", Stamp(t), ": images must be ", camera_.width, "x",
+            camera_.height);
+  WritePng(JoinPath(dir_, "rgb/" + Stamp(t) + ".png"), bgr);
+  WritePng(JoinPath(dir_, "depth/" + Stamp(t) + ".png"), EncodeDepth(depth_m, camera_.depth_scale));
+  times_.push_back(t);
+}
+
+void RgbdSequenceWriter::Close() {
+  if (closed_) return;
+  closed_ = true;
+  auto list = [&](const char* what, const char* sub) {
+    std::string s = std::string("# ") + what + " (hsm, TUM RGB-D layout)\n# timestamp filename\n";
+    for (double t : times_) s += Stamp(t) + " " + sub + "/" + Stamp(t) + ".png\n";
+    return s;
+  };
+  AtomicWriteFile(JoinPath(dir_, "rgb.txt"), list("color images", "rgb"));
+  AtomicWriteFile(JoinPath(dir_, "depth.txt"), list("depth maps", "depth"));
+  const CameraConfig& c = camera_;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "# Camera of this sequence (lib/hsm/io/rgbd_sequence.h).\ncamera:\n"
+                "  fx: %.17g\n  fy: %.17g\n  cx: %.17g\n  cy: %.17g\n  width: %d\n  height: %d\n"
+                "  depth_scale: %.17g\n  height_m: %.17g\n  pitch_deg: %.17g\n"
+                "  roll_deg: %.17g\n  max_difference_s: %.17g\n",
+                c.fx, c.fy, c.cx, c.cy, c.width, c.height, c.depth_scale, c.height_m, c.pitch_deg,
+                c.roll_deg, c.max_difference_s);
+  AtomicWriteFile(JoinPath(dir_, "camera.yaml"), buf);
+}
+
+}  // namespace hsm::io
