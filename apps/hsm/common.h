@@ -45,6 +45,7 @@ void RegisterClassify(CLI::App& app);
 void RegisterFitLogistic(CLI::App& app);
 void RegisterSimulate(CLI::App& app);
 void RegisterPlan(CLI::App& app);
+void RegisterRender(CLI::App& app);
 // The `extract groups` subcommand (cmd_extract_groups.cc), added by RegisterExtract.
 void RegisterExtractGroups(CLI::App* extract);
 // The `eval groups` subcommand (cmd_eval_groups.cc), added by RegisterEval.

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   hsm::app::RegisterGenerate(app);
   hsm::app::RegisterSimulate(app);
   hsm::app::RegisterPlan(app);
+  hsm::app::RegisterRender(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
