@@ -1,0 +1,135 @@
+// Depth human detection (thesis §4.1.2.2) on frames of the RGB-D renderer: two people among
+// furniture, the depth cut, the scan range, and the tracker's ids and speed (eq. 2.13).
+#include "hsm/perception/depth_human_detection.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "hsm/sim/rgbd_render.h"
+
+namespace hsm::perception {
+namespace {
+
+// A person standing at (x, y) in world metres, arms down, `height` tall (head joint).
+sim::JointsWorld Standing(double x, double y, double height = 1.65) {
+  const double s = height / 1.65;
+  auto p = [&](double dx, double dy, double z) { return Eigen::Vector3d(x + dx, y + dy, z * s); };
+  using geometry::Joint;
+  sim::JointsWorld q;
+  auto set = [&](Joint j, const Eigen::Vector3d& v) { q[static_cast<int>(j)] = v; };
+  set(Joint::kHead, p(0, 0, 1.65));
+  set(Joint::kNeck, p(0, 0, 1.45));
+  set(Joint::kTorso, p(0, 0, 1.15));
+  set(Joint::kLeftShoulder, p(0, 0.2, 1.42));
+  set(Joint::kRightShoulder, p(0, -0.2, 1.42));
+  set(Joint::kLeftElbow, p(0, 0.24, 1.15));
+  set(Joint::kRightElbow, p(0, -0.24, 1.15));
+  set(Joint::kLeftHand, p(0.05, 0.25, 0.9));
+  set(Joint::kRightHand, p(0.05, -0.25, 0.9));
+  set(Joint::kLeftHip, p(0, 0.1, 0.92));
+  set(Joint::kRightHip, p(0, -0.1, 0.92));
+  set(Joint::kLeftKnee, p(0, 0.1, 0.5));
+  set(Joint::kRightKnee, p(0, -0.1, 0.5));
+  set(Joint::kLeftFoot, p(0, 0.1, 0.08));
+  set(Joint::kRightFoot, p(0, -0.1, 0.08));
+  return q;
+}
+
+struct Scene {
+  io::CameraConfig cam;
+  sim::RenderedFrame frame;
+};
+
+// Camera 1.3 m up at (1.6, 0) looking level along -x (at 1.4 m it sees heights 0.66-1.94 m);
+// the floor frame's x is then -world x, y -world y.
+Scene Render(const std::vector<sim::JointsWorld>& people, uint64_t frame = 0) {
+  Scene s;
+  s.cam.height_m = 1.3;
+  sim::OfficeScene office = sim::DefaultOfficeScene();
+  office.boxes.push_back({"chair_near", {0.1, 1.0, 0}, {0.6, 1.5, 0.46}, 0.35});
+  office.boxes.push_back({"table_near", {-0.6, -1.6, 0}, {0.4, -1.0, 0.74}, 0.5});
+  s.frame = sim::RenderFrame(s.cam, sim::LookAt({1.6, 0, 1.3}, {0, 0, 1.3}), people,
+                             sim::BodyShape{}, office, sim::DepthSensor{}, 3, frame);
+  return s;
+}
+
+cv::Rect MaskBox(const cv::Mat& mask, int id) {
+  cv::Mat m = mask == id;
+  return cv::boundingRect(m);
+}
+
+TEST(DepthHumanDetection, FindsTwoPeopleAmongFurnitureWithTheirHeadsAndPlaces) {
+  const Scene s = Render({Standing(0.2, 0.45), Standing(0.4, -0.55, 1.55)});
+  const std::vector<HumanDetection> d = DetectHumans(s.frame.depth_m, {}, s.cam, {});
+  ASSERT_EQ(d.size(), 2u);
+  // The taller one's head is found first; each box matches its person's rendered mask.
+  for (size_t i = 0; i < 2; ++i) {
+    const cv::Rect truth = MaskBox(s.frame.mask, static_cast<int>(i + 1));
+    EXPECT_GE(BoxIou(d[i].box, truth), 0.8) << i << " " << d[i].box << " vs " << truth;
+    cv::Mat both;
+    cv::bitwise_and(d[i].mask, s.frame.mask == static_cast<int>(i + 1), both);
+    EXPECT_GT(cv::countNonZero(both), 0.8 * d[i].points);
+  }
+  // Head heights: the top of a 0.10 m head sphere at 1.65 and 1.55 m, less the few points of the
+  // very top that do not make a slice of 40.
+  EXPECT_NEAR(d[0].head_height_m, 1.75, 0.04);
+  EXPECT_NEAR(d[1].head_height_m, 1.65, 0.04);
+  // Floor positions in the camera's floor frame: (1.6 - x, -y), within the body's thickness.
+  EXPECT_NEAR(d[0].floor_xy.x(), 1.4, 0.15);
+  EXPECT_NEAR(d[0].floor_xy.y(), -0.45, 0.08);
+  EXPECT_NEAR(d[1].floor_xy.x(), 1.2, 0.15);
+  EXPECT_NEAR(d[1].floor_xy.y(), 0.55, 0.08);
+}
+
+TEST(DepthHumanDetection, DepthCutAndScanRangeBoundWhatIsFound) {
+  // Beyond 2 m: background. A 0.9 m "person" (a child, a coat stand) is below the scan.
+  EXPECT_TRUE(
+      DetectHumans(Render({Standing(-1.0, 0.3)}).frame.depth_m, {}, Render({}).cam, {}).empty());
+  const Scene low = Render({Standing(0.3, 0.0, 0.85)});
+  EXPECT_TRUE(DetectHumans(low.frame.depth_m, {}, low.cam, {}).empty());
+  // Scanning down to 0.5 m finds it, and the near table (0.74 m) too: why the scan stops at 1 m.
+  HumanDetectionOptions wide;
+  wide.scan_bottom_m = 0.5;
+  const auto found = DetectHumans(low.frame.depth_m, {}, low.cam, wide);
+  bool person = false;
+  for (const HumanDetection& d : found) person |= BoxIou(d.box, MaskBox(low.frame.mask, 1)) > 0.8;
+  EXPECT_TRUE(person);
+  EXPECT_EQ(found.size(), 2u);
+  // Furniture alone is never a person.
+  const Scene empty = Render({});
+  EXPECT_TRUE(DetectHumans(empty.frame.depth_m, {}, empty.cam, {}).empty());
+  // Options and inputs are checked.
+  HumanDetectionOptions bad;
+  bad.scan_top_m = 0.9;
+  EXPECT_THROW(bad.Check(), ConfigError);
+  EXPECT_THROW(DetectHumans(cv::Mat(10, 10, CV_32FC1), {}, empty.cam, {}), DataError);
+}
+
+TEST(DepthHumanDetection, TracksKeepTheirIdsAndMeasureSpeed) {
+  HumanTracker tracker;
+  std::vector<int> ids_a, ids_b;
+  for (int k = 0; k < 30; ++k) {
+    const double t = k / 30.0;
+    // A walks at 0.9 m/s along y; B stands.
+    const Scene s = Render({Standing(0.2, -0.45 + 0.9 * t), Standing(0.5, -0.9, 1.55)}, k);
+    const auto d = DetectHumans(s.frame.depth_m, {}, s.cam, {});
+    ASSERT_EQ(d.size(), 2u) << k;
+    const auto tr = tracker.Update(t, d);
+    ids_a.push_back(tr[0].track);
+    ids_b.push_back(tr[1].track);
+    if (k == 29) {
+      EXPECT_NEAR(tr[0].speed_m_s, 0.9, 0.25);
+      EXPECT_LT(tr[1].speed_m_s, 0.25);
+      EXPECT_NEAR(tracker.MeanSpeed(), (tr[0].speed_m_s + tr[1].speed_m_s) / 2, 1e-12);
+    }
+  }
+  for (int id : ids_a) EXPECT_EQ(id, ids_a[0]);
+  for (int id : ids_b) EXPECT_EQ(id, ids_b[0]);
+  EXPECT_NE(ids_a[0], ids_b[0]);
+  EXPECT_THROW(tracker.Update(0.5, {}), DataError);  // time going back
+}
+
+}  // namespace
+}  // namespace hsm::perception
