@@ -113,8 +113,9 @@ void RunExtractSkeleton(const ExtractSkeletonFlags& f) {
 void RegisterExtract(CLI::App& app) {
   CLI::App* extract =
       AddCommand(&app, "extract",
-                 "Extract per-frame features from recordings (skeleton, groups).\n"
-                 "Run 'hsm extract skeleton --help' or 'hsm extract groups --help'.");
+                 "Extract per-frame features from recordings (skeleton, groups, rgbd).\n"
+                 "Run 'hsm extract skeleton --help', 'hsm extract groups --help' or 'hsm extract "
+                 "rgbd --help'.");
   extract->require_subcommand(1);
 
   static ExtractSkeletonFlags flags;
@@ -147,6 +148,7 @@ void RegisterExtract(CLI::App& app) {
                 "sequence from the shanks, for a tilted camera); overrides the config");
   c->callback([f] { RunExtractSkeleton(*f); });
   RegisterExtractGroups(extract);
+  RegisterExtractRgbd(extract);
 }
 
 }  // namespace hsm::app

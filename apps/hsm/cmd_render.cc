@@ -1,6 +1,7 @@
 // hsm render: RGB-D sequences (TUM layout) rendered from real skeleton motion (issue 6): depth,
 // intensity, person masks and the ground-truth skeleton, from viewpoints on a circle around the
 // person, in a simple office scene.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
@@ -13,6 +14,7 @@
 #include "hsm/core/progress.h"
 #include "hsm/io/rgbd_sequence.h"
 #include "hsm/io/skeleton_reader.h"
+#include "hsm/io/timeline.h"
 #include "hsm/sim/rgbd_render.h"
 
 namespace hsm::app {
@@ -20,7 +22,7 @@ namespace {
 
 struct RenderFlags {
   CommonFlags common;
-  std::string skeletons, format, labels, sequence;
+  std::string skeletons, format, labels, sequence, mapping;
   int max_sequences = 1;
   int views = 8;
   double view_offset_deg = 0;
@@ -64,7 +66,7 @@ void RunRender(const RenderFlags& f) {
   HSM_CHECK(f.people == 1 || f.people == 2, UsageError, "--people must be 1 or 2, got ", f.people);
   HSM_CHECK(f.stride >= 1, UsageError, "--stride must be >= 1, got ", f.stride);
   HSM_CHECK(f.max_frames >= 0, UsageError, "--max-frames must be >= 0, got ", f.max_frames);
-  HSM_CHECK(f.max_sequences >= 1, UsageError, "--max-sequences must be >= 1, got ",
+  HSM_CHECK(f.max_sequences >= 0, UsageError, "--max-sequences must be >= 0, got ",
             f.max_sequences);
   Config cfg = LoadConfig(f.common);
   io::CameraConfig cam;
@@ -80,13 +82,39 @@ void RunRender(const RenderFlags& f) {
   }
   const io::SkeletonDataset ds =
       io::LoadSkeletonDataset(f.skeletons, io::ParseSkeletonFormat(f.format), f.labels);
+  // With --mapping, only the sequences whose activity it sends to a context.
+  std::vector<char> wanted(ds.sequences.size(), 1);
+  if (!f.mapping.empty()) {
+    std::vector<std::string> activities;
+    for (const auto& s : ds.sequences)
+      if (std::find(activities.begin(), activities.end(), s.activity) == activities.end())
+        activities.push_back(s.activity);
+    const io::LabelMapping m = io::LoadLabelMapping(f.mapping, activities, true);
+    for (size_t i = 0; i < ds.sequences.size(); ++i) {
+      const auto it = std::find(activities.begin(), activities.end(), ds.sequences[i].activity);
+      wanted[i] = m.index[it - activities.begin()] >= 0;
+    }
+  }
+  // --sequence: a comma-separated list of ids, each of which must be in the data set.
+  std::vector<std::string> ids;
+  for (size_t a = 0; !f.sequence.empty() && a <= f.sequence.size();) {
+    const size_t b = std::min(f.sequence.find(',', a), f.sequence.size());
+    if (b > a) ids.push_back(f.sequence.substr(a, b - a));
+    a = b + 1;
+  }
+  for (const std::string& id : ids)
+    HSM_CHECK(std::any_of(ds.sequences.begin(), ds.sequences.end(),
+                          [&](const geometry::SkeletonSequence& s) { return s.id == id; }),
+              UsageError, "--sequence '", id, "' is not in ", f.skeletons, " (",
+              ds.sequences.size(), " sequences)");
   std::vector<size_t> chosen;
   for (size_t i = 0; i < ds.sequences.size(); ++i)
-    if (f.sequence.empty() ? static_cast<int>(chosen.size()) < f.max_sequences
-                           : ds.sequences[i].id == f.sequence)
+    if (ids.empty() ? wanted[i] && (f.max_sequences == 0 ||
+                                    static_cast<int>(chosen.size()) < f.max_sequences)
+                    : std::find(ids.begin(), ids.end(), ds.sequences[i].id) != ids.end())
       chosen.push_back(i);
-  HSM_CHECK(!chosen.empty(), UsageError, "--sequence '", f.sequence, "' is not in ", f.skeletons,
-            " (", ds.sequences.size(), " sequences)");
+  HSM_CHECK(!chosen.empty(), UsageError, "no sequence of ", f.skeletons, " has an activity that ",
+            f.mapping, " maps to a context (", ds.sequences.size(), " sequences)");
   HSM_CHECK(f.people == 1 || ds.sequences.size() >= 2, UsageError,
             "--people 2 needs a second sequence in ", f.skeletons);
 
@@ -188,6 +216,7 @@ void RunRender(const RenderFlags& f) {
   WriteJsonFile(JoinPath(f.common.out, "render.json"), index);
   WriteProvenance(f.common.out, {{"skeletons", f.skeletons},
                                  {"format", f.format},
+                                 {"mapping", f.mapping},
                                  {"camera", cam.ToJson()},
                                  {"views", f.views},
                                  {"radius_m", f.radius_m},
@@ -227,9 +256,15 @@ void RegisterRender(CLI::App& app) {
   c->add_option("--skeletons", f->skeletons, "skeleton data set folder or file")->required();
   c->add_option("--format", f->format, "cad60 | kard | florence | utkinect | hsm")->required();
   c->add_option("--labels", f->labels, "labels CSV (file,person,activity), e.g. for CAD-60");
-  c->add_option("--sequence", f->sequence, "one sequence id (default: the first ones)");
-  c->add_option("--max-sequences", f->max_sequences, "sequences rendered without --sequence")
+  c->add_option("--sequence", f->sequence,
+                "sequence ids, comma-separated (default: the first --max-sequences)");
+  c->add_option("--max-sequences", f->max_sequences,
+                "sequences rendered without --sequence (0: all)")
       ->capture_default_str();
+  c->add_option("--mapping", f->mapping,
+                "render only the sequences whose activity this hsm.label-mapping sends to a "
+                "context (e.g. datasets/kard/office-contexts.yaml)")
+      ->check(CLI::ExistingFile);
   c->add_option("--views", f->views, "viewpoints evenly spaced on the circle")
       ->capture_default_str();
   c->add_option("--view-offset", f->view_offset_deg, "angle of the first viewpoint, degrees")

@@ -175,8 +175,9 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
 
 void RegisterTrain(CLI::App& app) {
   CLI::App* train = AddCommand(&app, "train",
-                               "Train classifiers (skeleton).\n"
-                               "Run 'hsm train skeleton --help' for the skeleton classifier.");
+                               "Train classifiers (skeleton, hog).\n"
+                               "Run 'hsm train skeleton --help' for the skeleton classifier,\n"
+                               "'hsm train hog --help' for the HOG classifier on RGB-D data.");
   train->require_subcommand(1);
   static TrainSkeletonFlags flags;
   auto* f = &flags;
@@ -226,6 +227,7 @@ void RegisterTrain(CLI::App& app) {
                 "format (to compare with svm-train)");
   c->add_option("--title", f->title, "data set name for the report and figures");
   c->callback([f] { RunTrainSkeleton(*f); });
+  RegisterTrainHog(train);
 }
 
 }  // namespace hsm::app

@@ -48,6 +48,10 @@ void RegisterPlan(CLI::App& app);
 void RegisterRender(CLI::App& app);
 // The `extract groups` subcommand (cmd_extract_groups.cc), added by RegisterExtract.
 void RegisterExtractGroups(CLI::App* extract);
+// The `extract rgbd` subcommand (cmd_extract_rgbd.cc), added by RegisterExtract.
+void RegisterExtractRgbd(CLI::App* extract);
+// The `train hog` subcommand (cmd_train_hog.cc), added by RegisterTrain.
+void RegisterTrainHog(CLI::App* train);
 // The `eval groups` subcommand (cmd_eval_groups.cc), added by RegisterEval.
 void RegisterEvalGroups(CLI::App* eval);
 

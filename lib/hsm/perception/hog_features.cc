@@ -1,0 +1,172 @@
+#include "hsm/perception/hog_features.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "hsm/core/error.h"
+
+namespace hsm::perception {
+
+void HogOptions::Check() const {
+  HSM_CHECK(cell_px >= 2 && cell_px <= 64, ConfigError, "hog.cell_px must be in 2..64, got ",
+            cell_px);
+  HSM_CHECK(window_w >= 2 * cell_px && window_h >= 2 * cell_px && window_w % cell_px == 0 &&
+                window_h % cell_px == 0 && window_w <= 512 && window_h <= 1024,
+            ConfigError,
+            "hog.window_w and hog.window_h must be multiples of hog.cell_px, at least two cells "
+            "(and at most 512 x 1024), got ",
+            window_w, " x ", window_h, " with cells of ", cell_px);
+  HSM_CHECK(bins >= 2 && bins <= 36, ConfigError, "hog.bins must be in 2..36, got ", bins);
+  HSM_CHECK(channels == "depth" || channels == "intensity" || channels == "both", ConfigError,
+            "hog.channels must be depth, intensity or both, got '", channels, "'");
+  HSM_CHECK(std::isfinite(depth_range_m) && depth_range_m > 0, ConfigError,
+            "hog.depth_range_m must be > 0, got ", depth_range_m);
+}
+
+Json HogOptions::ToJson() const {
+  return {{"window_w", window_w}, {"window_h", window_h}, {"cell_px", cell_px},
+          {"bins", bins},         {"channels", channels}, {"depth_range_m", depth_range_m}};
+}
+
+HogOptions HogOptions::FromJson(const Json& j) {
+  HogOptions o;
+  try {
+    o.window_w = j.at("window_w").get<int>();
+    o.window_h = j.at("window_h").get<int>();
+    o.cell_px = j.at("cell_px").get<int>();
+    o.bins = j.at("bins").get<int>();
+    o.channels = j.at("channels").get<std::string>();
+    o.depth_range_m = j.at("depth_range_m").get<double>();
+  } catch (const Json::exception& e) {
+    throw DataError(std::string("HOG options: ").append(e.what()));
+  }
+  try {
+    o.Check();
+  } catch (const ConfigError& e) {
+    throw DataError(e.what());
+  }
+  return o;
+}
+
+void ReadHogOptions(const Config& c, HogOptions* o) {
+  c.Get("window_w", &o->window_w);
+  c.Get("window_h", &o->window_h);
+  c.Get("cell_px", &o->cell_px);
+  c.Get("bins", &o->bins);
+  c.Get("channels", &o->channels);
+  c.Get("depth_range_m", &o->depth_range_m);
+  o->Check();
+}
+
+HogExtractor::HogExtractor(const HogOptions& o) : o_(o) {
+  o_.Check();
+  depth_ = o_.channels != "intensity";
+  intensity_ = o_.channels != "depth";
+  const int c = o_.cell_px;
+  hog_ = cv::HOGDescriptor(cv::Size(o_.window_w, o_.window_h), cv::Size(2 * c, 2 * c),
+                           cv::Size(c, c), cv::Size(c, c), o_.bins);
+}
+
+int HogExtractor::dim() const {
+  return static_cast<int>(hog_.getDescriptorSize()) * ((depth_ ? 1 : 0) + (intensity_ ? 1 : 0));
+}
+
+cv::Rect HogExtractor::Window(const cv::Rect& box, const cv::Size& image) const {
+  HSM_CHECK(box.width > 0 && box.height > 0, DataError, "HOG: empty detection box");
+  // Grow the short side about the centre to the window's aspect.
+  double w = box.width, h = box.height;
+  const double aspect = static_cast<double>(o_.window_w) / o_.window_h;
+  if (w / h < aspect)
+    w = h * aspect;
+  else
+    h = w / aspect;
+  const double cx = box.x + box.width / 2.0, cy = box.y + box.height / 2.0;
+  cv::Rect r(static_cast<int>(std::lround(cx - w / 2)), static_cast<int>(std::lround(cy - h / 2)),
+             std::max(1, static_cast<int>(std::lround(w))),
+             std::max(1, static_cast<int>(std::lround(h))));
+  r &= cv::Rect(0, 0, image.width, image.height);
+  HSM_CHECK(r.area() > 0, DataError, "HOG: the detection box ", box.x, ",", box.y, " ", box.width,
+            "x", box.height, " lies outside the ", image.width, "x", image.height, " image");
+  return r;
+}
+
+cv::Mat HogExtractor::DepthCrop(const cv::Mat& depth_m, const HumanDetection& d) const {
+  HSM_CHECK(depth_m.type() == CV_32FC1, DataError, "HOG: depth must be CV_32FC1 metres");
+  HSM_CHECK(d.mask.empty() || (d.mask.type() == CV_8UC1 && d.mask.size() == depth_m.size()),
+            DataError, "HOG: the detection's mask must be CV_8UC1 of the depth's size");
+  const cv::Rect r = Window(d.box, depth_m.size());
+  // The median depth of the body's pixels in the window.
+  std::vector<float> z;
+  z.reserve(static_cast<size_t>(r.area()));
+  for (int v = r.y; v < r.y + r.height; ++v) {
+    const float* row = depth_m.ptr<float>(v);
+    const uint8_t* m = d.mask.empty() ? nullptr : d.mask.ptr<uint8_t>(v);
+    for (int u = r.x; u < r.x + r.width; ++u)
+      if ((m == nullptr || m[u]) && row[u] > 0) z.push_back(row[u]);
+  }
+  cv::Mat crop(r.size(), CV_8UC1, cv::Scalar(0));
+  if (!z.empty()) {
+    std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+    const float med = z[z.size() / 2], scale = static_cast<float>(255.0 / o_.depth_range_m);
+    for (int v = 0; v < r.height; ++v) {
+      const float* row = depth_m.ptr<float>(r.y + v);
+      const uint8_t* m = d.mask.empty() ? nullptr : d.mask.ptr<uint8_t>(r.y + v);
+      uint8_t* out = crop.ptr<uint8_t>(v);
+      for (int u = 0; u < r.width; ++u) {
+        const int uu = r.x + u;
+        if ((m != nullptr && !m[uu]) || !(row[uu] > 0)) continue;
+        const float g = 128.0f + scale * (row[uu] - med);
+        out[u] = static_cast<uint8_t>(std::clamp(g, 1.0f, 255.0f));
+      }
+    }
+  }
+  cv::Mat out;
+  // INTER_AREA would average the silhouette's edge away; nearest keeps its step.
+  cv::resize(crop, out, cv::Size(o_.window_w, o_.window_h), 0, 0, cv::INTER_NEAREST);
+  return out;
+}
+
+cv::Mat HogExtractor::IntensityCrop(const cv::Mat& image, const HumanDetection& d) const {
+  HSM_CHECK(image.type() == CV_8UC3 || image.type() == CV_8UC1, DataError,
+            "HOG: the image must be CV_8UC3 (BGR) or CV_8UC1");
+  const cv::Rect r = Window(d.box, image.size());
+  cv::Mat grey;
+  if (image.type() == CV_8UC3)
+    cv::cvtColor(image(r), grey, cv::COLOR_BGR2GRAY);
+  else
+    grey = image(r);
+  cv::Mat out;
+  cv::resize(grey, out, cv::Size(o_.window_w, o_.window_h), 0, 0, cv::INTER_LINEAR);
+  return out;
+}
+
+void HogExtractor::Compute(const cv::Mat& depth_m, const cv::Mat& image, const HumanDetection& d,
+                           std::vector<float>* out) const {
+  out->clear();
+  out->reserve(static_cast<size_t>(dim()));
+  std::vector<float> h;
+  if (depth_) {
+    hog_.compute(DepthCrop(depth_m, d), h);
+    out->insert(out->end(), h.begin(), h.end());
+  }
+  if (intensity_) {
+    HSM_CHECK(!image.empty(), DataError, "HOG: hog.channels '", o_.channels,
+              "' needs the colour image");
+    HSM_CHECK(image.size() == depth_m.size(), DataError, "HOG: the image is ", image.cols, "x",
+              image.rows, ", the depth ", depth_m.cols, "x", depth_m.rows);
+    hog_.compute(IntensityCrop(image, d), h);
+    out->insert(out->end(), h.begin(), h.end());
+  }
+}
+
+int ViewSegment(double view_deg, int segments) {
+  HSM_CHECK(segments >= 1 && std::isfinite(view_deg), DataError, "ViewSegment: bad arguments ",
+            view_deg, ", ", segments);
+  const double width = 360.0 / segments;
+  double a = std::fmod(view_deg + width / 2, 360.0);
+  if (a < 0) a += 360.0;
+  return std::min(segments - 1, static_cast<int>(a / width));
+}
+
+}  // namespace hsm::perception
