@@ -1,5 +1,6 @@
 // Depth human detection (thesis §4.1.2.2) on frames of the RGB-D renderer: two people among
-// furniture, the depth cut, the scan range, and the tracker's ids and speed (eq. 2.13).
+// furniture, the depth cut, the scan range, the tracker's ids and speed (eq. 2.13), and the
+// decimated scan (the default) against the thesis' full-resolution one.
 #include "hsm/perception/depth_human_detection.h"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "common/test_util.h"
 #include "hsm/sim/rgbd_render.h"
 
 namespace hsm::perception {
@@ -112,8 +114,9 @@ TEST(DepthHumanDetection, TracksKeepTheirIdsAndMeasureSpeed) {
   std::vector<int> ids_a, ids_b;
   for (int k = 0; k < 30; ++k) {
     const double t = k / 30.0;
-    // A walks at 0.9 m/s along y; B stands.
-    const Scene s = Render({Standing(0.2, -0.45 + 0.9 * t), Standing(0.5, -0.9, 1.55)}, k);
+    // A walks at 0.9 m/s along y, ending 0.7 m from B, who stands (nearer, their hands touch
+    // and they are one connected body in depth).
+    const Scene s = Render({Standing(0.2, -0.9 + 0.9 * t), Standing(0.3, 0.7, 1.55)}, k);
     const auto d = DetectHumans(s.frame.depth_m, {}, s.cam, {});
     ASSERT_EQ(d.size(), 2u) << k;
     const auto tr = tracker.Update(t, d);
@@ -129,6 +132,46 @@ TEST(DepthHumanDetection, TracksKeepTheirIdsAndMeasureSpeed) {
   for (int id : ids_b) EXPECT_EQ(id, ids_b[0]);
   EXPECT_NE(ids_a[0], ids_b[0]);
   EXPECT_THROW(tracker.Update(0.5, {}), DataError);  // time going back
+}
+
+TEST(DepthHumanDetection, DecimatedScanFindsWhatTheFullResolutionScanFinds) {
+  // decimate 2 (the default) scans a quarter of the pixels; the people, their boxes, masks and
+  // heads are those of the thesis' full-resolution scan (decimate 1), within a few pixels.
+  HumanDetectionOptions full;
+  full.decimate = 1;
+  HumanDetector detector;  // reused across frames and options
+  for (uint64_t k = 0; k < 3; ++k) {
+    const Scene s =
+        Render({Standing(0.2, 0.45 - 0.1 * k), Standing(0.4, -0.55 + 0.1 * k, 1.55)}, k);
+    detector.set_options({});
+    const std::vector<HumanDetection> fast = detector.Detect(s.frame.depth_m, {}, s.cam);
+    const std::vector<HumanDetection> slow = DetectHumans(s.frame.depth_m, {}, s.cam, full);
+    ASSERT_EQ(fast.size(), 2u) << k;
+    ASSERT_EQ(slow.size(), 2u) << k;
+    for (size_t i = 0; i < 2; ++i) {
+      EXPECT_GE(BoxIou(fast[i].box, slow[i].box), 0.97) << k << " " << i;
+      EXPECT_NEAR(fast[i].points, slow[i].points, 0.02 * slow[i].points) << k << " " << i;
+      EXPECT_EQ(cv::countNonZero(fast[i].mask), fast[i].points);
+      cv::Mat both;
+      cv::bitwise_and(fast[i].mask, slow[i].mask, both);
+      EXPECT_GT(cv::countNonZero(both), 0.97 * slow[i].points) << k << " " << i;
+      EXPECT_NEAR(fast[i].head_height_m, slow[i].head_height_m, 0.02) << k << " " << i;
+      EXPECT_LT((fast[i].floor_xy - slow[i].floor_xy).norm(), 0.02) << k << " " << i;
+    }
+    // The detector's buffers carry nothing from frame to frame.
+    const std::vector<HumanDetection> again = detector.Detect(s.frame.depth_m, {}, s.cam);
+    ASSERT_EQ(again.size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+      EXPECT_EQ(again[i].box, fast[i].box);
+      EXPECT_EQ(again[i].points, fast[i].points);
+    }
+  }
+  HumanDetectionOptions bad;
+  bad.decimate = 0;
+  EXPECT_TRUE(testing::ThrowsWith<ConfigError>([&] { bad.Check(); }, {"detection.decimate"}));
+  bad.decimate = 5;
+  EXPECT_TRUE(
+      testing::ThrowsWith<ConfigError>([&] { HumanDetector{bad}; }, {"detection.decimate"}));
 }
 
 }  // namespace

@@ -5,14 +5,24 @@
 //   3. a horizontal scan plane slice_m thick (1 cm) from scan_top_m (1.8 m) down to
 //      scan_bottom_m (1.0 m) above the floor: the first slice holding at least
 //      min_slice_points unassigned points is a head height h; the points within h +- epsilon_m
-//      seed a connected-component growth (8-neighbour pixels whose points are closer than
-//      neighbour_m) to the whole body; each component is one hypothesis, rejected when smaller
-//      than min_body_points or (with a colour image and skin_ratio_min > 0) when the share of
-//      skin-coloured pixels in its upper fifth is below skin_ratio_min. The scan then goes on
+//      seed a connected-component growth (pixels within neighbour_px whose points are closer
+//      than neighbour_m) to the whole body; each component is one hypothesis (components standing
+//      on the same spot, or limbs beside a body, are merged into it: hsm's addition), rejected when
+//      smaller than min_body_points or (with a colour image and skin_ratio_min > 0) when the share
+//      of skin-coloured pixels in its upper fifth is below skin_ratio_min. The scan then goes on
 //      below h with the remaining points, so several people are found.
+// Speed (issue 6, hsm's addition): with decimate > 1, steps 2-3 run on samples, every
+// decimate-th pixel in u and v. Counts stay in full-resolution pixels (a sample stands for
+// decimate^2 of them in min_slice_points, min_body_points and limb_max_share) and neighbour_px
+// becomes ceil(neighbour_px / decimate) samples. A body's mask then holds its samples and every
+// other pixel with depth (within the depth and floor cuts) whose point is within neighbour_m of a
+// body sample at a corner of the pixel's grid cell (where bodies meet, of the nearest such
+// sample's body), so masks, boxes and points are at full resolution. decimate 1 is the thesis'
+// full-resolution scan.
 // Frames: floor frame x forward (the camera's heading), y left, z up, metres, origin on the floor
 // under the camera.
 #include <Eigen/Core>
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -29,24 +39,70 @@ struct HumanDetectionOptions {
   double slice_m = 0.01;       // scan plane thickness (and step)
   int min_slice_points = 40;   // points in a slice that make a head hypothesis
   double epsilon_m = 0.05;     // seed band h +- epsilon
-  double neighbour_m = 0.06;   // connected-component gate between neighbouring pixels' points
+  double neighbour_m = 0.10;   // connected-component gate between neighbouring pixels' points
+  // Pixels up to this far apart (Chebyshev) are neighbours: the growth bridges the one- or
+  // two-pixel bands of missing depth the sensor leaves at an arm in front of the torso.
+  int neighbour_px = 3;
   int min_body_points = 1500;  // smaller components are rejected
-  double skin_ratio_min = 0;   // 0: no skin check
-  void Check() const;          // ConfigError naming detection.<key>
+  // Components standing within merge_radius_m (floor distance) of a body found before are part
+  // of it (a torso cut off from the head by an arm in front of it); one with fewer than
+  // limb_max_share of that body's points within limb_radius_m whose box touches the body's
+  // is a limb (an arm held out).
+  double merge_radius_m = 0.3;
+  double limb_radius_m = 0.7;  // an arm's reach
+  double limb_max_share = 0.25;
+  double skin_ratio_min = 0;  // 0: no skin check
+  int decimate = 2;           // 1..4: scan and growth on every decimate-th pixel (Speed above)
+  void Check() const;         // ConfigError naming detection.<key>
 };
 void ReadHumanDetectionOptions(const Config& c, HumanDetectionOptions* o);
 
 struct HumanDetection {
   cv::Rect box;                                        // pixels
   cv::Mat mask;                                        // CV_8UC1, frame size, 255 on the body
-  int points = 0;                                      // body pixels
+  int points = 0;                                      // body pixels (of the mask)
   Eigen::Vector3d head = Eigen::Vector3d::Zero();      // floor frame: the seed band's centroid
   Eigen::Vector2d floor_xy = Eigen::Vector2d::Zero();  // floor frame: the body's centroid
   double head_height_m = 0;                            // h of the slice that started it
   double skin_ratio = -1;                              // -1: not checked
 };
 
-// Detections of one frame, in the order their heads were found (highest first).
+// The detector with its work buffers, reused from frame to frame (one per thread).
+class HumanDetector {
+ public:
+  explicit HumanDetector(const HumanDetectionOptions& o = {});  // o.Check()
+  const HumanDetectionOptions& options() const { return o_; }
+  void set_options(const HumanDetectionOptions& o);  // o.Check()
+  // Detections of one frame, in the order their heads were found (highest first). depth_m
+  // CV_32FC1 metres of the camera's size; bgr CV_8UC3 of the same size or empty (no skin
+  // check). DataError on bad inputs.
+  std::vector<HumanDetection> Detect(const cv::Mat& depth_m, const cv::Mat& bgr,
+                                     const io::CameraConfig& camera);
+
+  struct Point {  // a sample's floor-frame point, metres
+    float x, y, z;
+  };
+
+ private:
+  HumanDetectionOptions o_;
+  // The sample grid, padded by the neighbourhood radius on every side (padding never free).
+  int grid_w_ = 0, grid_h_ = 0, pad_ = 0;
+  std::vector<Point> pts_;              // floor-frame point of each valid sample
+  std::vector<uint8_t> free_;           // 1: a valid sample in no component yet
+  std::vector<int> slice_;              // scan slice of a valid sample, -1 outside the scan
+  std::vector<int> count_;              // free samples per slice
+  std::vector<std::vector<int>> bins_;  // valid samples by height (slice_m bins), raster order
+  std::vector<uint16_t> owner_;         // 1 + the detection a sample belongs to, 0 none
+  struct Body {
+    int samples;             // its samples
+    int gu0, gv0, gu1, gv1;  // their box, grid coordinates
+  };
+  std::vector<Body> bodies_;  // per detection
+  std::vector<int> offsets_, queue_, seeds_;
+  std::vector<float> col_[3], row_[3];  // back-projection: point = z (col + row) + (0, 0, h)
+};
+
+// Detections of one frame with a HumanDetector kept per thread (its buffers reused).
 std::vector<HumanDetection> DetectHumans(const cv::Mat& depth_m, const cv::Mat& bgr,
                                          const io::CameraConfig& camera,
                                          const HumanDetectionOptions& o);

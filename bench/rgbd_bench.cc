@@ -1,0 +1,259 @@
+// Micro-benchmarks of depth human detection and HOG on 640 x 480 RGB-D frames, one core (issue 6).
+// Target: detection + HOG >= 300 frames/s, and within 2x the time needed to decode the frame's
+// PNGs.
+//  * BM_DecodePngs: what loading a frame costs, from memory: cv::imdecode of the 16-bit depth PNG
+//    (5000 units per metre, as io::EncodeDepth writes) and of the 8-bit BGR intensity PNG (as
+//    `hsm render` writes rgb/), the valid-pixel count and the depth's conversion to metres, as
+//    io::LoadRgbdFrame does;
+//  * BM_Detect/decimate:N: perception::HumanDetector::Detect alone (buffers reused from frame to
+//    frame), with detection.decimate N: 2 is the default, 1 the thesis' full-resolution scan (the
+//    baseline: the bodies of the detector before decimation was added, pixel for pixel; it shares
+//    the other speed-ups, per-slice seed lists, float maths and reused buffers);
+//  * BM_DetectAndHog/decimate:N: detection and the HOG vector of every detection
+//    (perception::HogExtractor, default options: depth and intensity, 64 x 128 window, 16 px
+//    cells).
+// Frames: 8 frames of the project's renderer (sim::RenderFrame, Kinect-like noise and dropouts):
+// an office with a chair and a table near the camera, 1.3 m up, looking level; two people
+// standing 1.2-1.6 m away (arms down, an arm held out, one behind the other), one person alone
+// and the furniture alone: 13 people.
+// OpenCV runs single-threaded (cv::setNumThreads(0)). Each benchmark reports frames_per_s and
+// s_per_frame (CPU time, and items_per_second = frames); the end of the run prints a summary
+// against both targets.
+// Run: build/rgbd_bench [--benchmark_min_time=0.5] [--benchmark_filter=Detect]
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hsm/io/rgbd_sequence.h"
+#include "hsm/perception/depth_human_detection.h"
+#include "hsm/perception/hog_features.h"
+#include "hsm/sim/rgbd_render.h"
+#include "summary_main.h"
+
+namespace {
+
+using hsm::geometry::Joint;
+using hsm::perception::HumanDetection;
+using hsm::perception::HumanDetectionOptions;
+using hsm::perception::HumanDetector;
+
+constexpr double kTargetFramesPerS = 300;
+constexpr double kTargetDecodeRatio = 2;
+const int kDefaultDecimate = HumanDetectionOptions{}.decimate;
+
+// A person standing at (x, y) in world metres, `height` tall (head joint), arms down; with
+// `reach` the left hand held out `reach` metres forward (along -x, towards the camera) at
+// shoulder height.
+hsm::sim::JointsWorld Standing(double x, double y, double height = 1.65, double reach = 0) {
+  const double s = height / 1.65;
+  auto p = [&](double dx, double dy, double z) { return Eigen::Vector3d(x + dx, y + dy, z * s); };
+  hsm::sim::JointsWorld q;
+  auto set = [&](Joint j, const Eigen::Vector3d& v) { q[static_cast<int>(j)] = v; };
+  set(Joint::kHead, p(0, 0, 1.65));
+  set(Joint::kNeck, p(0, 0, 1.45));
+  set(Joint::kTorso, p(0, 0, 1.15));
+  set(Joint::kLeftShoulder, p(0, 0.2, 1.42));
+  set(Joint::kRightShoulder, p(0, -0.2, 1.42));
+  set(Joint::kLeftElbow, reach > 0 ? p(-reach / 2, 0.22, 1.40) : p(0, 0.24, 1.15));
+  set(Joint::kRightElbow, p(0, -0.24, 1.15));
+  set(Joint::kLeftHand, reach > 0 ? p(-reach, 0.24, 1.38) : p(0.05, 0.25, 0.9));
+  set(Joint::kRightHand, p(0.05, -0.25, 0.9));
+  set(Joint::kLeftHip, p(0, 0.1, 0.92));
+  set(Joint::kRightHip, p(0, -0.1, 0.92));
+  set(Joint::kLeftKnee, p(0, 0.1, 0.5));
+  set(Joint::kRightKnee, p(0, -0.1, 0.5));
+  set(Joint::kLeftFoot, p(0, 0.1, 0.08));
+  set(Joint::kRightFoot, p(0, -0.1, 0.08));
+  return q;
+}
+
+struct Frame {
+  std::vector<uchar> depth_png, bgr_png;
+  cv::Mat depth_m, bgr;  // as decoded
+};
+
+struct Data {
+  hsm::io::CameraConfig cam;
+  std::vector<Frame> frames;
+  std::optional<hsm::perception::HogExtractor> hog;
+  std::string label;
+};
+
+// Rendered and encoded once.
+const Data& GetData() {
+  static const Data data = [] {
+    Data d;
+    d.cam.height_m = 1.3;
+    hsm::sim::OfficeScene office = hsm::sim::DefaultOfficeScene();
+    office.boxes.push_back({"chair_near", {0.1, 1.0, 0}, {0.6, 1.5, 0.46}, 0.35});
+    office.boxes.push_back({"table_near", {-0.6, -1.6, 0}, {0.4, -1.0, 0.74}, 0.5});
+    // Camera at (1.6, 0), 1.3 m up, looking along -x.
+    const Eigen::Isometry3d pose = hsm::sim::LookAt({1.6, 0, 1.3}, {0, 0, 1.3});
+    const std::vector<std::vector<hsm::sim::JointsWorld>> scenes = {
+        {Standing(0.2, 0.45), Standing(0.4, -0.55, 1.55)},
+        {Standing(0.1, 0.6, 1.75), Standing(0.3, -0.3, 1.6)},
+        {Standing(0.2, -0.5), Standing(0.3, 0.7, 1.55)},
+        {Standing(0.25, 0.35, 1.7, 0.5), Standing(0.35, -0.6, 1.6)},
+        {Standing(0.0, 0.5, 1.8), Standing(0.4, 0.0, 1.5, 0.45)},
+        {Standing(0.3, -0.1, 1.6), Standing(-0.1, 0.25, 1.75)},  // one behind the other
+        {Standing(0.2, 0.1, 1.7)},
+        {},
+    };
+    uint64_t k = 0;
+    for (const auto& people : scenes) {
+      const hsm::sim::RenderedFrame r = hsm::sim::RenderFrame(
+          d.cam, pose, people, hsm::sim::BodyShape{}, office, hsm::sim::DepthSensor{}, 7, k++);
+      Frame f;
+      cv::Mat bgr;
+      cv::cvtColor(r.intensity, bgr, cv::COLOR_GRAY2BGR);  // as `hsm render` writes rgb/
+      cv::imencode(".png", hsm::io::EncodeDepth(r.depth_m, d.cam.depth_scale), f.depth_png);
+      cv::imencode(".png", bgr, f.bgr_png);
+      f.bgr = cv::imdecode(f.bgr_png, cv::IMREAD_UNCHANGED);
+      cv::imdecode(f.depth_png, cv::IMREAD_UNCHANGED)
+          .convertTo(f.depth_m, CV_32F, 1.0 / d.cam.depth_scale);
+      d.frames.push_back(std::move(f));
+    }
+    d.hog.emplace();
+    size_t people = 0, bytes = 0;
+    HumanDetector detector;
+    for (const Frame& f : d.frames) {
+      people += detector.Detect(f.depth_m, f.bgr, d.cam).size();
+      bytes += f.depth_png.size() + f.bgr_png.size();
+    }
+    d.label = std::to_string(d.frames.size()) + " frames 640x480, " + std::to_string(people) +
+              " detections, " + std::to_string(bytes / 1024 / d.frames.size()) + " KiB PNG/frame";
+    return d;
+  }();
+  return data;
+}
+
+std::string Fixed(double v, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+void ReportFrameRate(benchmark::State& state, const Data& d) {
+  const double frames = static_cast<double>(state.iterations()) * d.frames.size();
+  state.SetItemsProcessed(static_cast<int64_t>(frames));
+  state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+  state.counters["s_per_frame"] =
+      benchmark::Counter(frames, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel(d.label);
+}
+
+void BM_DecodePngs(benchmark::State& state) {
+  const Data& d = GetData();
+  cv::Mat depth, bgr, depth_m;
+  for (auto _ : state) {
+    for (const Frame& f : d.frames) {
+      bgr = cv::imdecode(f.bgr_png, cv::IMREAD_UNCHANGED);
+      depth = cv::imdecode(f.depth_png, cv::IMREAD_UNCHANGED);
+      benchmark::DoNotOptimize(cv::countNonZero(depth));
+      depth.convertTo(depth_m, CV_32F, 1.0 / d.cam.depth_scale);
+      benchmark::DoNotOptimize(depth_m.data);
+      benchmark::DoNotOptimize(bgr.data);
+    }
+  }
+  ReportFrameRate(state, d);
+}
+BENCHMARK(BM_DecodePngs);
+
+HumanDetector MakeDetector(const benchmark::State& state) {
+  HumanDetectionOptions o;
+  o.decimate = static_cast<int>(state.range(0));
+  return HumanDetector(o);
+}
+
+void BM_Detect(benchmark::State& state) {
+  const Data& d = GetData();
+  HumanDetector detector = MakeDetector(state);
+  for (auto _ : state) {
+    for (const Frame& f : d.frames) {
+      auto det = detector.Detect(f.depth_m, f.bgr, d.cam);
+      benchmark::DoNotOptimize(det.data());
+    }
+  }
+  ReportFrameRate(state, d);
+}
+BENCHMARK(BM_Detect)->ArgName("decimate")->Arg(kDefaultDecimate)->Arg(1);
+
+void BM_DetectAndHog(benchmark::State& state) {
+  const Data& d = GetData();
+  HumanDetector detector = MakeDetector(state);
+  std::vector<float> features;
+  for (auto _ : state) {
+    for (const Frame& f : d.frames) {
+      for (const HumanDetection& h : detector.Detect(f.depth_m, f.bgr, d.cam)) {
+        d.hog->Compute(f.depth_m, f.bgr, h, &features);
+        benchmark::DoNotOptimize(features.data());
+      }
+    }
+  }
+  ReportFrameRate(state, d);
+}
+BENCHMARK(BM_DetectAndHog)->ArgName("decimate")->Arg(kDefaultDecimate)->Arg(1);
+
+// The console reporter, keeping each benchmark's frames/s for the summary.
+class SummaryReporter : public hsm::bench::KeepingReporter {
+ public:
+  void Keep(const Run& r) override {
+    if (auto it = r.counters.find("frames_per_s"); it != r.counters.end())
+      frames_per_s_[r.benchmark_name()] = it->second.value;
+  }
+
+  void PrintSummary() const {
+    const auto get = [&](const std::string& name) -> std::optional<double> {
+      for (const auto& [n, v] : frames_per_s_)
+        if (n == name || n.starts_with(name + "/")) return v;  // "/min_time:..." suffixes
+      return std::nullopt;
+    };
+    const std::string dflt = "/decimate:" + std::to_string(kDefaultDecimate);
+    std::printf(
+        "\nSummary (one core; targets: detection + HOG >= %.0f frames/s and <= %.0fx the PNG "
+        "decoding time):\n",
+        kTargetFramesPerS, kTargetDecodeRatio);
+    const auto decode = get("BM_DecodePngs");
+    if (decode)
+      std::printf("  %-28s %7.0f frames/s  %6.3f ms/frame\n", "decode PNGs", *decode,
+                  1e3 / *decode);
+    for (const char* bm : {"BM_Detect", "BM_DetectAndHog"}) {
+      const auto v = get(bm + dflt), base = get(std::string(bm) + "/decimate:1");
+      if (v)
+        std::printf("  %-28s %7.0f frames/s  %6.3f ms/frame\n", (bm + 3 + dflt).c_str(), *v,
+                    1e3 / *v);
+      if (base)
+        std::printf("  %-28s %7.0f frames/s  %6.3f ms/frame%s\n",
+                    (std::string(bm + 3) + "/decimate:1").c_str(), *base, 1e3 / *base,
+                    v ? (", " + Fixed(*v / *base, 1) + "x slower than decimate " +
+                         std::to_string(kDefaultDecimate))
+                            .c_str()
+                      : "");
+    }
+    if (const auto v = get("BM_DetectAndHog" + dflt)) {
+      std::printf("  detection + HOG: %.0f frames/s, %s the %.0f frames/s target", *v,
+                  *v >= kTargetFramesPerS ? "MEETS" : "MISSES", kTargetFramesPerS);
+      if (decode)
+        std::printf("; %.2fx the decoding time, %s the %.0fx target", *decode / *v,
+                    *decode / *v <= kTargetDecodeRatio ? "MEETS" : "MISSES", kTargetDecodeRatio);
+      std::printf("\n");
+    }
+  }
+
+ private:
+  std::map<std::string, double> frames_per_s_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  cv::setNumThreads(0);  // one core: OpenCV's own threads off (HOG, colour conversion)
+  return hsm::bench::RunWithSummary<SummaryReporter>(argc, argv);
+}
