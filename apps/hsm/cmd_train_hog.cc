@@ -57,6 +57,7 @@ void RunTrainHog(const TrainHogFlags& f) {
   if (f.c > 0) po.svm.c = f.c;
   if (f.frame_stride > 0) data.frame_stride = f.frame_stride;
   data.skip_bad = f.skip_bad;
+  data.threads = f.common.threads;
   try {
     data.Check();
     po.svm.Check();
@@ -101,6 +102,9 @@ void RunTrainHog(const TrainHogFlags& f) {
   for (const Json& why : d.counts["bad_frame_reasons"])
     LogWarning("skipped: " + why.get<std::string>());
   MakeDirs(f.common.out);
+  // The skeleton side's features, as hsm extract skeleton writes them (hsm train skeleton reads
+  // it).
+  perception::WriteFeatureTable(JoinPath(f.common.out, "skeleton-features.csv"), d.skeleton);
   const std::string title = f.title.empty() ? f.render : f.title;
   Json report = JsonHeader("hog-report", 1);
   report["render"] = f.render;
@@ -204,7 +208,8 @@ void RegisterTrainHog(CLI::App* train) {
       "extract rgbd) and the\n"
       "skeleton sections of hsm train skeleton.\n\n"
       "Writes <out>/model.json (for 'hsm extract rgbd --model'), report.md / report.json,\n"
-      "confusion-<protocol>-<system>.png, timing.json and the effective config.\n\n"
+      "confusion-<protocol>-<system>.png, skeleton-features.csv (the skeleton side's features\n"
+      "of the same frames), timing.json and the effective config.\n\n"
       "Example:\n"
       "  hsm render --skeletons $HSM_DATA/skeletons/kard --format kard --views 8 --stride 10\n"
       "      --mapping datasets/kard/office-contexts.yaml --out out/render-kard\n"

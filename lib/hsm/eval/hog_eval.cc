@@ -126,12 +126,22 @@ HogData LoadHogData(const std::string& render_dir, const std::string& mapping_pa
   HSM_CHECK(!pending.empty(), DataError, index_path, ": no view of a sequence that ", mapping_path,
             " maps to a context");
   const perception::HogExtractor hog(o.hog);
-  long frames = 0, missed = 0, invalid = 0, bad = 0;
-  std::vector<long> per_class(k, 0);
-  std::vector<std::string> bad_reasons;
+  // Each view on its own (in parallel), merged in view order: the same data for any thread count.
+  struct ViewOut {
+    std::vector<HogSample> samples;
+    std::vector<long> frame;
+    std::vector<double> t;
+    std::vector<perception::SkeletonFeatures> skeleton;
+    long frames = 0, missed = 0, invalid = 0, bad = 0;
+    std::vector<std::string> bad_reasons;
+  };
+  std::vector<ViewOut> outs(pending.size());
+  std::mutex mu;
+  int finished = 0;
   if (progress) progress(0, static_cast<int>(pending.size()));
-  for (size_t vi = 0; vi < pending.size(); ++vi) {
+  learn::ParallelFor(static_cast<int>(pending.size()), o.threads, [&](int vi) {
     const HogView& hv = pending[vi].view;
+    ViewOut& out = outs[vi];
     const int context = context_of(hv.activity);
     const int segment = perception::ViewSegment(hv.angle_deg, o.segments);
     const io::RgbdSequence seq = io::OpenRgbdSequence(hv.dir, io::CameraConfigOfSequence(hv.dir));
@@ -139,20 +149,17 @@ HogData LoadHogData(const std::string& render_dir, const std::string& mapping_pa
     // Frames kept: their HOG sample and their skeleton (for the view's skeleton sequence).
     std::vector<HogSample> kept;
     geometry::SkeletonSequence skel;
-    skel.id = hv.sequence + "/" + std::to_string(vi);
-    skel.person = hv.person;
-    skel.activity = hv.activity;
     skel.up_hint = pending[vi].up;
     std::vector<int> skel_index;  // per kept sample: its frame in skel
     for (size_t i = 0; i < seq.frames.size(); i += o.frame_stride) {
-      ++frames;
+      ++out.frames;
       io::RgbdImages img;
       try {
         img = io::LoadRgbdFrame(seq, i);
       } catch (const DataError& e) {
         if (!o.skip_bad) throw;
-        ++bad;
-        bad_reasons.push_back(e.what());
+        ++out.bad;
+        out.bad_reasons.push_back(e.what());
         continue;
       }
       char stamp[64];
@@ -176,11 +183,10 @@ HogData LoadHogData(const std::string& render_dir, const std::string& mapping_pa
         if (iou >= best_iou) best = static_cast<int>(j), best_iou = iou;
       }
       if (best < 0) {
-        ++missed;
+        ++out.missed;
         continue;
       }
       HogSample s;
-      s.view = static_cast<int>(d.views.size());
       s.frame = static_cast<long>(i);
       s.t = seq.frames[i].t_rgb;
       s.context = context;
@@ -192,25 +198,42 @@ HogData LoadHogData(const std::string& render_dir, const std::string& mapping_pa
     if (!kept.empty()) {
       const std::vector<perception::SkeletonFeatures> sf =
           perception::SequenceFeatures(skel, pending[vi].up, o.skeleton);
-      std::vector<long> fr;
-      std::vector<double> ts;
-      std::vector<perception::SkeletonFeatures> rows;
       for (size_t j = 0; j < kept.size(); ++j) {
         const perception::SkeletonFeatures& f = sf[skel_index[j]];
         if (!f.valid) {
-          ++invalid;
+          ++out.invalid;
           continue;
         }
-        fr.push_back(kept[j].frame);
-        ts.push_back(kept[j].t);
-        rows.push_back(f);
-        ++per_class[context];
-        d.samples.push_back(std::move(kept[j]));
+        out.frame.push_back(kept[j].frame);
+        out.t.push_back(kept[j].t);
+        out.skeleton.push_back(f);
+        out.samples.push_back(std::move(kept[j]));
       }
-      d.skeleton.Add({skel.id, hv.person, hv.activity}, fr, ts, rows);
-      d.views.push_back(hv);
     }
-    if (progress) progress(static_cast<int>(vi + 1), static_cast<int>(pending.size()));
+    std::lock_guard<std::mutex> lock(mu);
+    ++finished;
+    if (progress) progress(finished, static_cast<int>(pending.size()));
+  });
+  long frames = 0, missed = 0, invalid = 0, bad = 0;
+  std::vector<long> per_class(k, 0);
+  std::vector<std::string> bad_reasons;
+  for (size_t vi = 0; vi < pending.size(); ++vi) {
+    ViewOut& out = outs[vi];
+    frames += out.frames;
+    missed += out.missed;
+    invalid += out.invalid;
+    bad += out.bad;
+    bad_reasons.insert(bad_reasons.end(), out.bad_reasons.begin(), out.bad_reasons.end());
+    if (out.samples.empty()) continue;
+    const HogView& hv = pending[vi].view;
+    for (HogSample& s : out.samples) {
+      s.view = static_cast<int>(d.views.size());
+      ++per_class[s.context];
+      d.samples.push_back(std::move(s));
+    }
+    d.skeleton.Add({hv.sequence + "/" + std::to_string(vi), hv.person, hv.activity}, out.frame,
+                   out.t, out.skeleton);
+    d.views.push_back(hv);
   }
   HSM_CHECK(!d.samples.empty(), DataError, render_dir, ": no frame with a detected person (",
             frames, " frames, ", missed, " without a matching detection)");

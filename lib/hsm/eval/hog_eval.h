@@ -40,6 +40,7 @@ struct HogDataOptions {
   int frame_stride = 1;   // every n-th frame of a view
   double min_iou = 0.5;   // detection vs the rendered person's mask box
   bool skip_bad = false;  // bad frames: skipped and counted, else an error naming the frame
+  int threads = 1;        // views loaded in parallel (the result does not depend on it)
   void Check() const;
 };
 

@@ -96,48 +96,55 @@ cv::Mat HogExtractor::DepthCrop(const cv::Mat& depth_m, const HumanDetection& d)
   HSM_CHECK(d.mask.empty() || (d.mask.type() == CV_8UC1 && d.mask.size() == depth_m.size()),
             DataError, "HOG: the detection's mask must be CV_8UC1 of the depth's size");
   const cv::Rect r = Window(d.box, depth_m.size());
-  // The median depth of the body's pixels in the window.
+  // The window sampled straight at the HOG window's size (nearest pixel, as a nearest-neighbour
+  // resize would: no full-resolution crop is made), then the median of its body pixels.
+  const int ww = o_.window_w, wh = o_.window_h;
+  const double fx = static_cast<double>(r.width) / ww, fy = static_cast<double>(r.height) / wh;
+  std::vector<int> col(ww);
+  for (int x = 0; x < ww; ++x)
+    col[x] = r.x + std::min(r.width - 1, static_cast<int>(std::floor(x * fx)));
+  cv::Mat zs(wh, ww, CV_32FC1, cv::Scalar(0));
   std::vector<float> z;
-  z.reserve(static_cast<size_t>(r.area()));
-  for (int v = r.y; v < r.y + r.height; ++v) {
+  z.reserve(static_cast<size_t>(ww) * wh);
+  for (int y = 0; y < wh; ++y) {
+    const int v = r.y + std::min(r.height - 1, static_cast<int>(std::floor(y * fy)));
     const float* row = depth_m.ptr<float>(v);
     const uint8_t* m = d.mask.empty() ? nullptr : d.mask.ptr<uint8_t>(v);
-    for (int u = r.x; u < r.x + r.width; ++u)
-      if ((m == nullptr || m[u]) && row[u] > 0) z.push_back(row[u]);
-  }
-  cv::Mat crop(r.size(), CV_8UC1, cv::Scalar(0));
-  if (!z.empty()) {
-    std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
-    const float med = z[z.size() / 2], scale = static_cast<float>(255.0 / o_.depth_range_m);
-    for (int v = 0; v < r.height; ++v) {
-      const float* row = depth_m.ptr<float>(r.y + v);
-      const uint8_t* m = d.mask.empty() ? nullptr : d.mask.ptr<uint8_t>(r.y + v);
-      uint8_t* out = crop.ptr<uint8_t>(v);
-      for (int u = 0; u < r.width; ++u) {
-        const int uu = r.x + u;
-        if ((m != nullptr && !m[uu]) || !(row[uu] > 0)) continue;
-        const float g = 128.0f + scale * (row[uu] - med);
-        out[u] = static_cast<uint8_t>(std::clamp(g, 1.0f, 255.0f));
+    float* out = zs.ptr<float>(y);
+    for (int x = 0; x < ww; ++x) {
+      const int u = col[x];
+      if ((m == nullptr || m[u]) && row[u] > 0) {
+        out[x] = row[u];
+        z.push_back(row[u]);
       }
     }
   }
-  cv::Mat out;
-  // INTER_AREA would average the silhouette's edge away; nearest keeps its step.
-  cv::resize(crop, out, cv::Size(o_.window_w, o_.window_h), 0, 0, cv::INTER_NEAREST);
-  return out;
+  cv::Mat crop(wh, ww, CV_8UC1, cv::Scalar(0));
+  if (!z.empty()) {
+    std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+    const float med = z[z.size() / 2], scale = static_cast<float>(255.0 / o_.depth_range_m);
+    for (int y = 0; y < wh; ++y) {
+      const float* in = zs.ptr<float>(y);
+      uint8_t* out = crop.ptr<uint8_t>(y);
+      for (int x = 0; x < ww; ++x)
+        if (in[x] > 0)
+          out[x] = static_cast<uint8_t>(std::clamp(128.0f + scale * (in[x] - med), 1.0f, 255.0f));
+    }
+  }
+  return crop;
 }
 
 cv::Mat HogExtractor::IntensityCrop(const cv::Mat& image, const HumanDetection& d) const {
   HSM_CHECK(image.type() == CV_8UC3 || image.type() == CV_8UC1, DataError,
             "HOG: the image must be CV_8UC3 (BGR) or CV_8UC1");
   const cv::Rect r = Window(d.box, image.size());
-  cv::Mat grey;
-  if (image.type() == CV_8UC3)
-    cv::cvtColor(image(r), grey, cv::COLOR_BGR2GRAY);
+  // Resized first, then converted: the colour conversion runs on the window's pixels only.
+  cv::Mat small, out;
+  cv::resize(image(r), small, cv::Size(o_.window_w, o_.window_h), 0, 0, cv::INTER_LINEAR);
+  if (small.type() == CV_8UC3)
+    cv::cvtColor(small, out, cv::COLOR_BGR2GRAY);
   else
-    grey = image(r);
-  cv::Mat out;
-  cv::resize(grey, out, cv::Size(o_.window_w, o_.window_h), 0, 0, cv::INTER_LINEAR);
+    out = small;
   return out;
 }
 
