@@ -14,6 +14,9 @@
 #  8. a simulated week of the office service robot (hsm simulate): the real Willow Garage floor
 #     with 24 people when $HSM_DATA has its map, else the bundled drawn office; the hsm policy
 #     beside the passive, no-history and oracle baselines, with daily PNG snapshots
+#  9. when $HSM_DATA has KARD, the RGB-D pipeline on sequences rendered from its real skeleton
+#     motion: hsm render (two people, furniture), hsm train hog (HOG beside the skeleton
+#     classifier), hsm extract rgbd (detections scored against the masks, HOG evidence)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -98,6 +101,27 @@ HSM_DATA="$DATA" $HSM simulate --world "$world" --config configs/simulate-large-
   --threads "$threads" --out "$OUT.tmp/simulate-week"
 sed -n '/^| policy/,/^$/p' "$OUT.tmp/simulate-week/summary.md"
 
+if [ -d "$DATA/skeletons/kard" ]; then
+  echo "== 9. RGB-D pipeline on sequences rendered from KARD's real skeleton motion"
+  printf 'camera:\n  height_m: 1.3\n' > "$OUT.tmp/camera.yaml"
+  kard_seqs=a06_s01_e01_realworld,a06_s02_e01_realworld,a06_s03_e01_realworld
+  kard_seqs=$kard_seqs,a16_s01_e01_realworld,a16_s02_e01_realworld,a16_s03_e01_realworld
+  kard_seqs=$kard_seqs,a02_s01_e01_realworld,a02_s02_e01_realworld,a02_s03_e01_realworld
+  $HSM render --skeletons "$DATA/skeletons/kard" --format kard --sequence "$kard_seqs" --views 8 \
+    --stride 30 --people 2 --config "$OUT.tmp/camera.yaml" --quiet \
+    --out "$OUT.tmp/rgbd-render"
+  $HSM train hog "$OUT.tmp/rgbd-render" --mapping datasets/kard/office-contexts.yaml \
+    --threads "$threads" --title "KARD rendered (demo)" --out "$OUT.tmp/rgbd-hog"
+  sed -n '/^| system/,/^$/p' "$OUT.tmp/rgbd-hog/report.md"
+  $HSM extract rgbd "$OUT.tmp/rgbd-render" --model "$OUT.tmp/rgbd-hog/model.json" \
+    --mapping datasets/kard/office-contexts.yaml --place desk --out "$OUT.tmp/rgbd-extract"
+  cat "$OUT.tmp/rgbd-extract/summary.md"
+  echo "(the evidence accuracy above is on the model's own training views: the report's LOPO and"
+  echo " LFO figures are the held-out ones)"
+else
+  echo "== 9. skipped: no KARD skeletons under $DATA (set HSM_DATA to run it)"
+fi
+
 rm -rf "$OUT" && mv "$OUT.tmp" "$OUT"
 echo
 echo "Outputs in $OUT/:"
@@ -111,4 +135,6 @@ echo "  eval-office-p0/    timeline-report.md / .json on the generated timeline"
                      curves-*.png), groups-eval.md, the coffee-break context map (maps.png)"
 echo "  simulate-week/     a simulated week: summary.md, days.csv, tasks.jsonl, observations.jsonl +
                      truth.jsonl (a replay dataset), maps.json, snapshots/day*.png"
+[ -d "$OUT/rgbd-render" ] && echo "  rgbd-*/            rendered RGB-D views (TUM layout + masks), the HOG model + report.md
+                     + confusion-*.png, detections.jsonl, features.csv, evidence.jsonl"
 exit 0

@@ -29,21 +29,6 @@ struct ClassifyFlags {
   bool back_to_back = false;
 };
 
-struct TimedRecord {
-  double t;
-  int sequence;
-  io::Observation obs;
-};
-
-void WriteSorted(const std::string& path, const LabelSet& labels,
-                 std::vector<TimedRecord>* records) {
-  std::stable_sort(records->begin(), records->end(),
-                   [](const TimedRecord& a, const TimedRecord& b) { return a.t < b.t; });
-  io::ObservationLogWriter w(path, labels);
-  for (const TimedRecord& r : *records) w.Write(r.obs);
-  w.Close();
-}
-
 void RunClassify(const ClassifyFlags& f) {
   SetQuiet(f.common.quiet);
   const Config cfg = LoadConfig(f.common);

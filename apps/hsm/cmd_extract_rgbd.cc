@@ -30,20 +30,6 @@ struct ExtractRgbdFlags {
   double start = 0;
 };
 
-struct TimedRecord {
-  double t;
-  io::Observation obs;
-};
-
-void WriteSorted(const std::string& path, const LabelSet& labels,
-                 std::vector<TimedRecord>* records) {
-  std::stable_sort(records->begin(), records->end(),
-                   [](const TimedRecord& a, const TimedRecord& b) { return a.t < b.t; });
-  io::ObservationLogWriter w(path, labels);
-  for (const TimedRecord& r : *records) w.Write(r.obs);
-  w.Close();
-}
-
 // The context of each rendered person id of a view (skeleton.jsonl's activity through the
 // mapping); empty when the view has no skeleton.jsonl.
 std::map<int, std::string> TruthContexts(const std::string& dir, const std::string& mapping_path,
@@ -178,7 +164,8 @@ void RunExtractRgbd(const ExtractRgbdFlags& f) {
       const std::map<int, std::string> truth = f.mapping.empty()
                                                    ? std::map<int, std::string>{}
                                                    : TruthContexts(d, f.mapping, model->labels);
-      const int k = model->labels.size();
+      const int contexts = model->labels.size();
+      const int seq_index = static_cast<int>(k);
       std::map<int, TrailingMean> smooth;
       std::map<int, double> last_emit;
       for (const eval::RgbdDetectionFeatures& x : r.features) {
@@ -191,14 +178,15 @@ void RunExtractRgbd(const ExtractRgbdFlags& f) {
           ++scored;
           correct += model->labels.name(Argmax(x.p)) == *obs.truth;
         }
-        frame_records.push_back({obs.t, obs});
+        frame_records.push_back({obs.t, seq_index, obs});
         auto it = smooth.find(x.track);
-        if (it == smooth.end()) it = smooth.emplace(x.track, TrailingMean(k, window_s)).first;
+        if (it == smooth.end())
+          it = smooth.emplace(x.track, TrailingMean(contexts, window_s)).first;
         const Distribution& mean = it->second.Add(x.t, x.p);
         auto le = last_emit.find(x.track);
         if (le == last_emit.end() || every_s == 0 || x.t - le->second >= every_s) {
           obs.evidence[0].dist = mean;
-          evidence.push_back({obs.t, obs});
+          evidence.push_back({obs.t, seq_index, obs});
           last_emit[x.track] = x.t;
         }
       }

@@ -114,22 +114,7 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
     protocols_json[p] = eval::ProtocolToJson(r, lab.labels);
     md += eval::ProtocolMarkdown(r, lab.labels);
     timing[p + "_s"] = r.seconds;
-    for (const eval::SystemResult& s : r.systems) {
-      const learn::MeanAndStd m = learn::MeanStd(s.fold_accuracy);
-      char line[256];
-      const learn::MeanAndStd sm = learn::MeanStd(s.fold_smoothed_accuracy);
-      std::snprintf(line, sizeof line,
-                    "%s %s: accuracy %.3f ± %.3f over %d folds, macro-F1 %.3f; smoothed %.3f ± "
-                    "%.3f",
-                    p.c_str(), s.name.c_str(), m.mean, m.std, m.n, s.pooled.macro_f1(), sm.mean,
-                    sm.std);
-      LogInfo(line);
-      const std::string png = JoinPath(f.common.out, "confusion-" + p + "-" + s.name + ".png");
-      std::snprintf(line, sizeof line, "%s %s, %s: accuracy %.3f ± %.3f", title.c_str(),
-                    p == "lopo" ? "LOPO" : "LFO", s.name.c_str(), m.mean, m.std);
-      eval::RenderConfusionMatrix(s.pooled, lab.labels.names(), line, png);
-      md += "![" + p + " " + s.name + "](" + png.substr(png.rfind('/') + 1) + ")\n\n";
-    }
+    ReportProtocolSystems(r, lab.labels, title, f.common.out, &md);
   }
   report["protocols"] = protocols_json;
 

@@ -49,6 +49,7 @@ void RunTrainHog(const TrainHogFlags& f) {
   hc.Get("c", &po.svm.c);
   hc.Get("eps", &po.svm.eps);
   hc.Get("bias", &po.svm.bias);
+  hc.Get("solver", &po.svm.solver);
   hc.Get("calibration_folds", &po.calibration_folds);
   const eval::SkeletonConfig sc = eval::ReadSkeletonConfig(cfg);
   cfg.Finish();
@@ -146,18 +147,7 @@ void RunTrainHog(const TrainHogFlags& f) {
     protocols_json[p] = eval::ProtocolToJson(r, d.labels);
     md += eval::ProtocolMarkdown(r, d.labels);
     timing[p + "_s"] = r.seconds;
-    for (const eval::SystemResult& s : r.systems) {
-      const learn::MeanAndStd m = learn::MeanStd(s.fold_accuracy);
-      char line[256];
-      std::snprintf(line, sizeof line, "%s %s: accuracy %.3f ± %.3f over %d folds, macro-F1 %.3f",
-                    p.c_str(), s.name.c_str(), m.mean, m.std, m.n, s.pooled.macro_f1());
-      LogInfo(line);
-      const std::string png = JoinPath(f.common.out, "confusion-" + p + "-" + s.name + ".png");
-      std::snprintf(line, sizeof line, "%s %s, %s: accuracy %.3f ± %.3f", title.c_str(),
-                    p == "lopo" ? "LOPO" : "LFO", s.name.c_str(), m.mean, m.std);
-      eval::RenderConfusionMatrix(s.pooled, d.labels.names(), line, png);
-      md += "![" + p + " " + s.name + "](" + png.substr(png.rfind('/') + 1) + ")\n\n";
-    }
+    ReportProtocolSystems(r, d.labels, title, f.common.out, &md);
   }
   report["protocols"] = protocols_json;
 
@@ -204,7 +194,8 @@ void RegisterTrainHog(CLI::App* train) {
       "person out and leave 1/5 of the frames out (10 repeats), beside a flat linear SVM and\n"
       "the skeleton classifier on the renderer's skeletons of the same frames, same folds.\n"
       "--config may hold hog: (window_w, window_h, cell_px, bins, channels, depth_range_m,\n"
-      "segments, frame_stride, min_iou, c, eps, bias, calibration_folds), detection: (as hsm "
+      "segments, frame_stride, min_iou, c, eps, bias, solver, calibration_folds), detection: (as "
+      "hsm "
       "extract rgbd) and the\n"
       "skeleton sections of hsm train skeleton.\n\n"
       "Writes <out>/model.json (for 'hsm extract rgbd --model'), report.md / report.json,\n"

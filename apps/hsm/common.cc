@@ -3,7 +3,9 @@
 #include <cstdlib>
 
 #include "hsm/core/file.h"
+#include "hsm/core/log.h"
 #include "hsm/core/version.h"
+#include "hsm/eval/render.h"
 
 namespace hsm::app {
 
@@ -48,6 +50,35 @@ void WriteProvenance(const std::string& out_dir, const Json& effective_config) {
 std::string DataDir() {
   const char* d = std::getenv("HSM_DATA");
   return d && *d ? d : "../shared/data";
+}
+
+void WriteSorted(const std::string& path, const LabelSet& labels,
+                 std::vector<TimedRecord>* records) {
+  std::stable_sort(records->begin(), records->end(),
+                   [](const TimedRecord& a, const TimedRecord& b) { return a.t < b.t; });
+  io::ObservationLogWriter w(path, labels);
+  for (const TimedRecord& r : *records) w.Write(r.obs);
+  w.Close();
+}
+
+void ReportProtocolSystems(const eval::ProtocolResult& r, const LabelSet& labels,
+                           const std::string& title, const std::string& out, std::string* md) {
+  const std::string& p = r.protocol;
+  for (const eval::SystemResult& s : r.systems) {
+    const learn::MeanAndStd m = learn::MeanStd(s.fold_accuracy);
+    const learn::MeanAndStd sm = learn::MeanStd(s.fold_smoothed_accuracy);
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "%s %s: accuracy %.3f ± %.3f over %d folds, macro-F1 %.3f; smoothed %.3f ± %.3f",
+                  p.c_str(), s.name.c_str(), m.mean, m.std, m.n, s.pooled.macro_f1(), sm.mean,
+                  sm.std);
+    LogInfo(line);
+    const std::string png = JoinPath(out, "confusion-" + p + "-" + s.name + ".png");
+    std::snprintf(line, sizeof line, "%s %s, %s: accuracy %.3f ± %.3f", title.c_str(),
+                  p == "lopo" ? "LOPO" : "LFO", s.name.c_str(), m.mean, m.std);
+    eval::RenderConfusionMatrix(s.pooled, labels.names(), line, png);
+    md->append("![" + p + " " + s.name + "](" + png.substr(png.rfind('/') + 1) + ")\n\n");
+  }
 }
 
 }  // namespace hsm::app

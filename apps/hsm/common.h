@@ -7,6 +7,9 @@
 
 #include "hsm/core/config.h"
 #include "hsm/core/json.h"
+#include "hsm/core/labels.h"
+#include "hsm/eval/skeleton_eval.h"
+#include "hsm/io/observation_log.h"
 
 namespace hsm::app {
 
@@ -32,6 +35,21 @@ Config LoadConfig(const CommonFlags& f);
 void WriteProvenance(const std::string& out_dir, const Json& effective_config);
 // $HSM_DATA, default ../shared/data.
 std::string DataDir();
+
+// Observation-log records gathered out of time order (sequences recorded side by side):
+// WriteSorted writes them stably sorted by t.
+struct TimedRecord {
+  double t;
+  int sequence;
+  io::Observation obs;
+};
+void WriteSorted(const std::string& path, const LabelSet& labels,
+                 std::vector<TimedRecord>* records);
+
+// The per-system lines of a classifier protocol: a log line each, and the pooled confusion
+// matrix as <out>/confusion-<protocol>-<system>.png, linked from the Markdown `md`.
+void ReportProtocolSystems(const eval::ProtocolResult& r, const LabelSet& labels,
+                           const std::string& title, const std::string& out, std::string* md);
 
 // Each cmd_<name>.cc defines one of these; main.cc calls them all.
 void RegisterMapReplay(CLI::App& app);

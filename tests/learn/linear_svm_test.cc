@@ -48,6 +48,11 @@ TEST(LinearSvm, SubclassesSeparateWhatOneLinePerClassCannot) {
   const std::vector<int> identity = {0, 1};
   const LinearSvm flat = LinearSvm::Train(d.x, d.cls, identity, 2, o);
   EXPECT_LT(Accuracy(flat, d), 0.8);
+  // Both of liblinear's solvers find it.
+  o.solver = "dual";
+  EXPECT_EQ(Accuracy(LinearSvm::Train(d.x, d.sub, class_of, 2, o), d), 1.0);
+  o.solver = "newton";
+  EXPECT_THROW(o.Check(), ConfigError);
   // The winning subclass is the sample's cluster.
   EXPECT_EQ(sub.PredictSubclass(std::vector<float>{-2.1f, 0.1f}), 1);
   EXPECT_EQ(sub.PredictSubclass(std::vector<float>{0.1f, 1.9f}), 2);

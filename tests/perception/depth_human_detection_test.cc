@@ -15,28 +15,8 @@ namespace hsm::perception {
 namespace {
 
 // A person standing at (x, y) in world metres, arms down, `height` tall (head joint).
-sim::JointsWorld Standing(double x, double y, double height = 1.65) {
-  const double s = height / 1.65;
-  auto p = [&](double dx, double dy, double z) { return Eigen::Vector3d(x + dx, y + dy, z * s); };
-  using geometry::Joint;
-  sim::JointsWorld q;
-  auto set = [&](Joint j, const Eigen::Vector3d& v) { q[static_cast<int>(j)] = v; };
-  set(Joint::kHead, p(0, 0, 1.65));
-  set(Joint::kNeck, p(0, 0, 1.45));
-  set(Joint::kTorso, p(0, 0, 1.15));
-  set(Joint::kLeftShoulder, p(0, 0.2, 1.42));
-  set(Joint::kRightShoulder, p(0, -0.2, 1.42));
-  set(Joint::kLeftElbow, p(0, 0.24, 1.15));
-  set(Joint::kRightElbow, p(0, -0.24, 1.15));
-  set(Joint::kLeftHand, p(0.05, 0.25, 0.9));
-  set(Joint::kRightHand, p(0.05, -0.25, 0.9));
-  set(Joint::kLeftHip, p(0, 0.1, 0.92));
-  set(Joint::kRightHip, p(0, -0.1, 0.92));
-  set(Joint::kLeftKnee, p(0, 0.1, 0.5));
-  set(Joint::kRightKnee, p(0, -0.1, 0.5));
-  set(Joint::kLeftFoot, p(0, 0.1, 0.08));
-  set(Joint::kRightFoot, p(0, -0.1, 0.08));
-  return q;
+sim::JointsWorld Standing(double x, double y, double height = 1.65, double reach = 0) {
+  return sim::StandingPose(x, y, height, reach);
 }
 
 struct Scene {

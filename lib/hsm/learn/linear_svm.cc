@@ -41,9 +41,13 @@ void LinearSvmOptions::Check() const {
   HSM_CHECK(std::isfinite(eps) && eps > 0, ConfigError, "linear_svm.eps must be > 0, got ", eps);
   HSM_CHECK(std::isfinite(bias) && bias >= 0, ConfigError, "linear_svm.bias must be >= 0, got ",
             bias);
+  HSM_CHECK(solver == "dual" || solver == "primal", ConfigError,
+            "linear_svm.solver must be dual or primal, got '", solver, "'");
 }
 
-Json LinearSvmOptions::ToJson() const { return {{"c", c}, {"eps", eps}, {"bias", bias}}; }
+Json LinearSvmOptions::ToJson() const {
+  return {{"c", c}, {"eps", eps}, {"bias", bias}, {"solver", solver}};
+}
 
 LinearSvmOptions LinearSvmOptions::FromJson(const Json& j) {
   LinearSvmOptions o;
@@ -51,6 +55,7 @@ LinearSvmOptions LinearSvmOptions::FromJson(const Json& j) {
     o.c = j.at("c").get<double>();
     o.eps = j.at("eps").get<double>();
     o.bias = j.at("bias").get<double>();
+    o.solver = j.value("solver", std::string("dual"));
     o.Check();
   } catch (const Json::exception& e) {
     throw DataError(std::string("linear SVM options: ").append(e.what()));
@@ -115,7 +120,7 @@ LinearSvm LinearSvm::TrainRows(int n, int dim, const Row& row, std::span<const i
     prob.x = x.data();
     prob.bias = options.bias > 0 ? options.bias : -1;
     parameter param{};
-    param.solver_type = L2R_L2LOSS_SVC_DUAL;
+    param.solver_type = options.solver == "dual" ? L2R_L2LOSS_SVC_DUAL : L2R_L2LOSS_SVC;
     param.eps = options.eps;
     param.C = options.c;
     if (const char* err = check_parameter(&prob, &param))

@@ -2,7 +2,7 @@
 // A linear SVM over subclasses, trained by liblinear (Debian liblinear 2.3), for the HOG context
 // classifier of thesis §4.1.2.3: each training sample has a subclass (view segment x context, 48
 // for 8 segments and 6 contexts) and the subclass's class (the context); liblinear trains one
-// L2-regularised L2-loss SVM per subclass present (one-vs-rest, dual solver, bias term), and a
+// L2-regularised L2-loss SVM per subclass present (one-vs-rest, bias term), and a
 // sample's class is the class of its highest-scoring subclass.
 //
 // Probabilities (for evidence records): the class scores s_c = max over c's subclasses of the
@@ -15,6 +15,7 @@
 // copies freely and round-trips through JSON. Training is deterministic: liblinear's dual
 // coordinate descent shuffles with rand(), which Train seeds with a fixed value.
 #include <span>
+#include <string>
 #include <vector>
 
 #include "hsm/core/json.h"
@@ -23,9 +24,12 @@
 namespace hsm::learn {
 
 struct LinearSvmOptions {
-  double c = 1;        // box constraint C (> 0)
-  double eps = 0.1;    // liblinear's stopping tolerance (> 0; its default for the dual solver)
-  double bias = 1;     // the constant feature liblinear appends (>= 0; 0 = no bias term)
+  double c = 1;      // box constraint C (> 0)
+  double eps = 0.1;  // liblinear's stopping tolerance (> 0; its default for the dual solver)
+  double bias = 1;   // the constant feature liblinear appends (>= 0; 0 = no bias term)
+  // liblinear's solver for the L2-regularised L2-loss SVM: "dual" (coordinate descent, -s 1) or
+  // "primal" (trust-region Newton, -s 2).
+  std::string solver = "primal";
   void Check() const;  // ConfigError naming the bad option
   Json ToJson() const;
   static LinearSvmOptions FromJson(const Json& j);

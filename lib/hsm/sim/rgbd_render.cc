@@ -240,6 +240,30 @@ OfficeScene DefaultOfficeScene() {
   return s;
 }
 
+JointsWorld StandingPose(double x, double y, double height, double reach) {
+  using geometry::Joint;
+  const double s = height / 1.65;
+  auto p = [&](double dx, double dy, double z) { return Eigen::Vector3d(x + dx, y + dy, z * s); };
+  JointsWorld q;
+  auto set = [&](Joint j, const Eigen::Vector3d& v) { q[static_cast<int>(j)] = v; };
+  set(Joint::kHead, p(0, 0, 1.65));
+  set(Joint::kNeck, p(0, 0, 1.45));
+  set(Joint::kTorso, p(0, 0, 1.15));
+  set(Joint::kLeftShoulder, p(0, 0.2, 1.42));
+  set(Joint::kRightShoulder, p(0, -0.2, 1.42));
+  set(Joint::kLeftElbow, reach > 0 ? p(-reach / 2, 0.22, 1.40) : p(0, 0.24, 1.15));
+  set(Joint::kRightElbow, p(0, -0.24, 1.15));
+  set(Joint::kLeftHand, reach > 0 ? p(-reach, 0.24, 1.38) : p(0.05, 0.25, 0.9));
+  set(Joint::kRightHand, p(0.05, -0.25, 0.9));
+  set(Joint::kLeftHip, p(0, 0.1, 0.92));
+  set(Joint::kRightHip, p(0, -0.1, 0.92));
+  set(Joint::kLeftKnee, p(0, 0.1, 0.5));
+  set(Joint::kRightKnee, p(0, -0.1, 0.5));
+  set(Joint::kLeftFoot, p(0, 0.1, 0.08));
+  set(Joint::kRightFoot, p(0, -0.1, 0.08));
+  return q;
+}
+
 Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
   const Eigen::Vector3d z = (target - eye).normalized();
   Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());

@@ -56,6 +56,10 @@ struct Placement {
 Placement PlaceOnFloor(const geometry::Skeleton& reference, const Eigen::Vector3d& up,
                        const Eigen::Vector2d& floor_xy, double heading_rad);
 JointsWorld ToWorld(const geometry::Skeleton& s, const Placement& p);
+// A synthetic person standing at floor point (x, y) facing -x (towards a camera on +x), the head
+// joint at `height` m, arms down; with reach > 0 the left arm is held out towards -x by that many
+// metres. For tests and benchmarks of the detector.
+JointsWorld StandingPose(double x, double y, double height = 1.65, double reach = 0);
 
 std::vector<Capsule> BodyCapsules(const JointsWorld& joints, const BodyShape& shape);
 
