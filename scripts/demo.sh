@@ -114,7 +114,7 @@ if [ -d "$DATA/skeletons/kard" ]; then
     --threads "$threads" --title "KARD rendered (demo)" --out "$OUT.tmp/rgbd-hog"
   sed -n '/^| system/,/^$/p' "$OUT.tmp/rgbd-hog/report.md"
   $HSM extract rgbd "$OUT.tmp/rgbd-render" --model "$OUT.tmp/rgbd-hog/model.json" \
-    --mapping datasets/kard/office-contexts.yaml --place desk --out "$OUT.tmp/rgbd-extract"
+    --mapping datasets/kard/office-contexts.yaml --place desk --back-to-back --out "$OUT.tmp/rgbd-extract"
   cat "$OUT.tmp/rgbd-extract/summary.md"
   echo "(the evidence accuracy above is on the model's own training views: the report's LOPO and"
   echo " LFO figures are the held-out ones)"

@@ -28,6 +28,7 @@ struct ExtractRgbdFlags {
   bool skip_bad = false;
   std::string model, place = "rgbd", mapping;
   double start = 0;
+  bool back_to_back = false;
 };
 
 // The context of each rendered person id of a view (skeleton.jsonl's activity through the
@@ -129,6 +130,7 @@ void RunExtractRgbd(const ExtractRgbdFlags& f) {
   csv += "\n";
   std::vector<TimedRecord> frame_records, evidence;
   long long scored = 0, correct = 0;
+  double next_start = 0;  // --back-to-back: where the next sequence's evidence starts
   Json per = Json::array();
   eval::DetectionScore pooled;
   bool any_score = false;
@@ -166,11 +168,15 @@ void RunExtractRgbd(const ExtractRgbdFlags& f) {
                                                    : TruthContexts(d, f.mapping, model->labels);
       const int contexts = model->labels.size();
       const int seq_index = static_cast<int>(k);
+      // With --back-to-back this sequence starts 1 s after the previous one ended.
+      const double offset =
+          f.start + (f.back_to_back && !r.features.empty() ? next_start - r.features.front().t : 0);
+      if (!r.features.empty()) next_start = offset + r.features.back().t + 1.0;
       std::map<int, TrailingMean> smooth;
       std::map<int, double> last_emit;
       for (const eval::RgbdDetectionFeatures& x : r.features) {
         io::Observation obs;
-        obs.t = f.start + x.t;
+        obs.t = offset + x.t;
         obs.place = f.place;
         obs.evidence = {io::EvidenceTerm{source, Distribution(x.p.begin(), x.p.end()), {}}};
         if (x.truth && truth.count(*x.truth)) {
@@ -267,6 +273,7 @@ void RunExtractRgbd(const ExtractRgbdFlags& f) {
                    {"model", f.model},
                    {"place", f.place},
                    {"start", f.start},
+                   {"back_to_back", f.back_to_back},
                    {"mapping", f.mapping},
                    {"hog", (model ? model->hog : o.hog).ToJson()},
                    {"window_s", window_s},
@@ -327,6 +334,9 @@ void RegisterExtractRgbd(CLI::App* extract) {
   c->add_option("--place", f->place, "the evidence records' place")->capture_default_str();
   c->add_option("--start", f->start, "seconds added to the frames' times in the evidence")
       ->capture_default_str();
+  c->add_flag("--back-to-back", f->back_to_back,
+              "lay the sequences' evidence end to end in time (1 s apart) instead of at their "
+              "own times (rendered views all start at 0)");
   c->add_option("--mapping", f->mapping,
                 "activity -> context mapping: ground truth of the evidence from the renderer's "
                 "skeleton.jsonl")

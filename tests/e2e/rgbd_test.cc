@@ -120,6 +120,16 @@ TEST(RgbdPipeline, RenderTrainHogAndExtractEvidence) {
     EXPECT_GT(n, 0) << log;
     EXPECT_GT(with_truth, 0) << log;
   }
+  // --back-to-back lays the 16 views (each about 1 s of frames from t = 0) end to end.
+  r = RunHsm({"extract", "rgbd", render, "--model", hog + "/model.json", "--back-to-back", "--out",
+              tmp.path() + "/b2b", "--quiet"},
+             tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r;
+  io::ObservationLogReader reader(tmp.path() + "/b2b/evidence.jsonl", labels);
+  io::Observation o;
+  double last = 0;
+  while (reader.Next(&o)) last = o.t;
+  EXPECT_GT(last, 15.0);
 }
 
 // A two-frame TUM sequence written by hand: frame 0 good, frame 1 as `bad` makes it.
