@@ -183,19 +183,10 @@ void BM_DetectAndHog(benchmark::State& state) {
 BENCHMARK(BM_DetectAndHog)->ArgName("decimate")->Arg(kDefaultDecimate)->Arg(1);
 
 // The console reporter, keeping each benchmark's frames/s for the summary.
-class SummaryReporter : public hsm::bench::KeepingReporter {
+class SummaryReporter : public hsm::bench::FrameRateReporter {
  public:
-  void Keep(const Run& r) override {
-    if (auto it = r.counters.find("frames_per_s"); it != r.counters.end())
-      frames_per_s_[r.benchmark_name()] = it->second.value;
-  }
-
   void PrintSummary() const {
-    const auto get = [&](const std::string& name) -> std::optional<double> {
-      for (const auto& [n, v] : frames_per_s_)
-        if (n == name || n.starts_with(name + "/")) return v;  // "/min_time:..." suffixes
-      return std::nullopt;
-    };
+    const auto get = [&](const std::string& name) { return FramesPerS(name); };
     const std::string dflt = "/decimate:" + std::to_string(kDefaultDecimate);
     std::printf(
         "\nSummary (one core; targets: detection + HOG >= %.0f frames/s and <= %.0fx the PNG "
@@ -227,9 +218,6 @@ class SummaryReporter : public hsm::bench::KeepingReporter {
       std::printf("\n");
     }
   }
-
- private:
-  std::map<std::string, double> frames_per_s_;
 };
 
 }  // namespace

@@ -225,19 +225,10 @@ BENCHMARK_CAPTURE(BM_CopySkeletonBaseline, kard, Source::kKard);
 BENCHMARK_CAPTURE(BM_CopySkeletonBaseline, synthetic, Source::kSynthetic);
 
 // The console reporter, keeping each benchmark's frames/s for the summary.
-class SummaryReporter : public hsm::bench::KeepingReporter {
+class SummaryReporter : public hsm::bench::FrameRateReporter {
  public:
-  void Keep(const Run& r) override {
-    if (auto it = r.counters.find("frames_per_s"); it != r.counters.end())
-      frames_per_s_[r.benchmark_name()] = it->second.value;
-  }
-
   void PrintSummary() const {
-    const auto get = [&](const std::string& name) -> std::optional<double> {
-      for (const auto& [n, v] : frames_per_s_)
-        if (n == name || n.starts_with(name + "/")) return v;  // "/min_time:..." suffixes
-      return std::nullopt;
-    };
+    const auto get = [&](const std::string& name) { return FramesPerS(name); };
     std::printf("\nSummary (one core; target %.0f M frames/s):\n", kTargetFramesPerS / 1e6);
     for (const char* src : {"kard", "synthetic"}) {
       const auto base = get(std::string("BM_CopySkeletonBaseline/") + src);
@@ -256,9 +247,6 @@ class SummaryReporter : public hsm::bench::KeepingReporter {
       if (const auto v = get(std::string("BM_FeatureVector/") + set))
         std::printf("  BM_FeatureVector/%-13s %8.2f M vectors/s\n", set, *v / 1e6);
   }
-
- private:
-  std::map<std::string, double> frames_per_s_;
 };
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,24 @@ class KeepingReporter : public benchmark::ConsoleReporter {
 
  protected:
   virtual void Keep(const Run& r) = 0;
+};
+
+// A KeepingReporter that keeps each run's "frames_per_s" counter; FramesPerS(name) finds a run by
+// its name or by its name before a "/..." suffix (arguments, "/min_time:...").
+class FrameRateReporter : public KeepingReporter {
+ protected:
+  void Keep(const Run& r) override {
+    if (auto it = r.counters.find("frames_per_s"); it != r.counters.end())
+      frames_per_s_[r.benchmark_name()] = it->second.value;
+  }
+  std::optional<double> FramesPerS(const std::string& name) const {
+    for (const auto& [n, v] : frames_per_s_)
+      if (n == name || n.starts_with(name + "/")) return v;
+    return std::nullopt;
+  }
+
+ private:
+  std::map<std::string, double> frames_per_s_;
 };
 
 template <typename Reporter>
