@@ -279,8 +279,9 @@ HogModel HogModel::Train(const HogData& d, std::span<const int> rows, bool subcl
     x.push_back(s.hog);
     y.push_back(subclasses ? Subclass(s, k) : s.context);
   }
-  m.svm = learn::LinearSvm::Train(x, y, class_of, k, o);
-  if (calibration_folds >= 2 && rows.size() >= 2) {
+  const bool calibrate = calibration_folds >= 2 && rows.size() >= 2;
+  m.svm = learn::LinearSvm::Train(x, y, class_of, k, o, !calibrate);
+  if (calibrate) {
     // Held-out class scores for the temperature.
     std::vector<int> ctx;
     std::vector<std::string> who;
@@ -297,7 +298,7 @@ HogModel HogModel::Train(const HogData& d, std::span<const int> rows, bool subcl
         xt.push_back(x[i]);
         yt.push_back(y[i]);
       }
-      const learn::LinearSvm inner = learn::LinearSvm::Train(xt, yt, class_of, k, o);
+      const learn::LinearSvm inner = learn::LinearSvm::Train(xt, yt, class_of, k, o, false);
       for (int i : f.test) {
         scores.push_back(inner.ClassScores(x[i]));
         truth.push_back(ctx[i]);

@@ -68,7 +68,7 @@ LinearSvmOptions LinearSvmOptions::FromJson(const Json& j) {
 template <typename Row>
 LinearSvm LinearSvm::TrainRows(int n, int dim, const Row& row, std::span<const int> subclass,
                                std::span<const int> class_of, int classes,
-                               const LinearSvmOptions& options) {
+                               const LinearSvmOptions& options, bool fit_temperature) {
   options.Check();
   HSM_CHECK(n > 0 && dim > 0, DataError, "LinearSvm: no training data (", n, " x ", dim, ")");
   HSM_CHECK(static_cast<int>(subclass.size()) == n, DataError, "LinearSvm: ", n, " rows but ",
@@ -140,6 +140,7 @@ LinearSvm LinearSvm::TrainRows(int n, int dim, const Row& row, std::span<const i
     }
     free_and_destroy_model(&lm);
   }
+  if (!fit_temperature) return m;
   // The temperature, on the training rows' class scores.
   std::vector<std::vector<double>> scores(n);
   std::vector<int> truth(n);
@@ -160,16 +161,16 @@ LinearSvm LinearSvm::Train(const Matrix& x, std::span<const int> subclass,
                            std::span<const int> class_of, int classes,
                            const LinearSvmOptions& options) {
   return TrainRows(
-      x.rows, x.cols, [&](int i) { return x.Row(i); }, subclass, class_of, classes, options);
+      x.rows, x.cols, [&](int i) { return x.Row(i); }, subclass, class_of, classes, options, true);
 }
 
 LinearSvm LinearSvm::Train(std::span<const std::vector<float>> x, std::span<const int> subclass,
                            std::span<const int> class_of, int classes,
-                           const LinearSvmOptions& options) {
+                           const LinearSvmOptions& options, bool fit_temperature) {
   const int dim = x.empty() ? 0 : static_cast<int>(x[0].size());
   return TrainRows(
       static_cast<int>(x.size()), dim, [&](int i) { return std::span<const float>(x[i]); },
-      subclass, class_of, classes, options);
+      subclass, class_of, classes, options, fit_temperature);
 }
 
 void LinearSvm::Scores(std::span<const float> x, std::vector<double>* out) const {

@@ -44,10 +44,12 @@ class LinearSvm {
   static LinearSvm Train(const Matrix& x, std::span<const int> subclass,
                          std::span<const int> class_of, int classes,
                          const LinearSvmOptions& options);
-  // The same on float rows (HOG features), without a double copy of the whole matrix.
+  // The same on float rows (HOG features), without a double copy of the whole matrix. With
+  // fit_temperature false the temperature stays 1 (for callers that Calibrate on held-out
+  // scores, or only need scores).
   static LinearSvm Train(std::span<const std::vector<float>> x, std::span<const int> subclass,
                          std::span<const int> class_of, int classes,
-                         const LinearSvmOptions& options);
+                         const LinearSvmOptions& options, bool fit_temperature = true);
 
   bool empty() const { return subclasses_.empty(); }
   int dim() const { return dim_; }
@@ -75,7 +77,7 @@ class LinearSvm {
   template <typename Row>
   static LinearSvm TrainRows(int n, int dim, const Row& row, std::span<const int> subclass,
                              std::span<const int> class_of, int classes,
-                             const LinearSvmOptions& options);
+                             const LinearSvmOptions& options, bool fit_temperature);
   void Scores(std::span<const float> x, std::vector<double>* subclass_scores) const;
   void ClassScores(const std::vector<double>& sub, std::vector<double>* cls) const;
   void FitTemperature(const std::vector<std::vector<double>>& class_scores,
