@@ -89,11 +89,7 @@ void RunExtractRgbd(const ExtractRgbdFlags& f) {
   const bool camera_given = cfg.Has("camera");
   eval::RgbdExtractOptions o;
   perception::ReadHumanDetectionOptions(cfg.Child("detection"), &o.detection);
-  const Config tc = cfg.Child("tracking");
-  tc.Get("max_speed_m_s", &o.tracking.max_speed_m_s);
-  tc.Get("gate_floor_m", &o.tracking.gate_floor_m);
-  tc.Get("max_gap_s", &o.tracking.max_gap_s);
-  tc.Get("speed_window_s", &o.tracking.speed_window_s);
+  perception::ReadTrackerOptions(cfg.Child("tracking"), &o.tracking);
   const Config ec = cfg.Child("extract");
   ec.Get("min_truth_pixels", &o.min_truth_pixels);
   ec.Get("iou_threshold", &o.iou_threshold);

@@ -111,10 +111,7 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
                                     progress->Update(done);
                                   });
     if (progress) progress->Finish();
-    protocols_json[p] = eval::ProtocolToJson(r, lab.labels);
-    md += eval::ProtocolMarkdown(r, lab.labels);
-    timing[p + "_s"] = r.seconds;
-    ReportProtocolSystems(r, lab.labels, title, f.common.out, &md);
+    ReportProtocol(r, lab.labels, title, f.common.out, &protocols_json, &timing, &md);
   }
   report["protocols"] = protocols_json;
 

@@ -144,10 +144,7 @@ void RunTrainHog(const TrainHogFlags& f) {
       bar->Update(done);
     });
     if (bar) bar->Finish();
-    protocols_json[p] = eval::ProtocolToJson(r, d.labels);
-    md += eval::ProtocolMarkdown(r, d.labels);
-    timing[p + "_s"] = r.seconds;
-    ReportProtocolSystems(r, d.labels, title, f.common.out, &md);
+    ReportProtocol(r, d.labels, title, f.common.out, &protocols_json, &timing, &md);
   }
   report["protocols"] = protocols_json;
 

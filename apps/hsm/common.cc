@@ -61,9 +61,12 @@ void WriteSorted(const std::string& path, const LabelSet& labels,
   w.Close();
 }
 
-void ReportProtocolSystems(const eval::ProtocolResult& r, const LabelSet& labels,
-                           const std::string& title, const std::string& out, std::string* md) {
+void ReportProtocol(const eval::ProtocolResult& r, const LabelSet& labels, const std::string& title,
+                    const std::string& out, Json* protocols, Json* timing, std::string* md) {
   const std::string& p = r.protocol;
+  (*protocols)[p] = eval::ProtocolToJson(r, labels);
+  md->append(eval::ProtocolMarkdown(r, labels));
+  (*timing)[p + "_s"] = r.seconds;
   for (const eval::SystemResult& s : r.systems) {
     const learn::MeanAndStd m = learn::MeanStd(s.fold_accuracy);
     const learn::MeanAndStd sm = learn::MeanStd(s.fold_smoothed_accuracy);

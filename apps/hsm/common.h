@@ -46,10 +46,11 @@ struct TimedRecord {
 void WriteSorted(const std::string& path, const LabelSet& labels,
                  std::vector<TimedRecord>* records);
 
-// The per-system lines of a classifier protocol: a log line each, and the pooled confusion
-// matrix as <out>/confusion-<protocol>-<system>.png, linked from the Markdown `md`.
-void ReportProtocolSystems(const eval::ProtocolResult& r, const LabelSet& labels,
-                           const std::string& title, const std::string& out, std::string* md);
+// A classifier protocol's report: its JSON into protocols[r.protocol], its Markdown section
+// appended to `md`, its seconds into timing[<protocol>_s]; per system a log line and the pooled
+// confusion matrix as <out>/confusion-<protocol>-<system>.png, linked from `md`.
+void ReportProtocol(const eval::ProtocolResult& r, const LabelSet& labels, const std::string& title,
+                    const std::string& out, Json* protocols, Json* timing, std::string* md);
 
 // Each cmd_<name>.cc defines one of these; main.cc calls them all.
 void RegisterMapReplay(CLI::App& app);

@@ -446,6 +446,14 @@ void TrackerOptions::Check() const {
             "tracking.speed_window_s must be > 0, got ", speed_window_s);
 }
 
+void ReadTrackerOptions(const Config& c, TrackerOptions* o) {
+  c.Get("max_speed_m_s", &o->max_speed_m_s);
+  c.Get("gate_floor_m", &o->gate_floor_m);
+  c.Get("max_gap_s", &o->max_gap_s);
+  c.Get("speed_window_s", &o->speed_window_s);
+  o->Check();
+}
+
 HumanTracker::HumanTracker(const TrackerOptions& o) : o_(o) { o_.Check(); }
 
 std::vector<TrackedHuman> HumanTracker::Update(double t,

@@ -118,6 +118,8 @@ struct TrackerOptions {
   double speed_window_s = 1.0;
   void Check() const;
 };
+// Reads the `tracking` section (max_speed_m_s, gate_floor_m, max_gap_s, speed_window_s).
+void ReadTrackerOptions(const Config& c, TrackerOptions* o);
 struct TrackedHuman {
   int track = 0;
   double speed_m_s = 0;  // E[|v|] so far (0 for a new track)
