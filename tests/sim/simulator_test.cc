@@ -86,13 +86,12 @@ SimulationResult RunSim(const World& w, int days, int threads,
   return Simulate(w, cfg, o, {}, Truth);
 }
 
-TEST(Simulator, SensesOnlyPeopleInViewAndLineOfSight) {
-  const World w = SmallWorld();
-  const SimulationResult r = RunSim(w, 2, 1, {Policy::kPassive});
+// Checks that every pose record of `obs` holds exactly the people in view and line of sight;
+// counts the people seen and those present but hidden.
+void ExpectSightingsMatchTheView(const World& w, const std::vector<io::Observation>& obs, int* seen,
+                                 int* hidden_present) {
   const grid::PlaceSet places = BuildPlanningGraph(w, planning::BehaviourTable::Thesis()).places;
-  ASSERT_EQ(r.observations.size(), 2u * 60u);  // one pose record per tick
-  int hidden_present = 0, seen = 0;
-  for (const io::Observation& o : r.observations) {
+  for (const io::Observation& o : obs) {
     ASSERT_TRUE(o.pose.has_value());
     const auto visible = grid::VisibleCells(w.map, places, *o.pose, o.fov_rad, o.range_m);
     std::set<int> expected;
@@ -102,15 +101,51 @@ TEST(Simulator, SensesOnlyPeopleInViewAndLineOfSight) {
       if (std::find(visible.begin(), visible.end(), s->psl) != visible.end())
         expected.insert(s->psl);
       else
-        ++hidden_present;
+        ++*hidden_present;
     }
     std::set<int> got;
     for (const auto& po : o.people) got.insert(po.x < 10 ? 0 : 1);
     EXPECT_EQ(got, expected) << "t = " << o.t;
-    seen += static_cast<int>(got.size());
+    *seen += static_cast<int>(got.size());
   }
+}
+
+TEST(Simulator, SensesOnlyPeopleInViewAndLineOfSight) {
+  const World w = SmallWorld();
+  const SimulationResult r = RunSim(w, 2, 1, {Policy::kPassive});
+  ASSERT_EQ(r.observations.size(), 2u * 60u);  // one pose record per tick
+  int hidden_present = 0, seen = 0;
+  ExpectSightingsMatchTheView(w, r.observations, &seen, &hidden_present);
   EXPECT_GT(seen, 0);            // the patrol sees people ...
   EXPECT_GT(hidden_present, 0);  // ... and misses those out of view or behind the wall
+}
+
+TEST(Simulator, SensesWhileDrivingBetweenTheTicks) {
+  World w = SmallWorld();
+  const SimulationResult ticks = RunSim(w, 2, 1, {Policy::kPassive});
+  w.robot.sense_interval_s = 5;
+  const SimulationResult r = RunSim(w, 2, 1, {Policy::kPassive});
+  // The tick records, plus one every 5 s of driving.
+  ASSERT_GT(r.observations.size(), ticks.observations.size());
+  int between = 0;
+  std::set<std::pair<double, double>> poses;
+  for (const io::Observation& o : r.observations) {
+    const double in_tick = std::fmod(o.t - w.day_start_s, w.step_s);
+    if (in_tick > 1e-6 && in_tick < w.step_s - 1e-6) ++between;
+    poses.insert({o.pose->x, o.pose->y});
+  }
+  EXPECT_EQ(static_cast<size_t>(between), r.observations.size() - ticks.observations.size());
+  EXPECT_GT(poses.size(), ticks.observations.size() / 2);  // from places along the way
+  int hidden_present = 0, seen = 0;
+  ExpectSightingsMatchTheView(w, r.observations, &seen, &hidden_present);
+  EXPECT_GT(seen, 0);
+  // Sightings between the ticks are their own sensing draws: still the same for any thread
+  // count, and the passive policy's service does not depend on them.
+  SimulateOptions o;
+  o.days = 2;
+  EXPECT_EQ(SimulationSummaryJson(RunSim(w, 2, 2), o).dump(),
+            SimulationSummaryJson(RunSim(w, 2, 1), o).dump());
+  EXPECT_EQ(r.Find(Policy::kPassive)->days[1].reward, ticks.Find(Policy::kPassive)->days[1].reward);
 }
 
 TEST(Simulator, PaysTheTrueContextAtFinish) {

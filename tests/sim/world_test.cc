@@ -149,6 +149,7 @@ TEST(ShippedWorlds, WillowLoads) {
   EXPECT_EQ(w.map.width(), 962);
   EXPECT_EQ(w.map.height(), 1088);
   EXPECT_GE(w.people.size(), 20u);
+  EXPECT_EQ(w.robot.sense_interval_s, 2.0);  // the camera also observes while driving
   int meeting = 0, sofa = 0;
   for (const Psl& p : w.psls) {
     meeting += p.name.rfind("meeting", 0) == 0;
@@ -395,6 +396,17 @@ TEST_F(BadWorld, Sensing) {
   p.robot = "  start: [1.0, 1.0, 0.0]\n  sensing: {matrix: [[0.7, 0.3], [0.2, 0.8]]}\n";
   w = LoadWorld(Write(p));
   EXPECT_EQ(w.robot.sensing, (std::vector<std::vector<double>>{{0.7, 0.3}, {0.2, 0.8}}));
+}
+
+TEST_F(BadWorld, SenseInterval) {
+  Parts p;
+  EXPECT_EQ(LoadWorld(Write(p)).robot.sense_interval_s, 0.0);  // only at the ticks
+  p.robot = "  start: [1.0, 1.0, 0.0]\n  sense_interval_s: -1\n";
+  EXPECT_TRUE(Rejects(p, {"robot.sense_interval_s", "must be >= 0", "-1"}));
+  p.robot = "  start: [1.0, 1.0, 0.0]\n  sense_interval_s: .nan\n";
+  EXPECT_TRUE(Rejects(p, {"robot.sense_interval_s"}));
+  p.robot = "  start: [1.0, 1.0, 0.0]\n  sense_interval_s: 2.5\n";
+  EXPECT_EQ(LoadWorld(Write(p)).robot.sense_interval_s, 2.5);
 }
 
 TEST_F(BadWorld, MissingFiles) {

@@ -1168,4 +1168,7 @@ robot:
   radius_m: 0.25
   fov_rad: 1.2
   range_m: 6.0
+  # The camera also observes while the robot drives, every 2 s (1.2 m at 0.6 m/s), not only at
+  # the 60 s ticks; see configs/simulate-large-office.yaml for what it is worth.
+  sense_interval_s: 2
   sensing: {diagonal: 0.8}

@@ -182,6 +182,7 @@ Json SimulateOptions::ToJson() const {
           {"presence_prior_absent", presence_prior_absent},
           {"presence_pooling_ticks", presence_pooling_ticks},
           {"presence_memory_s", presence_memory_s},
+          {"presence_history", presence_history},
           {"call_evidence_floor", call_evidence_floor},
           {"repeat_cooldown_s", repeat_cooldown_s},
           {"dwell_s", dwell_s},
@@ -206,6 +207,7 @@ void ReadSimulateOptions(const Config& c, SimulateOptions* o) {
   c.Get("presence_prior_absent", &o->presence_prior_absent);
   c.Get("presence_pooling_ticks", &o->presence_pooling_ticks);
   c.Get("presence_memory_s", &o->presence_memory_s);
+  c.Get("presence_history", &o->presence_history);
   c.Get("call_evidence_floor", &o->call_evidence_floor);
   c.Get("repeat_cooldown_s", &o->repeat_cooldown_s);
   c.Get("dwell_s", &o->dwell_s);
@@ -514,6 +516,8 @@ class Runner {
           snapped[i] = true;
           Snapshot(t);
         }
+      next_sense_ = w_.robot.sense_interval_s > 0 ? t + w_.robot.sense_interval_s : kInf;
+      drive_looks_ = 0;
       Execute(t, base + std::min(sod + step, w_.day_end_s));
     }
     if (s_.o->snapshot_times_s.empty()) Snapshot(base + w_.day_end_s);
@@ -720,7 +724,7 @@ class Runner {
     const double sod = t - day_ * kSecondsPerDay;
     if (sod >= w_.day_end_s) return 0;
     double hist = o.presence_prior_present / (o.presence_prior_present + o.presence_prior_absent);
-    if (policy_ != Policy::kNoHistory) {
+    if (policy_ != Policy::kNoHistory && o.presence_history) {
       // Pooled estimates, each the prior of the next with presence_pooling_ticks pseudo-ticks:
       // the PSL at any time (Beta(a, b) prior), this time of day on any day, this time of day on
       // this weekday.
@@ -929,13 +933,20 @@ class Runner {
       }
       const MotionPrimitive& m = prims_[pi_];
       const double rem = m.duration_s - elapsed_;
-      if (now + rem <= end + 1e-9) {
+      // Driving, the camera also observes between the ticks (robot.sense_interval_s).
+      const bool sense = m.action == "go_to" && next_sense_ < end - 1e-9;
+      const double stop = sense ? std::max(now, next_sense_) : end;
+      if (now + rem <= stop + 1e-9) {
         now += std::max(0.0, rem);
         FinishPrimitive(now);
       } else {
-        elapsed_ += end - now;
-        now = end;
+        elapsed_ += stop - now;
+        now = stop;
         UpdateMovingPose();
+        if (sense) {
+          Sense(now, now - day_ * kSecondsPerDay, /*stream=*/kDriveStream + drive_looks_++);
+          next_sense_ = now + w_.robot.sense_interval_s;
+        }
       }
     }
   }
@@ -1212,6 +1223,11 @@ class Runner {
   std::optional<Exec> exec_;
   const std::vector<Eigen::Vector2d>* path_ = nullptr;
   std::vector<double> cum_;
+  // Sensing while driving: the next observation's time within the tick, and the tick's count of
+  // them (their sensing draws are streams kDriveStream + i, apart from the arrival looks').
+  static constexpr uint64_t kDriveStream = 1000;
+  double next_sense_ = kInf;
+  uint64_t drive_looks_ = 0;
   std::vector<Eigen::Vector2d> path_today_;
   int last_target_ = -1, streak_ = 0;
 };

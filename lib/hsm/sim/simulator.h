@@ -16,11 +16,12 @@
 //  * Time t = day * 86400 + seconds since midnight; day 0 is a Monday. Each day runs from
 //    world.day_start_s to day_end_s in world.step_s ticks; the robot restarts at robot.start
 //    with nothing carried, and pending calls are dropped at the end of the day.
-//  * Sensing at every tick: every PSL in the camera's range, field of view and line of sight
-//    (grid::VisibleCells, as the replay engine computes it) with someone there yields, per
-//    person, a detection j ~ robot.sensing[true][.] and the evidence column sensing[.][j]
-//    normalised (mapping::SimulatedClassifier's sampled mode). The camera heads along the
-//    direction of travel, and faces the person (the serve pose's theta) at a PSL.
+//  * Sensing at every tick, and while driving every robot.sense_interval_s seconds (when > 0):
+//    every PSL in the camera's range, field of view and line of sight (grid::VisibleCells, as
+//    the replay engine computes it) with someone there yields, per person, a detection
+//    j ~ robot.sensing[true][.] and the evidence column sensing[.][j] normalised
+//    (mapping::SimulatedClassifier's sampled mode). The camera heads along the direction of
+//    travel, and faces the person (the serve pose's theta) at a PSL.
 //  * Planning nodes: "start", every PSL (located at its first serve pose), every service point.
 //    Travel times are the grid path lengths (grid::PathPlanner, robot radius) over speed_m_s.
 //  * Presence forecast of a PSL at time s: w * last_seen + (1 - w) * P_hist(s), with
@@ -29,7 +30,8 @@
 //    the prior of the next with m = presence_pooling_ticks pseudo-ticks: the PSL at any time,
 //    P0 = (present + a) / (seen + a + b) with a Beta(a, b) prior; the same time-of-day slot
 //    (presence_slot_s) on any day, P1 = (present + m P0) / (seen + m); the same slot on the same
-//    weekday, P_hist = (present + m P1) / (seen + m). no-history uses a / (a + b).
+//    weekday, P_hist = (present + m P1) / (seen + m). no-history, and hsm with presence_history
+//    false, use a / (a + b).
 //  * A (task, PSL) pair done once is not a candidate again for repeat_cooldown_s, so the robot
 //    cannot farm the same coffee every two minutes.
 #include <Eigen/Core>
@@ -79,6 +81,9 @@ struct SimulateOptions {
   double presence_prior_absent = 1;   // b, > 0
   double presence_pooling_ticks = 5;  // pseudo-ticks of each pooled presence level (header)
   double presence_memory_s = 600;     // seconds over which today's last sighting fades
+  // hsm learns P_hist from its past sightings (header); false: the Beta prior's mean, as
+  // no-history (configs/simulate-large-office.yaml says why Willow runs without it).
+  bool presence_history = true;
   // A call as context evidence (simulator.cc, HearCall): the likelihood of the contexts in
   // which the called-for task is not the best one; 1: calls carry no evidence.
   double call_evidence_floor = 0.1;

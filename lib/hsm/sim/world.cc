@@ -278,6 +278,7 @@ World LoadWorld(const std::string& yaml_path) {
   rc.Get("radius_m", &r.radius_m);
   rc.Get("fov_rad", &r.fov_rad);
   rc.Get("range_m", &r.range_m);
+  rc.Get("sense_interval_s", &r.sense_interval_s);
   HSM_CHECK(std::isfinite(r.speed_m_s) && r.speed_m_s > 0, ConfigError, rc.Where("speed_m_s"),
             "must be > 0, got ", r.speed_m_s);
   HSM_CHECK(std::isfinite(r.radius_m) && r.radius_m >= 0, ConfigError, rc.Where("radius_m"),
@@ -286,6 +287,8 @@ World LoadWorld(const std::string& yaml_path) {
             rc.Where("fov_rad"), "must be in (0, 2 pi], got ", r.fov_rad);
   HSM_CHECK(std::isfinite(r.range_m) && r.range_m > 0, ConfigError, rc.Where("range_m"),
             "must be > 0, got ", r.range_m);
+  HSM_CHECK(std::isfinite(r.sense_interval_s) && r.sense_interval_s >= 0, ConfigError,
+            rc.Where("sense_interval_s"), "must be >= 0, got ", r.sense_interval_s);
   ReadSensing(rc, k, &r);
 
   grid::PathOptions po;

@@ -33,6 +33,8 @@
 //     radius_m: 0.25                 # for the inflated map of the path planner
 //     fov_rad: 1.2
 //     range_m: 5.0
+//     sense_interval_s: 0            # camera observations while driving, every this many
+//                                    # seconds (0: only at the ticks, step_s apart)
 //     sensing: 0.8 | {diagonal: 0.8} | {matrix: [[...K...], ...]}   # P(observed | true), rows
 //                                    # (default diagonal 0.8; off-diagonal (1 - d) / (K - 1))
 //
@@ -98,11 +100,11 @@ struct Person {
 };
 
 struct Call {
-  int day = 0;          // 0-based simulated day
-  double time_s = 0;    // seconds since midnight
-  int caller = -1;      // index into World::people
-  std::string task;     // a task of the behaviour table, e.g. deliver_document, serve_coffee
-  int to = -1;          // receiver (deliveries), index into people; -1 = the caller
+  int day = 0;        // 0-based simulated day
+  double time_s = 0;  // seconds since midnight
+  int caller = -1;    // index into World::people
+  std::string task;   // a task of the behaviour table, e.g. deliver_document, serve_coffee
+  int to = -1;        // receiver (deliveries), index into people; -1 = the caller
   std::string priority = "normal";  // normal | important | emergent
 };
 
@@ -112,6 +114,10 @@ struct RobotSpec {
   double radius_m = 0.25;
   double fov_rad = 1.2;
   double range_m = 5.0;
+  // Seconds between camera observations while the robot drives (0: only at the world's ticks,
+  // step_s apart). Standing still, the robot observes at the ticks (and on arriving at a task's
+  // target).
+  double sense_interval_s = 0;
   std::vector<std::vector<double>> sensing;  // K x K, P(observed j | true i), rows sum to 1
 };
 
