@@ -96,8 +96,7 @@ void RunExtractSkeleton(const ExtractSkeletonFlags& f) {
                                  {"format", io::FormatName(format)},
                                  {"labels_csv", f.labels},
                                  {"fps", f.fps}});
-  const double secs =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double secs = SecondsSince(start);
   LogInfo(internal::Concat(ds.sequences.size(), " sequences, ", frames, " frames (",
                            ds.stats.frames_dropped, " dropped on reading, ", invalid,
                            " without confident joints, ", sitting, " sitting",

@@ -130,8 +130,7 @@ void RunExtractGroups(const ExtractGroupsFlags& f) {
                         {"unit_m", f.unit_m},
                         {"map", f.map_yaml},
                         {"objects", f.objects}});
-  const double secs =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double secs = SecondsSince(start);
   if (frames > 0)
     LogInfo(internal::Concat(frames, " frames, ", people, " people (", inexact,
                              " line covers not proven minimal) in ", secs, " s; detection F1 ",

@@ -278,7 +278,7 @@ void RunExtractRgbd(const ExtractRgbdFlags& f) {
                    {"camera", camera_given ? fallback.ToJson() : Json("per sequence")},
                    {"min_truth_pixels", o.min_truth_pixels},
                    {"iou_threshold", o.iou_threshold}});
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = SecondsSince(t0);
   char line[256];
   std::snprintf(line, sizeof line, "%lld frames of %zu sequence(s) in %.2f s", frames, dirs.size(),
                 secs);

@@ -68,7 +68,7 @@ void RunSimulate(const SimulateFlags& f) {
                         {"mapping", sc.mapping.ToJson()},
                         {"behaviours", sc.behaviours.ToJson()},
                         {"threads", o.threads}});
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = SecondsSince(t0);
   const sim::PolicyResult* oracle = r.Find(sim::Policy::kOracle);
   double oracle_total = 0;
   if (oracle)

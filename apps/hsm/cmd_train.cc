@@ -32,10 +32,6 @@ struct TrainSkeletonFlags {
   std::string title;
 };
 
-double Since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
 void RunTrainSkeleton(const TrainSkeletonFlags& f) {
   SetQuiet(f.common.quiet);
   const auto start = std::chrono::steady_clock::now();
@@ -72,7 +68,7 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
   auto t_read = std::chrono::steady_clock::now();
   const perception::FeatureTable table = perception::ReadFeatureTable(f.features);
   const eval::SkeletonLabelling lab = eval::LabelFrames(table, f.mapping);
-  const double read_s = Since(t_read);
+  const double read_s = SecondsSince(t_read);
   LogInfo(internal::Concat(table.rows.size(), " frames, ", lab.frames.rows.size(), " labelled (",
                            lab.counts["invalid"].get<long>(), " invalid, ",
                            lab.counts["excluded_by_mapping"].get<long>(),
@@ -122,7 +118,7 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
   LogInfo(internal::Concat("training the final model on ", train.rows.size(), " frames"));
   const learn::SkeletonClassifier model = learn::SkeletonClassifier::Train(
       table, train, lab.labels, o, r_split, f.common.seed, f.common.threads);
-  timing["final_model_s"] = Since(t_train);
+  timing["final_model_s"] = SecondsSince(t_train);
   const std::string model_path = JoinPath(f.common.out, "model.json");
   WriteJsonFile(model_path, model.ToJson(), false);
   report["model"] = model.Summary();
@@ -139,7 +135,7 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
     learn::WriteLibsvmProblem(f.export_libsvm, x, train.y);
     LogInfo("wrote the joint model's scaled training data to " + f.export_libsvm);
   }
-  timing["total_s"] = Since(start);
+  timing["total_s"] = SecondsSince(start);
   WriteJsonFile(JoinPath(f.common.out, "report.json"), report);
   AtomicWriteFile(JoinPath(f.common.out, "report.md"), md);
   WriteJsonFile(JoinPath(f.common.out, "timing.json"), timing);
@@ -150,7 +146,7 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
                                  {"protocol", f.protocol},
                                  {"seed", f.common.seed}});
   LogInfo(internal::Concat("model -> ", model_path, ", report -> ",
-                           JoinPath(f.common.out, "report.md"), " (", Since(start), " s)"));
+                           JoinPath(f.common.out, "report.md"), " (", SecondsSince(start), " s)"));
 }
 
 }  // namespace

@@ -30,10 +30,6 @@ struct TrainHogFlags {
   std::string title;
 };
 
-double Since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
 void RunTrainHog(const TrainHogFlags& f) {
   SetQuiet(f.common.quiet);
   const auto start = std::chrono::steady_clock::now();
@@ -89,7 +85,7 @@ void RunTrainHog(const TrainHogFlags& f) {
     load_bar->Update(done);
   });
   if (load_bar) load_bar->Finish();
-  const double read_s = Since(t_read);
+  const double read_s = SecondsSince(t_read);
   LogInfo(internal::Concat(
       d.samples.size(), " frames with features from ", d.views.size(), " views (",
       d.counts["missed_detections"].get<long>(), " frames without a matching detection, ",
@@ -151,14 +147,14 @@ void RunTrainHog(const TrainHogFlags& f) {
   const auto t_train = std::chrono::steady_clock::now();
   const eval::HogModel model =
       eval::HogModel::Train(d, {}, true, po.svm, po.calibration_folds, f.common.seed);
-  timing["final_model_s"] = Since(t_train);
+  timing["final_model_s"] = SecondsSince(t_train);
   const std::string model_path = JoinPath(f.common.out, "model.json");
   WriteJsonFile(model_path, model.ToJson(), false);
   md += "## Final model\n\n`model.json`: trained on all " + std::to_string(d.samples.size()) +
         " frames, " + std::to_string(model.svm.subclasses().size()) +
         " subclasses present, softmax temperature " + internal::Concat(model.svm.temperature()) +
         ". Use it with `hsm extract rgbd --model`.\n";
-  timing["total_s"] = Since(start);
+  timing["total_s"] = SecondsSince(start);
   WriteJsonFile(JoinPath(f.common.out, "report.json"), report);
   AtomicWriteFile(JoinPath(f.common.out, "report.md"), md);
   WriteJsonFile(JoinPath(f.common.out, "timing.json"), timing);
@@ -172,7 +168,7 @@ void RunTrainHog(const TrainHogFlags& f) {
                                  {"protocol", f.protocol},
                                  {"seed", f.common.seed}});
   LogInfo(internal::Concat("model -> ", model_path, ", report -> ",
-                           JoinPath(f.common.out, "report.md"), " (", Since(start), " s)"));
+                           JoinPath(f.common.out, "report.md"), " (", SecondsSince(start), " s)"));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // Shared pieces of the hsm subcommands: the common flags and the command registry.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -35,6 +36,11 @@ Config LoadConfig(const CommonFlags& f);
 void WriteProvenance(const std::string& out_dir, const Json& effective_config);
 // $HSM_DATA, default ../shared/data.
 std::string DataDir();
+
+// Wall-clock seconds since t0 (a command's own timing lines and timing.json).
+inline double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 // Observation-log records gathered out of time order (sequences recorded side by side):
 // WriteSorted writes them stably sorted by t.
