@@ -97,19 +97,13 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
              : "auto (at most " + std::to_string(o.auto_max_train_frames) + " training frames)") +
         ", seed " + std::to_string(f.common.seed) + ".\n\n";
   md += "Frames: " + lab.counts.dump() + "\n\n";
-  Json protocols_json = Json::object();
-  for (const std::string& p : protocols) {
-    std::optional<Progress> progress;  // made at the first report, which gives the fold count
-    const eval::ProtocolResult r =
-        eval::RunSkeletonProtocol(table, lab, p, o, r_split, f.common.seed, f.common.threads,
-                                  sc.classify.window_s, [&](int done, int total) {
-                                    if (!progress) progress.emplace(p + " folds", total);
-                                    progress->Update(done);
-                                  });
-    if (progress) progress->Finish();
-    ReportProtocol(r, lab.labels, title, f.common.out, &protocols_json, &timing, &md);
-  }
-  report["protocols"] = protocols_json;
+  RunAndReportProtocols(
+      protocols,
+      [&](const std::string& p, const std::function<void(int, int)>& fold_progress) {
+        return eval::RunSkeletonProtocol(table, lab, p, o, r_split, f.common.seed, f.common.threads,
+                                         sc.classify.window_s, fold_progress);
+      },
+      lab.labels, title, f.common.out, &report, &timing, &md);
 
   // The final model, on every labelled frame.
   const auto t_train = std::chrono::steady_clock::now();
@@ -135,18 +129,14 @@ void RunTrainSkeleton(const TrainSkeletonFlags& f) {
     learn::WriteLibsvmProblem(f.export_libsvm, x, train.y);
     LogInfo("wrote the joint model's scaled training data to " + f.export_libsvm);
   }
-  timing["total_s"] = SecondsSince(start);
-  WriteJsonFile(JoinPath(f.common.out, "report.json"), report);
-  AtomicWriteFile(JoinPath(f.common.out, "report.md"), md);
-  WriteJsonFile(JoinPath(f.common.out, "timing.json"), timing);
-  WriteProvenance(f.common.out, {{"skeleton_train", o.ToJson()},
-                                 {"skeleton_features", sc.features.ToJson()},
-                                 {"features", f.features},
-                                 {"mapping", f.mapping},
-                                 {"protocol", f.protocol},
-                                 {"seed", f.common.seed}});
-  LogInfo(internal::Concat("model -> ", model_path, ", report -> ",
-                           JoinPath(f.common.out, "report.md"), " (", SecondsSince(start), " s)"));
+  WriteTrainingReport(f.common.out, report, md, &timing,
+                      {{"skeleton_train", o.ToJson()},
+                       {"skeleton_features", sc.features.ToJson()},
+                       {"features", f.features},
+                       {"mapping", f.mapping},
+                       {"protocol", f.protocol},
+                       {"seed", f.common.seed}},
+                      model_path, start);
 }
 
 }  // namespace

@@ -132,17 +132,12 @@ void RunTrainHog(const TrainHogFlags& f) {
                                      "skeletons of the same frames, on the same folds"
                                    : "") +
       ".\n\nFrames: " + d.counts.dump() + "\n\n";
-  Json protocols_json = Json::object();
-  for (const std::string& p : protocols) {
-    std::optional<Progress> bar;
-    const eval::ProtocolResult r = eval::RunHogProtocol(d, p, po, [&](int done, int total) {
-      if (!bar) bar.emplace(p + " folds", f.common.quiet ? 0 : total);
-      bar->Update(done);
-    });
-    if (bar) bar->Finish();
-    ReportProtocol(r, d.labels, title, f.common.out, &protocols_json, &timing, &md);
-  }
-  report["protocols"] = protocols_json;
+  RunAndReportProtocols(
+      protocols,
+      [&](const std::string& p, const std::function<void(int, int)>& fold_progress) {
+        return eval::RunHogProtocol(d, p, po, fold_progress);
+      },
+      d.labels, title, f.common.out, &report, &timing, &md);
 
   const auto t_train = std::chrono::steady_clock::now();
   const eval::HogModel model =
@@ -154,21 +149,17 @@ void RunTrainHog(const TrainHogFlags& f) {
         " frames, " + std::to_string(model.svm.subclasses().size()) +
         " subclasses present, softmax temperature " + internal::Concat(model.svm.temperature()) +
         ". Use it with `hsm extract rgbd --model`.\n";
-  timing["total_s"] = SecondsSince(start);
-  WriteJsonFile(JoinPath(f.common.out, "report.json"), report);
-  AtomicWriteFile(JoinPath(f.common.out, "report.md"), md);
-  WriteJsonFile(JoinPath(f.common.out, "timing.json"), timing);
-  WriteProvenance(f.common.out, {{"render", f.render},
-                                 {"mapping", f.mapping},
-                                 {"hog", d.hog.ToJson()},
-                                 {"segments", d.segments},
-                                 {"frame_stride", data.frame_stride},
-                                 {"min_iou", data.min_iou},
-                                 {"svm", po.svm.ToJson()},
-                                 {"protocol", f.protocol},
-                                 {"seed", f.common.seed}});
-  LogInfo(internal::Concat("model -> ", model_path, ", report -> ",
-                           JoinPath(f.common.out, "report.md"), " (", SecondsSince(start), " s)"));
+  WriteTrainingReport(f.common.out, report, md, &timing,
+                      {{"render", f.render},
+                       {"mapping", f.mapping},
+                       {"hog", d.hog.ToJson()},
+                       {"segments", d.segments},
+                       {"frame_stride", data.frame_stride},
+                       {"min_iou", data.min_iou},
+                       {"svm", po.svm.ToJson()},
+                       {"protocol", f.protocol},
+                       {"seed", f.common.seed}},
+                      model_path, start);
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 #include "common.h"
 
 #include <cstdlib>
+#include <optional>
 
 #include "hsm/core/file.h"
 #include "hsm/core/log.h"
+#include "hsm/core/progress.h"
 #include "hsm/core/version.h"
 #include "hsm/eval/render.h"
 
@@ -82,6 +84,34 @@ void ReportProtocol(const eval::ProtocolResult& r, const LabelSet& labels, const
     eval::RenderConfusionMatrix(s.pooled, labels.names(), line, png);
     md->append("![" + p + " " + s.name + "](" + png.substr(png.rfind('/') + 1) + ")\n\n");
   }
+}
+
+void RunAndReportProtocols(const std::vector<std::string>& protocols, const ProtocolRun& run,
+                           const LabelSet& labels, const std::string& title, const std::string& out,
+                           Json* report, Json* timing, std::string* md) {
+  Json protocols_json = Json::object();
+  for (const std::string& p : protocols) {
+    std::optional<Progress> bar;  // made at the first report, which gives the fold count
+    const eval::ProtocolResult r = run(p, [&](int done, int total) {
+      if (!bar) bar.emplace(p + " folds", total);
+      bar->Update(done);
+    });
+    if (bar) bar->Finish();
+    ReportProtocol(r, labels, title, out, &protocols_json, timing, md);
+  }
+  (*report)["protocols"] = protocols_json;
+}
+
+void WriteTrainingReport(const std::string& out, const Json& report, const std::string& md,
+                         Json* timing, const Json& effective_config, const std::string& model_path,
+                         std::chrono::steady_clock::time_point start) {
+  (*timing)["total_s"] = SecondsSince(start);
+  WriteJsonFile(JoinPath(out, "report.json"), report);
+  AtomicWriteFile(JoinPath(out, "report.md"), md);
+  WriteJsonFile(JoinPath(out, "timing.json"), *timing);
+  WriteProvenance(out, effective_config);
+  LogInfo(internal::Concat("model -> ", model_path, ", report -> ", JoinPath(out, "report.md"),
+                           " (", SecondsSince(start), " s)"));
 }
 
 }  // namespace hsm::app

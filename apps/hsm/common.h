@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "hsm/core/config.h"
 #include "hsm/core/json.h"
@@ -57,6 +58,20 @@ void WriteSorted(const std::string& path, const LabelSet& labels,
 // confusion matrix as <out>/confusion-<protocol>-<system>.png, linked from `md`.
 void ReportProtocol(const eval::ProtocolResult& r, const LabelSet& labels, const std::string& title,
                     const std::string& out, Json* protocols, Json* timing, std::string* md);
+
+// Runs each protocol with a progress line of its folds (`run` passes its fold callback on to
+// eval's Run*Protocol) and reports it (ReportProtocol) into (*report)["protocols"].
+using ProtocolRun = std::function<eval::ProtocolResult(
+    const std::string& protocol, const std::function<void(int, int)>& fold_progress)>;
+void RunAndReportProtocols(const std::vector<std::string>& protocols, const ProtocolRun& run,
+                           const LabelSet& labels, const std::string& title, const std::string& out,
+                           Json* report, Json* timing, std::string* md);
+
+// The end of a training command: timing["total_s"], then report.json, report.md, timing.json and
+// the provenance (WriteProvenance) into `out`, and a log line naming the model and the report.
+void WriteTrainingReport(const std::string& out, const Json& report, const std::string& md,
+                         Json* timing, const Json& effective_config, const std::string& model_path,
+                         std::chrono::steady_clock::time_point start);
 
 // Each cmd_<name>.cc defines one of these; main.cc calls them all.
 void RegisterMapReplay(CLI::App& app);
