@@ -1,0 +1,132 @@
+#!/usr/bin/env bash
+# Runs the same commands with two hsm binaries and compares every output file byte for byte, after
+# replacing each binary's version string with "VERSION" (timing.json files, which hold wall times,
+# are left out). For refactors that must not change behaviour.
+#
+# Usage: scripts/compare-binaries.sh OLD_HSM NEW_HSM [work dir] [--full]
+#   --full  also the 30-day Willow simulation at seeds 1-3 (about 2 minutes a binary)
+# Reads $HSM_DATA (default ../shared/data); steps whose data is missing are skipped and named.
+# Exit 0 when every output is the same, 1 when some differ (listed), 2 on usage errors.
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+[ $# -ge 2 ] || { sed -n '2,9p' "$0"; exit 2; }
+old=$(readlink -f "$1")
+new=$(readlink -f "$2")
+work=${3:-$(mktemp -d /tmp/hsm-compare-XXXXXX)}
+full=0
+for a in "$@"; do [ "$a" = "--full" ] && full=1; done
+[ "$work" = "--full" ] && work=$(mktemp -d /tmp/hsm-compare-XXXXXX)
+DATA=${HSM_DATA:-$here/../shared/data}
+DATA=$(readlink -f "$DATA" || echo "$DATA")
+cd "$here"
+
+# run_all HSM OUT: every command of the comparison, outputs under OUT.
+run_all() {
+  local H=$1 O=$2
+  rm -rf "$O" && mkdir -p "$O"
+  local q=--quiet
+  $H generate office --people 4 --days 14 --seed 1 --out "$O/office-data" $q
+  $H map-replay --log "$O/office-data/observations.jsonl" --map "$O/office-data/office.yaml" \
+    --config configs/office-demo.yaml --cell-size 0.5 --out "$O/office-grid" $q
+  $H map-replay --log "$O/office-data/observations.jsonl" --map "$O/office-data/office.yaml" \
+    --places "$O/office-data/places.yaml" --config configs/office-demo.yaml --out "$O/office-places" $q
+  $H map-query "$O/office-places/maps.json" --time "day 14 10:30" > "$O/query.txt"
+  $H map-query "$O/office-places/maps.json" --time "day 14 12:20" --place kitchen --steps 3 --json \
+    > "$O/query.json"
+  $H map-query "$O/office-grid/maps.json" --time "day 14 10:30" --png "$O/query.png" > /dev/null
+  $H map-merge "$O/office-places/maps.json" "$O/office-places/maps.json" --out "$O/merged" $q
+  $H eval timeline "$O/office-data/timelines/p0" --classifiers 0.2,0.8 --threads 2 $q \
+    --out "$O/eval-office-p0"
+  $H simulate --world configs/worlds/thesis-4.3/world.yaml \
+    --config configs/worlds/thesis-4.3/simulate.yaml --days 3 --seed 1 $q --out "$O/story-1"
+  $H simulate --world configs/worlds/thesis-4.3/world.yaml \
+    --config configs/worlds/thesis-4.3/simulate.yaml --days 3 --seed 7 --no-snapshots $q \
+    --out "$O/story-7"
+  $H simulate --world configs/worlds/drawn-office/world.yaml \
+    --config configs/simulate-large-office.yaml --days 3 --threads 2 $q --out "$O/drawn-office"
+  $H plan --world configs/worlds/thesis-4.3/world.yaml --maps "$O/story-1/maps.json" \
+    --time "day 2 13:05" --robot 10,6 --call manager:deliver_document:boss --out "$O/plan" $q \
+    > "$O/plan.txt"
+  if [ -f "$DATA/timelines/aruba/activity.min" ]; then
+    $H map-replay --timeline "$DATA/timelines/aruba" --out "$O/aruba-maps" $q
+    $H eval timeline "$DATA/timelines/aruba" --classifiers 0.8 --threads 2 $q --out "$O/eval-aruba"
+  else
+    echo "compare: skipped aruba (no $DATA/timelines/aruba)" >&2
+  fi
+  if [ -d "$DATA/skeletons/florence" ]; then
+    $H extract skeleton "$DATA/skeletons/florence" --format florence --out "$O/florence-features" $q
+    $H train skeleton "$O/florence-features/features.csv" \
+      --mapping datasets/florence/office-contexts.yaml --protocol all --threads 2 \
+      --title "Florence 3D" --out "$O/florence-model" $q
+    $H classify "$O/florence-features/features.csv" --model "$O/florence-model/model.json" \
+      --place sofa --mapping datasets/florence/office-contexts.yaml --back-to-back \
+      --out "$O/florence-evidence" $q
+  else
+    echo "compare: skipped Florence (no $DATA/skeletons/florence)" >&2
+  fi
+  if [ -f "$DATA/groups/coffeebreak/seq1/features.txt" ]; then
+    $H extract groups "$DATA/groups" --alone-label neutral --out "$O/groups" $q
+    $H fit-logistic --csv "$O/groups/people.csv" --source H.mprox --source H.ord \
+      --source H.maxprox --group alone=concentrating,tired,relaxed,napping,neutral \
+      --out "$O/groups-logistic" $q
+    $H eval groups "$DATA/groups" --threads 2 --out "$O/groups-eval" $q
+    printf 'mapping:\n  logistic_model: logistic.json\n' > "$O/groups-logistic/mapping.yaml"
+    $H map-replay --log "$O/groups/coffeebreak/seq1/evidence.jsonl" \
+      --map "$O/groups/coffeebreak/seq1/scene.yaml" --cell-size 0.5 \
+      --config "$O/groups-logistic/mapping.yaml" --out "$O/groups-coffeebreak-map" $q
+  else
+    echo "compare: skipped the group data sets (no $DATA/groups)" >&2
+  fi
+  if [ -d "$DATA/skeletons/kard" ]; then
+    printf 'camera:\n  height_m: 1.3\n' > "$O/camera.yaml"
+    local seqs=a06_s01_e01_realworld,a06_s02_e01_realworld,a16_s01_e01_realworld
+    seqs=$seqs,a16_s02_e01_realworld,a02_s01_e01_realworld,a02_s02_e01_realworld
+    $H render --skeletons "$DATA/skeletons/kard" --format kard --sequence "$seqs" --views 4 \
+      --stride 60 --people 2 --config "$O/camera.yaml" $q --out "$O/rgbd-render"
+    $H train hog "$O/rgbd-render" --mapping datasets/kard/office-contexts.yaml --threads 2 \
+      --title "KARD rendered" --out "$O/rgbd-hog" $q
+    $H extract rgbd "$O/rgbd-render" --model "$O/rgbd-hog/model.json" \
+      --mapping datasets/kard/office-contexts.yaml --place desk --back-to-back \
+      --out "$O/rgbd-extract" $q
+  else
+    echo "compare: skipped the RGB-D pipeline (no $DATA/skeletons/kard)" >&2
+  fi
+  if [ $full = 1 ] && [ -f "$DATA/maps/willow/willow-full-0.05.yaml" ]; then
+    for seed in 1 2 3; do
+      HSM_DATA="$DATA" $H simulate --world configs/worlds/willow/world.yaml \
+        --config configs/simulate-large-office.yaml --days 30 --threads 2 --seed $seed \
+        --no-snapshots $q --out "$O/willow-$seed"
+    done
+  fi
+}
+
+# normalise DIR VERSION: the version string becomes "VERSION" in every text file.
+normalise() {
+  local dir=$1 v=$2
+  grep -rlF -- "$v" "$dir" 2>/dev/null | while read -r f; do
+    sed -i "s|$(printf '%s' "$v" | sed 's/[|&.*^$[\]/\\]/\\&/g')|VERSION|g" "$f"
+  done
+}
+
+vold=$("$old" --version | sed 's/^hsm //')
+vnew=$("$new" --version | sed 's/^hsm //')
+echo "compare: old $old ($vold)"
+echo "compare: new $new ($vnew)"
+t0=$(date +%s.%N)
+run_all "$old" "$work/old"
+t1=$(date +%s.%N)
+run_all "$new" "$work/new"
+t2=$(date +%s.%N)
+printf 'compare: old ran in %.1f s, new in %.1f s\n' "$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)"
+normalise "$work/old" "$vold"
+normalise "$work/new" "$vnew"
+status=0
+if diff -rq -x timing.json "$work/old" "$work/new" > "$work/diff.txt"; then
+  n=$(find "$work/old" -type f ! -name timing.json | wc -l)
+  echo "compare: all $n output files are the same (outputs in $work)"
+else
+  echo "compare: outputs differ (outputs in $work):"
+  cat "$work/diff.txt"
+  status=1
+fi
+exit $status
