@@ -24,7 +24,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs objdetect)
+# OpenCV for image processing, drawing and HOG only: PNG files go through libpng (core/png.h),
+# because OpenCV's image codecs load some 130 shared libraries at every start of hsm.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc objdetect)
+find_package(PNG REQUIRED)
 find_package(LIBSVM REQUIRED)
 find_package(LIBLINEAR REQUIRED)
 find_package(Threads REQUIRED)
@@ -36,63 +39,74 @@ add_custom_target(hsm_version_gen
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cc
   COMMENT "hsm version from git describe")
 
-# hsm_module(NAME SOURCES ... DEPS ...): one library target per module, hsm::NAME.
-function(hsm_module name)
-  cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
-  add_library(hsm_${name} STATIC ${M_SOURCES})
-  add_library(hsm::${name} ALIAS hsm_${name})
-  target_include_directories(hsm_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
-  target_link_libraries(hsm_${name} PUBLIC ${M_DEPS})
-endfunction()
+# The modules, lowest first: a module may use only the modules before it (docs/architecture.md).
+# Each links the one below it, so no target can reach a module above it, and the test
+# `layers` (scripts/check_layers.py) checks every #include of lib/, apps/ and tests/ against
+# this order.
+set(HSM_LAYERS core geometry grid io perception learn mapping planning sim viz eval pipeline)
+# External libraries per module (PUBLIC: a module's headers may expose them).
+set(HSM_DEPS_core nlohmann_json::nlohmann_json yaml-cpp PNG::PNG)
+set(HSM_DEPS_geometry Eigen3::Eigen)
+set(HSM_DEPS_io opencv_core opencv_imgproc)
+set(HSM_DEPS_perception opencv_imgproc ${CMAKE_DL_LIBS})
+set(HSM_DEPS_learn LIBSVM::LIBSVM LIBLINEAR::LIBLINEAR Threads::Threads)
+set(HSM_DEPS_sim opencv_imgproc)
+set(HSM_DEPS_viz opencv_imgproc)
 
-# Every .cc in lib/hsm/<module>/ belongs to that module (core also gets the generated version).
+# One static library per module, hsm::NAME, from every .cc in lib/hsm/NAME/ (core also gets the
+# generated version).
 set(L ${CMAKE_CURRENT_SOURCE_DIR}/lib/hsm)
-function(hsm_sources var mod)
-  file(GLOB s CONFIGURE_DEPENDS ${L}/${mod}/*.cc)
-  set(${var} ${s} PARENT_SCOPE)
-endfunction()
-hsm_sources(S_CORE core)
-hsm_module(core SOURCES ${S_CORE} ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cc
-  DEPS nlohmann_json::nlohmann_json yaml-cpp)
+set(below "")
+foreach(mod ${HSM_LAYERS})
+  file(GLOB sources CONFIGURE_DEPENDS ${L}/${mod}/*.cc)
+  if(mod STREQUAL "core")
+    list(APPEND sources ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cc)
+  endif()
+  add_library(hsm_${mod} STATIC ${sources})
+  add_library(hsm::${mod} ALIAS hsm_${mod})
+  target_include_directories(hsm_${mod} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
+  target_link_libraries(hsm_${mod} PUBLIC ${below} ${HSM_DEPS_${mod}})
+  set(below hsm::${mod})
+endforeach()
 add_dependencies(hsm_core hsm_version_gen)
-hsm_sources(S_GEOMETRY geometry)
-hsm_module(geometry SOURCES ${S_GEOMETRY} DEPS hsm::core Eigen3::Eigen)
-hsm_sources(S_GRID grid)
-hsm_module(grid SOURCES ${S_GRID} DEPS hsm::geometry yaml-cpp ${OpenCV_LIBS})
-hsm_sources(S_IO io)
-hsm_module(io SOURCES ${S_IO} DEPS hsm::grid)
-hsm_sources(S_PERCEPTION perception)
-hsm_module(perception SOURCES ${S_PERCEPTION} DEPS hsm::io)
-hsm_sources(S_LEARN learn)
-hsm_module(learn SOURCES ${S_LEARN} DEPS hsm::core Eigen3::Eigen LIBSVM::LIBSVM LIBLINEAR::LIBLINEAR
-  Threads::Threads)
-hsm_sources(S_MAPPING mapping)
-hsm_module(mapping SOURCES ${S_MAPPING} DEPS hsm::io hsm::learn)
-hsm_sources(S_PLANNING planning)
-hsm_module(planning SOURCES ${S_PLANNING} DEPS hsm::mapping)
-hsm_sources(S_SIM sim)
-hsm_module(sim SOURCES ${S_SIM} DEPS hsm::planning)
-hsm_sources(S_EVAL eval)
-hsm_module(eval SOURCES ${S_EVAL} DEPS hsm::sim hsm::perception ${OpenCV_LIBS} Threads::Threads)
+
+# libhsm_hog.so: OpenCV's HOG descriptor (objdetect, which brings its DNN module and protobuf),
+# loaded by perception/hog_descriptor.cc only when HOG features are computed, so that no other
+# command pays for it at start-up. Built beside the executables, where the loader looks.
+add_library(hsm_hog MODULE ${L}/perception/plugin/hog_opencv.cc)
+target_link_libraries(hsm_hog PRIVATE opencv_objdetect)
+set_target_properties(hsm_hog PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                                         CXX_VISIBILITY_PRESET hidden)
+add_dependencies(hsm_perception hsm_hog)
 
 file(GLOB HSM_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/hsm/*.cc)
 add_executable(hsm ${HSM_CMD_SOURCES})
-target_link_libraries(hsm PRIVATE hsm::eval CLI11::CLI11)
+target_link_libraries(hsm PRIVATE hsm::pipeline CLI11::CLI11)
 
 if(HSM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(mod core geometry grid io perception learn mapping planning sim eval e2e)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME layers COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.py
+           ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME layers_self_test
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.py --self-test)
+  foreach(mod ${HSM_LAYERS} e2e)
     file(GLOB T_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${mod}/*.cc)
     if(T_SOURCES)
       add_executable(test_${mod} ${T_SOURCES})
-      target_link_libraries(test_${mod} PRIVATE hsm::eval GTest::gtest GTest::gtest_main)
+      target_link_libraries(test_${mod} PRIVATE hsm::pipeline GTest::gtest GTest::gtest_main)
       target_include_directories(test_${mod} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
       target_compile_definitions(test_${mod} PRIVATE
         HSM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" HSM_BINARY="$<TARGET_FILE:hsm>")
       if(mod STREQUAL "e2e")
         add_dependencies(test_e2e hsm)
+      endif()
+      if(mod STREQUAL "io")
+        # The PNG codec's test compares it with OpenCV's image codecs.
+        find_package(OpenCV REQUIRED COMPONENTS imgcodecs)
+        target_link_libraries(test_io PRIVATE opencv_imgcodecs)
       endif()
       gtest_discover_tests(test_${mod} DISCOVERY_TIMEOUT 60
         PROPERTIES ENVIRONMENT "HSM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
@@ -106,6 +120,6 @@ if(HSM_BUILD_BENCH)
   foreach(src ${B_SOURCES})
     get_filename_component(bname ${src} NAME_WE)
     add_executable(${bname} ${src})
-    target_link_libraries(${bname} PRIVATE hsm::eval benchmark::benchmark)
+    target_link_libraries(${bname} PRIVATE hsm::pipeline benchmark::benchmark)
   endforeach()
 endif()

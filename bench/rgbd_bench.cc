@@ -1,7 +1,8 @@
-// Micro-benchmarks of depth human detection and HOG on 640 x 480 RGB-D frames, one core (issue 6).
+// Micro-benchmarks of depth human detection and HOG on 640 x 480 RGB-D frames, one core.
 // Target: detection + HOG >= 300 frames/s, and within 2x the time needed to decode the frame's
 // PNGs.
-//  * BM_DecodePngs: what loading a frame costs, from memory: cv::imdecode of the 16-bit depth PNG
+//  * BM_DecodePngs: what loading a frame costs, from memory: hsm::io::DecodePngBytes (libpng) of
+//  the 16-bit depth PNG
 //    (5000 units per metre, as io::EncodeDepth writes) and of the 8-bit BGR intensity PNG (as
 //    `hsm render` writes rgb/), the valid-pixel count and the depth's conversion to metres, as
 //    io::LoadRgbdFrame does;
@@ -25,12 +26,12 @@
 #include <cstdio>
 #include <map>
 #include <opencv2/core/utility.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "hsm/io/image.h"
 #include "hsm/io/rgbd_sequence.h"
 #include "hsm/perception/depth_human_detection.h"
 #include "hsm/perception/hog_features.h"
@@ -56,7 +57,7 @@ hsm::sim::JointsWorld Standing(double x, double y, double height = 1.65, double 
 }
 
 struct Frame {
-  std::vector<uchar> depth_png, bgr_png;
+  std::string depth_png, bgr_png;
   cv::Mat depth_m, bgr;  // as decoded
 };
 
@@ -94,10 +95,11 @@ const Data& GetData() {
       Frame f;
       cv::Mat bgr;
       cv::cvtColor(r.intensity, bgr, cv::COLOR_GRAY2BGR);  // as `hsm render` writes rgb/
-      cv::imencode(".png", hsm::io::EncodeDepth(r.depth_m, d.cam.depth_scale), f.depth_png);
-      cv::imencode(".png", bgr, f.bgr_png);
-      f.bgr = cv::imdecode(f.bgr_png, cv::IMREAD_UNCHANGED);
-      cv::imdecode(f.depth_png, cv::IMREAD_UNCHANGED)
+      f.depth_png =
+          hsm::io::EncodePngBytes(hsm::io::EncodeDepth(r.depth_m, d.cam.depth_scale), "depth");
+      f.bgr_png = hsm::io::EncodePngBytes(bgr, "bgr");
+      f.bgr = hsm::io::DecodePngBytes(f.bgr_png, "bgr");
+      hsm::io::DecodePngBytes(f.depth_png, "depth")
           .convertTo(f.depth_m, CV_32F, 1.0 / d.cam.depth_scale);
       d.frames.push_back(std::move(f));
     }
@@ -135,8 +137,8 @@ void BM_DecodePngs(benchmark::State& state) {
   cv::Mat depth, bgr, depth_m;
   for (auto _ : state) {
     for (const Frame& f : d.frames) {
-      bgr = cv::imdecode(f.bgr_png, cv::IMREAD_UNCHANGED);
-      depth = cv::imdecode(f.depth_png, cv::IMREAD_UNCHANGED);
+      bgr = hsm::io::DecodePngBytes(f.bgr_png, "bgr");
+      depth = hsm::io::DecodePngBytes(f.depth_png, "depth");
       benchmark::DoNotOptimize(cv::countNonZero(depth));
       depth.convertTo(depth_m, CV_32F, 1.0 / d.cam.depth_scale);
       benchmark::DoNotOptimize(depth_m.data);

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs the same commands with two hsm binaries and compares every output file byte for byte, after
-# replacing each binary's version string with "VERSION" (timing.json files, which hold wall times,
-# are left out). For refactors that must not change behaviour.
+# replacing each binary's version string with "VERSION" and every measured time with "T"
+# (timing.json files are left out; `hsm extract rgbd`'s ms-per-frame figures are masked). Both
+# runs write under the same path, so paths in the outputs agree. For refactors that must not
+# change behaviour.
 #
 # Usage: scripts/compare-binaries.sh OLD_HSM NEW_HSM [work dir] [--full]
 #   --full  also the 30-day Willow simulation at seeds 1-3 (about 2 minutes a binary)
@@ -100,12 +102,24 @@ run_all() {
   fi
 }
 
-# normalise DIR VERSION: the version string becomes "VERSION" in every text file.
+# normalise DIR VERSION: the version string becomes "VERSION", measured times "T".
 normalise() {
-  local dir=$1 v=$2
-  grep -rlF -- "$v" "$dir" 2>/dev/null | while read -r f; do
-    sed -i "s|$(printf '%s' "$v" | sed 's/[|&.*^$[\]/\\]/\\&/g')|VERSION|g" "$f"
-  done
+  python3 - "$1" "$2" <<'PY'
+import os, re, sys
+root, v = sys.argv[1], sys.argv[2].encode()
+times = [(re.compile(rb'("\w*ms_per_frame": )[-0-9.e+]+'), rb"\1T"),
+         (re.compile(rb"(detection )[0-9.]+( ms per frame)"), rb"\1T\2")]
+for base, _, files in os.walk(root):
+    for f in files:
+        p = os.path.join(base, f)
+        data = open(p, "rb").read()
+        new = data.replace(v, b"VERSION")
+        if f in ("summary.json", "summary.md") and "rgbd-extract" in base:
+            for rx, rep in times:
+                new = rx.sub(rep, new)
+        if new != data:
+            open(p, "wb").write(new)
+PY
 }
 
 vold=$("$old" --version | sed 's/^hsm //')
@@ -113,9 +127,10 @@ vnew=$("$new" --version | sed 's/^hsm //')
 echo "compare: old $old ($vold)"
 echo "compare: new $new ($vnew)"
 t0=$(date +%s.%N)
-run_all "$old" "$work/old"
+rm -rf "$work/old" "$work/new"
+run_all "$old" "$work/run" && mv "$work/run" "$work/old"
 t1=$(date +%s.%N)
-run_all "$new" "$work/new"
+run_all "$new" "$work/run" && mv "$work/run" "$work/new"
 t2=$(date +%s.%N)
 printf 'compare: old ran in %.1f s, new in %.1f s\n' "$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)"
 normalise "$work/old" "$vold"

@@ -1,95 +1,12 @@
 // hsm fit-logistic: the eq. 2.5 evidence model P(E | C) of scalar evidence sources, fitted by
 // maximum likelihood from labelled samples, with held-out calibration.
-#include <sstream>
-
 #include "common.h"
-#include "hsm/core/error.h"
-#include "hsm/core/file.h"
-#include "hsm/core/log.h"
-#include "hsm/eval/evidence_fit_report.h"
+#include "hsm/pipeline/fit_logistic.h"
 
 namespace hsm::app {
-namespace {
-
-struct FitLogisticFlags {
-  CommonFlags common;
-  std::vector<std::string> csv, logs, sources, group_specs;
-  std::string label_column = "truth", group_column, labels;
-  eval::FitLogisticOptions options;
-};
-
-std::vector<std::string> SplitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-void RunFitLogistic(FitLogisticFlags& f) {
-  SetQuiet(f.common.quiet);
-  HSM_CHECK(!f.csv.empty() || !f.logs.empty(), UsageError,
-            "give labelled samples: --csv FILE and/or --log FILE");
-  const LabelSet labels = f.labels.empty() ? LabelSet::OfficeContexts() : [&] {
-    try {
-      return LabelSet(SplitList(f.labels));
-    } catch (const ConfigError& e) {
-      throw UsageError(std::string("--labels: ") + e.what());
-    }
-  }();
-  eval::FitLogisticOptions& o = f.options;
-  o.seed = f.common.seed;
-  for (const auto& spec : f.group_specs) {
-    const size_t eq = spec.find('=');
-    HSM_CHECK(eq != std::string::npos && eq > 0 && eq + 1 < spec.size(), UsageError, "--group '",
-              spec, "': expected NAME=CONTEXT,CONTEXT,...");
-    o.groups.push_back({spec.substr(0, eq), SplitList(spec.substr(eq + 1))});
-  }
-  try {
-    o.Check();
-  } catch (const ConfigError& e) {
-    throw UsageError(e.what());
-  }
-  std::vector<eval::EvidenceSample> samples;
-  for (const auto& path : f.csv) {
-    auto s = eval::ReadEvidenceSamplesCsv(path, f.label_column, f.sources, f.group_column);
-    samples.insert(samples.end(), s.begin(), s.end());
-  }
-  for (const auto& path : f.logs) {
-    auto s = eval::ReadEvidenceSamplesLog(path, labels, f.sources);
-    samples.insert(samples.end(), s.begin(), s.end());
-  }
-  std::vector<eval::SourceFitReport> reports;
-  try {
-    reports = eval::FitLogisticSources(samples, labels, o);
-  } catch (const ConfigError& e) {
-    throw UsageError(e.what());
-  }
-  const std::string& out = f.common.out;
-  eval::WriteFitLogistic(out, labels, reports, o);
-  WriteProvenance(out, {{"fit_logistic", o.ToJson()},
-                        {"csv", f.csv},
-                        {"logs", f.logs},
-                        {"sources", f.sources},
-                        {"label_column", f.label_column},
-                        {"group_column", f.group_column},
-                        {"labels", labels.names()}});
-  for (const auto& r : reports) {
-    const learn::EvidenceScore& s = r.test_samples > 0 ? r.test : r.train;
-    LogInfo(internal::Concat(r.source, ": ", r.values.size(), " samples, ",
-                             r.test_samples > 0 ? "held-out" : "training", " accuracy ", s.accuracy,
-                             ", mean log-likelihood ", s.mean_log_likelihood, " (no evidence ",
-                             s.baseline_mean_log_likelihood, "), ECE ", s.reliability.ece));
-  }
-  LogInfo("model -> " + JoinPath(out, "logistic.json") + ", report -> " +
-          JoinPath(out, "fit-report.md"));
-}
-
-}  // namespace
 
 void RegisterFitLogistic(CLI::App& app) {
-  static FitLogisticFlags flags;
+  static pipeline::FitLogisticCommandOptions flags;
   auto* f = &flags;
   CLI::App* c = AddCommand(
       &app, "fit-logistic",
@@ -109,7 +26,7 @@ void RegisterFitLogistic(CLI::App& app) {
       "      --group alone=concentrating,tired,relaxed,napping,neutral --out out/fit\n"
       "  (people.csv labels people 'social' or 'alone'; alone is every other context)\n"
       "  hsm fit-logistic --log evidence.jsonl --source H.mprox --allow-absent --out out/fit");
-  AddCommonFlags(c, &f->common, "out/fit-logistic", kSeedFlag);
+  AddCommonFlags(c, &f->run, "out/fit-logistic", kSeedFlag);
   c->add_option("--csv", f->csv, "labelled samples: CSV with a header")->check(CLI::ExistingFile);
   c->add_option("--log", f->logs, "labelled samples: observation log(s) (JSONL)")
       ->check(CLI::ExistingFile);
@@ -132,7 +49,7 @@ void RegisterFitLogistic(CLI::App& app) {
   c->add_option("--l2", f->options.fit.l2, "L2 penalty on the standardised slopes")
       ->capture_default_str();
   c->add_option("--bins", f->options.bins, "reliability-diagram bins")->capture_default_str();
-  c->callback([f] { RunFitLogistic(*f); });
+  c->callback([f] { pipeline::RunFitLogistic(*f); });
 }
 
 }  // namespace hsm::app

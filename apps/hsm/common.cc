@@ -1,14 +1,5 @@
 #include "common.h"
 
-#include <cstdlib>
-#include <optional>
-
-#include "hsm/core/file.h"
-#include "hsm/core/log.h"
-#include "hsm/core/progress.h"
-#include "hsm/core/version.h"
-#include "hsm/eval/render.h"
-
 namespace hsm::app {
 
 CLI::App* AddCommand(CLI::App* parent, const std::string& name, const std::string& help) {
@@ -21,7 +12,8 @@ CLI::App* AddCommand(CLI::App* parent, const std::string& name, const std::strin
   return c;
 }
 
-void AddCommonFlags(CLI::App* cmd, CommonFlags* f, const std::string& default_out, int which) {
+void AddCommonFlags(CLI::App* cmd, pipeline::RunOptions* f, const std::string& default_out,
+                    int which) {
   f->out = default_out;
   if (which & kConfigFlag)
     cmd->add_option("--config", f->config, "YAML config file (unknown keys are errors)")
@@ -35,83 +27,6 @@ void AddCommonFlags(CLI::App* cmd, CommonFlags* f, const std::string& default_ou
         ->check(CLI::Range(1, 256))
         ->capture_default_str();
   cmd->add_flag("--quiet", f->quiet, "no progress or info messages (errors still print)");
-}
-
-Config LoadConfig(const CommonFlags& f) {
-  return f.config.empty() ? Config() : Config::LoadFile(f.config);
-}
-
-void WriteProvenance(const std::string& out_dir, const Json& effective_config) {
-  MakeDirs(out_dir);
-  Json j = JsonHeader("effective-config", 1);
-  j["config"] = effective_config;
-  WriteJsonFile(JoinPath(out_dir, "effective-config.json"), j);
-  AtomicWriteFile(JoinPath(out_dir, "VERSION"), std::string("hsm ") + VersionString() + "\n");
-}
-
-std::string DataDir() {
-  const char* d = std::getenv("HSM_DATA");
-  return d && *d ? d : "../shared/data";
-}
-
-void WriteSorted(const std::string& path, const LabelSet& labels,
-                 std::vector<TimedRecord>* records) {
-  std::stable_sort(records->begin(), records->end(),
-                   [](const TimedRecord& a, const TimedRecord& b) { return a.t < b.t; });
-  io::ObservationLogWriter w(path, labels);
-  for (const TimedRecord& r : *records) w.Write(r.obs);
-  w.Close();
-}
-
-void ReportProtocol(const eval::ProtocolResult& r, const LabelSet& labels, const std::string& title,
-                    const std::string& out, Json* protocols, Json* timing, std::string* md) {
-  const std::string& p = r.protocol;
-  (*protocols)[p] = eval::ProtocolToJson(r, labels);
-  md->append(eval::ProtocolMarkdown(r, labels));
-  (*timing)[p + "_s"] = r.seconds;
-  for (const eval::SystemResult& s : r.systems) {
-    const learn::MeanAndStd m = learn::MeanStd(s.fold_accuracy);
-    const learn::MeanAndStd sm = learn::MeanStd(s.fold_smoothed_accuracy);
-    char line[256];
-    std::snprintf(line, sizeof line,
-                  "%s %s: accuracy %.3f ± %.3f over %d folds, macro-F1 %.3f; smoothed %.3f ± %.3f",
-                  p.c_str(), s.name.c_str(), m.mean, m.std, m.n, s.pooled.macro_f1(), sm.mean,
-                  sm.std);
-    LogInfo(line);
-    const std::string png = JoinPath(out, "confusion-" + p + "-" + s.name + ".png");
-    std::snprintf(line, sizeof line, "%s %s, %s: accuracy %.3f ± %.3f", title.c_str(),
-                  p == "lopo" ? "LOPO" : "LFO", s.name.c_str(), m.mean, m.std);
-    eval::RenderConfusionMatrix(s.pooled, labels.names(), line, png);
-    md->append("![" + p + " " + s.name + "](" + png.substr(png.rfind('/') + 1) + ")\n\n");
-  }
-}
-
-void RunAndReportProtocols(const std::vector<std::string>& protocols, const ProtocolRun& run,
-                           const LabelSet& labels, const std::string& title, const std::string& out,
-                           Json* report, Json* timing, std::string* md) {
-  Json protocols_json = Json::object();
-  for (const std::string& p : protocols) {
-    std::optional<Progress> bar;  // made at the first report, which gives the fold count
-    const eval::ProtocolResult r = run(p, [&](int done, int total) {
-      if (!bar) bar.emplace(p + " folds", total);
-      bar->Update(done);
-    });
-    if (bar) bar->Finish();
-    ReportProtocol(r, labels, title, out, &protocols_json, timing, md);
-  }
-  (*report)["protocols"] = protocols_json;
-}
-
-void WriteTrainingReport(const std::string& out, const Json& report, const std::string& md,
-                         Json* timing, const Json& effective_config, const std::string& model_path,
-                         std::chrono::steady_clock::time_point start) {
-  (*timing)["total_s"] = SecondsSince(start);
-  WriteJsonFile(JoinPath(out, "report.json"), report);
-  AtomicWriteFile(JoinPath(out, "report.md"), md);
-  WriteJsonFile(JoinPath(out, "timing.json"), *timing);
-  WriteProvenance(out, effective_config);
-  LogInfo(internal::Concat("model -> ", model_path, ", report -> ", JoinPath(out, "report.md"),
-                           " (", SecondsSince(start), " s)"));
 }
 
 }  // namespace hsm::app

@@ -111,15 +111,17 @@ inline std::ostream& operator<<(std::ostream& os, const RunResult& r) {
   return os;
 }
 
-// Runs HSM_BINARY with `args` (no shell involved); stdout and stderr go to files in
-// `scratch_dir`, which are read back and removed.
-inline RunResult RunHsm(const std::vector<std::string>& args, const std::string& scratch_dir) {
+// Runs `binary` with `args` (no shell involved) and the environment plus `env` ("NAME=value"
+// entries); stdout and stderr go to files in `scratch_dir`, which are read back and removed.
+inline RunResult RunProgram(const std::string& binary, const std::vector<std::string>& args,
+                            const std::string& scratch_dir,
+                            const std::vector<std::string>& env = {}) {
   static int counter = 0;
   RunResult r;
   r.args = args;
   const std::string stem = scratch_dir + "/.hsm-run-" + std::to_string(counter++);
   const std::string out_path = stem + ".out", err_path = stem + ".err";
-  std::vector<std::string> argv_s = {HSM_BINARY};
+  std::vector<std::string> argv_s = {binary};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
@@ -132,11 +134,17 @@ inline RunResult RunHsm(const std::vector<std::string>& args, const std::string&
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> env_s;
+  for (char** e = environ; *e; ++e) env_s.push_back(*e);
+  env_s.insert(env_s.end(), env.begin(), env.end());
+  std::vector<char*> envp;
+  for (auto& e : env_s) envp.push_back(e.data());
+  envp.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
-    ADD_FAILURE() << "cannot start " << HSM_BINARY << ": " << std::strerror(rc);
+    ADD_FAILURE() << "cannot start " << binary << ": " << std::strerror(rc);
     return r;
   }
   int status = 0;
@@ -154,11 +162,20 @@ inline RunResult RunHsm(const std::vector<std::string>& args, const std::string&
   return r;
 }
 
+// Runs HSM_BINARY with `args` (RunProgram).
+inline RunResult RunHsm(const std::vector<std::string>& args, const std::string& scratch_dir,
+                        const std::vector<std::string>& env = {}) {
+  return RunProgram(HSM_BINARY, args, scratch_dir, env);
+}
+
 // A test with its own scratch folder; P("x") is a path inside it.
 class HsmTest : public ::testing::Test {
  protected:
   std::string P(const std::string& rel) const { return tmp_.path() + "/" + rel; }
-  RunResult Hsm(const std::vector<std::string>& args) const { return RunHsm(args, tmp_.path()); }
+  RunResult Hsm(const std::vector<std::string>& args,
+                const std::vector<std::string>& env = {}) const {
+    return RunHsm(args, tmp_.path(), env);
+  }
 
   // hsm generate office into P(dir); a failure is fatal for the test.
   void Generate(const std::string& dir, int people = 2, int days = 7, int seed = 3) const {

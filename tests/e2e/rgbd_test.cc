@@ -6,13 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
 #include "e2e/e2e_util.h"
 #include "hsm/core/labels.h"
+#include "hsm/io/image.h"
 #include "hsm/io/observation_log.h"
 #include "hsm/io/rgbd_sequence.h"
 
@@ -147,8 +147,8 @@ std::string WriteSequence(const TempDir& tmp, const std::string& name,
     if (i == 1 && bad == "8bit") d.convertTo(d, CV_8UC1, 1.0 / 64);
     if (i == 1 && bad == "size") cv::resize(c, c, cv::Size(320, 240));
     if (i == 1 && bad == "nodepth") d.setTo(0);
-    cv::imwrite(dir + "/depth/" + t + ".png", d);
-    cv::imwrite(dir + "/rgb/" + t + ".png", c);
+    hsm::io::WritePng(dir + "/depth/" + t + ".png", d);
+    hsm::io::WritePng(dir + "/rgb/" + t + ".png", c);
     rgb_txt += t + " rgb/" + t + ".png\n";
     depth_txt += t + " depth/" + t + ".png\n";
   }

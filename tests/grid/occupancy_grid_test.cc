@@ -5,14 +5,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "common/test_util.h"
 #include "hsm/core/error.h"
+#include "hsm/core/png.h"
 
 namespace hsm::grid {
 namespace {
@@ -262,12 +261,14 @@ TEST(LoadOccupancyGrid, PngColourAndAlpha) {
   TempDir t;
   // BGRA: black opaque, white opaque, (R 255, G 255, B 0) opaque (mean 170: p = 0.333 unknown),
   // black fully transparent.
-  cv::Mat m(1, 4, CV_8UC4);
-  m.at<cv::Vec4b>(0, 0) = {0, 0, 0, 255};
-  m.at<cv::Vec4b>(0, 1) = {255, 255, 255, 255};
-  m.at<cv::Vec4b>(0, 2) = {0, 255, 255, 255};
-  m.at<cv::Vec4b>(0, 3) = {128, 128, 128, 0};
-  ASSERT_TRUE(cv::imwrite(t.File("m.png"), m));
+  const uint8_t bgra[16] = {0, 0, 0, 255, 255, 255, 255, 255, 0, 255, 255, 255, 128, 128, 128, 0};
+  PixelView m;
+  m.data = bgra;
+  m.width = 4;
+  m.height = 1;
+  m.step = 16;
+  m.channels = 4;
+  t.Write("m.png", EncodePng(m, /*bgr=*/true, "m.png"));
   const OccupancyGrid g = LoadOccupancyGrid(t.Write("m.yaml", Yaml("m.png")));
   EXPECT_EQ(g.At(0, 0), 100);
   EXPECT_EQ(g.At(1, 0), 0);

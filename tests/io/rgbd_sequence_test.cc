@@ -8,10 +8,10 @@
 #include <fstream>
 #include <functional>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 
 #include "common/test_util.h"
 #include "hsm/core/error.h"
+#include "hsm/io/image.h"
 
 namespace hsm::io {
 namespace {
@@ -138,10 +138,11 @@ TEST(RgbdSequence, BadFramesNameTheFrameOrAreSkippedAndCounted) {
   const RgbdSequence seq = OpenRgbdSequence(dir, Small());
   // Frame 1: 8-bit depth. Frame 2: missing rgb. Frame 3: depth of another size. Frame 4: no
   // valid depth.
-  cv::imwrite(dir + "/" + seq.frames[1].depth_path, cv::Mat(24, 32, CV_8UC1, cv::Scalar(50)));
+  hsm::io::WritePng(dir + "/" + seq.frames[1].depth_path, cv::Mat(24, 32, CV_8UC1, cv::Scalar(50)));
   std::remove((dir + "/" + seq.frames[2].rgb_path).c_str());
-  cv::imwrite(dir + "/" + seq.frames[3].depth_path, cv::Mat(12, 16, CV_16UC1, cv::Scalar(900)));
-  cv::imwrite(dir + "/" + seq.frames[4].depth_path, cv::Mat(24, 32, CV_16UC1, cv::Scalar(0)));
+  hsm::io::WritePng(dir + "/" + seq.frames[3].depth_path,
+                    cv::Mat(12, 16, CV_16UC1, cv::Scalar(900)));
+  hsm::io::WritePng(dir + "/" + seq.frames[4].depth_path, cv::Mat(24, 32, CV_16UC1, cv::Scalar(0)));
   auto err = [&](size_t i) { return ErrorOf<DataError>([&] { LoadRgbdFrame(seq, i); }); };
   EXPECT_NO_THROW(LoadRgbdFrame(seq, 0));
   EXPECT_NE(err(1).find("frame 1 (t 100.033333)"), std::string::npos) << err(1);

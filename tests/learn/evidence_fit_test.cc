@@ -43,7 +43,7 @@ TEST(FitEvidence, RecoversTheParametersOfAKnownModel) {
   EXPECT_NEAR(fit.params.intercept[1], -1.0, 0.08);
   EXPECT_NEAR(fit.params.intercept[2], -1.5, 0.08);
   // The thresholds of eq. 2.5 follow: b = -a / w.
-  LogisticModel m(3);
+  perception::LogisticModel m(3);
   m.Set("C", fit.params);
   EXPECT_NEAR(m.sources().at("C").b[1], 0.5, 0.05);
   EXPECT_NEAR(m.sources().at("C").b[2], -1.0, 0.06);
@@ -67,7 +67,7 @@ TEST(FitEvidence, GroupsShareTheirMassEvenly) {
   std::vector<int> y;
   Sample({0, -1.2}, {0, 3}, 30000, -1, 2, 3, &c, &y);
   const EvidenceFit fit = FitEvidence(c, y, classes, 4);
-  LogisticModel m(4);
+  perception::LogisticModel m(4);
   m.Set("H", fit.params);
   std::vector<double> p(4);
   for (double x : {-0.5, 0.4, 1.5}) {

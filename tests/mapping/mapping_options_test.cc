@@ -298,7 +298,7 @@ TEST(MappingOptionsCheck, LabelDependentSizesMustMatchTheLabelSet) {
   o.observation.empty_cell = std::vector<double>{0.5, 0.5};
   EXPECT_TRUE(ThrowsWith<ConfigError>([&] { o.Check(); }, {"empty_cell", "6"}));
   o.observation.empty_cell.reset();
-  o.logistic = learn::LogisticModel(3);
+  o.logistic = perception::LogisticModel(3);
   o.logistic.Set("H", {{1, 0, -1}, {0, 0, 0}});
   EXPECT_TRUE(ThrowsWith<ConfigError>([&] { o.Check(); }, {"logistic", "3"}));
 }

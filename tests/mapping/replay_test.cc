@@ -66,7 +66,7 @@ TEST(Replayer, PlaceRecordFusesItsDistributionsAndScoresTheTruth) {
 
 TEST(Replayer, ScalarEvidenceGoesThroughTheLogisticModel) {
   MappingOptions o = Plain();
-  o.logistic = learn::LogisticModel(3);
+  o.logistic = perception::LogisticModel(3);
   o.logistic.Set("H", {{2.0, 0.0, -2.0}, {0.5, 0.5, 0.5}});
   ContextMapper m(o);
   const grid::PlaceSet places = grid::PlaceSet::Named(std::vector<std::string>{"desk"});

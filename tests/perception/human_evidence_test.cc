@@ -124,7 +124,7 @@ TEST(ObjectContextTable, DefaultModelFavoursTheRelatedContexts) {
   ObjectContextTable t;
   t.classes["monitor"] = {{"concentrating", "tired"}, true};
   const LabelSet labels = LabelSet::OfficeContexts();
-  const learn::LogisticModel m = t.ToLogistic(labels, "L.");
+  const perception::LogisticModel m = t.ToLogistic(labels, "L.");
   std::vector<double> p(6);
   m.Predict("L.monitor", 2.0, p);
   EXPECT_GT(p[0], 0.45);

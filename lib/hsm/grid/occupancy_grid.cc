@@ -8,13 +8,12 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <string_view>
 
 #include "hsm/core/config.h"
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
+#include "hsm/core/png.h"
 
 namespace hsm::grid {
 namespace {
@@ -144,49 +143,45 @@ GreyImage ReadPgm(const std::string& path) {
   return img;
 }
 
-GreyImage ReadWithOpenCv(const std::string& path) {
-  cv::Mat m;
-  try {
-    m = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw DataError(path + ": cannot decode the image: " + e.what());
-  }
-  HSM_CHECK(!m.empty(), DataError, path,
-            ": cannot decode the image (not a PGM, PNG or other "
-            "format OpenCV reads)");
-  HSM_CHECK(m.dims == 2 && m.channels() >= 1 && m.channels() <= 4, DataError, path,
-            ": unsupported image layout (", m.channels(), " channels)");
-  double full;  // the value of a full-scale sample
-  switch (m.depth()) {
-    case CV_8U:
-      full = 255.0;
-      break;
-    case CV_16U:
-      full = 65535.0;
-      break;
-    default:
-      throw DataError(path + ": unsupported sample type (expected 8 or 16 bit unsigned)");
-  }
-  const int ch = m.channels();
-  // OpenCV gives grey (1), grey + alpha is expanded to BGRA (4), BGR (3), BGRA (4).
+GreyImage ReadPngMap(const std::string& path) {
+  const std::string bytes = ReadTextFile(path);
+  HSM_CHECK(IsPng(bytes), DataError, path,
+            ": cannot decode the image (a map image must be a PGM or a PNG)");
+  struct Pixels {
+    int width = 0, height = 0, ch = 0, depth = 0;
+    std::vector<uint8_t> data;
+  } m;
+  DecodePng(bytes, /*bgr=*/true, path, [&](int w, int h, int c, int d, size_t* step) {
+    HSM_CHECK(static_cast<long long>(w) * h < kMaxCells, DataError, path, ": image too large");
+    m = {w, h, c, d, {}};
+    *step = static_cast<size_t>(w) * c * (d / 8);
+    m.data.resize(*step * h);
+    return m.data.data();
+  });
+  const double full = m.depth == 16 ? 65535.0 : 255.0;  // the value of a full-scale sample
+  auto sample = [&](size_t i) {
+    if (m.depth == 8) return static_cast<double>(m.data[i]);
+    uint16_t v;
+    std::memcpy(&v, m.data.data() + 2 * i, 2);
+    return static_cast<double>(v);
+  };
+  const int ch = m.ch;
+  // The decoder gives grey (1), grey + alpha expanded to BGRA (4), BGR (3), BGRA (4).
   const bool has_alpha = ch == 2 || ch == 4;
   const int colour = has_alpha ? ch - 1 : ch;
   GreyImage img;
-  img.width = m.cols;
-  img.height = m.rows;
-  HSM_CHECK(static_cast<long long>(img.width) * img.height < kMaxCells, DataError, path,
-            ": image too large");
+  img.width = m.width;
+  img.height = m.height;
   const size_t n = static_cast<size_t>(img.width) * img.height;
   img.value.resize(n);
   if (has_alpha) img.alpha.resize(n);
   const double to255 = 255.0 / full;
-  for (int r = 0; r < m.rows; ++r) {
-    for (int c = 0; c < m.cols; ++c) {
-      const size_t i = static_cast<size_t>(r) * m.cols + c;
+  for (int r = 0; r < m.height; ++r) {
+    for (int c = 0; c < m.width; ++c) {
+      const size_t i = static_cast<size_t>(r) * m.width + c;
       double sum = 0, a = full;
       for (int k = 0; k < ch; ++k) {
-        const double s =
-            m.depth() == CV_8U ? m.ptr<uint8_t>(r)[c * ch + k] : m.ptr<uint16_t>(r)[c * ch + k];
+        const double s = sample(i * ch + k);
         if (k < colour) {
           sum += s;
         } else {
@@ -352,7 +347,7 @@ OccupancyGrid LoadOccupancyGrid(const std::string& yaml_path) {
   HSM_CHECK(FileExists(md.image_path), IoError, yaml_path, ": image '", md.image_path,
             "' does not exist");
   const GreyImage img =
-      LooksLikePgm(md.image_path) ? ReadPgm(md.image_path) : ReadWithOpenCv(md.image_path);
+      LooksLikePgm(md.image_path) ? ReadPgm(md.image_path) : ReadPngMap(md.image_path);
 
   OccupancyGrid g;
   g.SetGeometry(img.width, img.height, resolution, origin);

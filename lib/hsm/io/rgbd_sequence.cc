@@ -5,13 +5,13 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <utility>
 
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
+#include "hsm/io/image.h"
 
 namespace hsm::io {
 
@@ -132,6 +132,18 @@ std::vector<Entry> ReadList(const std::string& path) {
   return out;
 }
 
+// A frame's image (or mask): "<what>: not a readable image (<why>)" when it is no PNG.
+cv::Mat ReadFrameImage(const std::string& path, const std::string& what) {
+  try {
+    return ReadPng(path);
+  } catch (const DataError& e) {
+    const std::string why = e.what();
+    const size_t cut = why.rfind(": ");
+    throw DataError(what + ": not a readable image (" +
+                    (cut == std::string::npos ? why : why.substr(cut + 2)) + ")");
+  }
+}
+
 }  // namespace
 
 RgbdSequence OpenRgbdSequence(const std::string& dir, const CameraConfig& camera) {
@@ -191,8 +203,7 @@ RgbdImages LoadRgbdFrame(const RgbdSequence& seq, size_t i) {
   HSM_CHECK(FileExists(rgb_path), DataError, name, f.rgb_path, ": no such file");
   HSM_CHECK(FileExists(depth_path), DataError, name, f.depth_path, ": no such file");
   RgbdImages out;
-  cv::Mat rgb = cv::imread(rgb_path, cv::IMREAD_UNCHANGED);
-  HSM_CHECK(!rgb.empty(), DataError, name, f.rgb_path, ": not a readable image");
+  cv::Mat rgb = ReadFrameImage(rgb_path, name + f.rgb_path);
   HSM_CHECK(rgb.depth() == CV_8U, DataError, name, f.rgb_path,
             ": colour must be 8 bits per channel");
   if (rgb.channels() == 1)
@@ -201,8 +212,7 @@ RgbdImages LoadRgbdFrame(const RgbdSequence& seq, size_t i) {
     cv::cvtColor(rgb, rgb, cv::COLOR_BGRA2BGR);
   HSM_CHECK(rgb.channels() == 3, DataError, name, f.rgb_path, ": ", rgb.channels(),
             " channels (expected 1, 3 or 4)");
-  const cv::Mat depth = cv::imread(depth_path, cv::IMREAD_UNCHANGED);
-  HSM_CHECK(!depth.empty(), DataError, name, f.depth_path, ": not a readable image");
+  const cv::Mat depth = ReadFrameImage(depth_path, name + f.depth_path);
   HSM_CHECK(depth.depth() == CV_16U && depth.channels() == 1, DataError, name, f.depth_path,
             ": depth must be a 16-bit single-channel PNG (got ",
             depth.depth() == CV_8U ? "8" : "non-16", "-bit, ", depth.channels(), " channel",
@@ -237,6 +247,17 @@ FrameScan ForEachRgbdFrame(const RgbdSequence& seq, bool skip_bad,
   return scan;
 }
 
+std::optional<cv::Mat> LoadRenderMask(const RgbdSequence& seq, size_t i, cv::Size size) {
+  char stamp[64];
+  std::snprintf(stamp, sizeof stamp, "%.6f", seq.frames[i].t_rgb);
+  const std::string path = JoinPath(seq.dir, std::string("mask/").append(stamp).append(".png"));
+  if (!FileExists(path)) return std::nullopt;
+  cv::Mat mask = ReadFrameImage(path, path);
+  HSM_CHECK(mask.type() == CV_8UC1 && mask.size() == size, DataError, path,
+            ": a mask must be an 8-bit single-channel PNG of the frame's size");
+  return mask;
+}
+
 cv::Mat EncodeDepth(const cv::Mat& depth_m, double depth_scale) {
   HSM_CHECK(depth_m.type() == CV_32FC1, DataError, "depth must be CV_32FC1 metres");
   HSM_CHECK(std::isfinite(depth_scale) && depth_scale > 0, DataError,
@@ -268,12 +289,6 @@ std::string Stamp(double t) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6f", t);
   return buf;
-}
-
-void WritePng(const std::string& path, const cv::Mat& img) {
-  std::vector<uchar> buf;
-  HSM_CHECK(cv::imencode(".png", img, buf), IoError, path, ": PNG encoding failed");
-  AtomicWriteFile(path, std::string_view(reinterpret_cast<const char*>(buf.data()), buf.size()));
 }
 
 }  // namespace

@@ -86,6 +86,11 @@ struct FrameScan {
 FrameScan ForEachRgbdFrame(const RgbdSequence& seq, bool skip_bad,
                            const std::function<void(size_t, const RgbdImages&)>& fn);
 
+// The person mask of frame i that `hsm render` writes beside a sequence (<dir>/mask/<rgb timestamp
+// %.6f>.png: 0 background, person ids 1, 2, ...), nullopt when the sequence has none; DataError
+// when it is not an 8-bit single-channel PNG of `size`.
+std::optional<cv::Mat> LoadRenderMask(const RgbdSequence& seq, size_t i, cv::Size size);
+
 // depth in metres (CV_32FC1; <= 0 or non-finite = no depth) to the 16-bit PNG encoding:
 // round(d * depth_scale), 0 for none, clamped to 65535 (beyond 13.1 m at 5000 per metre).
 cv::Mat EncodeDepth(const cv::Mat& depth_m, double depth_scale);

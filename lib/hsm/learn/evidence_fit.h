@@ -18,9 +18,9 @@
 #include "hsm/core/json.h"
 #include "hsm/core/labels.h"
 #include "hsm/learn/calibration.h"
-#include "hsm/learn/logistic.h"
 #include "hsm/learn/metrics.h"
 #include "hsm/learn/multinomial_logistic.h"
+#include "hsm/perception/evidence_model.h"
 
 namespace hsm::learn {
 
@@ -41,9 +41,9 @@ std::vector<EvidenceClass> EvidenceClasses(
     const std::vector<std::string>& sample_labels, bool allow_absent, const std::string& where);
 
 struct EvidenceFit {
-  MultinomialLogistic model;  // over the classes, in C's unit
-  LogisticParams params;      // over the contexts of the label set (intercept form)
-  double mean = 0, sd = 1;    // training mean and std of C (the standardisation)
+  MultinomialLogistic model;          // over the classes, in C's unit
+  perception::LogisticParams params;  // over the contexts of the label set (intercept form)
+  double mean = 0, sd = 1;            // training mean and std of C (the standardisation)
   // Diagnostics of the Newton fit (MultinomialLogistic on the standardised values).
   bool converged = false;
   int iterations = 0;

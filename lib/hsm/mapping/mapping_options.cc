@@ -141,8 +141,8 @@ MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir,
   if (ob.Has("empty_cell"))
     o.observation.empty_cell = ReadLabelDistribution(ob.Child("empty_cell"), o.labels);
 
-  o.logistic = learn::LogisticModel(k);
-  if (c.Has("logistic")) o.logistic = learn::LogisticModel::FromConfig(c.Child("logistic"), k);
+  o.logistic = perception::LogisticModel(k);
+  if (c.Has("logistic")) o.logistic = perception::LogisticModel::FromConfig(c.Child("logistic"), k);
   // One model file or a list of them (e.g. a fitted H model and the Table 2-1 object prior);
   // a source in several files takes the last one's parameters.
   if (c.Has("logistic_model")) {
@@ -154,7 +154,7 @@ MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir,
   }
   for (std::string path : o.logistic_model_paths) {
     if (!path.empty() && path[0] != '/') path = JoinPath(base_dir, path);
-    learn::LogisticModel m = learn::LogisticModel::FromJsonFile(path, o.labels);
+    perception::LogisticModel m = perception::LogisticModel::FromJsonFile(path, o.labels);
     for (const auto& [src, p] : m.sources()) o.logistic.Set(src, p);
   }
   o.Check();

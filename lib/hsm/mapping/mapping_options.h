@@ -11,9 +11,9 @@
 #include "hsm/core/json.h"
 #include "hsm/core/labels.h"
 #include "hsm/core/time.h"
-#include "hsm/learn/logistic.h"
 #include "hsm/mapping/historical_map.h"
 #include "hsm/mapping/transition.h"
+#include "hsm/perception/evidence_model.h"
 
 namespace hsm::mapping {
 
@@ -50,7 +50,7 @@ struct MappingOptions {
   std::string historical_update_from = "posterior";
   FusionOptions fusion;
   ObservationModelOptions observation;
-  learn::LogisticModel logistic;                  // eq. 2.5 parameters per scalar evidence source
+  perception::LogisticModel logistic;             // eq. 2.5 parameters per scalar evidence source
   std::vector<std::string> logistic_model_paths;  // hsm.logistic files (config logistic_model)
 
   void Check() const;

@@ -11,7 +11,7 @@
 //      smaller than min_body_points or (with a colour image and skin_ratio_min > 0) when the share
 //      of skin-coloured pixels in its upper fifth is below skin_ratio_min. The scan then goes on
 //      below h with the remaining points, so several people are found.
-// Speed (issue 6, hsm's addition): with decimate > 1, steps 2-3 run on samples, every
+// Speed (hsm's addition): with decimate > 1, steps 2-3 run on samples, every
 // decimate-th pixel in u and v. Counts stay in full-resolution pixels (a sample stands for
 // decimate^2 of them in min_slice_points, min_body_points and limb_max_share) and neighbour_px
 // becomes ceil(neighbour_px / decimate) samples. A body's mask then holds its samples and every

@@ -63,14 +63,10 @@ HogExtractor::HogExtractor(const HogOptions& o) : o_(o) {
   o_.Check();
   depth_ = o_.channels != "intensity";
   intensity_ = o_.channels != "depth";
-  const int c = o_.cell_px;
-  hog_ = cv::HOGDescriptor(cv::Size(o_.window_w, o_.window_h), cv::Size(2 * c, 2 * c),
-                           cv::Size(c, c), cv::Size(c, c), o_.bins);
+  hog_ = std::make_shared<const HogDescriptor>(o_.window_w, o_.window_h, o_.cell_px, o_.bins);
 }
 
-int HogExtractor::dim() const {
-  return static_cast<int>(hog_.getDescriptorSize()) * ((depth_ ? 1 : 0) + (intensity_ ? 1 : 0));
-}
+int HogExtractor::dim() const { return hog_->size() * ((depth_ ? 1 : 0) + (intensity_ ? 1 : 0)); }
 
 cv::Rect HogExtractor::Window(const cv::Rect& box, const cv::Size& image) const {
   HSM_CHECK(box.width > 0 && box.height > 0, DataError, "HOG: empty detection box");
@@ -154,7 +150,7 @@ void HogExtractor::Compute(const cv::Mat& depth_m, const cv::Mat& image, const H
   out->reserve(static_cast<size_t>(dim()));
   std::vector<float> h;
   if (depth_) {
-    hog_.compute(DepthCrop(depth_m, d), h);
+    hog_->Compute(DepthCrop(depth_m, d), &h);
     out->insert(out->end(), h.begin(), h.end());
   }
   if (intensity_) {
@@ -162,7 +158,7 @@ void HogExtractor::Compute(const cv::Mat& depth_m, const cv::Mat& image, const H
               "' needs the colour image");
     HSM_CHECK(image.size() == depth_m.size(), DataError, "HOG: the image is ", image.cols, "x",
               image.rows, ", the depth ", depth_m.cols, "x", depth_m.rows);
-    hog_.compute(IntensityCrop(image, d), h);
+    hog_->Compute(IntensityCrop(image, d), &h);
     out->insert(out->end(), h.begin(), h.end());
   }
 }

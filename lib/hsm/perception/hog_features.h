@@ -1,7 +1,8 @@
 #pragma once
 // HOG features of a detected person (thesis §2.4.1, Fig. 2-8; §4.1.2.3): the histogram of
-// oriented gradients of Dalal and Triggs (OpenCV's HOGDescriptor), on a crop around the
-// person's box, computed on the depth image and on the intensity image.
+// oriented gradients of Dalal and Triggs (OpenCV's HOGDescriptor, loaded from libhsm_hog.so:
+// hog_descriptor.h), on a crop around the person's box, computed on the depth image and on the
+// intensity image.
 //
 // The crop: the detection's box, widened or heightened about its centre to the window's aspect
 // (window_w : window_h), clipped to the image and resized to the window. The thesis' cells are
@@ -12,14 +13,15 @@
 //             the relief of the body both make gradients;
 //   intensity the grey image (the colour image converted), unmasked, as the thesis did.
 // channels "depth", "intensity" or "both" (depth first, then intensity).
+#include <memory>
 #include <opencv2/core.hpp>
-#include <opencv2/objdetect.hpp>
 #include <string>
 #include <vector>
 
 #include "hsm/core/config.h"
 #include "hsm/core/json.h"
 #include "hsm/perception/depth_human_detection.h"
+#include "hsm/perception/hog_descriptor.h"
 
 namespace hsm::perception {
 
@@ -37,6 +39,7 @@ void ReadHogOptions(const Config& c, HogOptions* o);
 
 class HogExtractor {
  public:
+  // IoError when the HOG library cannot be loaded (hog_descriptor.h).
   explicit HogExtractor(const HogOptions& o = {});
   const HogOptions& options() const { return o_; }
   int dim() const;  // values per detection
@@ -52,7 +55,7 @@ class HogExtractor {
   cv::Rect Window(const cv::Rect& box, const cv::Size& image) const;
   HogOptions o_;
   bool depth_ = true, intensity_ = true;
-  cv::HOGDescriptor hog_;
+  std::shared_ptr<const HogDescriptor> hog_;  // shared by copies
 };
 
 // The view-angle segment (Fig. 4-5) of a camera seeing a person from azimuth `view_deg`

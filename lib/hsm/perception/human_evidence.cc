@@ -113,11 +113,11 @@ std::vector<PersonEvidence> ComputeHumanEvidence(const std::vector<ScenePerson>&
   return out;
 }
 
-learn::LogisticModel ObjectContextTable::ToLogistic(const LabelSet& labels,
-                                                    const std::string& prefix) const {
-  learn::LogisticModel m(labels.size());
+LogisticModel ObjectContextTable::ToLogistic(const LabelSet& labels,
+                                             const std::string& prefix) const {
+  LogisticModel m(labels.size());
   for (const auto& [name, entry] : classes) {
-    learn::LogisticParams p;
+    LogisticParams p;
     p.w.assign(labels.size(), 0.0);
     p.b.assign(labels.size(), threshold);
     for (const auto& ctx : entry.contexts) {

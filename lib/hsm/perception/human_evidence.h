@@ -23,7 +23,7 @@
 #include "hsm/geometry/line_cover.h"
 #include "hsm/geometry/proximity.h"
 #include "hsm/grid/occupancy_grid.h"
-#include "hsm/learn/logistic.h"
+#include "hsm/perception/evidence_model.h"
 
 namespace hsm::perception {
 
@@ -84,7 +84,7 @@ struct ObjectContextTable {
   double threshold = 0.5;  // b_e: L_i where related and unrelated contexts are equally likely
   // The eq. 2.5 model of every class, sources named prefix + class. ConfigError on a context
   // outside `labels`.
-  learn::LogisticModel ToLogistic(const LabelSet& labels, const std::string& prefix) const;
+  LogisticModel ToLogistic(const LabelSet& labels, const std::string& prefix) const;
   // Table 2-1 itself (configs/human-evidence.yaml holds the same): desks, monitors, ... ->
   // concentrating, tired; sofa, drink -> relaxed, social; fruit -> relaxed.
   static ObjectContextTable Thesis();

@@ -1,0 +1,21 @@
+#pragma once
+// hsm eval groups: conversational-group detection on the F-formation data sets, its parameters
+// chosen by leave-one-set-out cross-validation.
+#include <string>
+#include <vector>
+
+#include "hsm/pipeline/common.h"
+
+namespace hsm::pipeline {
+
+struct EvalGroupsOptions {
+  RunOptions run;        // the common flags the command takes
+  std::string dir;       // <dir>: root folder of the group data sets
+  double unit_m = 0.01;  // --unit-m: metres per position unit of the data sets
+};
+
+// Runs `hsm eval groups` (docs/commands/groups.md): reads, computes and writes into o.run.out;
+// hsm::Error subclasses on bad input (their exit codes in apps/hsm/main.cc).
+void RunEvalGroups(const EvalGroupsOptions& o);
+
+}  // namespace hsm::pipeline

@@ -1,0 +1,376 @@
+#include "hsm/pipeline/extract_groups.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "hsm/core/config.h"
+#include "hsm/core/error.h"
+#include "hsm/core/file.h"
+#include "hsm/core/log.h"
+#include "hsm/core/progress.h"
+#include "hsm/eval/report.h"
+#include "hsm/grid/occupancy_grid.h"
+#include "hsm/io/csv.h"
+#include "hsm/io/observation_log.h"
+
+namespace hsm::pipeline {
+
+namespace {
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+std::vector<perception::ScenePerson> SceneOf(const io::GroupFrame& f) {
+  std::vector<perception::ScenePerson> people;
+  for (const auto& p : f.people)
+    people.push_back({std::to_string(p.id), p.x_m, p.y_m, p.theta_rad});
+  return people;
+}
+
+// Replaces (or adds) the value term `source` of a person.
+void SetValue(std::vector<io::EvidenceTerm>* terms, const std::string& source, double v) {
+  for (auto& t : *terms)
+    if (t.source == source) {
+      t.dist.reset();
+      t.value = v;
+      return;
+    }
+  terms->push_back({source, std::nullopt, v});
+}
+
+std::vector<io::EvidenceTerm> Terms(const perception::PersonEvidence& e,
+                                    const perception::HumanEvidenceOptions& o,
+                                    std::vector<io::EvidenceTerm> terms = {}) {
+  SetValue(&terms, o.mprox_source, e.mprox);
+  SetValue(&terms, o.ord_source, e.ord);
+  SetValue(&terms, o.maxprox_source, e.max_prox);
+  for (const auto& [cls, v] : e.objects) SetValue(&terms, o.object_source_prefix + cls, v);
+  return terms;
+}
+
+// Size of the detected group holding `id` (1 when alone).
+int DetectedSize(const perception::Groups& g, int id) {
+  for (const auto& members : g)
+    if (std::find(members.begin(), members.end(), id) != members.end())
+      return static_cast<int>(members.size());
+  return 1;
+}
+
+}  // namespace
+
+void GroupExtractOptions::Check(const LabelSet& labels) const {
+  evidence.Check();
+  detection.Check();
+  HSM_CHECK(std::isfinite(fps) && fps > 0, ConfigError, "fps must be > 0 (got ", fps, ")");
+  HSM_CHECK(group_label.empty() || labels.Find(group_label), ConfigError, "group label '",
+            group_label, "' is not in the label set");
+  HSM_CHECK(alone_label.empty() || labels.Find(alone_label), ConfigError, "alone label '",
+            alone_label, "' is not in the label set");
+  HSM_CHECK(std::isfinite(map_resolution_m) && map_resolution_m > 0, ConfigError,
+            "map_resolution_m must be > 0 (got ", map_resolution_m, ")");
+  HSM_CHECK(std::isfinite(map_margin_m) && map_margin_m >= 0, ConfigError,
+            "map_margin_m must be >= 0 (got ", map_margin_m, ")");
+}
+
+Json GroupExtractOptions::ToJson() const {
+  return {{"human_evidence", evidence.ToJson()},
+          {"group_detection", detection.ToJson()},
+          {"fps", fps},
+          {"group_label", group_label},
+          {"alone_label", alone_label},
+          {"map_resolution_m", map_resolution_m},
+          {"map_margin_m", map_margin_m}};
+}
+
+std::vector<std::string> PeopleCsvHeader(const perception::HumanEvidenceOptions& o) {
+  return {"sequence",
+          "set",
+          "t",
+          "id",
+          "x_m",
+          "y_m",
+          "theta_rad",
+          "nearby",
+          "lines",
+          "exact",
+          o.mprox_source,
+          o.ord_source,
+          o.maxprox_source,
+          "detected_size",
+          "detected_group",
+          "truth"};
+}
+
+GroupExtractSummary ExtractGroupSequence(const io::GroupSequence& seq, const LabelSet& labels,
+                                         const GroupExtractOptions& o, const std::string& dir,
+                                         std::vector<std::vector<std::string>>* rows) {
+  o.Check(labels);
+  MakeDirs(dir);
+  GroupExtractSummary s;
+  s.sequence = seq.name;
+  const std::string set = seq.name.substr(0, seq.name.find('/'));
+  // The scene: the people's extent over the sequence, plus a margin.
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const auto& f : seq.frames)
+    for (const auto& p : f.people) {
+      x0 = std::min(x0, p.x_m);
+      x1 = std::max(x1, p.x_m);
+      y0 = std::min(y0, p.y_m);
+      y1 = std::max(y1, p.y_m);
+    }
+  if (!(x1 >= x0)) x0 = x1 = y0 = y1 = 0;  // nobody at all
+  x0 -= o.map_margin_m;
+  y0 -= o.map_margin_m;
+  x1 += o.map_margin_m;
+  y1 += o.map_margin_m;
+  const int w = std::max(1, static_cast<int>(std::ceil((x1 - x0) / o.map_resolution_m)));
+  const int h = std::max(1, static_cast<int>(std::ceil((y1 - y0) / o.map_resolution_m)));
+  const grid::OccupancyGrid scene(
+      w, h, o.map_resolution_m, {x0, y0, 0},
+      std::vector<int8_t>(static_cast<size_t>(w) * h, grid::OccupancyGrid::kFree));
+  grid::SaveOccupancyGrid(scene, JoinPath(dir, "scene.yaml"));
+  const geometry::Pose2 camera{x0 + 0.5 * w * o.map_resolution_m, y0 + 0.5 * h * o.map_resolution_m,
+                               0};
+  const double range = 0.5 * std::hypot(w, h) * o.map_resolution_m + 1.0;
+
+  io::ObservationLogWriter log(JoinPath(dir, "evidence.jsonl"), labels);
+  std::string groups_jsonl;
+  perception::Groups previous;  // the temporal prior: last frame's detections
+  for (const io::GroupFrame& f : seq.frames) {
+    ++s.frames;
+    s.people += static_cast<long>(f.people.size());
+    const std::vector<perception::ScenePerson> people = SceneOf(f);
+    const std::vector<perception::PersonEvidence> ev =
+        perception::ComputeHumanEvidence(people, {}, nullptr, o.evidence);
+    const perception::Groups detected = perception::DetectGroups(f.people, o.detection, previous);
+    previous = detected;
+    if (f.annotated) {
+      ++s.annotated_frames;
+      s.detection += eval::ScoreFrame(detected, f.groups);
+    }
+    auto group_of = [](const perception::Groups& g, int id) {
+      for (size_t i = 0; i < g.size(); ++i)
+        if (std::find(g[i].begin(), g[i].end(), id) != g[i].end()) return static_cast<int>(i);
+      return -1;
+    };
+    io::Observation obs;
+    obs.t = static_cast<double>(f.t) / o.fps;
+    obs.robot = "overhead";
+    obs.pose = camera;
+    obs.fov_rad = 2 * M_PI;
+    obs.range_m = range;
+    for (size_t i = 0; i < f.people.size(); ++i) {
+      const io::GroupPerson& p = f.people[i];
+      if (!ev[i].exact) ++s.inexact_covers;
+      const bool in_truth_group = f.annotated && group_of(f.groups, p.id) >= 0;
+      io::PersonObservation po;
+      po.id = "p" + std::to_string(p.id);
+      po.x = p.x_m;
+      po.y = p.y_m;
+      po.theta = p.theta_rad;
+      po.evidence = Terms(ev[i], o.evidence);
+      if (f.annotated) {
+        const std::string& t = in_truth_group ? o.group_label : o.alone_label;
+        if (!t.empty()) po.truth = t;
+      }
+      obs.people.push_back(std::move(po));
+      if (rows)
+        rows->push_back(
+            {seq.name, set, std::to_string(f.t), std::to_string(p.id), Num(p.x_m), Num(p.y_m),
+             Num(p.theta_rad), std::to_string(ev[i].nearby), std::to_string(ev[i].lines),
+             ev[i].exact ? "1" : "0", Num(ev[i].mprox), Num(ev[i].ord), Num(ev[i].max_prox),
+             std::to_string(DetectedSize(detected, p.id)), std::to_string(group_of(detected, p.id)),
+             f.annotated ? (in_truth_group ? "social" : "alone") : ""});
+    }
+    log.Write(obs);
+    Json g = {{"t", f.t}, {"detected", detected}};
+    if (f.annotated) g["truth"] = f.groups;
+    groups_jsonl += g.dump() + "\n";
+  }
+  log.Close();
+  AtomicWriteFile(JoinPath(dir, "groups.jsonl"), groups_jsonl);
+  return s;
+}
+
+long AddEvidenceToLog(const std::string& in_path, const std::string& out_path,
+                      const LabelSet& labels, const grid::OccupancyGrid* occupancy,
+                      const std::vector<perception::SceneObject>& objects,
+                      const perception::HumanEvidenceOptions& o) {
+  io::ObservationLogReader reader(in_path, labels);
+  io::ObservationLogWriter writer(out_path, labels);
+  io::Observation obs;
+  long given = 0;
+  while (reader.Next(&obs)) {
+    if (!obs.people.empty()) {
+      std::vector<perception::ScenePerson> people;
+      for (const auto& p : obs.people) people.push_back({p.id, p.x, p.y, p.theta});
+      std::vector<perception::PersonEvidence> ev;
+      try {
+        ev = perception::ComputeHumanEvidence(people, objects, occupancy, o);
+      } catch (const DataError& e) {
+        throw DataError(in_path + ":" + std::to_string(obs.line) + ": " + e.what());
+      }
+      for (size_t i = 0; i < obs.people.size(); ++i)
+        obs.people[i].evidence = Terms(ev[i], o, std::move(obs.people[i].evidence));
+      given += static_cast<long>(obs.people.size());
+    }
+    writer.Write(obs);
+  }
+  writer.Close();
+  return given;
+}
+
+std::vector<perception::SceneObject> LoadSceneObjects(const std::string& path,
+                                                      const perception::ObjectContextTable& table) {
+  const Config c = Config::LoadFile(path);
+  std::vector<perception::SceneObject> out;
+  int i = 0;
+  for (const Config& e : c.List("objects")) {
+    perception::SceneObject b;
+    double theta = 0;
+    HSM_CHECK(e.Get("class", &b.cls) && e.Get("x", &b.x) && e.Get("y", &b.y), ConfigError,
+              c.Where("objects"), "object ", i, " needs class, x and y");
+    if (e.Get("theta", &theta)) b.theta = theta;
+    HSM_CHECK(std::isfinite(b.x) && std::isfinite(b.y) && std::isfinite(theta), ConfigError,
+              c.Where("objects"), "object ", i, " has a non-finite position or heading");
+    HSM_CHECK(table.classes.empty() || table.classes.count(b.cls), ConfigError, c.Where("objects"),
+              "object ", i, ": class '", b.cls,
+              "' is not in the object-context table (object_contexts.classes)");
+    // Without an explicit heading, the table says whether the class has a facing side.
+    const auto it = table.classes.find(b.cls);
+    HSM_CHECK(b.theta || it == table.classes.end() || !it->second.oriented, ConfigError,
+              c.Where("objects"), "object ", i, ": a '", b.cls,
+              "' has a facing side (oriented in the table): give its theta");
+    out.push_back(std::move(b));
+    ++i;
+  }
+  c.Finish();
+  return out;
+}
+
+namespace {
+
+bool IsLog(const std::string& path) {
+  return std::filesystem::is_regular_file(path) &&
+         std::filesystem::path(path).extension() == ".jsonl";
+}
+
+}  // namespace
+
+void RunExtractGroups(const ExtractGroupsOptions& f) {
+  SetQuiet(f.run.quiet);
+  const Config cfg = LoadConfig(f.run);
+  GroupExtractOptions o;
+  o.evidence = perception::ReadHumanEvidenceOptions(cfg.Child("human_evidence"));
+  const perception::ObjectContextTable table =
+      cfg.Has("object_contexts") ? perception::ReadObjectContextTable(cfg.Child("object_contexts"))
+                                 : perception::ObjectContextTable::Thesis();
+  o.detection = perception::ReadGroupDetectionOptions(cfg.Child("group_detection"));
+  cfg.Finish();
+  if (!f.method.empty()) o.detection.method = perception::ParseGroupMethod(f.method);
+  o.fps = f.fps;
+  o.alone_label = f.alone_label;
+  if (!f.group_label.empty()) o.group_label = f.group_label;
+  const LabelSet labels = LabelSet::OfficeContexts();
+  io::GroupReadOptions read;
+  read.unit_m = f.unit_m;
+  try {
+    o.Check(labels);
+    read.Check();
+  } catch (const ConfigError& e) {
+    throw UsageError(e.what());
+  }
+  std::vector<perception::SceneObject> objects;
+  if (!f.objects.empty()) objects = LoadSceneObjects(f.objects, table);
+  std::optional<grid::OccupancyGrid> occ;
+  if (!f.map_yaml.empty()) occ = grid::LoadOccupancyGrid(f.map_yaml);
+  const std::string& out = f.run.out;
+  MakeDirs(out);
+  const auto start = std::chrono::steady_clock::now();
+
+  std::vector<std::vector<std::string>> rows;
+  Json summary = JsonHeader("groups-extract", 1);
+  Json seqs = Json::array();
+  std::vector<std::vector<std::string>> md_rows;
+  eval::GroupScore all;
+  long people = 0, frames = 0, inexact = 0, log_people = 0;
+  for (const std::string& in : f.inputs) {
+    if (IsLog(in)) {
+      const std::string stem = std::filesystem::path(in).stem().string();
+      const std::string dst = JoinPath(out, stem + ".evidence.jsonl");
+      log_people += AddEvidenceToLog(in, dst, labels, occ ? &*occ : nullptr, objects, o.evidence);
+      LogInfo(internal::Concat(in, " -> ", dst));
+      continue;
+    }
+    HSM_CHECK(f.map_yaml.empty() && objects.empty(), UsageError,
+              "--map and --objects apply to observation logs (.jsonl), not to group data sets");
+    const std::vector<io::GroupSequence> list = io::LoadGroupSequences(in, read);
+    Progress bar("extract groups " + in, static_cast<long long>(list.size()));
+    long long done = 0;
+    for (const io::GroupSequence& seq : list) {
+      const GroupExtractSummary s =
+          ExtractGroupSequence(seq, labels, o, JoinPath(out, seq.name), &rows);
+      bar.Update(++done);
+      people += s.people;
+      frames += s.frames;
+      inexact += s.inexact_covers;
+      Json j = {{"sequence", s.sequence},
+                {"frames", s.frames},
+                {"people", s.people},
+                {"annotated_frames", s.annotated_frames},
+                {"inexact_line_covers", s.inexact_covers}};
+      if (s.annotated_frames > 0) {
+        j["detection"] = s.detection.ToJson();
+        all += s.detection;
+        md_rows.push_back({s.sequence, std::to_string(s.annotated_frames),
+                           eval::Fixed(s.detection.loose.Precision(), 3),
+                           eval::Fixed(s.detection.loose.Recall(), 3),
+                           eval::Fixed(s.detection.loose.F1(), 3),
+                           eval::Fixed(s.detection.strict.F1(), 3)});
+      }
+      seqs.push_back(j);
+    }
+    bar.Finish();
+  }
+  if (!rows.empty()) {
+    io::WriteCsv(JoinPath(out, "people.csv"), PeopleCsvHeader(o.evidence), rows);
+    summary["sequences"] = seqs;
+    summary["pooled_detection"] = all.ToJson();
+    summary["detection"] = o.detection.ToJson();
+    WriteJsonFile(JoinPath(out, "summary.json"), summary);
+    std::string md = "# hsm extract groups\n\nDetector: " + o.detection.Describe() +
+                     "\n\nDetection against the annotated groups (F-formation metric; precision, "
+                     "recall and F1 at T = 2/3, F1 at T = 1). These are in-sample figures of the "
+                     "default parameters; `hsm eval groups` gives the cross-validated ones.\n\n";
+    md += eval::MarkdownTable(
+        {"sequence", "annotated frames", "P (2/3)", "R (2/3)", "F1 (2/3)", "F1 (T=1)"}, md_rows);
+    AtomicWriteFile(JoinPath(out, "summary.md"), md);
+  }
+  if (!objects.empty()) {
+    // The Table 2-1 prior model of the object sources, for map-replay until one is fitted.
+    Json m = JsonHeader("logistic", 1);
+    m["labels"] = labels.names();
+    m["sources"] = table.ToLogistic(labels, o.evidence.object_source_prefix).ToJson();
+    WriteJsonFile(JoinPath(out, "objects-logistic.json"), m);
+  }
+  WriteProvenance(out, {{"extract_groups", o.ToJson()},
+                        {"inputs", f.inputs},
+                        {"unit_m", f.unit_m},
+                        {"map", f.map_yaml},
+                        {"objects", f.objects}});
+  const double secs = SecondsSince(start);
+  if (frames > 0)
+    LogInfo(internal::Concat(frames, " frames, ", people, " people (", inexact,
+                             " line covers not proven minimal) in ", secs, " s; detection F1 ",
+                             all.loose.F1(), " (T=2/3), ", all.strict.F1(), " (T=1) -> ",
+                             JoinPath(out, "people.csv")));
+  if (log_people > 0) LogInfo(internal::Concat(log_people, " people given evidence in logs"));
+}
+
+}  // namespace hsm::pipeline

@@ -1,0 +1,125 @@
+#include "hsm/pipeline/train_skeleton.h"
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+
+#include "hsm/core/error.h"
+#include "hsm/core/file.h"
+#include "hsm/core/log.h"
+#include "hsm/core/progress.h"
+#include "hsm/eval/skeleton_eval.h"
+#include "hsm/learn/svm.h"
+#include "hsm/pipeline/skeleton_config.h"
+#include "hsm/viz/render.h"
+
+namespace hsm::pipeline {
+
+void RunTrainSkeleton(const TrainSkeletonOptions& f) {
+  SetQuiet(f.run.quiet);
+  const auto start = std::chrono::steady_clock::now();
+  HSM_CHECK(f.activities != !f.mapping.empty(), UsageError,
+            "give either --mapping FILE (activities -> contexts) or --activities (the data "
+            "set's own activity labels)");
+  const Config cfg = LoadConfig(f.run);
+  SkeletonConfig sc = ReadSkeletonConfig(cfg);
+  cfg.Finish();
+  learn::SkeletonTrainOptions& o = sc.train;
+  if (!f.feature_set.empty()) o.feature_set = perception::ParseFeatureSet(f.feature_set);
+  if (!f.models.empty()) o.models = f.models;
+  if (f.c > 0 || f.gamma > 0) {
+    HSM_CHECK(f.c > 0 && f.gamma > 0, UsageError, "--c and --gamma go together");
+    o.c = f.c;
+    o.gamma = f.gamma;
+  }
+  if (f.frame_stride > 0) o.frame_stride = f.frame_stride;
+  if (f.no_calibration) o.calibrate = false;
+  try {
+    o.Check();
+  } catch (const ConfigError& e) {
+    throw UsageError(e.what());
+  }
+  std::vector<std::string> protocols;
+  if (f.protocol == "all") {
+    protocols = {"lopo", "lfo"};
+  } else if (f.protocol != "none") {
+    HSM_CHECK(f.protocol == "lopo" || f.protocol == "lfo", UsageError,
+              "--protocol must be lopo, lfo, all or none (got '", f.protocol, "')");
+    protocols = {f.protocol};
+  }
+
+  auto t_read = std::chrono::steady_clock::now();
+  const perception::FeatureTable table = perception::ReadFeatureTable(f.features);
+  const eval::SkeletonLabelling lab = eval::LabelFrames(table, f.mapping);
+  const double read_s = SecondsSince(t_read);
+  LogInfo(internal::Concat(table.rows.size(), " frames, ", lab.frames.rows.size(), " labelled (",
+                           lab.counts["invalid"].get<long>(), " invalid, ",
+                           lab.counts["excluded_by_mapping"].get<long>(),
+                           " excluded by the mapping), ", lab.labels.size(), " classes"));
+  MakeDirs(f.run.out);
+  const double r_split = sc.features.r_split_mm;
+  const std::string title = f.title.empty() ? f.features : f.title;
+
+  Json report = JsonHeader("skeleton-report", 1);
+  report["features"] = f.features;
+  report["mapping"] = f.mapping.empty() ? Json("activities") : Json(f.mapping);
+  report["labels"] = lab.labels.names();
+  report["counts"] = lab.counts;
+  report["options"] = o.ToJson();
+  report["seed"] = f.run.seed;
+  Json timing = {{"read_s", read_s}};
+  std::string md = "# Skeleton context classifier: " + title + "\n\n";
+  md += "Features `" + f.features + "`, classes from " +
+        (f.mapping.empty() ? std::string("the activity labels") : "`" + f.mapping + "`") +
+        ", feature set " + std::string(perception::FeatureSetName(o.feature_set)) +
+        (perception::IsPerFrame(o.feature_set) ? std::string()
+                                               : internal::Concat(" (window ", o.window_s, " s)")) +
+        ", models " + o.models + ", frame stride " +
+        (o.frame_stride > 0
+             ? std::to_string(o.frame_stride)
+             : "auto (at most " + std::to_string(o.auto_max_train_frames) + " training frames)") +
+        ", seed " + std::to_string(f.run.seed) + ".\n\n";
+  md += "Frames: " + lab.counts.dump() + "\n\n";
+  RunAndReportProtocols(
+      protocols,
+      [&](const std::string& p, const std::function<void(int, int)>& fold_progress) {
+        return eval::RunSkeletonProtocol(table, lab, p, o, r_split, f.run.seed, f.run.threads,
+                                         sc.classify.window_s, fold_progress);
+      },
+      lab.labels, title, f.run.out, &report, &timing, &md);
+
+  // The final model, on every labelled frame.
+  const auto t_train = std::chrono::steady_clock::now();
+  const learn::LabelledFrames train =
+      lab.frames.Strided(table, o.StrideFor(lab.frames.rows.size()));
+  LogInfo(internal::Concat("training the final model on ", train.rows.size(), " frames"));
+  const learn::SkeletonClassifier model = learn::SkeletonClassifier::Train(
+      table, train, lab.labels, o, r_split, f.run.seed, f.run.threads);
+  timing["final_model_s"] = SecondsSince(t_train);
+  const std::string model_path = JoinPath(f.run.out, "model.json");
+  WriteJsonFile(model_path, model.ToJson(), false);
+  report["model"] = model.Summary();
+  md += "## Final model\n\nTrained on " + std::to_string(train.rows.size()) +
+        " frames of every person: `model.json`.\n\n```\n" + model.Summary().dump(1) + "\n```\n";
+
+  if (!f.export_libsvm.empty()) {
+    // The joint model's training data as libsvm sees it (standardised), for svm-train.
+    learn::Matrix x(static_cast<int>(train.rows.size()), perception::FeatureDim(o.feature_set));
+    for (size_t i = 0; i < train.rows.size(); ++i)
+      perception::TableFeatureVector(table, train.rows[i], o.feature_set, r_split, o.window_s,
+                                     x.Row(static_cast<int>(i)));
+    learn::Standardizer::Fit(x).Transform(&x);
+    learn::WriteLibsvmProblem(f.export_libsvm, x, train.y);
+    LogInfo("wrote the joint model's scaled training data to " + f.export_libsvm);
+  }
+  WriteTrainingReport(f.run.out, report, md, &timing,
+                      {{"skeleton_train", o.ToJson()},
+                       {"skeleton_features", sc.features.ToJson()},
+                       {"features", f.features},
+                       {"mapping", f.mapping},
+                       {"protocol", f.protocol},
+                       {"seed", f.run.seed}},
+                      model_path, start);
+}
+
+}  // namespace hsm::pipeline

@@ -1,0 +1,143 @@
+#!/usr/bin/env python3
+"""Checks that every #include of hsm's own headers points down the module layers.
+
+The layer order is CMakeLists.txt's HSM_LAYERS (lowest first). Rules:
+  lib/hsm/<m>/*     may include hsm/<n>/... only for n at or below m;
+  tests/<m>/*       the same (tests/e2e and tests/common may include anything);
+  apps/hsm/*        only hsm/core/... and hsm/pipeline/... (a command binds flags to its
+                    pipeline's options and calls it);
+and every included hsm header must exist.
+
+Usage: check_layers.py [SOURCE_DIR]     exit 0 when clean, 1 with one line per violation
+       check_layers.py --self-test       plants violations in a temporary tree and checks that
+                                         each is reported (exit 0 when they all are)
+"""
+import os
+import re
+import sys
+import tempfile
+
+INCLUDE = re.compile(r'^\s*#\s*include\s+"hsm/([a-z_]+)/([^"]+)"')
+
+
+def layers_of(root):
+    text = open(os.path.join(root, "CMakeLists.txt"), encoding="utf-8").read()
+    m = re.search(r"set\(HSM_LAYERS\s+([^)]*)\)", text)
+    if not m:
+        raise SystemExit("check_layers: no set(HSM_LAYERS ...) in CMakeLists.txt")
+    return m.group(1).split()
+
+
+def sources(folder):
+    for base, _, files in os.walk(folder):
+        for f in sorted(files):
+            if f.endswith((".h", ".cc", ".hpp", ".cpp")):
+                yield os.path.join(base, f)
+
+
+def check(root):
+    layers = layers_of(root)
+    rank = {m: i for i, m in enumerate(layers)}
+    order = " -> ".join(layers)
+    problems = []
+
+    def scan(path, allowed, who):
+        rel = os.path.relpath(path, root)
+        with open(path, encoding="utf-8", errors="replace") as f:
+            for n, line in enumerate(f, 1):
+                m = INCLUDE.match(line)
+                if not m:
+                    continue
+                mod, header = m.group(1), m.group(2)
+                inc = "hsm/%s/%s" % (mod, header)
+                if not os.path.isfile(os.path.join(root, "lib", inc)):
+                    problems.append("%s:%d: includes %s, which does not exist" % (rel, n, inc))
+                elif mod not in rank:
+                    problems.append("%s:%d: includes %s of '%s', not a module of HSM_LAYERS"
+                                    % (rel, n, inc, mod))
+                elif not allowed(mod):
+                    problems.append("%s:%d: includes %s: %s may not use '%s' (layers, lowest "
+                                    "first: %s)" % (rel, n, inc, who, mod, order))
+
+    lib = os.path.join(root, "lib", "hsm")
+    for mod in sorted(os.listdir(lib)) if os.path.isdir(lib) else []:
+        if not os.path.isdir(os.path.join(lib, mod)):
+            continue
+        if mod not in rank:
+            problems.append("lib/hsm/%s: a module folder missing from HSM_LAYERS" % mod)
+            continue
+        for path in sources(os.path.join(lib, mod)):
+            scan(path, lambda n, m=mod: rank[n] <= rank[m],
+                 "module '%s'" % mod)
+    tests = os.path.join(root, "tests")
+    for mod in sorted(os.listdir(tests)) if os.path.isdir(tests) else []:
+        if mod in ("e2e", "common") or not os.path.isdir(os.path.join(tests, mod)):
+            continue
+        if mod not in rank:
+            problems.append("tests/%s: a test folder that is no module of HSM_LAYERS" % mod)
+            continue
+        for path in sources(os.path.join(tests, mod)):
+            scan(path, lambda n, m=mod: rank[n] <= rank[m],
+                 "a test of '%s'" % mod)
+    apps = os.path.join(root, "apps")
+    for path in sources(apps) if os.path.isdir(apps) else []:
+        scan(path, lambda n: n in ("core", "pipeline"),
+             "the command line (core and pipeline only)")
+    return problems
+
+
+def self_test():
+    cases = {
+        "lib/hsm/perception/x.h": '#include "hsm/learn/y.h"\n',  # upward
+        "tests/io/x_test.cc": '#include "hsm/sim/z.h"\n',  # a test reaching up
+        "apps/hsm/cmd_x.cc": '#include "hsm/mapping/w.h"\n',  # a command past its pipeline
+        "lib/hsm/core/a.h": '#include "hsm/core/missing.h"\n',  # no such header
+        "lib/hsm/stray/b.h": "",  # a module not in the order
+    }
+    expected = ["perception/x.h:1", "io/x_test.cc:1", "cmd_x.cc:1", "core/a.h:1",
+                "lib/hsm/stray"]
+    with tempfile.TemporaryDirectory() as root:
+        with open(os.path.join(root, "CMakeLists.txt"), "w") as f:
+            f.write("set(HSM_LAYERS core io perception learn mapping sim pipeline)\n")
+        for rel in ["lib/hsm/learn/y.h", "lib/hsm/sim/z.h", "lib/hsm/mapping/w.h",
+                    "lib/hsm/core/ok.h", "lib/hsm/io/fine.h"]:
+            os.makedirs(os.path.dirname(os.path.join(root, rel)), exist_ok=True)
+            open(os.path.join(root, rel), "w").close()
+        for rel, text in cases.items():
+            os.makedirs(os.path.dirname(os.path.join(root, rel)), exist_ok=True)
+            with open(os.path.join(root, rel), "w") as f:
+                f.write(text)
+        # Allowed: downward and same-module includes, e2e anything.
+        with open(os.path.join(root, "lib/hsm/io/fine.h"), "w") as f:
+            f.write('#include "hsm/core/ok.h"\n#include "hsm/io/fine.h"\n')
+        os.makedirs(os.path.join(root, "tests/e2e"))
+        with open(os.path.join(root, "tests/e2e/e.cc"), "w") as f:
+            f.write('#include "hsm/sim/z.h"\n')
+        found = check(root)
+    missing = [e for e in expected if not any(e in p for p in found)]
+    extra = [p for p in found if not any(e in p for e in expected)]
+    for p in found:
+        print("self-test found: " + p)
+    if missing or extra:
+        print("check_layers self-test FAILED: missing %s, unexpected %s" % (missing, extra))
+        return 1
+    print("check_layers self-test: all %d planted violations reported" % len(expected))
+    return 0
+
+
+def main():
+    if sys.argv[1:] == ["--self-test"]:
+        return self_test()
+    root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
+    problems = check(os.path.abspath(root))
+    for p in problems:
+        print(p)
+    if problems:
+        print("check_layers: %d include(s) break the module layers" % len(problems))
+        return 1
+    print("check_layers: every include of lib/, tests/ and apps/ follows the layers")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
