@@ -13,6 +13,9 @@ endif()
 option(HSM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(HSM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HSM_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(HSM_FAST_BUILD "A shared precompiled header and unity builds of the command line and the
+tests (off: every file compiles on its own, which also checks that each includes what it uses)"
+       ON)
 
 add_compile_options(-Wall -Wextra)
 if(HSM_SANITIZE)
@@ -53,6 +56,28 @@ set(HSM_DEPS_learn LIBSVM::LIBSVM LIBLINEAR::LIBLINEAR Threads::Threads)
 set(HSM_DEPS_sim opencv_imgproc)
 set(HSM_DEPS_viz opencv_imgproc)
 
+# Build speed (docs/architecture.md, "Building"): the headers nearly every file includes
+# (the standard library, nlohmann-json, Eigen, OpenCV's core) are precompiled once, in hsm_pch,
+# and every library and test target reuses that precompiled header.
+if(HSM_FAST_BUILD)
+  add_library(hsm_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/cmake/pch.cc)
+  target_link_libraries(hsm_pch PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core)
+  target_precompile_headers(hsm_pch PRIVATE
+    <algorithm> <cmath> <cstdint> <functional> <map> <memory> <optional> <set> <sstream>
+    <string> <string_view> <utility> <vector>
+    <nlohmann/json.hpp> <Eigen/Core> <opencv2/core.hpp>)
+endif()
+# hsm_speed_up(TARGET [UNITY]): the shared precompiled header, and with UNITY a unity build (the
+# target's files compiled a few at a time, so the headers they share are parsed once per batch).
+function(hsm_speed_up target)
+  if(HSM_FAST_BUILD)
+    target_precompile_headers(${target} REUSE_FROM hsm_pch)
+    if("UNITY" IN_LIST ARGN)
+      set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+    endif()
+  endif()
+endfunction()
+
 # One static library per module, hsm::NAME, from every .cc in lib/hsm/NAME/ (core also gets the
 # generated version).
 set(L ${CMAKE_CURRENT_SOURCE_DIR}/lib/hsm)
@@ -66,6 +91,7 @@ foreach(mod ${HSM_LAYERS})
   add_library(hsm::${mod} ALIAS hsm_${mod})
   target_include_directories(hsm_${mod} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
   target_link_libraries(hsm_${mod} PUBLIC ${below} ${HSM_DEPS_${mod}})
+  hsm_speed_up(hsm_${mod})
   set(below hsm::${mod})
 endforeach()
 add_dependencies(hsm_core hsm_version_gen)
@@ -82,6 +108,10 @@ add_dependencies(hsm_perception hsm_hog)
 file(GLOB HSM_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/hsm/*.cc)
 add_executable(hsm ${HSM_CMD_SOURCES})
 target_link_libraries(hsm PRIVATE hsm::pipeline CLI11::CLI11)
+if(HSM_FAST_BUILD)
+  # CLI11 is header-only and the heaviest header here (~5 s a file): one batch for all commands.
+  set_target_properties(hsm PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+endif()
 
 if(HSM_BUILD_TESTS)
   enable_testing()
@@ -92,11 +122,22 @@ if(HSM_BUILD_TESTS)
            ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME layers_self_test
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.py --self-test)
+  # One test binary per module, linking only that module (and those below it); test code is
+  # compiled at -O1 (the libraries it tests keep the build type's optimisation).
   foreach(mod ${HSM_LAYERS} e2e)
     file(GLOB T_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${mod}/*.cc)
     if(T_SOURCES)
       add_executable(test_${mod} ${T_SOURCES})
-      target_link_libraries(test_${mod} PRIVATE hsm::pipeline GTest::gtest GTest::gtest_main)
+      if(mod STREQUAL "e2e")
+        # The end-to-end tests run the binary; they write their inputs with the library.
+        target_link_libraries(test_${mod} PRIVATE hsm::pipeline GTest::gtest GTest::gtest_main)
+      else()
+        target_link_libraries(test_${mod} PRIVATE hsm::${mod} GTest::gtest GTest::gtest_main)
+      endif()
+      if(NOT HSM_SANITIZE AND NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+        target_compile_options(test_${mod} PRIVATE -O1)
+      endif()
+      hsm_speed_up(test_${mod} UNITY)
       target_include_directories(test_${mod} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
       target_compile_definitions(test_${mod} PRIVATE
         HSM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" HSM_BINARY="$<TARGET_FILE:hsm>")

@@ -8,6 +8,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -71,10 +72,19 @@ template <typename E, typename F>
   return ::testing::AssertionFailure() << "no exception thrown";
 }
 
+inline constexpr double kPi = std::numbers::pi;
+
+// Element-wise EXPECT_NEAR of two vectors of the same size.
+inline void ExpectNear(const std::vector<double>& got, const std::vector<double>& want,
+                       double tol = 1e-12) {
+  ASSERT_EQ(got.size(), want.size());
+  for (size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], tol) << "entry " << i;
+}
+
 // $HSM_DATA, default ${HSM_SOURCE_DIR}/../shared/data.
 inline std::string DataDir() {
   if (const char* env = std::getenv("HSM_DATA"); env && *env) return env;
-  return std::string(HSM_SOURCE_DIR) + "/../shared/data";
+  return HSM_SOURCE_DIR "/../shared/data";
 }
 
 }  // namespace hsm::testing

@@ -35,7 +35,7 @@ inline std::string SourceDir() { return HSM_SOURCE_DIR; }
 // $HSM_DATA, default ${HSM_SOURCE_DIR}/../shared/data.
 inline std::string DataDir() {
   if (const char* env = std::getenv("HSM_DATA"); env && *env) return env;
-  return SourceDir() + "/../shared/data";
+  return HSM_SOURCE_DIR "/../shared/data";
 }
 
 inline bool Exists(const std::string& path) {

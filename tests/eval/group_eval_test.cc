@@ -13,12 +13,12 @@
 namespace hsm::eval {
 namespace {
 
+using hsm::testing::kPi;
+
 using perception::GroupDetectionOptions;
 using perception::GroupMethod;
 using perception::Groups;
 using testing::ThrowsWith;
-
-constexpr double kPi = std::numbers::pi;
 
 TEST(GroupMetric, TwoThirdsBoundary) {
   // 3 of 4: 3/4 >= 2/3 matches loosely, not strictly.

@@ -10,11 +10,14 @@
 #include <vector>
 
 #include "common/test_util.h"
+#include "grid/grid_test_util.h"
 #include "hsm/core/error.h"
 #include "hsm/core/png.h"
 
 namespace hsm::grid {
 namespace {
+
+using testing::FreeGrid;
 
 using testing::DataDir;
 using testing::TempDir;
@@ -115,10 +118,6 @@ TEST(OccupancyGridRealMaps, WillowCounts) {
 }
 
 // --- Geometry ------------------------------------------------------------------------------
-
-OccupancyGrid FreeGrid(int w, int h, double res, geometry::Pose2 origin) {
-  return OccupancyGrid(w, h, res, origin, std::vector<int8_t>(w * h, 0));
-}
 
 TEST(OccupancyGrid, CellToWorldWithQuarterTurnOrigin) {
   // Origin (1, 2) rotated +90 deg: grid x points along map +y, grid y along map -x.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/test_util.h"
+#include "grid/grid_test_util.h"
 #include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
 #include "hsm/grid/occupancy_grid.h"
@@ -22,23 +23,12 @@
 namespace hsm::grid {
 namespace {
 
+using testing::Draw;
+
 using testing::ThrowsWith;
 using V = Eigen::Vector2d;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const double kSqrt2 = std::sqrt(2.0);
-
-// A grid from rows written top row first (as drawn), '#' occupied, '.' free, '?' unknown.
-OccupancyGrid Draw(const std::vector<std::string>& rows_top_first, double res = 1.0) {
-  const int h = static_cast<int>(rows_top_first.size());
-  const int w = static_cast<int>(rows_top_first[0].size());
-  std::vector<int8_t> cells(w * h);
-  for (int iy = 0; iy < h; ++iy) {
-    const std::string& row = rows_top_first[h - 1 - iy];
-    for (int ix = 0; ix < w; ++ix)
-      cells[iy * w + ix] = row[ix] == '#' ? 100 : row[ix] == '?' ? -1 : 0;
-  }
-  return OccupancyGrid(w, h, res, {}, cells);
-}
 
 OccupancyGrid Filled(int w, int h, double res, int8_t value = 0) {
   return OccupancyGrid(w, h, res, {}, std::vector<int8_t>(w * h, value));

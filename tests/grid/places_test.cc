@@ -5,15 +5,14 @@
 #include <cmath>
 #include <vector>
 
+#include "grid/grid_test_util.h"
 #include "hsm/core/error.h"
 #include "hsm/grid/occupancy_grid.h"
 
 namespace hsm::grid {
 namespace {
 
-OccupancyGrid FreeGrid(int w, int h, double res, geometry::Pose2 origin = {}) {
-  return OccupancyGrid(w, h, res, origin, std::vector<int8_t>(w * h, 0));
-}
+using testing::FreeGrid;
 
 TEST(PlaceSet, GridFromOccupancy) {
   const PlaceSet p = PlaceSet::Grid(FreeGrid(962, 1088, 0.05, {-3.0, 2.0, 0.0}), 0.5);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/test_util.h"
+#include "grid/grid_test_util.h"
 #include "hsm/core/error.h"
 #include "hsm/grid/occupancy_grid.h"
 #include "hsm/grid/places.h"
@@ -18,20 +19,7 @@
 namespace hsm::grid {
 namespace {
 
-// A grid from rows written top row first (as drawn), '#' occupied, '.' free, '?' unknown.
-OccupancyGrid Draw(const std::vector<std::string>& rows_top_first, double res = 1.0,
-                   geometry::Pose2 origin = {}) {
-  const int h = static_cast<int>(rows_top_first.size());
-  const int w = static_cast<int>(rows_top_first[0].size());
-  std::vector<int8_t> cells(w * h);
-  for (int iy = 0; iy < h; ++iy) {
-    const std::string& row = rows_top_first[h - 1 - iy];
-    for (int ix = 0; ix < w; ++ix) {
-      cells[iy * w + ix] = row[ix] == '#' ? 100 : row[ix] == '?' ? -1 : 0;
-    }
-  }
-  return OccupancyGrid(w, h, res, origin, cells);
-}
+using testing::Draw;
 
 std::set<std::pair<int, int>> AsSet(const std::vector<Eigen::Vector2i>& cells) {
   std::set<std::pair<int, int>> s;

@@ -12,6 +12,8 @@
 namespace hsm::mapping {
 namespace {
 
+using hsm::testing::ExpectNear;
+
 using hsm::testing::ThrowsWith;
 
 using Vec = std::vector<double>;
@@ -51,11 +53,6 @@ Vec Fuse(ContextMapper& m, CellId c, double t, const Vec& e, double weight = 1.0
   const LikelihoodTerm term{weight, e};
   const auto post = m.Fuse(c, t, std::span<const LikelihoodTerm>(&term, 1));
   return Vec(post.begin(), post.end());
-}
-
-void ExpectNear(const Vec& got, const Vec& want, double tol = 1e-12) {
-  ASSERT_EQ(got.size(), want.size());
-  for (size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], tol) << "entry " << i;
 }
 
 const Vec kP1 = {0.6, 0.3, 0.1};

@@ -238,7 +238,7 @@ TEST(MappingOptionsJson, UnknownKeyIsAConfigError) {
 // ---- The repository's configs ----------------------------------------------------------------
 
 MappingOptions ReadRepoConfig(const std::string& name) {
-  const std::string path = std::string(HSM_SOURCE_DIR) + "/configs/" + name;
+  const std::string path = HSM_SOURCE_DIR "/configs/" + name;
   const Config c = Config::LoadFile(path);
   MappingOptions o = ReadMappingOptions(c.Child("mapping"), DirName(path));
   c.Finish();

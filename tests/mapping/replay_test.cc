@@ -14,6 +14,8 @@
 namespace hsm::mapping {
 namespace {
 
+using hsm::testing::ExpectNear;
+
 using hsm::testing::ThrowsWith;
 using Vec = std::vector<double>;
 
@@ -30,11 +32,6 @@ MappingOptions Plain() {
 Vec Get(const ContextMapper& m, CellId c) {
   const double* p = m.instant().Get(c);
   return p ? Vec(p, p + m.k()) : Vec();
-}
-
-void ExpectNear(const Vec& got, const Vec& want, double tol = 1e-12) {
-  ASSERT_EQ(got.size(), want.size());
-  for (size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], tol) << "entry " << i;
 }
 
 io::Observation PlaceRecord(double t, const std::string& place, long line) {

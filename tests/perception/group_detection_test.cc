@@ -14,10 +14,10 @@
 namespace hsm::perception {
 namespace {
 
+using hsm::testing::kPi;
+
 using io::GroupPerson;
 using testing::ThrowsWith;
-
-constexpr double kPi = std::numbers::pi;
 
 GroupDetectionOptions Proximity() {
   GroupDetectionOptions o;

@@ -12,12 +12,12 @@
 namespace hsm::perception {
 namespace {
 
+using hsm::testing::kPi;
+
 using Eigen::Vector3d;
 using geometry::Joint;
 using geometry::Skeleton;
 using geometry::SkeletonSequence;
-
-constexpr double kPi = std::numbers::pi;
 
 // A person standing upright at the origin (feet at y = 0), facing the sensor (-z), y up, in
 // the sensor frame's convention: the person's left at smaller x.

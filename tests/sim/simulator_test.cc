@@ -7,12 +7,13 @@
 #include <cmath>
 #include <set>
 
+#include "common/test_util.h"
 #include "hsm/grid/ray.h"
 
 namespace hsm::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using hsm::testing::kPi;
 
 // 20 m x 10 m at 0.1 m; a wall at x = 10 m from y = 0 to 7 m (passage above it).
 grid::OccupancyGrid TwoRooms() {

@@ -72,10 +72,10 @@ void RunEvalTimeline(const EvalTimelineOptions& f) {
                                               f.classifiers[jobs[i].c], variants[jobs[i].v], bo);
         const size_t d = ++done;
         std::lock_guard<std::mutex> lock(mu);
-        LogInfo("[" + std::to_string(d) + "/" + std::to_string(jobs.size()) + "] classifier " +
-                results[i].classifier + ", " + results[i].variant + ": pooled accuracy " +
-                std::to_string(results[i].pooled_accuracy) + " (" +
-                std::to_string(results[i].seconds) + " s)");
+        LogInfo(internal::Concat("[", d, "/", jobs.size(), "] classifier ", results[i].classifier,
+                                 ", ", results[i].variant, ": pooled accuracy ",
+                                 std::to_string(results[i].pooled_accuracy), " (",
+                                 std::to_string(results[i].seconds), " s)"));
       } catch (...) {
         std::lock_guard<std::mutex> lock(mu);
         if (!error) error = std::current_exception();

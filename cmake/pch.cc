@@ -1,0 +1,1 @@
+// The source of hsm_pch, the target that builds the precompiled header the others reuse.
