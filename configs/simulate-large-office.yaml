@@ -2,8 +2,8 @@
 #
 # Mode switch: the thesis switches to active service when the Instant map's mean entropy over
 # all places drops below a threshold; in a 24-person office the mean stays near ln K however
-# well the robot knows the places it visits, so hsm would stay passive (0.40 of the oracle's
-# reward, = passive). "local" switches per PSL: the robot serves actively the PSLs whose
+# well the robot knows the places it visits, so hsm would stay passive (0.308 of the oracle's
+# reward on Willow over 30 days at seed 1, passive 0.303). "local" switches per PSL: the robot serves actively the PSLs whose
 # forecast entropy is below the threshold (and calls), and patrols otherwise. 1.7 nats (ln 6 is
 # 1.79) keeps out only the PSLs the map knows almost nothing about.
 #
@@ -24,8 +24,8 @@
 # (30 days, robot.sense_interval_s 2) is 0.946 / 0.928 / 0.951 / 0.945 at seeds 1-4, against
 # 0.912 / 0.921 at seeds 1-2 with it.
 #
-# Measured (30 days, Willow, bench/simulate_willow.sh), ratio to the oracle's reward: see the
-# README ("hsm simulate"). With the defaults instead (global forecast entropy 1.2, stay 0.9)
+# Measured (30 days, Willow, bench/simulate_willow.sh), ratio to the oracle's reward: see
+# docs/results.md ("Service robot"). With the defaults instead (global forecast entropy 1.2, stay 0.9)
 # hsm never leaves passive service and earns what passive does.
 simulate:
   mode_entropy: local

@@ -13,7 +13,7 @@ void RegisterMapReplay(CLI::App& app) {
       &app, "map-replay",
       "Replay observations into the Instant and Historical context maps (thesis ch. 3).\n\n"
       "Inputs (one of):\n"
-      "  --log FILE...   hsm observation logs (JSON Lines; schema in README 'Observation log'):\n"
+      "  --log FILE...   hsm observation logs (JSON Lines; schema in docs/formats.md):\n"
       "                  {\"t\": 60, \"robot\": \"r1\", \"place\": \"Kitchen\", \"evidence\":\n"
       "                   [{\"source\": \"S\", \"dist\": [..K..]}, {\"source\": \"H\", \"value\": "
       "0.4}],\n"

@@ -1,5 +1,5 @@
 // hsm: human-context semantic mapping for office service robots. One binary, one subcommand per
-// stage; see README.md for a tour.
+// stage; docs/commands/ describes every one.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>

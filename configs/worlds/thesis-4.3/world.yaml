@@ -9,7 +9,7 @@
 #
 # Fig. 4-20 in 20-minute blocks between 13:00 and 14:00 on weekdays. The thesis text says the
 # boss was "awake and in concentrating mode" around 13:20; the table says relaxed, and we follow
-# the table (README.md).
+# the table (configs/worlds/README.md).
 labels: [concentrating, tired, relaxed, napping, social, neutral]
 map: office.yaml
 day: {start: "13:00", end: "14:00"}

@@ -1,5 +1,6 @@
 #pragma once
-// hsm's observation log: JSON Lines, one record per observation (README "Observation log").
+// hsm's observation log: JSON Lines, one record per observation (docs/formats.md, "Observation
+// log").
 //
 //   {"format": "hsm.observations", "version": 1, "labels": ["concentrating", ...]}   (optional
 //       first line; when present its labels must equal the replay's label set)
