@@ -11,14 +11,12 @@
 #include <mutex>
 #include <numeric>
 #include <optional>
-#include <sstream>
 #include <thread>
 
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
 #include "hsm/core/progress.h"
 #include "hsm/core/time.h"
-#include "hsm/grid/path_planner.h"
 #include "hsm/grid/ray.h"
 #include "hsm/mapping/map_file.h"
 #include "hsm/mapping/replay.h"
@@ -50,22 +48,6 @@ std::optional<Segment> SegmentAt(const PersonDay& d, double sod) {
   return std::nullopt;
 }
 
-std::string Clock(double sod) {
-  const int m = static_cast<int>(std::floor(sod / 60.0 + 1e-9));
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%02d:%02d", (m / 60) % 100, m % 60);
-  return buf;
-}
-
-double ParseClock(const std::string& s, const std::string& where) {
-  int h = 0, m = 0;
-  char c = 0;
-  std::istringstream in(s);
-  if ((in >> h >> c >> m) && c == ':' && in.peek() == EOF && h >= 0 && h < 24 && m >= 0 && m < 60)
-    return h * 3600.0 + m * 60.0;
-  throw ConfigError(where + "expected \"HH:MM\", got '" + s + "'");
-}
-
 // A call of the day, resolved to PSLs (shared by every policy).
 struct DayCall {
   double sod = 0;  // seconds since midnight
@@ -82,250 +64,10 @@ struct DayData {
 
 }  // namespace
 
-const char* PolicyName(Policy p) {
-  switch (p) {
-    case Policy::kHsm:
-      return "hsm";
-    case Policy::kPassive:
-      return "passive";
-    case Policy::kNoHistory:
-      return "no-history";
-    case Policy::kOracle:
-      return "oracle";
-  }
-  return "?";
-}
-
-std::vector<Policy> ParsePolicies(const std::string& s) {
-  if (s == "all") return {Policy::kHsm, Policy::kPassive, Policy::kNoHistory, Policy::kOracle};
-  std::vector<Policy> out;
-  std::stringstream in(s);
-  std::string name;
-  while (std::getline(in, name, ',')) {
-    bool found = false;
-    for (Policy p : {Policy::kHsm, Policy::kPassive, Policy::kNoHistory, Policy::kOracle})
-      if (name == PolicyName(p)) {
-        HSM_CHECK(std::find(out.begin(), out.end(), p) == out.end(), UsageError, "--policy '", s,
-                  "': ", name, " is listed twice");
-        out.push_back(p);
-        found = true;
-      }
-    if (!found)
-      throw UsageError("--policy '" + s +
-                       "': expected all, or a comma-separated list of hsm, passive, no-history, "
-                       "oracle");
-  }
-  if (out.empty() || s.back() == ',') throw UsageError("--policy '" + s + "': an empty name");
-  return out;
-}
-
-void SimulateOptions::Check() const {
-  HSM_CHECK(days >= 1, ConfigError, "simulate.days must be >= 1, got ", days);
-  HSM_CHECK(threads >= 1, ConfigError, "simulate.threads must be >= 1, got ", threads);
-  HSM_CHECK(!policies.empty(), ConfigError, "simulate.policies is empty");
-  HSM_CHECK(horizon >= 1 && horizon <= 32, ConfigError, "simulate.horizon must be in 1..32, got ",
-            horizon);
-  HSM_CHECK(std::isfinite(forecast_window_s) && forecast_window_s >= 0, ConfigError,
-            "simulate.forecast_window_s must be >= 0, got ", forecast_window_s);
-  HSM_CHECK(max_candidates >= 1 && max_candidates <= 63, ConfigError,
-            "simulate.max_candidates must be in 1..63, got ", max_candidates);
-  HSM_CHECK(std::isfinite(entropy_threshold) && entropy_threshold >= 0, ConfigError,
-            "simulate.entropy_threshold must be >= 0 (nats), got ", entropy_threshold);
-  HSM_CHECK(mode_entropy == "forecast" || mode_entropy == "instant" || mode_entropy == "local",
-            ConfigError, "simulate.mode_entropy must be forecast, instant or local, got '",
-            mode_entropy, "'");
-  HSM_CHECK(std::isfinite(presence_slot_s) && presence_slot_s > 0 && presence_slot_s <= 86400,
-            ConfigError, "simulate.presence_slot_s must be in (0, 86400], got ", presence_slot_s);
-  HSM_CHECK(std::isfinite(presence_prior_present) && presence_prior_present > 0, ConfigError,
-            "simulate.presence_prior_present must be > 0, got ", presence_prior_present);
-  HSM_CHECK(std::isfinite(presence_prior_absent) && presence_prior_absent > 0, ConfigError,
-            "simulate.presence_prior_absent must be > 0, got ", presence_prior_absent);
-  HSM_CHECK(std::isfinite(presence_pooling_ticks) && presence_pooling_ticks > 0, ConfigError,
-            "simulate.presence_pooling_ticks must be > 0, got ", presence_pooling_ticks);
-  HSM_CHECK(
-      std::isfinite(call_evidence_floor) && call_evidence_floor > 0 && call_evidence_floor <= 1,
-      ConfigError, "simulate.call_evidence_floor must be in (0, 1], got ", call_evidence_floor);
-  HSM_CHECK(std::isfinite(presence_memory_s) && presence_memory_s > 0, ConfigError,
-            "simulate.presence_memory_s must be > 0, got ", presence_memory_s);
-  HSM_CHECK(std::isfinite(repeat_cooldown_s) && repeat_cooldown_s >= 0, ConfigError,
-            "simulate.repeat_cooldown_s must be >= 0, got ", repeat_cooldown_s);
-  HSM_CHECK(std::isfinite(dwell_s) && dwell_s > 0, ConfigError,
-            "simulate.dwell_s must be > 0, got ", dwell_s);
-  HSM_CHECK(std::isfinite(min_utility) && min_utility >= 0, ConfigError,
-            "simulate.min_utility must be >= 0, got ", min_utility);
-  HSM_CHECK(arrival_looks >= 1 && arrival_looks <= 16, ConfigError,
-            "simulate.arrival_looks must be in 1..16, got ", arrival_looks);
-  HSM_CHECK(std::isfinite(arrival_wait_s) && arrival_wait_s >= 0, ConfigError,
-            "simulate.arrival_wait_s must be >= 0, got ", arrival_wait_s);
-  HSM_CHECK(std::isfinite(arrival_defer_s) && arrival_defer_s > 0, ConfigError,
-            "simulate.arrival_defer_s must be > 0, got ", arrival_defer_s);
-  HSM_CHECK(std::isfinite(arrival_switch_margin) && arrival_switch_margin >= 0, ConfigError,
-            "simulate.arrival_switch_margin must be >= 0, got ", arrival_switch_margin);
-  for (double t : snapshot_times_s)
-    HSM_CHECK(std::isfinite(t) && t >= 0 && t <= 86400, ConfigError, "simulate.snapshot_times: ", t,
-              " is not a time of day in seconds");
-}
-
-Json SimulateOptions::ToJson() const {
-  Json p = Json::array();
-  for (Policy x : policies) p.push_back(PolicyName(x));
-  return {{"days", days},
-          {"seed", seed},
-          {"policies", p},
-          {"horizon", horizon},
-          {"forecast_window_s", forecast_window_s},
-          {"max_candidates", max_candidates},
-          {"entropy_threshold", entropy_threshold},
-          {"mode_entropy", mode_entropy},
-          {"presence_slot_s", presence_slot_s},
-          {"presence_prior_present", presence_prior_present},
-          {"presence_prior_absent", presence_prior_absent},
-          {"presence_pooling_ticks", presence_pooling_ticks},
-          {"presence_memory_s", presence_memory_s},
-          {"presence_history", presence_history},
-          {"call_evidence_floor", call_evidence_floor},
-          {"repeat_cooldown_s", repeat_cooldown_s},
-          {"dwell_s", dwell_s},
-          {"min_utility", min_utility},
-          {"arrival_check", arrival_check},
-          {"arrival_defer_s", arrival_defer_s},
-          {"arrival_wait_s", arrival_wait_s},
-          {"arrival_looks", arrival_looks},
-          {"arrival_switch_margin", arrival_switch_margin},
-          {"snapshot_times_s", snapshot_times_s}};
-}
-
-void ReadSimulateOptions(const Config& c, SimulateOptions* o) {
-  c.Get("days", &o->days);
-  c.Get("horizon", &o->horizon);
-  c.Get("forecast_window_s", &o->forecast_window_s);
-  c.Get("max_candidates", &o->max_candidates);
-  c.Get("entropy_threshold", &o->entropy_threshold);
-  c.Get("mode_entropy", &o->mode_entropy);
-  c.Get("presence_slot_s", &o->presence_slot_s);
-  c.Get("presence_prior_present", &o->presence_prior_present);
-  c.Get("presence_prior_absent", &o->presence_prior_absent);
-  c.Get("presence_pooling_ticks", &o->presence_pooling_ticks);
-  c.Get("presence_memory_s", &o->presence_memory_s);
-  c.Get("presence_history", &o->presence_history);
-  c.Get("call_evidence_floor", &o->call_evidence_floor);
-  c.Get("repeat_cooldown_s", &o->repeat_cooldown_s);
-  c.Get("dwell_s", &o->dwell_s);
-  c.Get("min_utility", &o->min_utility);
-  c.Get("arrival_check", &o->arrival_check);
-  c.Get("arrival_defer_s", &o->arrival_defer_s);
-  c.Get("arrival_wait_s", &o->arrival_wait_s);
-  c.Get("arrival_looks", &o->arrival_looks);
-  c.Get("arrival_switch_margin", &o->arrival_switch_margin);
-  std::vector<std::string> times;
-  if (c.Get("snapshot_times", &times)) {
-    o->snapshot_times_s.clear();
-    for (const auto& s : times)
-      o->snapshot_times_s.push_back(ParseClock(s, c.Where("snapshot_times")));
-  }
-}
-
-Json TaskRecord::ToJson() const {
-  return {{"day", day},
-          {"start", Clock(start_s - day * kSecondsPerDay)},
-          {"finish", Clock(finish_s - day * kSecondsPerDay)},
-          {"start_s", start_s},
-          {"finish_s", finish_s},
-          {"task", task},
-          {"target", target},
-          {"person", person},
-          {"reward", reward},
-          {"context", context},
-          {"requested", requested},
-          {"disturbance", disturbance},
-          {"mode", mode},
-          {"route", route},
-          {"item_from", item_from},
-          {"item_from_s", item_from_s},
-          {"outcome", outcome}};
-}
-
 const PolicyResult* SimulationResult::Find(Policy p) const {
   for (const auto& r : policies)
     if (r.policy == p) return &r;
   return nullptr;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Planning graph.
-
-PlanningGraph BuildPlanningGraph(const World& w, const planning::BehaviourTable& table,
-                                 const std::vector<std::pair<std::string, Eigen::Vector2d>>& extra,
-                                 bool with_paths) {
-  PlanningGraph g;
-  g.nodes.push_back("start");
-  g.positions.push_back({w.robot.start.x, w.robot.start.y});
-  g.headings.push_back(w.robot.start.theta);
-  g.first_psl = 1;
-  g.num_psls = static_cast<int>(w.psls.size());
-  std::vector<grid::Place> places;
-  for (const Psl& p : w.psls) {
-    HSM_CHECK(!p.serve_poses.empty(), ConfigError, w.path, ": PSL '", p.name,
-              "' has no serve pose");
-    g.nodes.push_back(p.name);
-    // A PSL is located at its first serve pose (the first allowed side).
-    g.positions.push_back({p.serve_poses[0].x, p.serve_poses[0].y});
-    g.headings.push_back(p.serve_poses[0].theta);
-    places.push_back({p.name, p.pose, {}});
-  }
-  for (const ServicePoint& s : w.service_points) {
-    g.nodes.push_back(s.name);
-    g.positions.push_back({s.pose.x, s.pose.y});
-    g.headings.push_back(s.pose.theta);
-  }
-  for (const auto& [name, xy] : extra) {
-    g.nodes.push_back(name);
-    g.positions.push_back(xy);
-    g.headings.push_back(0);
-  }
-  for (size_t i = 0; i < g.nodes.size(); ++i)
-    for (size_t j = i + 1; j < g.nodes.size(); ++j)
-      HSM_CHECK(g.nodes[i] != g.nodes[j], ConfigError, w.path, ": the name '", g.nodes[i],
-                "' is used twice (PSLs, service points and 'start' share one namespace)");
-  g.places = grid::PlaceSet::Named(std::move(places));
-  grid::PathOptions po;
-  po.robot_radius_m = w.robot.radius_m;
-  grid::PathPlanner planner(w.map, po);
-  const size_t n = g.nodes.size();
-  Eigen::MatrixXd d(n, n);
-  if (with_paths) {  // one Dijkstra per node gives its row and its paths
-    std::vector<double> row;
-    for (size_t i = 0; i < n; ++i) {
-      g.paths.push_back(planner.PathsFrom(g.positions[i], g.positions, &row));
-      for (size_t j = 0; j < n; ++j) d(i, j) = row[j];
-    }
-  } else {
-    d = planner.DistanceMatrix(g.positions);
-  }
-  g.travel_s.assign(n, std::vector<double>(n, 0.0));
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j) {
-      HSM_CHECK(std::isfinite(d(i, j)), DataError, w.path, ": '", g.nodes[j],
-                "' is not reachable from '", g.nodes[i], "' on the inflated map");
-      g.travel_s[i][j] = d(i, j) / w.robot.speed_m_s;
-    }
-  // Task sources: a node of that name, else the service point offering the item (also as a
-  // plural: "snack" from a point offering "snacks").
-  g.table = table;
-  for (auto& [name, spec] : g.table.tasks) {
-    if (spec.source.empty() || spec.source == "pickup") continue;
-    if (std::find(g.nodes.begin(), g.nodes.end(), spec.source) != g.nodes.end()) continue;
-    std::string found;
-    for (const ServicePoint& s : w.service_points)
-      for (const std::string& it : s.items)
-        if (found.empty() && !spec.item.empty() &&
-            (it == spec.item || it == spec.item + "s" || it + "s" == spec.item))
-          found = s.name;
-    HSM_CHECK(!found.empty(), ConfigError, w.path, ": task '", name, "' fetches '", spec.item,
-              "' from '", spec.source, "', but no service point is called so or offers it");
-    spec.source = found;
-  }
-  return g;
 }
 
 bool MapperForecast(const mapping::ContextMapper& m, grid::CellId cell, double now, int steps,
@@ -568,7 +310,7 @@ class Runner {
       }
       people.push_back(j);
     }
-    truth_.push_back({{"t", t}, {"day", day_}, {"time", Clock(sod)}, {"people", people}});
+    truth_.push_back({{"t", t}, {"day", day_}, {"time", HhMm(sod)}, {"people", people}});
   }
 
   // ----- sensing

@@ -40,7 +40,6 @@
 #include <string>
 #include <vector>
 
-#include "hsm/core/config.h"
 #include "hsm/core/json.h"
 #include "hsm/grid/places.h"
 #include "hsm/io/observation_log.h"
@@ -48,117 +47,12 @@
 #include "hsm/mapping/mapping_options.h"
 #include "hsm/planning/behaviour_table.h"
 #include "hsm/planning/planner.h"
+#include "hsm/sim/planning_graph.h"
+#include "hsm/sim/records.h"
+#include "hsm/sim/simulate_options.h"
 #include "hsm/sim/world.h"
 
 namespace hsm::sim {
-
-enum class Policy : int { kHsm = 0, kPassive = 1, kNoHistory = 2, kOracle = 3 };
-const char* PolicyName(Policy p);  // hsm, passive, no-history, oracle
-// "all" gives the four; else a comma-separated list of names ("hsm,oracle"). UsageError
-// otherwise (unknown or repeated names).
-std::vector<Policy> ParsePolicies(const std::string& s);
-
-struct SimulateOptions {
-  int days = 7;       // simulated days, >= 1
-  uint64_t seed = 1;  // people's days, sensing draws, random calls
-  int threads = 1;    // policies run in parallel; results do not depend on it
-  std::vector<Policy> policies = {Policy::kHsm, Policy::kPassive, Policy::kNoHistory,
-                                  Policy::kOracle};
-  int horizon = 4;                  // N_p of the task planner: tasks per plan, 1..32
-  double forecast_window_s = 3600;  // seconds of context / presence forecast per decision
-  int max_candidates = 24;          // unrequested task instances per decision (best first)
-  double entropy_threshold = 1.2;   // nats; hsm is passive while the mean entropy is above
-  // What the entropy is of: "forecast" (the Instant map predicted over the forecast window, at
-  // 5 evenly spaced steps: without history the prediction fades to the transition model's
-  // stationary distribution, so only a map that can predict switches to active service) or
-  // "instant" (the Instant map at the decision time only). "local" (hsm, for offices larger than
-  // the robot can watch): the forecast entropy per PSL; hsm is active when some PSL is below
-  // the threshold and then serves only those PSLs (and calls); the global mean of a large office
-  // stays high however well the robot knows the places it visits.
-  std::string mode_entropy = "forecast";
-  double presence_slot_s = 900;       // seconds per time-of-day slot of the presence history
-  double presence_prior_present = 1;  // a of the Beta(a, b) presence prior, > 0
-  double presence_prior_absent = 1;   // b, > 0
-  double presence_pooling_ticks = 5;  // pseudo-ticks of each pooled presence level (header)
-  double presence_memory_s = 600;     // seconds over which today's last sighting fades
-  // hsm learns P_hist from its past sightings (header); false: the Beta prior's mean, as
-  // no-history (configs/simulate-large-office.yaml says why Willow runs without it).
-  bool presence_history = true;
-  // A call as context evidence (simulator.cc, HearCall): the likelihood of the contexts in
-  // which the called-for task is not the best one; 1: calls carry no evidence.
-  double call_evidence_floor = 0.1;
-  double repeat_cooldown_s = 1200;  // seconds before a (task, PSL) pair is a candidate again
-  double dwell_s = 20;              // seconds the patrol looks at each PSL of its tour
-  // In active service the robot looks at the person on arriving at a task's target and drops
-  // (unrequested) or defers (requested) a task its fresh belief says is wrong (simulator.cc,
-  // ArrivalCheck). Passive service (MPS) serves calls as asked.
-  bool arrival_check = true;
-  // Unrequested work must be worth it: a candidate's best presence * EU over the forecast window,
-  // and its EU on arrival, must reach min_utility (else the robot does something else or
-  // patrols). 0: anything with a positive value.
-  double min_utility = 1;
-  double arrival_defer_s = 300;      // seconds a deferred call waits before it is tried again
-  double arrival_wait_s = 180;       // seconds the robot may wait at a target for a context
-  int arrival_looks = 2;             // detections fused on arrival (each a sensing draw)
-  double arrival_switch_margin = 1;  // utility by which another task here must be better
-  // Seconds since midnight at which the hsm policy's snapshot callback fires each day; empty:
-  // at the end of each day.
-  std::vector<double> snapshot_times_s;
-  bool progress = true;  // a progress line on a terminal
-  // ConfigError naming the field and value.
-  void Check() const;
-  Json ToJson() const;
-};
-
-// The `simulate:` section of a config (keys = the field names above except seed, threads,
-// policies, progress; snapshot_times as "HH:MM" strings or seconds). Finish() on the caller.
-void ReadSimulateOptions(const Config& c, SimulateOptions* o);
-
-// One finished task.
-struct TaskRecord {
-  int day = 0;
-  double start_s = 0, finish_s = 0;  // absolute seconds (day * 86400 + time of day)
-  std::string task;
-  std::string target;   // PSL name
-  std::string person;   // the person scored ("" when nobody was there)
-  double reward = 0;    // U(T, E) with the true context at finish (0 when away)
-  std::string context;  // true context at finish, or "away"
-  bool requested = false;
-  bool disturbance = false;  // reward < 0 (the interruption / disturbance rule)
-  std::string mode;          // passive | active
-  // done; or, for tasks the arrival check gave up at the target (no reward): away (nobody
-  // there), switched (another task here was better), deferred (a call put off, tried again)
-  std::string outcome = "done";
-  std::vector<std::string> route;  // the nodes the task went to (service point, pickup, target)
-  // The item handed over: where and when (absolute seconds) the robot picked it up, possibly in
-  // an earlier task that was dropped ("" / 0: no item).
-  std::string item_from;
-  double item_from_s = 0;
-  Json ToJson() const;
-};
-
-struct DayStats {
-  int day = 0;
-  double reward = 0;
-  int tasks = 0;
-  int disturbances = 0;
-  int observations = 0;   // person observations (detections fed to the map)
-  int active_ticks = 0;   // ticks spent in active mode
-  int passive_ticks = 0;  // ticks spent in passive mode
-  int calls = 0;          // calls received
-  int calls_served = 0;   // requested tasks finished
-  int dropped = 0;        // tasks given up at the target by the arrival check (incl. deferred)
-  int deferred = 0;       // of which calls put off because serving now would disturb
-};
-
-struct PolicyResult {
-  Policy policy = Policy::kHsm;
-  std::vector<DayStats> days;
-  std::vector<TaskRecord> tasks;    // finished
-  std::vector<TaskRecord> dropped;  // given up or deferred at the target (outcome != done)
-  std::vector<double> mean_entropy_start_of_day;  // nats (the mode switch's measure), per day
-  std::vector<double> mean_entropy_end_of_day;
-};
 
 // What the snapshot callback sees (the hsm policy, or the first policy run when hsm is not).
 struct SnapshotView {
@@ -206,28 +100,7 @@ void WriteSimulationOutputs(const SimulationResult& r, const SimulateOptions& o,
                             const std::string& dir);
 
 // ---------------------------------------------------------------------------------------------
-// Pieces shared with `hsm plan`.
-
-// The world's planning graph: nodes "start", PSLs, service points, travel times, and the
-// behaviour table with task sources resolved to the service points that offer their items.
-struct PlanningGraph {
-  std::vector<std::string> nodes;
-  std::vector<Eigen::Vector2d> positions;     // map metres
-  std::vector<double> headings;               // radians: facing the person / the service point
-  std::vector<std::vector<double>> travel_s;  // seconds
-  int first_psl = 1, num_psls = 0;            // PSL i is node first_psl + i
-  planning::BehaviourTable table;             // sources renamed to service-point nodes
-  grid::PlaceSet places;                      // named PSLs with poses, CellId = PSL index
-  // paths[i][j]: the robot's path from node i to node j (map metres), when built with paths.
-  std::vector<std::vector<std::vector<Eigen::Vector2d>>> paths;
-};
-// Builds the graph (distance matrix on the inflated map of robot.radius_m). `extra` adds nodes
-// (e.g. "robot" for hsm plan) after the service points. with_paths: also every node-to-node path
-// (one Dijkstra per node), which the simulator's runs share.
-PlanningGraph BuildPlanningGraph(
-    const World& w, const planning::BehaviourTable& table,
-    const std::vector<std::pair<std::string, Eigen::Vector2d>>& extra = {},
-    bool with_paths = false);
+// Pieces shared with `hsm plan` (and PlanningGraph, planning_graph.h).
 
 // The forecast of one PSL from a context mapper: P(E) at now + i * step for i = 0..steps
 // (false when the mapper knows nothing of the cell).
