@@ -21,6 +21,9 @@
 #include "hsm/mapping/map_file.h"
 #include "hsm/mapping/replay.h"
 #include "hsm/planning/mode.h"
+#include "hsm/sim/patrol.h"
+#include "hsm/sim/seeds.h"
+#include "hsm/sim/truth.h"
 
 namespace hsm::sim {
 namespace {
@@ -32,35 +35,6 @@ using planning::PlanningProblem;
 using planning::Priority;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Mixes integers into one 64-bit seed (SplitMix64 finaliser over a running hash).
-uint64_t Mix(uint64_t a, uint64_t b) {
-  uint64_t z = a ^ (b + 0x9e3779b97f4a7c15ULL + (a << 6) + (a >> 2));
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-std::optional<Segment> SegmentAt(const PersonDay& d, double sod) {
-  if (d.absent) return std::nullopt;
-  for (const Segment& s : d.segments)
-    if (sod >= s.from_s && sod < s.to_s) return s;
-  return std::nullopt;
-}
-
-// A call of the day, resolved to PSLs (shared by every policy).
-struct DayCall {
-  double sod = 0;  // seconds since midnight
-  int caller = -1, receiver = -1;
-  int pickup_psl = -1, target_psl = -1;
-  std::string task;
-  Priority priority = Priority::kNormal;
-};
-
-struct DayData {
-  std::vector<PersonDay> people;
-  std::vector<DayCall> calls;  // sorted by time, scripted before random ones at equal times
-};
 
 }  // namespace
 
@@ -160,7 +134,8 @@ class Runner {
         log_(log),
         snapshot_(snapshot),
         progress_(progress),
-        mapping_options_(s.cfg->mapping) {
+        mapping_options_(s.cfg->mapping),
+        patrol_(s.tour) {
     if (policy_ == Policy::kNoHistory) mapping_options_.periodicities.clear();
     mapper_ = std::make_unique<mapping::ContextMapper>(mapping_options_);
     replayer_ = std::make_unique<mapping::Replayer>(mapper_.get(), &g_.places, &w_.map);
@@ -187,11 +162,6 @@ class Runner {
   }
 
  private:
-  struct CallState {
-    DayCall call;
-    bool received = false, done = false;
-    double retry_after = -kInf;
-  };
   struct Exec {
     Candidate cand;
     int call = -1;  // index into calls_
@@ -285,32 +255,12 @@ class Runner {
   // ----- truth
   // The lowest-index person at PSL i at sod (-1: nobody).
   int PersonAt(int psl, double sod, int* context) const {
-    for (size_t p = 0; p < dd_->people.size(); ++p) {
-      auto s = SegmentAt(dd_->people[p], sod);
-      if (s && s->psl == psl) {
-        if (context) *context = s->context;
-        return static_cast<int>(p);
-      }
-    }
-    return -1;
+    return sim::PersonAt(dd_->people, psl, sod, context);
   }
 
   void WriteTruth(double t, double sod) {
     if (!log_) return;
-    Json people = Json::array();
-    for (size_t p = 0; p < dd_->people.size(); ++p) {
-      auto s = SegmentAt(dd_->people[p], sod);
-      Json j = {{"person", w_.people[p].name}};
-      if (s) {
-        j["psl"] = w_.psls[s->psl].name;
-        j["context"] = w_.labels.name(s->context);
-      } else {
-        j["psl"] = nullptr;
-        j["context"] = "away";
-      }
-      people.push_back(j);
-    }
-    truth_.push_back({{"t", t}, {"day", day_}, {"time", HhMm(sod)}, {"people", people}});
+    truth_.push_back(TruthRecord(w_, dd_->people, day_, t, sod));
   }
 
   // ----- sensing
@@ -330,7 +280,8 @@ class Runner {
         grid::VisibleCells(w_.map, g_.places, pose, w_.robot.fov_rad, w_.robot.range_m);
     const int k = w_.labels.size();
     const int slot = Slot(sod);
-    const uint64_t tick_seed = Mix(Mix(s_.o->seed, 0x5e75e + static_cast<uint64_t>(policy_)), day_);
+    const uint64_t tick_seed =
+        Mix(Mix(s_.o->seed, kSensingSalt + static_cast<uint64_t>(policy_)), day_);
     const uint64_t seed = stream == 0 ? tick_seed : Mix(tick_seed, stream);
     for (grid::CellId c : visible) {
       bool any = false;
@@ -616,12 +567,7 @@ class Runner {
   }
 
   void TourLeg() {
-    if (s_.tour.empty()) return;
-    const int target = s_.tour[tour_pos_];
-    tour_pos_ = (tour_pos_ + 1) % s_.tour.size();
-    prims_.clear();
-    if (target != node_) prims_.push_back({"go_to", target, g_.travel_s[node_][target]});
-    prims_.push_back({"observe", target, s_.o->dwell_s});
+    prims_ = patrol_.NextLeg(g_, node_, s_.o->dwell_s);
     pi_ = 0;
   }
 
@@ -942,7 +888,7 @@ class Runner {
   std::vector<int> seen_total_, present_total_;              // [PSL]
   std::vector<std::pair<double, bool>> last_seen_;           // today's last sighting per PSL
   std::map<std::pair<std::string, int>, double> last_done_;  // (task, PSL) -> finish time
-  size_t tour_pos_ = 0;
+  Patrol patrol_;
 
   // The day.
   int day_ = 0;
@@ -967,129 +913,11 @@ class Runner {
   std::vector<double> cum_;
   // Sensing while driving: the next observation's time within the tick, and the tick's count of
   // them (their sensing draws are streams kDriveStream + i, apart from the arrival looks').
-  static constexpr uint64_t kDriveStream = 1000;
   double next_sense_ = kInf;
   uint64_t drive_looks_ = 0;
   std::vector<Eigen::Vector2d> path_today_;
   int last_target_ = -1, streak_ = 0;
 };
-
-// Patrol: the PSLs in depth-first preorder of the nearest-neighbour (Prim) spanning tree over
-// travel times from the start node, children visited nearest first.
-std::vector<int> PatrolTour(const PlanningGraph& g) {
-  const int n = g.num_psls;
-  std::vector<int> nodes = {0};
-  for (int i = 0; i < n; ++i) nodes.push_back(g.first_psl + i);
-  const int m = static_cast<int>(nodes.size());
-  std::vector<int> parent(m, -1);
-  std::vector<double> best(m, kInf);
-  std::vector<bool> in(m, false);
-  best[0] = 0;
-  std::vector<std::vector<int>> children(m);
-  for (int it = 0; it < m; ++it) {
-    int u = -1;
-    for (int v = 0; v < m; ++v)
-      if (!in[v] && (u < 0 || best[v] < best[u])) u = v;
-    in[u] = true;
-    if (parent[u] >= 0) children[parent[u]].push_back(u);
-    for (int v = 0; v < m; ++v)
-      if (!in[v] && g.travel_s[nodes[u]][nodes[v]] < best[v]) {
-        best[v] = g.travel_s[nodes[u]][nodes[v]];
-        parent[v] = u;
-      }
-  }
-  std::vector<int> tour;
-  std::function<void(int)> dfs = [&](int u) {
-    if (u != 0) tour.push_back(nodes[u]);
-    auto ch = children[u];
-    std::stable_sort(ch.begin(), ch.end(), [&](int a, int b) {
-      return g.travel_s[nodes[u]][nodes[a]] < g.travel_s[nodes[u]][nodes[b]];
-    });
-    for (int c : ch) dfs(c);
-  };
-  dfs(0);
-  return tour;
-}
-
-std::vector<DayData> SampleDays(const World& w, const SimulationConfig& cfg,
-                                const SimulateOptions& o, const DaySampler& sampler) {
-  std::vector<DayData> out(o.days);
-  const planning::BehaviourTable& table = cfg.behaviours;
-  for (int d = 0; d < o.days; ++d) {
-    DayData& dd = out[d];
-    dd.people = sampler ? sampler(d) : SampleDay(w, d, o.seed);
-    HSM_CHECK(dd.people.size() == w.people.size(), DataError, "day ", d, ": the sampler gave ",
-              dd.people.size(), " people, the world has ", w.people.size());
-    // A person's PSL around sod: the segment at sod, else the one nearest in time (jittered
-    // block edges may leave a scripted 13:00 call a few seconds before the caller sits down);
-    // -1 when the person is away all day.
-    auto psl_near = [&](int person, double sod) {
-      const PersonDay& pd = dd.people[person];
-      if (pd.absent) return -1;
-      int best = -1;
-      double gap = kInf;
-      for (const Segment& s : pd.segments) {
-        const double g = sod < s.from_s ? s.from_s - sod : (sod >= s.to_s ? sod - s.to_s : 0.0);
-        if (g < gap) {
-          gap = g;
-          best = s.psl;
-        }
-      }
-      return best;
-    };
-    auto resolve = [&](DayCall c) {
-      c.pickup_psl = psl_near(c.caller, c.sod);
-      if (c.receiver < 0) c.receiver = c.caller;
-      c.target_psl = psl_near(c.receiver, c.sod);
-      if (c.pickup_psl < 0 || c.target_psl < 0) return;  // caller or receiver away all day
-      dd.calls.push_back(c);
-    };
-    for (const Call& c : w.calls) {
-      if (c.day != d) continue;
-      table.Task(c.task);  // DataError for an unknown task
-      DayCall dc;
-      dc.sod = c.time_s;
-      dc.caller = c.caller;
-      dc.receiver = c.to;
-      dc.task = c.task;
-      dc.priority = planning::ParsePriority(c.priority, w.path + ": calls: ");
-      resolve(dc);
-    }
-    if (w.call_rate_per_hour > 0) {
-      // Each present person calls with probability rate * step per tick, for the task of
-      // highest utility in their true context (none when nothing has a positive utility).
-      const double pr = w.call_rate_per_hour * w.step_s / 3600.0;
-      const uint64_t seed = Mix(Mix(o.seed, 0xca11), d);
-      long tick = 0;
-      for (double sod = w.day_start_s; sod < w.day_end_s - 1e-9;
-           sod = w.day_start_s + (++tick) * w.step_s) {
-        for (size_t p = 0; p < w.people.size(); ++p) {
-          auto s = SegmentAt(dd.people[p], sod);
-          if (!s || HashUniform01(seed, tick * 4096 + p) >= pr) continue;
-          std::string best;
-          double bu = 0;
-          for (const auto& [name, spec] : table.tasks) {
-            if (spec.is_message()) continue;
-            const double u = table.Utility(spec, s->context, Priority::kNormal);
-            if (u > bu) {
-              bu = u;
-              best = name;
-            }
-          }
-          if (best.empty()) continue;
-          DayCall dc;
-          dc.sod = sod;
-          dc.caller = static_cast<int>(p);
-          dc.task = best;
-          resolve(dc);
-        }
-      }
-    }
-    std::stable_sort(dd.calls.begin(), dd.calls.end(),
-                     [](const DayCall& a, const DayCall& b) { return a.sod < b.sod; });
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -1114,7 +942,7 @@ SimulationResult Simulate(const World& w, const SimulationConfig& cfg, const Sim
   HSM_CHECK(w.robot.speed_m_s > 0, ConfigError, w.path, ": robot.speed_m_s must be > 0");
 
   const PlanningGraph g = BuildPlanningGraph(w, cfg.behaviours, {}, /*with_paths=*/true);
-  const std::vector<DayData> days = SampleDays(w, cfg, o, sampler);
+  const std::vector<DayData> days = SampleDays(w, cfg.behaviours, o.days, o.seed, sampler);
   Shared s{&w, &cfg, &o, &g, &days, PatrolTour(g)};
 
   SimulationResult result;

@@ -47,6 +47,7 @@
 #include "hsm/mapping/mapping_options.h"
 #include "hsm/planning/behaviour_table.h"
 #include "hsm/planning/planner.h"
+#include "hsm/sim/days.h"
 #include "hsm/sim/planning_graph.h"
 #include "hsm/sim/records.h"
 #include "hsm/sim/simulate_options.h"
@@ -66,8 +67,6 @@ struct SnapshotView {
   const std::vector<Eigen::Vector2d>* path_today = nullptr;  // map metres
 };
 using SnapshotFn = std::function<void(const SnapshotView&)>;
-// The people's true days; default sim::SampleDay(world, day, seed).
-using DaySampler = std::function<std::vector<PersonDay>(int day)>;
 
 struct SimulationResult {
   std::vector<PolicyResult> policies;  // in SimulateOptions::policies order
