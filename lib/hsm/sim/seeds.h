@@ -4,7 +4,7 @@
 //  * the people's days: SampleDay(world, day, seed) (world.h);
 //  * random calls (days.h): Mix(Mix(seed, kCallSalt), day), one draw
 //    HashUniform01(., tick * 4096 + person) per present person and tick;
-//  * sensing draws (simulator.cc): Mix(Mix(seed, kSensingSalt + policy), day) for a tick's
+//  * sensing draws (sensing.h): Mix(Mix(seed, kSensingSalt + policy), day) for a tick's
 //    observation (stream 0), Mix(that, stream) for the arrival looks (streams 1..arrival_looks)
 //    and the looks while driving (kDriveStream + i for the i-th of a tick), one draw
 //    HashUniform01(., tick * 4096 + person) per person seen.

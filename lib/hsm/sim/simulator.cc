@@ -17,12 +17,12 @@
 #include "hsm/core/file.h"
 #include "hsm/core/progress.h"
 #include "hsm/core/time.h"
-#include "hsm/grid/ray.h"
 #include "hsm/mapping/map_file.h"
 #include "hsm/mapping/replay.h"
 #include "hsm/planning/mode.h"
 #include "hsm/sim/patrol.h"
 #include "hsm/sim/seeds.h"
+#include "hsm/sim/sensing.h"
 #include "hsm/sim/truth.h"
 
 namespace hsm::sim {
@@ -135,6 +135,7 @@ class Runner {
         snapshot_(snapshot),
         progress_(progress),
         mapping_options_(s.cfg->mapping),
+        camera_(w_, g_.places, s.o->seed, policy),
         patrol_(s.tour) {
     if (policy_ == Policy::kNoHistory) mapping_options_.periodicities.clear();
     mapper_ = std::make_unique<mapping::ContextMapper>(mapping_options_);
@@ -269,42 +270,12 @@ class Runner {
   // Observes every PSL in view at t; `stream` separates the sensing draws of the tick (0) from
   // those of an arrival check (1) in the same tick. Returns the PSLs seen.
   std::vector<grid::CellId> Sense(double t, double sod, uint64_t stream = 0) {
-    const geometry::Pose2 pose = PoseNow();
-    io::Observation o;
-    o.t = t;
-    o.robot = "robot";
-    o.pose = pose;
-    o.fov_rad = w_.robot.fov_rad;
-    o.range_m = w_.robot.range_m;
-    const std::vector<grid::CellId> visible =
-        grid::VisibleCells(w_.map, g_.places, pose, w_.robot.fov_rad, w_.robot.range_m);
-    const int k = w_.labels.size();
+    CameraLook look = camera_.Look(PoseNow(), dd_->people, day_, tick_, t, sod, stream);
+    stats_->observations += static_cast<int>(look.observation.people.size());
     const int slot = Slot(sod);
-    const uint64_t tick_seed =
-        Mix(Mix(s_.o->seed, kSensingSalt + static_cast<uint64_t>(policy_)), day_);
-    const uint64_t seed = stream == 0 ? tick_seed : Mix(tick_seed, stream);
-    for (grid::CellId c : visible) {
-      bool any = false;
-      for (size_t p = 0; p < dd_->people.size(); ++p) {
-        auto s = SegmentAt(dd_->people[p], sod);
-        if (!s || s->psl != c) continue;
-        any = true;
-        const double u = HashUniform01(seed, static_cast<uint64_t>(tick_) * 4096 + p);
-        const int j = SampleIndex(w_.robot.sensing[s->context], u);
-        Distribution ev(k);
-        double sum = 0;
-        for (int i = 0; i < k; ++i) sum += ev[i] = w_.robot.sensing[i][j];
-        for (double& v : ev) v = sum > 0 ? v / sum : 1.0 / k;
-        io::PersonObservation po;
-        po.id = w_.people[p].name;
-        po.x = w_.psls[c].pose.x;
-        po.y = w_.psls[c].pose.y;
-        po.theta = w_.psls[c].pose.theta;
-        po.evidence.push_back({"S", ev, std::nullopt});
-        po.truth = w_.labels.name(s->context);
-        o.people.push_back(std::move(po));
-        ++stats_->observations;
-      }
+    for (size_t v = 0; v < look.visible.size(); ++v) {
+      const grid::CellId c = look.visible[v];
+      const bool any = look.occupied[v] != 0;
       ++seen_[c][WeekSlot(slot)];
       ++seen_total_[c];
       if (any) {
@@ -313,9 +284,9 @@ class Runner {
       }
       last_seen_[c] = {t, any};
     }
-    replayer_->Apply(o, "simulate");
-    if (log_) observations_.push_back(std::move(o));
-    return visible;
+    replayer_->Apply(look.observation, "simulate");
+    if (log_) observations_.push_back(std::move(look.observation));
+    return std::move(look.visible);
   }
 
   // The time-of-day slot of sod, and its index among the week's slots (day 0 is a Monday).
@@ -888,6 +859,7 @@ class Runner {
   std::vector<int> seen_total_, present_total_;              // [PSL]
   std::vector<std::pair<double, bool>> last_seen_;           // today's last sighting per PSL
   std::map<std::pair<std::string, int>, double> last_done_;  // (task, PSL) -> finish time
+  Camera camera_;
   Patrol patrol_;
 
   // The day.
