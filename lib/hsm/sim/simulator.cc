@@ -21,6 +21,7 @@
 #include "hsm/mapping/replay.h"
 #include "hsm/planning/mode.h"
 #include "hsm/sim/patrol.h"
+#include "hsm/sim/presence.h"
 #include "hsm/sim/seeds.h"
 #include "hsm/sim/sensing.h"
 #include "hsm/sim/truth.h"
@@ -136,15 +137,12 @@ class Runner {
         progress_(progress),
         mapping_options_(s.cfg->mapping),
         camera_(w_, g_.places, s.o->seed, policy),
+        presence_(g_.num_psls, *s.o, policy != Policy::kNoHistory && s.o->presence_history,
+                  w_.day_end_s),
         patrol_(s.tour) {
     if (policy_ == Policy::kNoHistory) mapping_options_.periodicities.clear();
     mapper_ = std::make_unique<mapping::ContextMapper>(mapping_options_);
     replayer_ = std::make_unique<mapping::Replayer>(mapper_.get(), &g_.places, &w_.map);
-    const int slots = static_cast<int>(std::ceil(kSecondsPerDay / s.o->presence_slot_s));
-    seen_.assign(g_.num_psls, std::vector<int>(7 * slots, 0));
-    present_.assign(g_.num_psls, std::vector<int>(7 * slots, 0));
-    seen_total_.assign(g_.num_psls, 0);
-    present_total_.assign(g_.num_psls, 0);
     result_.policy = policy;
   }
 
@@ -194,7 +192,7 @@ class Runner {
     path_today_.push_back(x_);
     last_target_ = -1;
     streak_ = 0;
-    last_seen_.assign(g_.num_psls, {-kInf, false});
+    presence_.BeginDay(day);
     calls_.clear();
     for (const DayCall& c : dd.calls) calls_.push_back({c});
     DayStats st;
@@ -272,25 +270,13 @@ class Runner {
   std::vector<grid::CellId> Sense(double t, double sod, uint64_t stream = 0) {
     CameraLook look = camera_.Look(PoseNow(), dd_->people, day_, tick_, t, sod, stream);
     stats_->observations += static_cast<int>(look.observation.people.size());
-    const int slot = Slot(sod);
-    for (size_t v = 0; v < look.visible.size(); ++v) {
-      const grid::CellId c = look.visible[v];
-      const bool any = look.occupied[v] != 0;
-      ++seen_[c][WeekSlot(slot)];
-      ++seen_total_[c];
-      if (any) {
-        ++present_[c][WeekSlot(slot)];
-        ++present_total_[c];
-      }
-      last_seen_[c] = {t, any};
-    }
+    for (size_t v = 0; v < look.visible.size(); ++v)
+      presence_.Record(look.visible[v], t, sod, look.occupied[v] != 0);
     replayer_->Apply(look.observation, "simulate");
     if (log_) observations_.push_back(std::move(look.observation));
     return std::move(look.visible);
   }
 
-  // The time-of-day slot of sod, and its index among the week's slots (day 0 is a Monday).
-  int SlotsPerDay() const { return static_cast<int>(seen_.empty() ? 1 : seen_[0].size() / 7); }
   // A person asking for a service says something about their context: Table 3-2 has them ask
   // for the task of highest utility in it. The call enters the map as an observation-log place
   // record at the caller's PSL (source "call"): likelihood 1 for the contexts in which the task
@@ -321,12 +307,6 @@ class Runner {
     replayer_->Apply(o, "simulate");
     if (log_) observations_.push_back(std::move(o));
   }
-
-  int Slot(double sod) const {
-    return std::clamp(static_cast<int>(std::floor(sod / s_.o->presence_slot_s)), 0,
-                      SlotsPerDay() - 1);
-  }
-  int WeekSlot(int slot) const { return (day_ % 7) * SlotsPerDay() + slot; }
 
   // The mode switch's uncertainty: the mean over PSLs (ln K for a PSL without information) of
   // the entropy of the Instant map at t ("instant"), or averaged over the forecast window at
@@ -383,34 +363,6 @@ class Runner {
   }
 
   // ----- forecasts
-  double Presence(int psl, double t) const {
-    const SimulateOptions& o = *s_.o;
-    const double sod = t - day_ * kSecondsPerDay;
-    if (sod >= w_.day_end_s) return 0;
-    double hist = o.presence_prior_present / (o.presence_prior_present + o.presence_prior_absent);
-    if (policy_ != Policy::kNoHistory && o.presence_history) {
-      // Pooled estimates, each the prior of the next with presence_pooling_ticks pseudo-ticks:
-      // the PSL at any time (Beta(a, b) prior), this time of day on any day, this time of day on
-      // this weekday.
-      const int slot = Slot(sod), n = SlotsPerDay();
-      hist = (present_total_[psl] + o.presence_prior_present) /
-             (seen_total_[psl] + o.presence_prior_present + o.presence_prior_absent);
-      int seen_day = 0, present_day = 0;
-      for (int d = 0; d < 7; ++d) {
-        seen_day += seen_[psl][d * n + slot];
-        present_day += present_[psl][d * n + slot];
-      }
-      const double m = o.presence_pooling_ticks;
-      hist = (present_day + m * hist) / (seen_day + m);
-      const int ws = WeekSlot(slot);
-      hist = (present_[psl][ws] + m * hist) / (seen_[psl][ws] + m);
-    }
-    const auto& [t_last, was] = last_seen_[psl];
-    if (!std::isfinite(t_last)) return hist;
-    const double wgt = std::exp(-std::max(0.0, t - t_last) / o.presence_memory_s);
-    return wgt * (was ? 1.0 : 0.0) + (1 - wgt) * hist;
-  }
-
   PlanningProblem Problem(double now) const {
     PlanningProblem p;
     p.now_s = now;
@@ -446,7 +398,8 @@ class Runner {
         f = {};
         continue;
       }
-      for (int s = 0; s <= steps; ++s) f.presence.push_back(Presence(i, now + s * p.step_s));
+      for (int s = 0; s <= steps; ++s)
+        f.presence.push_back(presence_.Presence(i, now + s * p.step_s));
     }
     return p;
   }
@@ -632,7 +585,7 @@ class Runner {
       const std::vector<grid::CellId> seen = Sense(now, sod, /*stream=*/look);
       if (std::find(seen.begin(), seen.end(), psl) == seen.end()) return true;  // cannot see
     }
-    const bool present = last_seen_[psl].second;
+    const bool present = presence_.LastSeenPresent(psl);
     const int k = w_.labels.size();
     // The policy's belief about the person at now + n mapping steps.
     const double step = mapping_options_.fusion.step_s;
@@ -854,12 +807,9 @@ class Runner {
   std::vector<io::Observation> observations_;
   std::vector<Json> truth_;
 
-  // Presence history: per PSL and time-of-day slot, ticks seen and ticks someone was there.
-  std::vector<std::vector<int>> seen_, present_;             // [PSL][weekday * slots + slot]
-  std::vector<int> seen_total_, present_total_;              // [PSL]
-  std::vector<std::pair<double, bool>> last_seen_;           // today's last sighting per PSL
   std::map<std::pair<std::string, int>, double> last_done_;  // (task, PSL) -> finish time
   Camera camera_;
+  PresenceHistory presence_;
   Patrol patrol_;
 
   // The day.
