@@ -4,12 +4,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <map>
 #include <memory>
 #include <mutex>
-#include <numeric>
 #include <optional>
 #include <thread>
 
@@ -19,6 +16,7 @@
 #include "hsm/mapping/map_file.h"
 #include "hsm/mapping/replay.h"
 #include "hsm/planning/mode.h"
+#include "hsm/sim/execution.h"
 #include "hsm/sim/patrol.h"
 #include "hsm/sim/presence.h"
 #include "hsm/sim/seeds.h"
@@ -30,7 +28,6 @@ namespace {
 
 using planning::Candidate;
 using planning::Forecast;
-using planning::MotionPrimitive;
 using planning::PlanningProblem;
 using planning::Priority;
 
@@ -122,7 +119,7 @@ struct Shared {
   std::vector<int> tour;  // PSL nodes in patrol order
 };
 
-class Runner {
+class Runner final : private ExecutionHooks {
  public:
   Runner(const Shared& s, Policy policy, bool log, const SnapshotFn* snapshot,
          std::atomic<long long>* progress)
@@ -138,6 +135,7 @@ class Runner {
         camera_(w_, g_.places, s.o->seed, policy),
         presence_(g_.num_psls, *s.o, policy != Policy::kNoHistory && s.o->presence_history,
                   w_.day_end_s),
+        robot_(w_, g_, s.o->repeat_cooldown_s),
         patrol_(s.tour) {
     if (policy_ == Policy::kNoHistory) mapping_options_.periodicities.clear();
     mapper_ = std::make_unique<mapping::ContextMapper>(mapping_options_);
@@ -150,6 +148,8 @@ class Runner {
       RunDay(d, (*s_.days)[d]);
       if (progress_) ++*progress_;
     }
+    result_.tasks = std::move(robot_.finished());
+    result_.dropped = std::move(robot_.dropped());
     if (logged) {
       logged->observations = std::move(observations_);
       logged->truth = std::move(truth_);
@@ -160,43 +160,17 @@ class Runner {
   }
 
  private:
-  struct Exec {
-    Candidate cand;
-    int call = -1;  // index into calls_
-    double start = 0;
-    std::string token;   // item token carried for the task ("" none)
-    int pickup_at = -1;  // primitive index at whose start the item is carried
-    int serve_at = -1;   // index of the first serve primitive (the arrival check runs before it)
-    bool checked = false;
-    double waited_s = 0;             // seconds the arrival check has waited at the target
-    std::vector<std::string> route;  // the nodes the task's go_to primitives lead to
-    std::string mode;
-  };
-
   // ----- the day loop
   void RunDay(int day, const DayData& dd) {
     day_ = day;
     dd_ = &dd;
-    node_ = 0;
-    x_ = g_.positions[0];
-    heading_ = w_.robot.start.theta;
-    carried_.clear();
-    carried_from_.clear();
-    prims_.clear();
-    pi_ = 0;
-    elapsed_ = 0;
-    started_ = false;
-    exec_.reset();
-    path_today_.clear();
-    path_today_.push_back(x_);
-    last_target_ = -1;
-    streak_ = 0;
-    presence_.BeginDay(day);
     calls_.clear();
     for (const DayCall& c : dd.calls) calls_.push_back({c});
     DayStats st;
     st.day = day;
     stats_ = &st;
+    robot_.BeginDay(day, &dd.people, &calls_, &st);
+    presence_.BeginDay(day);
     const double base = day * kSecondsPerDay;
     const double step = w_.step_s;
     std::vector<bool> snapped(s_.o->snapshot_times_s.size(), false);
@@ -226,9 +200,7 @@ class Runner {
           snapped[i] = true;
           Snapshot(t);
         }
-      next_sense_ = w_.robot.sense_interval_s > 0 ? t + w_.robot.sense_interval_s : kInf;
-      drive_looks_ = 0;
-      Execute(t, base + std::min(sod + step, w_.day_end_s));
+      robot_.Run(t, base + std::min(sod + step, w_.day_end_s), w_.robot.sense_interval_s, this);
     }
     if (s_.o->snapshot_times_s.empty()) Snapshot(base + w_.day_end_s);
     result_.mean_entropy_end_of_day.push_back(MeanEntropy(base + w_.day_end_s));
@@ -245,8 +217,8 @@ class Runner {
     v.t = t;
     v.mapper = mapper_.get();
     v.places = &g_.places;
-    v.robot = {x_.x(), x_.y(), heading_};
-    v.path_today = &path_today_;
+    v.robot = robot_.pose();
+    v.path_today = &robot_.path_today();
     (*snapshot_)(v);
   }
 
@@ -262,12 +234,10 @@ class Runner {
   }
 
   // ----- sensing
-  geometry::Pose2 PoseNow() const { return {x_.x(), x_.y(), heading_}; }
-
   // Observes every PSL in view at t; `stream` separates the sensing draws of the tick (0) from
   // those of an arrival check (1) in the same tick. Returns the PSLs seen.
   std::vector<grid::CellId> Sense(double t, double sod, uint64_t stream = 0) {
-    CameraLook look = camera_.Look(PoseNow(), dd_->people, day_, tick_, t, sod, stream);
+    CameraLook look = camera_.Look(robot_.pose(), dd_->people, day_, tick_, t, sod, stream);
     stats_->observations += static_cast<int>(look.observation.people.size());
     for (size_t v = 0; v < look.visible.size(); ++v)
       presence_.Record(look.visible[v], t, sod, look.occupied[v] != 0);
@@ -367,10 +337,11 @@ class Runner {
     p.now_s = now;
     p.nodes = g_.nodes;
     p.travel_s = g_.travel_s;
-    p.robot_node = node_;
-    p.carried = carried_;
-    p.last_target = last_target_;
-    p.streak = streak_;
+    const RobotState robot = robot_.State();
+    p.robot_node = robot.node;
+    p.carried = robot.carried;
+    p.last_target = robot.last_target;
+    p.streak = robot.streak;
     p.step_s = mapping_options_.fusion.step_s;
     const int steps = static_cast<int>(std::ceil(s_.o->forecast_window_s / p.step_s));
     p.forecasts.assign(p.nodes.size(), {});
@@ -434,14 +405,14 @@ class Runner {
     return cand;
   }
 
-  // ----- decisions and execution
-  void Decide(double now) {
+  // ----- decisions (ExecutionHooks)
+  void Decide(double now) override {
     if (mode_ == planning::Mode::kPassive) {
       // MPS: calls in the order they came, else the next leg of the patrol.
       for (size_t i = 0; i < calls_.size(); ++i) {
         const CallState& c = calls_[i];
         if (!c.received || c.done || now < c.retry_after) continue;
-        StartTask(now, CallCandidate(static_cast<int>(i)), static_cast<int>(i));
+        robot_.StartTask(now, CallCandidate(static_cast<int>(i)), static_cast<int>(i), mode_);
         return;
       }
       TourLeg();
@@ -453,7 +424,7 @@ class Runner {
     const bool local = policy_ == Policy::kHsm && s_.o->mode_entropy == "local";
     auto excluded = [&](const std::string& task, int psl) {
       if (local && !confident_.at(psl)) return true;  // not known well enough to serve unasked
-      return CoolingDown(task, psl, now);
+      return robot_.cooldown().CoolingDown(task, psl, now);
     };
     p.candidates =
         ActiveCandidates(p, table_, g_, req, s_.o->max_candidates, excluded, s_.o->min_utility);
@@ -478,89 +449,17 @@ class Runner {
     const planning::PlanStep& first = plan.steps.front();
     if (first.candidate < 0) {
       const double wait = s_.cfg->planner.wait_s > 0 ? s_.cfg->planner.wait_s : p.step_s;
-      prims_ = {{"wait", node_, wait}};
-      pi_ = 0;
+      robot_.SetPrimitives({{"wait", robot_.node(), wait}});
       return;
     }
     const Candidate& c = p.candidates[first.candidate];
     int call = -1;
     if (c.requested && first.candidate < static_cast<int>(call_of.size()))
       call = call_of[first.candidate];
-    StartTask(now, c, call);
+    robot_.StartTask(now, c, call, mode_);
   }
 
-  void TourLeg() {
-    prims_ = patrol_.NextLeg(g_, node_, s_.o->dwell_s);
-    pi_ = 0;
-  }
-
-  void StartTask(double now, const Candidate& c, int call) {
-    PlanningProblem p;
-    p.nodes = g_.nodes;
-    p.travel_s = g_.travel_s;
-    p.robot_node = node_;
-    p.candidates = {c};
-    prims_ = planning::ExpandTask(p, table_, c, node_, carried_);
-    pi_ = 0;
-    Exec e;
-    e.cand = c;
-    e.call = call;
-    e.start = now;
-    e.mode = planning::ModeName(mode_);
-    const planning::TaskSpec& spec = table_.Task(c.task);
-    e.token = c.item.empty() ? spec.item : c.item;
-    if (!e.token.empty() &&
-        std::find(carried_.begin(), carried_.end(), e.token) == carried_.end()) {
-      // The item is picked up where the robot leaves for the target (or starts serving there).
-      int n = static_cast<int>(prims_.size()) - static_cast<int>(spec.serve.size());
-      if (n > 0 && prims_[n - 1].action == "go_to" && prims_[n - 1].node == c.target) --n;
-      e.pickup_at = std::max(0, n);
-    }
-    e.serve_at = static_cast<int>(prims_.size()) - static_cast<int>(spec.serve.size());
-    for (const MotionPrimitive& m : prims_)
-      if (m.action == "go_to") e.route.push_back(g_.nodes[m.node]);
-    exec_ = e;
-    if (prims_.empty()) FinishTask(now);  // nothing to do (cannot happen with a serve step)
-  }
-
-  void Execute(double now, double end) {
-    int guard = 0;
-    while (now < end - 1e-9) {
-      if (pi_ >= prims_.size()) {
-        prims_.clear();
-        pi_ = 0;
-        if (++guard > 1000) break;  // zero-length decisions only: idle until the next tick
-        Decide(now);
-        if (prims_.empty()) break;  // nothing to do until the next tick
-      }
-      if (!started_) {
-        if (exec_ && !exec_->checked && static_cast<int>(pi_) == exec_->serve_at) {
-          exec_->checked = true;
-          // Active service only: the passive robot (MPS) serves what it was asked, as asked.
-          if (s_.o->arrival_check && exec_->mode == "active" && !ArrivalCheck(now))
-            continue;  // dropped or deferred: decide again
-        }
-        StartPrimitive(now);
-      }
-      const MotionPrimitive& m = prims_[pi_];
-      const double rem = m.duration_s - elapsed_;
-      // Driving, the camera also observes between the ticks (robot.sense_interval_s).
-      const bool sense = m.action == "go_to" && next_sense_ < end - 1e-9;
-      const double stop = sense ? std::max(now, next_sense_) : end;
-      if (now + rem <= stop + 1e-9) {
-        now += std::max(0.0, rem);
-        FinishPrimitive(now);
-      } else {
-        elapsed_ += stop - now;
-        now = stop;
-        UpdateMovingPose();
-        if (sense) {
-          Sense(now, now - day_ * kSecondsPerDay, /*stream=*/kDriveStream + drive_looks_++);
-          next_sense_ = now + w_.robot.sense_interval_s;
-        }
-      }
-    }
-  }
+  void TourLeg() { robot_.SetPrimitives(patrol_.NextLeg(g_, robot_.node(), s_.o->dwell_s)); }
 
   // Active service: the robot at the target, facing the person, looks before it serves (the
   // task's FSM: go_to, perceive, serve). The fresh observation is fused into the map, and the
@@ -574,8 +473,10 @@ class Runner {
   //    arrival_wait_s per task) when the map predicts the task becomes worth it within that
   //    time: a snack brought ahead of a social block is served when the block starts.
   // False when the task was dropped or deferred.
-  bool ArrivalCheck(double now) {
-    Exec& e = *exec_;
+  bool BeforeServe(double now) override {
+    const TaskInProgress& e = *robot_.task();
+    // Active service only: the passive robot (MPS) serves what it was asked, as asked.
+    if (!s_.o->arrival_check || e.mode != planning::Mode::kActive) return true;
     const int psl = e.cand.target - g_.first_psl;
     if (psl < 0 || psl >= g_.num_psls) return true;
     const double sod = now - day_ * kSecondsPerDay;
@@ -609,17 +510,17 @@ class Runner {
     if (e.call >= 0) {
       if (!present || current >= 0) return true;  // an absent receiver: FinishTask's rules
       calls_[e.call].retry_after = now + s_.o->arrival_defer_s;
-      DropTask(now, "deferred");
+      robot_.DropTask(now, "deferred");
       return false;
     }
     // The best other task doable here and now: no item, or an item the robot carries.
     double best_other = -kInf;
     for (const auto& [name, other] : table_.tasks) {
       if (other.is_message() || name == e.cand.task) continue;
-      if (!other.item.empty() &&
-          std::find(carried_.begin(), carried_.end(), other.item) == carried_.end())
+      if (!other.item.empty() && std::find(robot_.carried().begin(), robot_.carried().end(),
+                                           other.item) == robot_.carried().end())
         continue;
-      if (CoolingDown(name, psl, now)) continue;
+      if (robot_.cooldown().CoolingDown(name, psl, now)) continue;
       best_other = std::max(best_other, eu(belief, other, Priority::kNormal));
     }
     const double worth = std::max(s_.o->min_utility, 1e-9);
@@ -631,164 +532,18 @@ class Runner {
       const int steps = static_cast<int>(std::floor((s_.o->arrival_wait_s - e.waited_s) / step));
       for (int n = 1; n <= steps; ++n)
         if (good(eu(belief_at(n), spec, e.cand.priority))) {
-          prims_.insert(prims_.begin() + pi_, MotionPrimitive{"wait", node_, step});
-          if (e.pickup_at >= static_cast<int>(pi_)) ++e.pickup_at;
-          ++e.serve_at;
-          e.waited_s += step;
-          e.checked = false;  // look again after the wait
+          robot_.WaitBeforeServing(step);  // and look again after the wait
           return true;
         }
     }
-    last_done_[{e.cand.task, psl}] = now;  // as if done: not a candidate for the cooldown
-    DropTask(now, present ? "switched" : "away");
+    // As if done: not a candidate for the cooldown.
+    robot_.cooldown().Record(e.cand.task, psl, now);
+    robot_.DropTask(now, present ? "switched" : "away");
     return false;
   }
 
-  // A (task, PSL) pair done (or dropped at arrival) within repeat_cooldown_s is not a candidate.
-  bool CoolingDown(const std::string& task, int psl, double now) const {
-    auto it = last_done_.find({task, psl});
-    return it != last_done_.end() && now - it->second < s_.o->repeat_cooldown_s;
-  }
-
-  // The task log entry of `e` ending at `now` (outcome, person, context and reward still to set).
-  TaskRecord RecordOf(const Exec& e, double now) const {
-    TaskRecord r;
-    r.day = day_;
-    r.start_s = e.start;
-    r.finish_s = now;
-    r.task = e.cand.task;
-    r.target = g_.nodes[e.cand.target];
-    r.requested = e.cand.requested;
-    r.mode = e.mode;
-    r.route = e.route;
-    return r;
-  }
-
-  // Ends the current task without serving (ArrivalCheck), recorded with its outcome.
-  void DropTask(double now, const char* why) {
-    ++stats_->dropped;
-    if (std::string(why) == "deferred") ++stats_->deferred;
-    const Exec& e = *exec_;
-    TaskRecord r = RecordOf(e, now);
-    r.outcome = why;
-    int context = -1;
-    const int who = PersonAt(e.cand.target - g_.first_psl, now - day_ * kSecondsPerDay, &context);
-    if (who >= 0) {
-      r.person = w_.people[who].name;
-      r.context = w_.labels.name(context);
-    } else {
-      r.context = "away";
-    }
-    result_.dropped.push_back(std::move(r));
-    exec_.reset();
-    prims_.clear();
-    pi_ = 0;
-    started_ = false;
-    elapsed_ = 0;
-  }
-
-  void StartPrimitive(double now) {
-    started_ = true;
-    elapsed_ = 0;
-    const MotionPrimitive& m = prims_[pi_];
-    if (exec_ && exec_->pickup_at == static_cast<int>(pi_)) {
-      carried_.push_back(exec_->token);
-      carried_from_.push_back({g_.nodes[node_], now});
-    }
-    if (m.action == "go_to") {
-      path_ = &g_.paths.at(node_).at(m.node);
-      cum_.assign(1, 0.0);
-      for (size_t i = 1; i < path_->size(); ++i)
-        cum_.push_back(cum_.back() + ((*path_)[i] - (*path_)[i - 1]).norm());
-      path_today_.insert(path_today_.end(), path_->begin(), path_->end());
-    } else {
-      heading_ = g_.headings[node_];
-    }
-  }
-
-  void UpdateMovingPose() {
-    const MotionPrimitive& m = prims_[pi_];
-    if (m.action != "go_to" || !path_ || path_->size() < 2 || m.duration_s <= 0) return;
-    const double s = std::clamp(elapsed_ / m.duration_s, 0.0, 1.0) * cum_.back();
-    size_t i = 1;
-    while (i + 1 < cum_.size() && cum_[i] < s) ++i;
-    const Eigen::Vector2d a = (*path_)[i - 1], b = (*path_)[i];
-    const double seg = cum_[i] - cum_[i - 1];
-    const double f = seg > 0 ? std::clamp((s - cum_[i - 1]) / seg, 0.0, 1.0) : 1.0;
-    x_ = a + f * (b - a);
-    if ((b - a).norm() > 0) heading_ = std::atan2(b.y() - a.y(), b.x() - a.x());
-  }
-
-  void FinishPrimitive(double now) {
-    const MotionPrimitive m = prims_[pi_];
-    if (m.action == "go_to") {
-      node_ = m.node;
-      x_ = g_.positions[node_];
-      heading_ = g_.headings[node_];
-      path_ = nullptr;
-    }
-    ++pi_;
-    started_ = false;
-    elapsed_ = 0;
-    if (pi_ >= prims_.size() && exec_) FinishTask(now);
-  }
-
-  void FinishTask(double now) {
-    const Exec e = *exec_;
-    exec_.reset();
-    const int psl = e.cand.target - g_.first_psl;
-    const double sod = now - day_ * kSecondsPerDay;
-    TaskRecord r = RecordOf(e, now);
-    int context = -1, person = -1;
-    if (e.call >= 0) {
-      // The receiver (or the caller) must be at the target PSL.
-      const int who = calls_[e.call].call.receiver;
-      auto s = SegmentAt(dd_->people[who], sod);
-      if (s && s->psl == psl) {
-        person = who;
-        context = s->context;
-      }
-    } else {
-      person = PersonAt(psl, sod, &context);
-    }
-    const bool keep_item = e.call >= 0 && person < 0 && table_.Task(e.cand.task).source == "pickup";
-    if (!e.token.empty() && !keep_item) {
-      auto it = std::find(carried_.begin(), carried_.end(), e.token);
-      if (it != carried_.end()) {
-        const size_t i = static_cast<size_t>(it - carried_.begin());
-        r.item_from = carried_from_[i].first;
-        r.item_from_s = carried_from_[i].second;
-        carried_.erase(it);
-        carried_from_.erase(carried_from_.begin() + static_cast<long>(i));
-      }
-    }
-    if (person >= 0) {
-      r.person = w_.people[person].name;
-      r.context = w_.labels.name(context);
-      r.reward = table_.Utility(e.cand.task, context, e.cand.priority);
-    } else {
-      r.context = "away";
-    }
-    r.disturbance = r.reward < 0;
-    if (e.call >= 0) {
-      if (keep_item) {
-        calls_[e.call].retry_after = now + 300;  // try again in five minutes
-      } else {
-        calls_[e.call].done = true;
-        ++stats_->calls_served;
-      }
-    }
-    stats_->reward += r.reward;
-    ++stats_->tasks;
-    if (r.disturbance) ++stats_->disturbances;
-    last_done_[{e.cand.task, psl}] = now;
-    if (e.cand.target == last_target_) {
-      ++streak_;
-    } else {
-      last_target_ = e.cand.target;
-      streak_ = 1;
-    }
-    result_.tasks.push_back(std::move(r));
+  void SenseWhileDriving(double now, uint64_t stream) override {
+    Sense(now, now - day_ * kSecondsPerDay, stream);
   }
 
   const Shared& s_;
@@ -805,10 +560,9 @@ class Runner {
   PolicyResult result_;
   std::vector<io::Observation> observations_;
   std::vector<Json> truth_;
-
-  std::map<std::pair<std::string, int>, double> last_done_;  // (task, PSL) -> finish time
   Camera camera_;
   PresenceHistory presence_;
+  Execution robot_;
   Patrol patrol_;
 
   // The day.
@@ -819,25 +573,6 @@ class Runner {
   planning::Mode mode_ = planning::Mode::kPassive;
   mutable std::vector<char> confident_;  // "local": PSLs below the entropy threshold
   std::vector<CallState> calls_;
-  // The robot.
-  int node_ = 0;
-  Eigen::Vector2d x_ = Eigen::Vector2d::Zero();
-  double heading_ = 0;
-  std::vector<std::string> carried_;
-  std::vector<std::pair<std::string, double>> carried_from_;  // per item: node, pickup time
-  std::vector<MotionPrimitive> prims_;
-  size_t pi_ = 0;
-  double elapsed_ = 0;
-  bool started_ = false;
-  std::optional<Exec> exec_;
-  const std::vector<Eigen::Vector2d>* path_ = nullptr;
-  std::vector<double> cum_;
-  // Sensing while driving: the next observation's time within the tick, and the tick's count of
-  // them (their sensing draws are streams kDriveStream + i, apart from the arrival looks').
-  double next_sense_ = kInf;
-  uint64_t drive_looks_ = 0;
-  std::vector<Eigen::Vector2d> path_today_;
-  int last_target_ = -1, streak_ = 0;
 };
 
 }  // namespace
