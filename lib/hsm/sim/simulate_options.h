@@ -41,14 +41,14 @@ struct SimulateOptions {
   // hsm learns P_hist from its past sightings (simulator.h); false: the Beta prior's mean, as
   // no-history (configs/simulate-large-office.yaml says why Willow runs without it).
   bool presence_history = true;
-  // A call as context evidence (simulator.cc, HearCall): the likelihood of the contexts in
-  // which the called-for task is not the best one; 1: calls carry no evidence.
+  // A call as context evidence (service_policy.h, CallLikelihood): the likelihood of the contexts
+  // in which the called-for task is not the best one; 1: calls carry no evidence.
   double call_evidence_floor = 0.1;
   double repeat_cooldown_s = 1200;  // seconds before a (task, PSL) pair is a candidate again
   double dwell_s = 20;              // seconds the patrol looks at each PSL of its tour
   // In active service the robot looks at the person on arriving at a task's target and drops
-  // (unrequested) or defers (requested) a task its fresh belief says is wrong (simulator.cc,
-  // ArrivalCheck). Passive service (MPS) serves calls as asked.
+  // (unrequested) or defers (requested) a task its fresh belief says is wrong (service_policy.h,
+  // ServicePolicy::OnArrival). Passive service (MPS) serves calls as asked.
   bool arrival_check = true;
   // Unrequested work must be worth it: a candidate's best presence * EU over the forecast window,
   // and its EU on arrival, must reach min_utility (else the robot does something else or

@@ -12,7 +12,12 @@
 //               no historical maps and no historical presence either.
 //   oracle      active service whose forecasts are the truth (one-hot contexts, 0/1 presence).
 //
-// Modelling choices (documented in simulator.cc at the code that implements them):
+// The parts, each in its own unit: the sampled days and calls (days.h), the camera (sensing.h),
+// the presence forecast (presence.h), the service decisions (service_policy.h), the patrol
+// (patrol.h), the robot carrying out tasks (execution.h); simulator.cc runs the days and ticks
+// that wire them, simulator_outputs.cc writes the results.
+//
+// Modelling choices (documented at the code that implements them, in those units):
 //  * Time t = day * 86400 + seconds since midnight; day 0 is a Monday. Each day runs from
 //    world.day_start_s to day_end_s in world.step_s ticks; the robot restarts at robot.start
 //    with nothing carried, and pending calls are dropped at the end of the day.
@@ -50,6 +55,7 @@
 #include "hsm/sim/days.h"
 #include "hsm/sim/planning_graph.h"
 #include "hsm/sim/records.h"
+#include "hsm/sim/service_policy.h"
 #include "hsm/sim/simulate_options.h"
 #include "hsm/sim/world.h"
 
@@ -97,23 +103,5 @@ Json SimulationSummaryJson(const SimulationResult& r, const SimulateOptions& o);
 // into `dir` (which must exist), every file written atomically.
 void WriteSimulationOutputs(const SimulationResult& r, const SimulateOptions& o, const World& w,
                             const std::string& dir);
-
-// ---------------------------------------------------------------------------------------------
-// Pieces shared with `hsm plan` (and PlanningGraph, planning_graph.h).
-
-// The forecast of one PSL from a context mapper: P(E) at now + i * step for i = 0..steps
-// (false when the mapper knows nothing of the cell).
-bool MapperForecast(const mapping::ContextMapper& m, grid::CellId cell, double now, int steps,
-                    planning::Forecast* out);
-
-// Active-service candidates: for every PSL with a forecast, each non-message task whose
-// utility is positive in some context, ranked by max_i presence_i * EU_i (> 0 only), the best
-// max_candidates kept, plus `requested` (always kept, in order; an unrequested duplicate of a
-// requested (task, target) is dropped). `excluded(task, psl)` filters (cooldown); unrequested
-// instances whose value is below min_value are left out.
-std::vector<planning::Candidate> ActiveCandidates(
-    const planning::PlanningProblem& p, const planning::BehaviourTable& table,
-    const PlanningGraph& g, const std::vector<planning::Candidate>& requested, int max_candidates,
-    const std::function<bool(const std::string&, int)>& excluded = {}, double min_value = 0);
 
 }  // namespace hsm::sim
