@@ -4,13 +4,14 @@
 #include <cmath>
 #include <vector>
 
+#include "common/test_util.h"
 #include "hsm/planning/behaviour_table.h"
 #include "hsm/sim/planning_graph.h"
 #include "hsm/sim/world.h"
 
 namespace hsm::sim::testing {
 
-constexpr double kPi = 3.14159265358979323846;
+using hsm::testing::kPi;
 constexpr int kConcentrating = 0, kTired = 1, kRelaxed = 2, kNapping = 3, kSocial = 4, kNeutral = 5;
 
 // 20 m x 10 m at 0.1 m; a wall at x = 10 m from y = 0 to 7 m (passage above it).

@@ -1,5 +1,5 @@
-// The episode runner on a small office built in code: two rooms joined by a gap in a wall, a PSL
-// in each, a kitchen.
+// The episode runner on a small office built in code (sim_test_util.h's TwoRoomWorld): two rooms
+// joined by a gap in a wall, a PSL in each, a kitchen.
 #include "hsm/sim/simulator.h"
 
 #include <gtest/gtest.h>
@@ -7,54 +7,17 @@
 #include <cmath>
 #include <set>
 
-#include "common/test_util.h"
 #include "hsm/grid/ray.h"
+#include "sim/sim_test_util.h"
 
 namespace hsm::sim {
 namespace {
 
-using hsm::testing::kPi;
-
-// 20 m x 10 m at 0.1 m; a wall at x = 10 m from y = 0 to 7 m (passage above it).
-grid::OccupancyGrid TwoRooms() {
-  const int w = 200, h = 100;
-  std::vector<int8_t> c(w * h, 0);
-  for (int iy = 0; iy < h; ++iy)
-    for (int ix = 0; ix < w; ++ix) {
-      const bool border = ix == 0 || iy == 0 || ix == w - 1 || iy == h - 1;
-      const bool wall = ix >= 99 && ix <= 100 && iy < 70;
-      if (border || wall) c[iy * w + ix] = 100;
-    }
-  return grid::OccupancyGrid(w, h, 0.1, geometry::Pose2{0, 0, 0}, c);
-}
-
-World SmallWorld() {
-  World w;
-  w.path = "small-world";
-  w.labels = LabelSet::OfficeContexts();
-  w.map = TwoRooms();
-  w.day_start_s = 8 * 3600.0;
-  w.day_end_s = 9 * 3600.0;
-  w.step_s = 60;
-  Psl a{"A", {4.0, 5.0, -kPi / 2}, {ServeSide::kLeft}, 0.7, {{4.0, 5.7, -kPi / 2}}};
-  Psl b{"B", {15.0, 5.0, -kPi / 2}, {ServeSide::kLeft}, 0.7, {{15.0, 5.7, -kPi / 2}}};
-  w.psls = {a, b};
-  w.service_points = {{"K", {17.0, 2.0, 0.0}, {"coffee", "snack"}}};
-  Person p0, p1;
-  p0.name = "alice";
-  p1.name = "bob";
-  w.people = {p0, p1};
-  w.robot.start = {2.0, 2.0, 0.0};
-  w.robot.speed_m_s = 0.5;
-  w.robot.fov_rad = 1.2;
-  w.robot.range_m = 6.0;
-  const int k = w.labels.size();
-  w.robot.sensing.assign(k, std::vector<double>(k, 0.1 / (k - 1)));
-  for (int i = 0; i < k; ++i) w.robot.sensing[i][i] = 0.9;
-  return w;
-}
-
-const int kConcentrating = 0, kRelaxed = 2, kNapping = 3;
+using testing::kConcentrating;
+using testing::kNapping;
+using testing::kPi;
+using testing::kRelaxed;
+using testing::TwoRoomWorld;
 
 // alice at A concentrating all day; bob at B napping until 08:30, relaxed until 08:50, away after.
 std::vector<PersonDay> Truth(int /*day*/) {
@@ -112,7 +75,7 @@ void ExpectSightingsMatchTheView(const World& w, const std::vector<io::Observati
 }
 
 TEST(Simulator, SensesOnlyPeopleInViewAndLineOfSight) {
-  const World w = SmallWorld();
+  const World w = TwoRoomWorld();
   const SimulationResult r = RunSim(w, 2, 1, {Policy::kPassive});
   ASSERT_EQ(r.observations.size(), 2u * 60u);  // one pose record per tick
   int hidden_present = 0, seen = 0;
@@ -122,7 +85,7 @@ TEST(Simulator, SensesOnlyPeopleInViewAndLineOfSight) {
 }
 
 TEST(Simulator, SensesWhileDrivingBetweenTheTicks) {
-  World w = SmallWorld();
+  World w = TwoRoomWorld();
   const SimulationResult ticks = RunSim(w, 2, 1, {Policy::kPassive});
   w.robot.sense_interval_s = 5;
   const SimulationResult r = RunSim(w, 2, 1, {Policy::kPassive});
@@ -150,7 +113,7 @@ TEST(Simulator, SensesWhileDrivingBetweenTheTicks) {
 }
 
 TEST(Simulator, PaysTheTrueContextAtFinish) {
-  const World w = SmallWorld();
+  const World w = TwoRoomWorld();
   const SimulationResult r = RunSim(w, 3, 2);
   const planning::BehaviourTable table = planning::BehaviourTable::Thesis();
   int checked = 0, away = 0;
@@ -186,9 +149,9 @@ TEST(Simulator, PaysTheTrueContextAtFinish) {
   EXPECT_GT(checked, 10);
 }
 
-// SmallWorld with alice asking at 08:00 for a document to be taken to bob (napping until 08:30).
+// TwoRoomWorld with alice asking at 08:00 for a document to be taken to bob (napping until 08:30).
 World WithDocumentCall(const std::string& priority = "normal") {
-  World w = SmallWorld();
+  World w = TwoRoomWorld();
   Call c;
   c.day = 0;
   c.time_s = 8 * 3600.0;
@@ -267,7 +230,7 @@ TEST(Simulator, ActiveServiceLooksOnArrivalAndDefersADocumentIntoANap) {
 }
 
 TEST(Simulator, ACallIsContextEvidenceAtTheCallersPsl) {
-  World w = SmallWorld();
+  World w = TwoRoomWorld();
   w.call_rate_per_hour = 6;  // alice (concentrating) asks for coffee now and then
   const SimulationResult r = RunSim(w, 1, 1, {Policy::kHsm});
   int calls = 0;
@@ -288,7 +251,7 @@ TEST(Simulator, ACallIsContextEvidenceAtTheCallersPsl) {
 }
 
 TEST(Simulator, DeterministicWhateverTheThreadCount) {
-  const World w = SmallWorld();
+  const World w = TwoRoomWorld();
   SimulateOptions o;
   o.days = 3;
   o.seed = 7;
@@ -300,7 +263,7 @@ TEST(Simulator, DeterministicWhateverTheThreadCount) {
 }
 
 TEST(Simulator, OracleEarnsAtLeastTheOthersOnAverage) {
-  const World w = SmallWorld();
+  const World w = TwoRoomWorld();
   const SimulationResult r = RunSim(w, 4, 2);
   auto total = [&](Policy p) {
     double s = 0;

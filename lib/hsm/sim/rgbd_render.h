@@ -1,5 +1,5 @@
 #pragma once
-// A Kinect-like RGB-D renderer for people moving as real skeleton tracks (issue 6, `hsm render`):
+// A Kinect-like RGB-D renderer for people moving as real skeleton tracks (`hsm render`):
 // bodies of capsules around the 15 joints, a simple office scene of boxes on a floor, a pinhole
 // camera, and the depth sensor's faults (range limits, disparity noise and quantisation, invalid
 // pixels at depth edges). Each frame gives depth, intensity, a person mask and the ground-truth
