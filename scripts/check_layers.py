@@ -59,26 +59,20 @@ def check(root):
                     problems.append("%s:%d: includes %s: %s may not use '%s' (layers, lowest "
                                     "first: %s)" % (rel, n, inc, who, mod, order))
 
-    lib = os.path.join(root, "lib", "hsm")
-    for mod in sorted(os.listdir(lib)) if os.path.isdir(lib) else []:
-        if not os.path.isdir(os.path.join(lib, mod)):
-            continue
-        if mod not in rank:
-            problems.append("lib/hsm/%s: a module folder missing from HSM_LAYERS" % mod)
-            continue
-        for path in sources(os.path.join(lib, mod)):
-            scan(path, lambda n, m=mod: rank[n] <= rank[m],
-                 "module '%s'" % mod)
-    tests = os.path.join(root, "tests")
-    for mod in sorted(os.listdir(tests)) if os.path.isdir(tests) else []:
-        if mod in ("e2e", "common") or not os.path.isdir(os.path.join(tests, mod)):
-            continue
-        if mod not in rank:
-            problems.append("tests/%s: a test folder that is no module of HSM_LAYERS" % mod)
-            continue
-        for path in sources(os.path.join(tests, mod)):
-            scan(path, lambda n, m=mod: rank[n] <= rank[m],
-                 "a test of '%s'" % mod)
+    # Module folders: lib/hsm/<m>/ and tests/<m>/ (but tests/e2e and tests/common).
+    for base, exempt, missing, who in (
+            ("lib/hsm", (), "a module folder missing from HSM_LAYERS", "module '%s'"),
+            ("tests", ("e2e", "common"), "a test folder that is no module of HSM_LAYERS",
+             "a test of '%s'")):
+        top = os.path.join(root, base)
+        for mod in sorted(os.listdir(top)) if os.path.isdir(top) else []:
+            if mod in exempt or not os.path.isdir(os.path.join(top, mod)):
+                continue
+            if mod not in rank:
+                problems.append("%s/%s: %s" % (base, mod, missing))
+                continue
+            for path in sources(os.path.join(top, mod)):
+                scan(path, lambda n, m=mod: rank[n] <= rank[m], who % mod)
     apps = os.path.join(root, "apps")
     for path in sources(apps) if os.path.isdir(apps) else []:
         scan(path, lambda n: n in ("core", "pipeline"),

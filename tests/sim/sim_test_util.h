@@ -27,6 +27,14 @@ inline grid::OccupancyGrid TwoRooms() {
   return grid::OccupancyGrid(w, h, 0.1, geometry::Pose2{0, 0, 0}, c);
 }
 
+// The two people of the test worlds.
+inline std::vector<Person> AliceAndBob() {
+  Person alice, bob;
+  alice.name = "alice";
+  bob.name = "bob";
+  return {alice, bob};
+}
+
 // The two rooms with PSL A (4, 5) in the left one and B (15, 5) in the right one, both facing
 // -y and served from 0.7 m above; a kitchen K (17, 2); alice and bob; the robot starts at (2, 2)
 // with a 1.2 rad, 6 m camera whose detections are right with probability 0.9.
@@ -42,10 +50,7 @@ inline World TwoRoomWorld() {
   Psl b{"B", {15.0, 5.0, -kPi / 2}, {ServeSide::kLeft}, 0.7, {{15.0, 5.7, -kPi / 2}}};
   w.psls = {a, b};
   w.service_points = {{"K", {17.0, 2.0, 0.0}, {"coffee", "snack"}}};
-  Person p0, p1;
-  p0.name = "alice";
-  p1.name = "bob";
-  w.people = {p0, p1};
+  w.people = AliceAndBob();
   w.robot.start = {2.0, 2.0, 0.0};
   w.robot.speed_m_s = 0.5;
   w.robot.fov_rad = 1.2;
@@ -103,10 +108,7 @@ inline World HandWorld() {
   w.psls = {Psl{"A", {10, 0, kPi / 2}, {ServeSide::kLeft}, 0.7, {{10, 0, kPi / 2}}},
             Psl{"B", {0, 10, -kPi}, {ServeSide::kLeft}, 0.7, {{0, 10, -kPi}}}};
   w.service_points = {{"K", {10, 10, 0}, {"coffee", "snack"}}};
-  Person p0, p1;
-  p0.name = "alice";
-  p1.name = "bob";
-  w.people = {p0, p1};
+  w.people = AliceAndBob();
   w.robot.start = {0, 0, 0};
   w.robot.speed_m_s = 0.5;
   return w;

@@ -23,11 +23,7 @@ void RunClassify(const ClassifyCommandOptions& f) {
   if (f.every_s >= 0) o.every_s = f.every_s;
   if (!f.source.empty()) o.source = f.source;
   if (!f.system.empty()) o.system = f.system;
-  try {
-    o.Check();
-  } catch (const ConfigError& e) {
-    throw UsageError(e.what());
-  }
+  CheckAsUsage([&] { o.Check(); });
   HSM_CHECK(!f.place.empty(), UsageError, "--place must not be empty");
   HSM_CHECK(std::isfinite(f.start), UsageError, "--start must be a finite number of seconds");
 

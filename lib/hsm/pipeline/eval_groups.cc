@@ -11,11 +11,7 @@ void RunEvalGroups(const EvalGroupsOptions& f) {
   SetQuiet(f.run.quiet);
   io::GroupReadOptions read;
   read.unit_m = f.unit_m;
-  try {
-    read.Check();
-  } catch (const ConfigError& e) {
-    throw UsageError(e.what());
-  }
+  CheckAsUsage([&] { read.Check(); });
   const std::vector<eval::GroupSet> sets = eval::LoadGroupSets(f.dir, read);
   eval::GroupCvOptions o;
   o.threads = f.run.threads;

@@ -280,12 +280,10 @@ void RunExtractGroups(const ExtractGroupsOptions& f) {
   const LabelSet labels = LabelSet::OfficeContexts();
   io::GroupReadOptions read;
   read.unit_m = f.unit_m;
-  try {
+  CheckAsUsage([&] {
     o.Check(labels);
     read.Check();
-  } catch (const ConfigError& e) {
-    throw UsageError(e.what());
-  }
+  });
   std::vector<perception::SceneObject> objects;
   if (!f.objects.empty()) objects = LoadSceneObjects(f.objects, table);
   std::optional<grid::OccupancyGrid> occ;

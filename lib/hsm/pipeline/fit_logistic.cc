@@ -198,11 +198,7 @@ void RunFitLogistic(const FitLogisticCommandOptions& f) {
               spec, "': expected NAME=CONTEXT,CONTEXT,...");
     o.groups.push_back({spec.substr(0, eq), SplitList(spec.substr(eq + 1))});
   }
-  try {
-    o.Check();
-  } catch (const ConfigError& e) {
-    throw UsageError(e.what());
-  }
+  CheckAsUsage([&] { o.Check(); });
   std::vector<eval::EvidenceSample> samples;
   for (const auto& path : f.csv) {
     auto s = ReadEvidenceSamplesCsv(path, f.label_column, f.sources, f.group_column);
@@ -213,11 +209,7 @@ void RunFitLogistic(const FitLogisticCommandOptions& f) {
     samples.insert(samples.end(), s.begin(), s.end());
   }
   std::vector<eval::SourceFitReport> reports;
-  try {
-    reports = eval::FitLogisticSources(samples, labels, o);
-  } catch (const ConfigError& e) {
-    throw UsageError(e.what());
-  }
+  CheckAsUsage([&] { reports = eval::FitLogisticSources(samples, labels, o); });
   const std::string& out = f.run.out;
   WriteFitLogistic(out, labels, reports, o);
   WriteProvenance(out, {{"fit_logistic", o.ToJson()},

@@ -283,28 +283,19 @@ void RunTrainHog(const TrainHogOptions& f) {
   if (f.frame_stride > 0) data.frame_stride = f.frame_stride;
   data.skip_bad = f.skip_bad;
   data.threads = f.run.threads;
-  try {
+  CheckAsUsage([&] {
     data.Check();
     po.svm.Check();
     HSM_CHECK(po.calibration_folds == 0 || po.calibration_folds >= 2, ConfigError,
               "hog.calibration_folds must be 0 or >= 2, got ", po.calibration_folds);
-  } catch (const ConfigError& e) {
-    throw UsageError(e.what());
-  }
+  });
   po.skeleton = sc.train;
   po.r_split_mm = sc.features.r_split_mm;
   po.with_skeleton = !f.no_skeleton;
   po.seed = f.run.seed;
   po.threads = f.run.threads;
   po.smooth_window_s = sc.classify.window_s;
-  std::vector<std::string> protocols;
-  if (f.protocol == "all") {
-    protocols = {"lopo", "lfo"};
-  } else if (f.protocol != "none") {
-    HSM_CHECK(f.protocol == "lopo" || f.protocol == "lfo", UsageError,
-              "--protocol must be lopo, lfo, all or none (got '", f.protocol, "')");
-    protocols = {f.protocol};
-  }
+  const std::vector<std::string> protocols = ParseProtocols(f.protocol);
 
   const auto t_read = std::chrono::steady_clock::now();
   std::optional<Progress> load_bar;

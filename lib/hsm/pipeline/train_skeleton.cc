@@ -34,19 +34,8 @@ void RunTrainSkeleton(const TrainSkeletonOptions& f) {
   }
   if (f.frame_stride > 0) o.frame_stride = f.frame_stride;
   if (f.no_calibration) o.calibrate = false;
-  try {
-    o.Check();
-  } catch (const ConfigError& e) {
-    throw UsageError(e.what());
-  }
-  std::vector<std::string> protocols;
-  if (f.protocol == "all") {
-    protocols = {"lopo", "lfo"};
-  } else if (f.protocol != "none") {
-    HSM_CHECK(f.protocol == "lopo" || f.protocol == "lfo", UsageError,
-              "--protocol must be lopo, lfo, all or none (got '", f.protocol, "')");
-    protocols = {f.protocol};
-  }
+  CheckAsUsage([&] { o.Check(); });
+  const std::vector<std::string> protocols = ParseProtocols(f.protocol);
 
   auto t_read = std::chrono::steady_clock::now();
   const perception::FeatureTable table = perception::ReadFeatureTable(f.features);
