@@ -122,6 +122,11 @@ if(HSM_BUILD_TESTS)
            ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME layers_self_test
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers.py --self-test)
+  # README.md and docs/ against the tree: links, anchors, code paths, the README's length.
+  add_test(NAME docs COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_docs.py
+           ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME docs_self_test
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_docs.py --self-test)
   # One test binary per module, linking only that module (and those below it); test code is
   # compiled at -O1 (the libraries it tests keep the build type's optimisation).
   foreach(mod ${HSM_LAYERS} e2e)
