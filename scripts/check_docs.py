@@ -18,6 +18,9 @@ import re
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tree_check  # noqa: E402
+
 MODULES = "core|geometry|grid|io|perception|learn|mapping|planning|sim|viz|eval|pipeline"
 LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 CODE = re.compile(r"`([^`\n]+)`")
@@ -106,30 +109,14 @@ def self_test():
         found = check(root)
     expected = ["missing.md", "#nowhere", "core/gone.h", "bench/none.sh", "issue 12",
                 "README.md: %d lines" % (MAX_README_LINES + 1)]
-    missing = [e for e in expected if not any(e in p for p in found)]
-    extra = [p for p in found if not any(e in p for e in expected)]
-    for p in found:
-        print("self-test found: " + p)
-    if missing or extra:
-        print("check_docs self-test FAILED: missing %s, unexpected %s" % (missing, extra))
-        return 1
-    print("check_docs self-test: all %d planted problems reported" % len(expected))
-    return 0
+    return tree_check.self_test_verdict("check_docs", found, expected)
 
 
 def main():
-    if sys.argv[1:] == ["--self-test"]:
-        return self_test()
-    root = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else
-                           os.path.join(os.path.dirname(__file__), ".."))
-    problems = check(root)
-    for p in problems:
-        print(p)
-    if problems:
-        print("check_docs: %d problem(s) in README.md and docs/" % len(problems))
-        return 1
-    print("check_docs: %d files, every link and code path resolves" % len(docs_of(root)))
-    return 0
+    return tree_check.main(
+        "check_docs", check, self_test,
+        lambda n: "%d problem(s) in README.md and docs/" % n,
+        lambda root: "%d files, every link and code path resolves" % len(docs_of(root)))
 
 
 if __name__ == "__main__":

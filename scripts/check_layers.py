@@ -17,6 +17,9 @@ import re
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tree_check  # noqa: E402
+
 INCLUDE = re.compile(r'^\s*#\s*include\s+"hsm/([a-z_]+)/([^"]+)"')
 
 
@@ -108,29 +111,14 @@ def self_test():
         with open(os.path.join(root, "tests/e2e/e.cc"), "w") as f:
             f.write('#include "hsm/sim/z.h"\n')
         found = check(root)
-    missing = [e for e in expected if not any(e in p for p in found)]
-    extra = [p for p in found if not any(e in p for e in expected)]
-    for p in found:
-        print("self-test found: " + p)
-    if missing or extra:
-        print("check_layers self-test FAILED: missing %s, unexpected %s" % (missing, extra))
-        return 1
-    print("check_layers self-test: all %d planted violations reported" % len(expected))
-    return 0
+    return tree_check.self_test_verdict("check_layers", found, expected)
 
 
 def main():
-    if sys.argv[1:] == ["--self-test"]:
-        return self_test()
-    root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
-    problems = check(os.path.abspath(root))
-    for p in problems:
-        print(p)
-    if problems:
-        print("check_layers: %d include(s) break the module layers" % len(problems))
-        return 1
-    print("check_layers: every include of lib/, tests/ and apps/ follows the layers")
-    return 0
+    return tree_check.main(
+        "check_layers", check, self_test,
+        lambda n: "%d include(s) break the module layers" % n,
+        lambda root: "every include of lib/, tests/ and apps/ follows the layers")
 
 
 if __name__ == "__main__":
