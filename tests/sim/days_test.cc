@@ -106,8 +106,9 @@ TEST(Days, RandomCallsAreSeeded) {
   World w = testing::HandWorld();
   w.call_rate_per_hour = 6;
   auto times = [&](uint64_t seed) {
+    const std::vector<DayData> days = SampleDays(w, kTable, 1, seed, Morning);
     std::vector<double> t;
-    for (const DayCall& c : SampleDays(w, kTable, 1, seed, Morning)[0].calls) t.push_back(c.sod);
+    for (const DayCall& c : days[0].calls) t.push_back(c.sod);
     return t;
   };
   EXPECT_EQ(times(3), times(3));
