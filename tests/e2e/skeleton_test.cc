@@ -217,6 +217,44 @@ TEST_F(Skeleton, Cad60ExampleWithLabels) {
   EXPECT_NE(r.err.find("labels"), std::string::npos) << r;
 }
 
+TEST_F(Skeleton, Cad60AsDistributedFoldersWithActivityLabels) {
+  const std::string example = DataDir() + "/skeletons/cad60-format-example.txt";
+  if (!Exists(example)) GTEST_SKIP() << "real data absent: " << example << " (set HSM_DATA)";
+  // CAD-60's own layout: data1 ... data4 of <id>.txt with an activityLabel.txt each.
+  for (const std::string d : {"data1", "data2"}) std::filesystem::create_directories(P("cad/" + d));
+  std::filesystem::copy_file(example, P("cad/data1/0512164529.txt"));
+  std::filesystem::copy_file(example, P("cad/data2/0510160858.txt"));
+  WriteFile(P("cad/data1/activityLabel.txt"), "0512164529,talking on the phone,\n");
+  WriteFile(P("cad/data2/activityLabel.txt"), "0510160858,working on computer,\n");
+  RunResult r = Hsm({"extract", "skeleton", P("cad"), "--format", "cad60", "--out", P("x")});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json seqs = ReadJson(P("x/sequences.json"))["sequences"];
+  ASSERT_EQ(seqs.size(), 2u);
+  EXPECT_EQ(seqs[0]["person"], "person1");
+  EXPECT_EQ(seqs[0]["activity"], "talking_on_the_phone");
+  EXPECT_EQ(seqs[1]["person"], "person2");
+  EXPECT_EQ(seqs[1]["activity"], "working_on_computer");
+  // A data folder without its activityLabel.txt: a data error naming the folder.
+  std::filesystem::create_directories(P("cad/data3"));
+  std::filesystem::copy_file(example, P("cad/data3/0511121410.txt"));
+  r = Hsm({"extract", "skeleton", P("cad"), "--format", "cad60", "--out", P("y")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find(P("cad/data3") + ": a CAD-60 data folder without its activityLabel.txt"),
+            std::string::npos)
+      << r;
+  // An activityLabel.txt naming a recording that is not there.
+  WriteFile(P("cad/data3/activityLabel.txt"), "0511121410,still,\n0511999999,random,\n");
+  r = Hsm({"extract", "skeleton", P("cad"), "--format", "cad60", "--out", P("y")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find(P("cad/data3/activityLabel.txt") + ":2"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("0511999999.txt does not exist"), std::string::npos) << r;
+  // An empty folder.
+  std::filesystem::create_directories(P("none"));
+  r = Hsm({"extract", "skeleton", P("none"), "--format", "cad60", "--out", P("z")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find(P("none") + ": no cad60 data files"), std::string::npos) << r;
+}
+
 TEST_F(Skeleton, BadInputs) {
   std::filesystem::create_directories(P("k"));
   // Empty file.

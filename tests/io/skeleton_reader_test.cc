@@ -458,6 +458,138 @@ TEST(SkeletonDataset, LabelsFromFileNames) {
   EXPECT_NE(other.stats.warnings[0].find("person and activity unknown"), std::string::npos);
 }
 
+// CAD-60 as its authors distribute it: data1 ... data4, each with <id>.txt recordings and
+// activityLabel.txt (`id,activity,...`), images in sub-folders of their own.
+void WriteCad60Folder(const TempDir& dir, const std::string& folder,
+                      const std::vector<std::pair<std::string, std::string>>& recordings,
+                      bool with_labels = true) {
+  std::filesystem::create_directories(dir.File(folder + "/images"));
+  std::string labels;
+  for (const auto& [id, activity] : recordings) {
+    dir.Write(folder + "/" + id + ".txt", Cad60Line(1) + Cad60Line(2) + "END\n");
+    labels += id + "," + activity + ",\n";
+  }
+  dir.Write(folder + "/images/RGB_1.png", "not a skeleton");
+  if (with_labels) dir.Write(folder + "/activityLabel.txt", labels);
+}
+
+TEST(SkeletonDataset, Cad60AsDistributed) {
+  TempDir dir;
+  WriteCad60Folder(dir, "data1",
+                   {{"0512172825", "talking on the phone"}, {"0512173312", "cooking (chopping)"}});
+  WriteCad60Folder(dir, "data2", {{"0510160858", "Working on computer"}});
+  dir.Write("data2/0510999999.txt", Cad60Line(1) + "END\n");  // not in activityLabel.txt
+  dir.Write("README.md", "# CAD-60\n");
+  const SkeletonDataset ds = LoadSkeletonDataset(dir.path(), SkeletonFormat::kCad60);
+  ASSERT_EQ(ds.sequences.size(), 3u);
+  EXPECT_EQ(ds.sequences[0].id, "0512172825");  // data1 first, then by name
+  EXPECT_EQ(ds.sequences[0].person, "person1");
+  EXPECT_EQ(ds.sequences[0].activity, "talking_on_the_phone");
+  EXPECT_EQ(ds.sequences[1].activity, "cooking_chopping");
+  EXPECT_EQ(ds.sequences[2].id, "0510160858");
+  EXPECT_EQ(ds.sequences[2].person, "person2");
+  EXPECT_EQ(ds.sequences[2].activity, "working_on_computer");
+  EXPECT_EQ(ds.sequences[2].source, dir.File("data2/0510160858.txt"));
+  EXPECT_EQ(ds.stats.frames_read, 6);
+  ASSERT_EQ(ds.stats.warnings.size(), 1u);
+  EXPECT_NE(ds.stats.warnings[0].find("0510999999.txt: skipped: no row in activityLabel.txt"),
+            std::string::npos)
+      << ds.stats.warnings[0];
+  // One data folder alone, and one recording beside its activityLabel.txt.
+  const SkeletonDataset one = LoadSkeletonDataset(dir.File("data2"), SkeletonFormat::kCad60);
+  ASSERT_EQ(one.sequences.size(), 1u);
+  EXPECT_EQ(one.sequences[0].person, "person2");
+  const SkeletonDataset file =
+      LoadSkeletonDataset(dir.File("data1/0512173312.txt"), SkeletonFormat::kCad60);
+  ASSERT_EQ(file.sequences.size(), 1u);
+  EXPECT_EQ(file.sequences[0].activity, "cooking_chopping");
+}
+
+TEST(SkeletonDataset, Cad60LayoutErrorsNameThePath) {
+  TempDir dir;
+  WriteCad60Folder(dir, "data1", {{"0512172825", "still"}});
+  WriteCad60Folder(dir, "data3", {{"0511121410", "random"}}, /*with_labels=*/false);
+  EXPECT_TRUE(ThrowsWith<DataError>(
+      [&] { LoadSkeletonDataset(dir.path(), SkeletonFormat::kCad60); },
+      {dir.File("data3"), "a CAD-60 data folder without its activityLabel.txt"}));
+  TempDir missing;
+  WriteCad60Folder(missing, "data1", {{"0512172825", "still"}});
+  missing.Write("data1/activityLabel.txt", "0512172825,still,\n\n0599999999,random,\n");
+  EXPECT_TRUE(ThrowsWith<DataError>(
+      [&] { LoadSkeletonDataset(missing.path(), SkeletonFormat::kCad60); },
+      {missing.File("data1/activityLabel.txt") + ":3:", "recording 0599999999.txt does not exist",
+       missing.File("data1")}));
+  missing.Write("data1/activityLabel.txt", "0512172825,still,\n0512172825,random\n");
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { LoadSkeletonDataset(missing.path(), SkeletonFormat::kCad60); },
+                            {"activityLabel.txt:2:", "listed twice (also line 1)"}));
+  missing.Write("data1/activityLabel.txt", "0512172825\n");
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { LoadSkeletonDataset(missing.path(), SkeletonFormat::kCad60); },
+                            {"activityLabel.txt:1:", "no activity for recording '0512172825'"}));
+  TempDir empty;
+  std::filesystem::create_directories(empty.File("data1"));
+  empty.Write("data1/activityLabel.txt", "");
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { LoadSkeletonDataset(empty.path(), SkeletonFormat::kCad60); },
+                            {empty.path(), "no cad60 data files"}));
+}
+
+TEST(SkeletonDataset, LabelsCsvNamesFilesInSubFolders) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.File("person1"));
+  std::filesystem::create_directories(dir.File("person2/day2"));
+  dir.Write("person1/a01_still_1.txt", Cad60Line(1) + "END\n");
+  dir.Write("person2/day2/a13_talking_2.txt", Cad60Line(1) + Cad60Line(2) + "END\n");
+  dir.Write("person2/unlabelled.txt", Cad60Line(1) + "END\n");
+  const std::string csv =
+      dir.Write("labels.csv",
+                "file,person,activity\n"
+                "person1/a01_still_1.txt,person1,still\n"
+                "person2/day2/a13_talking_2.txt,person2,talking_on_the_phone\n");
+  const SkeletonDataset ds = LoadSkeletonDataset(dir.path(), SkeletonFormat::kCad60, csv);
+  ASSERT_EQ(ds.sequences.size(), 2u);
+  EXPECT_EQ(ds.sequences[0].id, "a01_still_1");
+  EXPECT_EQ(ds.sequences[0].person, "person1");
+  EXPECT_EQ(ds.sequences[1].id, "a13_talking_2");
+  EXPECT_EQ(ds.sequences[1].activity, "talking_on_the_phone");
+  ASSERT_EQ(ds.stats.warnings.size(), 1u);
+  EXPECT_NE(ds.stats.warnings[0].find("unlabelled.txt: skipped"), std::string::npos);
+  // A row naming a file that is not there: the CSV's path and line, and the file.
+  const std::string bad = dir.Write("bad.csv",
+                                    "file,person,activity\n"
+                                    "person1/a01_still_1.txt,person1,still\n"
+                                    "person3/a02.txt,person3,still\n");
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { LoadSkeletonDataset(dir.path(), SkeletonFormat::kCad60, bad); },
+                            {bad + ":3:", "file person3/a02.txt does not exist in " + dir.path()}));
+  // The same name in two sub-folders: ids clash.
+  dir.Write("person2/a01_still_1.txt", Cad60Line(1) + "END\n");
+  const std::string twice = dir.Write("twice.csv",
+                                      "file,person,activity\n"
+                                      "person1/a01_still_1.txt,person1,still\n"
+                                      "person2/a01_still_1.txt,person2,still\n");
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { LoadSkeletonDataset(dir.path(), SkeletonFormat::kCad60, twice); },
+                            {"sequence id 'a01_still_1'", "ids must be unique"}));
+}
+
+TEST(SkeletonDataset, SubFoldersAreRead) {
+  TempDir dir;
+  const std::string frame = JointLines(1, 15, "%g %g %g\n");
+  std::filesystem::create_directories(dir.File("s01"));
+  std::filesystem::create_directories(dir.File("s02"));
+  dir.Write("s02/a16_s02_e01_realworld.txt", frame);
+  dir.Write("s01/a15_s01_e01_realworld.txt", frame);
+  dir.Write("a14_s03_e01_realworld.txt", frame);
+  const SkeletonDataset ds = LoadSkeletonDataset(dir.path(), SkeletonFormat::kKard);
+  ASSERT_EQ(ds.sequences.size(), 3u);
+  EXPECT_EQ(ds.sequences[0].id, "a14_s03_e01_realworld");  // by path: the top file first
+  EXPECT_EQ(ds.sequences[1].id, "a15_s01_e01_realworld");
+  EXPECT_EQ(ds.sequences[2].id, "a16_s02_e01_realworld");
+  EXPECT_EQ(ds.sequences[2].person, "s02");
+}
+
 TEST(SkeletonDataset, FolderErrors) {
   TempDir dir;
   dir.Write("README.md", "# nothing\n");

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -840,6 +841,88 @@ std::map<std::string, LabelRow> ReadLabels(
   return rows;
 }
 
+constexpr const char* kCad60LabelFile = "activityLabel.txt";
+
+// An activity as the mappings name it: lower case, runs of other characters as one '_'
+// ("cooking (chopping)" -> "cooking_chopping").
+std::string SnakeCase(std::string_view s) {
+  std::string out;
+  bool gap = false;
+  for (const char c : s) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (std::isalnum(u)) {
+      if (gap && !out.empty()) out += '_';
+      out += static_cast<char>(std::tolower(u));
+      gap = false;
+    } else {
+      gap = true;
+    }
+  }
+  return out;
+}
+
+// The person of a CAD-60 data folder: "data<N>" (the distributed names) -> "person<N>", any
+// other folder keeps its name.
+std::string Cad60Person(const fs::path& dir) {
+  const std::string name = dir.filename().string();
+  if (name.size() > 4 && name.starts_with("data") &&
+      std::all_of(name.begin() + 4, name.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return "person" + name.substr(4);
+  return name;
+}
+
+// CAD-60 as its authors distribute it: folders data1 ... data4, one person each, holding the
+// recordings <id>.txt and activityLabel.txt, one line `id,activity name,...` per recording (more
+// fields are ignored). Rows keyed by Key(file), as ReadLabels'. DataError naming the file and
+// line for an empty id or activity, an id listed twice, or a recording that does not exist; and
+// naming the folder for a data<N> folder with recordings but no activityLabel.txt.
+std::map<std::string, LabelRow> ReadCad60ActivityLabels(const std::vector<fs::path>& label_files,
+                                                        const std::vector<fs::path>& data_files,
+                                                        const std::set<std::string>& files) {
+  std::map<std::string, LabelRow> rows;
+  std::set<std::string> labelled_dirs;
+  for (const fs::path& lf : label_files) {
+    const fs::path dir = lf.parent_path();
+    labelled_dirs.insert(Key(dir));
+    const std::string person = Cad60Person(dir);
+    const std::string text = ReadTextFile(lf.string());
+    const std::string where = lf.string();
+    long line = 0;
+    size_t pos = 0;
+    while (pos < text.size()) {
+      size_t e = text.find('\n', pos);
+      if (e == std::string::npos) e = text.size();
+      const std::string_view s = Trim(std::string_view(text).substr(pos, e - pos));
+      pos = e + 1;
+      ++line;
+      if (s.empty()) continue;
+      const size_t c1 = s.find(',');
+      const std::string_view id = Trim(s.substr(0, c1));
+      const std::string_view rest = c1 == std::string_view::npos ? "" : s.substr(c1 + 1);
+      const std::string activity = SnakeCase(rest.substr(0, rest.find(',')));
+      HSM_CHECK(!id.empty(), DataError, Where(where, line),
+                "empty recording id (expected "
+                "`id,activity`)");
+      HSM_CHECK(!activity.empty(), DataError, Where(where, line), "no activity for recording ",
+                Quoted(id), " (expected `id,activity`)");
+      const std::string key = Key(dir / (std::string(id) + ".txt"));
+      HSM_CHECK(files.count(key), DataError, Where(where, line), "recording ", id,
+                ".txt does not exist in ", dir.string());
+      const auto [it, inserted] = rows.try_emplace(key, LabelRow{person, activity, line});
+      HSM_CHECK(inserted, DataError, Where(where, line), "recording ", id,
+                " is listed twice (also line ", it->second.line, ")");
+    }
+  }
+  for (const fs::path& f : data_files) {
+    const fs::path dir = f.parent_path();
+    const bool data_folder = Cad60Person(dir) != dir.filename().string();  // data<N>
+    HSM_CHECK(!data_folder || labelled_dirs.count(Key(dir)), DataError, dir.string(),
+              ": a CAD-60 data folder without its ", kCad60LabelFile,
+              " (the recordings' activities; or give a labels CSV)");
+  }
+  return rows;
+}
+
 }  // namespace
 
 SkeletonFormat ParseSkeletonFormat(std::string_view name) {
@@ -893,41 +976,66 @@ std::vector<SkeletonSequence> ReadSkeletonFile(const std::string& path, Skeleton
 SkeletonDataset LoadSkeletonDataset(const std::string& path, SkeletonFormat format,
                                     const std::string& labels_csv, const SkeletonReadOptions& opt) {
   Fps(opt, path);  // option errors first
-  HSM_CHECK(format != SkeletonFormat::kCad60 || !labels_csv.empty(), ConfigError, Where(path),
-            "CAD-60 file names carry no person or activity: give a labels CSV "
-            "(file,person,activity)");
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   HSM_CHECK(!ec && fs::exists(st), IoError, path, ": no such file or folder");
   const bool is_dir = fs::is_directory(st);
   const fs::path folder = is_dir ? fs::path(path) : fs::path(DirName(path));
 
-  // Every regular file of the folder (for the labels' existence check), and the data files.
+  // Every regular file (for the labels' existence checks), and the data files: for a folder,
+  // those below it (sub-folders too) whose name fits the format, in order of their path; CAD-60's
+  // activityLabel.txt files are labels, not recordings.
   std::set<std::string> folder_files;
-  std::vector<fs::path> data_files;
-  for (const auto& e : fs::directory_iterator(folder, ec)) {
-    std::error_code ec2;
-    if (!e.is_regular_file(ec2)) continue;
-    folder_files.insert(Key(e.path()));
-    if (is_dir && MatchName(e.path().filename().string(), format).matches)
-      data_files.push_back(e.path());
+  std::vector<fs::path> data_files, cad60_label_files;
+  auto visit = [&](const fs::path& p) {
+    folder_files.insert(Key(p));
+    const std::string name = p.filename().string();
+    if (format == SkeletonFormat::kCad60 && name == kCad60LabelFile)
+      cad60_label_files.push_back(p);  // also beside a single recording
+    else if (is_dir && MatchName(name, format).matches)
+      data_files.push_back(p);
+  };
+  if (is_dir) {
+    for (auto it = fs::recursive_directory_iterator(
+             folder, fs::directory_options::skip_permission_denied, ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      std::error_code ec2;
+      if (it->is_regular_file(ec2)) visit(it->path());
+    }
+  } else {
+    for (const auto& e : fs::directory_iterator(folder, ec)) {
+      std::error_code ec2;
+      if (e.is_regular_file(ec2)) visit(e.path());
+    }
   }
   HSM_CHECK(!ec, IoError, folder.string(), ": cannot list folder: ", ec.message());
   if (!is_dir) {
     HSM_CHECK(fs::is_regular_file(st), IoError, path, ": not a regular file or folder");
     data_files.push_back(fs::path(path));
   }
-  std::sort(data_files.begin(), data_files.end(),
-            [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
+  std::sort(data_files.begin(), data_files.end(), [&](const fs::path& a, const fs::path& b) {
+    return a.lexically_relative(folder) < b.lexically_relative(folder);
+  });
+  std::sort(cad60_label_files.begin(), cad60_label_files.end());
   HSM_CHECK(!data_files.empty(), DataError, path, ": no ", FormatName(format),
             " data files (expected names ", PatternText(format), ")");
+  HSM_CHECK(format != SkeletonFormat::kCad60 || !labels_csv.empty() || !cad60_label_files.empty(),
+            ConfigError, Where(path),
+            "CAD-60 file names carry no person or activity: give a labels CSV "
+            "(file,person,activity), or the folder of CAD-60's own data1 ... data4 with their ",
+            kCad60LabelFile);
 
   std::map<std::string, LabelRow> labels;
+  const bool labelled = !labels_csv.empty() || format == SkeletonFormat::kCad60;
+  const std::string label_source =
+      !labels_csv.empty() ? "the labels CSV " + labels_csv : std::string(kCad60LabelFile);
   if (!labels_csv.empty()) {
     const std::string single = is_dir ? "" : Key(data_files.front());
     labels = ReadLabels(labels_csv, folder, folder_files, format, [&](const std::string& key) {
       return key == single || MatchName(fs::path(key).filename().string(), format).matches;
     });
+  } else if (format == SkeletonFormat::kCad60) {
+    labels = ReadCad60ActivityLabels(cad60_label_files, data_files, folder_files);
   }
 
   SkeletonDataset ds;
@@ -938,10 +1046,10 @@ SkeletonDataset LoadSkeletonDataset(const std::string& path, SkeletonFormat form
     const std::string fpath = file.string();
     const std::string name = file.filename().string();
     const LabelRow* row = nullptr;
-    if (!labels_csv.empty()) {
+    if (labelled) {
       const auto it = labels.find(Key(file));
       if (it == labels.end()) {
-        ds.stats.warnings.push_back(fpath + ": skipped: no row in the labels CSV " + labels_csv);
+        ds.stats.warnings.push_back(fpath + ": skipped: no row in " + label_source);
         continue;
       }
       row = &it->second;
@@ -970,7 +1078,7 @@ SkeletonDataset LoadSkeletonDataset(const std::string& path, SkeletonFormat form
     }
   }
   HSM_CHECK(!ds.sequences.empty(), DataError, path, ": no ", FormatName(format),
-            " data files left: every file was skipped (no row in the labels CSV ", labels_csv, ")");
+            " data files left: every file was skipped (no row in ", label_source, ")");
   return ds;
 }
 

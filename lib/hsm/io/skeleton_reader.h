@@ -102,13 +102,14 @@ struct SkeletonDataset {
   SkeletonReadStats stats;
 };
 
-// Loads a data set. `path` is a folder (every regular file in it whose name fits the format's
-// pattern, sorted by name; README.md and other files are ignored; no recursion) or a single
-// file. Patterns and labels from the file name:
+// Loads a data set. `path` is a folder (every regular file in it and in its sub-folders whose
+// name fits the format's pattern, in order of their path below the folder; README.md and other
+// files are ignored) or a single file. Patterns and labels from the file name:
 //   KARD      aAA_sSS_eEE_realworld.txt   activity AA (01-18), person sSS
 //   Florence  aAA_sS_idN.txt              activity AA (01-09), person S (1-10)
 //   UTKinect  aAA_sSS_eEE.txt             activity AA (01-10), person sSS
-//   CAD-60    *.txt                       none: a labels CSV is required (ConfigError)
+//   CAD-60    *.txt                       none: from CAD-60's activityLabel.txt files or a
+//                                         labels CSV (below)
 //   hsm       *.jsonl                     the records' "person" / "activity"
 // Persons are normalised to two digits ("s01" .. "s10"); activities are the data set's action
 // names in snake_case (KARD 14 "walk", 15 "phone_call", 16 "drink", 17 "sit_down"; Florence 02
@@ -117,16 +118,30 @@ struct SkeletonDataset {
 // table is a DataError unless the labels CSV names the file. A single file whose name does not
 // fit the pattern is read with unknown person and activity (and a warning).
 //
+// CAD-60 as distributed (datasets/cad60/README.md): folders data1 ... data4, one person each,
+// with the recordings <10-digit id>.txt and activityLabel.txt, one line `id,activity,...` per
+// recording. Every activityLabel.txt below `path` (or beside a single file) labels the
+// recordings of its folder: person "person<N>" for data<N> (any other folder: its name),
+// activity the name in snake_case ("talking on the phone" -> "talking_on_the_phone", "cooking
+// (chopping)" -> "cooking_chopping"). DataError naming the file and line for an empty id or
+// activity, a recording listed twice or one that does not exist; naming the folder for a
+// data<N> folder of recordings without activityLabel.txt. Recordings no activityLabel.txt lists
+// are skipped with a warning. Without a labels CSV and without any activityLabel.txt, CAD-60 is
+// a ConfigError.
+//
 // `labels_csv` (when non-empty): a CSV file, no quoting, header `file,person,activity`, then one
 // row per data file; fields are trimmed, blank lines skipped. `file` is relative to the folder
-// (a bare file name; for a single-file `path`, its folder), or an absolute path into it. A row
-// gives (overrides) the file's person and activity, for every track of an hsm log. DataError
-// naming the CSV path and line for: a wrong header, a wrong column count, an empty field, a file
-// that does not exist in the folder or does not fit the format's pattern, a file named twice. A
-// data file with no row is SKIPPED, with a warning in stats.warnings.
+// (a file name or a path into a sub-folder, e.g. person1/a01_still_1.txt; for a single-file
+// `path`, relative to its folder), or an absolute path into it. A row gives (overrides) the
+// file's person and activity, for every track of an hsm log; CAD-60's activityLabel.txt files
+// are then not read. DataError naming the CSV path and line for: a wrong header, a wrong column
+// count, an empty field, a file that does not exist in the folder or does not fit the format's
+// pattern, a file named twice. A data file with no row is SKIPPED, with a warning in
+// stats.warnings.
 //
-// Sequence ids must be unique (DataError; only hsm logs can clash). No data file at all (empty
-// folder, or every file skipped): DataError. A path that does not exist: IoError.
+// Sequence ids must be unique (DataError; e.g. two sub-folders holding a file of the same
+// name). No data file at all (empty folder, or every file skipped): DataError. A path that does
+// not exist: IoError.
 SkeletonDataset LoadSkeletonDataset(const std::string& path, SkeletonFormat format,
                                     const std::string& labels_csv = "",
                                     const SkeletonReadOptions& opt = {});
