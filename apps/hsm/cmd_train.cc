@@ -25,20 +25,38 @@ void RegisterTrain(CLI::App& app) {
       "Writes <out>/model.json (for 'hsm classify'), report.md / report.json (accuracy mean\n"
       "± std over folds, per-class recall, macro-F1, per person, per posture, confusion),\n"
       "confusion-<protocol>-<system>.png, timing.json and the effective config.\n\n"
+      "Several feature tables (one per data set, each with its --mapping onto the same\n"
+      "contexts) train on all their frames; --protocol lodo then leaves each data set out in\n"
+      "turn: every parameter is chosen on the other sets, the figure is the held-out set's.\n\n"
       "Examples:\n"
       "  hsm train skeleton out/kard/features.csv --mapping datasets/kard/office-contexts.yaml\n"
       "      --protocol all --threads 2 --out out/kard-model\n"
-      "  hsm train skeleton out/kard/features.csv --activities --out out/kard-activities");
+      "  hsm train skeleton out/kard/features.csv --activities --out out/kard-activities\n"
+      "  hsm train skeleton kard=out/kard/features.csv florence=out/florence/features.csv\n"
+      "      --mapping datasets/kard/office-contexts.yaml\n"
+      "      --mapping datasets/florence/office-contexts.yaml --protocol lodo --out out/lodo");
   AddCommonFlags(c, &f->run, "out/train-skeleton");
-  c->add_option("features", f->features, "features.csv of 'hsm extract skeleton'")
+  c->add_option("features", f->features,
+                "features.csv of 'hsm extract skeleton'; several ([NAME=]PATH, NAME default: the "
+                "file's folder) are combined for --protocol lodo")
       ->required()
-      ->check(CLI::ExistingFile);
-  c->add_option("--mapping", f->mapping, "activity -> context mapping (hsm.label-mapping YAML)")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            const size_t eq = v.find('=');
+            const std::string path =
+                eq == std::string::npos || CLI::ExistingFile(v).empty() ? v : v.substr(eq + 1);
+            return CLI::ExistingFile(path);
+          },
+          "FILE"));
+  c->add_option("--mapping", f->mapping,
+                "activity -> context mapping (hsm.label-mapping YAML); one, or one per feature "
+                "table")
       ->check(CLI::ExistingFile);
   c->add_flag("--activities", f->activities, "classify the data set's own activity labels");
   c->add_option("--protocol", f->protocol,
                 "lopo (leave one person out), lfo (leave 1/5 of the frames out, 10 repeats), "
-                "all, or none (final model only)")
+                "lodo (leave one data set out: several feature tables), all, or none (final "
+                "model only)")
       ->capture_default_str();
   c->add_option("--feature-set", f->feature_set,
                 "thesis (9 values), quantised (§2.4.1 bins), cartesian (hands as body-frame xyz) "

@@ -255,6 +255,58 @@ TEST_F(Skeleton, Cad60AsDistributedFoldersWithActivityLabels) {
   EXPECT_NE(r.err.find(P("none") + ": no cad60 data files"), std::string::npos) << r;
 }
 
+TEST_F(Skeleton, LeaveOneDataSetOut) {
+  // Two "data sets" of the same activities (walk, phone call, drink), one shifted sideways.
+  WriteKard("kard_a", 2);
+  WriteKard("kard_b", 3);
+  for (const std::string s : {"kard_a", "kard_b"}) {
+    const RunResult r =
+        Hsm({"extract", "skeleton", P(s), "--format", "kard", "--out", P("feat/" + s), "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r;
+  }
+  const std::string mapping = SourceDir() + "/datasets/kard/office-contexts.yaml";
+  RunResult r = Hsm({"train", "skeleton", "a=" + P("feat/kard_a/features.csv"),
+                     P("feat/kard_b/features.csv"), "--mapping", mapping, "--protocol", "lodo",
+                     "--c", "1", "--gamma", "0.1", "--out", P("m"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json rep = ReadJson(P("m/report.json"));
+  const Json& lodo = rep["protocols"]["lodo"];
+  ASSERT_EQ(lodo["folds"].size(), 2u);
+  EXPECT_EQ(lodo["folds"][0]["name"], "a");       // named by the NAME= prefix
+  EXPECT_EQ(lodo["folds"][1]["name"], "kard_b");  // and by the table's folder
+  EXPECT_EQ(
+      lodo["folds"][0]["test_frames"].get<long>() + lodo["folds"][1]["test_frames"].get<long>(),
+      rep["counts"]["labelled"].get<long>());
+  EXPECT_TRUE(rep["counts"]["per_set"].contains("a"));
+  // Persons of different sets stay apart: 2 + 3.
+  EXPECT_EQ(lodo["systems"]["joint"]["per_person_accuracy"].size(), 5u);
+  EXPECT_TRUE(lodo["systems"]["joint"]["per_person_accuracy"].contains("kard_b/s03"));
+  EXPECT_NE(ReadFile(P("m/report.md")).find("### Per held-out data set"), std::string::npos);
+  EXPECT_TRUE(Exists(P("m/model.json")));
+  // lodo with one table, a mapping count that fits neither, --activities with several tables.
+  r = Hsm({"train", "skeleton", P("feat/kard_a/features.csv"), "--mapping", mapping, "--protocol",
+           "lodo", "--out", P("m2")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("at least two"), std::string::npos) << r;
+  r = Hsm({"train", "skeleton", P("feat/kard_a/features.csv"), P("feat/kard_b/features.csv"),
+           P("feat/kard_b/features.csv"), "--mapping", mapping, "--mapping", mapping, "--out",
+           P("m3")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("3 tables, 2 mappings"), std::string::npos) << r;
+  r = Hsm({"train", "skeleton", P("feat/kard_a/features.csv"), P("feat/kard_b/features.csv"),
+           "--activities", "--out", P("m4")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  // The same table twice under one name.
+  r = Hsm({"train", "skeleton", "x=" + P("feat/kard_a/features.csv"),
+           "x=" + P("feat/kard_b/features.csv"), "--mapping", mapping, "--out", P("m5")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("'x' is empty or given twice"), std::string::npos) << r;
+  // A missing table.
+  r = Hsm({"train", "skeleton", "y=" + P("nope.csv"), P("feat/kard_b/features.csv"), "--mapping",
+           mapping, "--out", P("m6")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+}
+
 TEST_F(Skeleton, BadInputs) {
   std::filesystem::create_directories(P("k"));
   // Empty file.

@@ -632,9 +632,8 @@ TEST(SkeletonLabels, Cad60LayoutHappyPath) {
   EXPECT_EQ(ds.sequences[2].person, "p1");  // trimmed
   EXPECT_EQ(ds.sequences[2].activity, "brushing_teeth");
   EXPECT_EQ(ds.stats.frames_read, 6);
-  ASSERT_EQ(ds.stats.warnings.size(), 1u);  // activityLabel.txt: no row, skipped
-  EXPECT_NE(ds.stats.warnings[0].find("activityLabel.txt: skipped"), std::string::npos)
-      << ds.stats.warnings[0];
+  // CAD-60's own activityLabel.txt is a label file, not a recording; with a CSV it is not read.
+  EXPECT_TRUE(ds.stats.warnings.empty()) << ds.stats.warnings[0];
 
   // A single file with the CSV.
   const SkeletonDataset one =

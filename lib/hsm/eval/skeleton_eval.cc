@@ -99,6 +99,62 @@ SkeletonLabelling LabelFrames(const perception::FeatureTable& t, const std::stri
   return out;
 }
 
+CombinedSkeletonSets CombineSkeletonSets(const std::vector<SkeletonSet>& sets) {
+  HSM_CHECK(sets.size() >= 2, DataError, "combining data sets needs at least two (got ",
+            sets.size(), ")");
+  CombinedSkeletonSets out;
+  SkeletonLabelling& lab = out.labelling;
+  std::set<std::string> names;
+  Json per_set = Json::object();
+  long invalid = 0, excluded = 0, unlabelled = 0;
+  std::vector<long> per_class;
+  for (const SkeletonSet& set : sets) {
+    HSM_CHECK(!set.name.empty() && names.insert(set.name).second, DataError, "data set name '",
+              set.name, "' is empty or given twice");
+    const SkeletonLabelling one = LabelFrames(set.table, set.mapping);
+    if (per_class.empty()) {
+      lab.labels = one.labels;
+      lab.mapping = set.mapping;
+      per_class.assign(one.labels.size(), 0);
+    }
+    HSM_CHECK(one.labels == lab.labels, DataError, set.mapping, ": its classes (",
+              Json(one.labels.names()).dump(), ") differ from ", lab.mapping, "'s (",
+              Json(lab.labels.names()).dump(), "): every set must map onto the same classes");
+    const int seq0 = static_cast<int>(out.table.sequences.size());
+    const int row0 = static_cast<int>(out.table.rows.size());
+    for (perception::FeatureSequenceInfo s : set.table.sequences) {
+      s.id = set.name + "/" + s.id;
+      s.person = set.name + "/" + s.person;
+      out.table.sequences.push_back(std::move(s));
+    }
+    for (perception::FeatureRow r : set.table.rows) {
+      r.sequence += seq0;
+      out.table.rows.push_back(std::move(r));
+    }
+    for (size_t i = 0; i < one.frames.rows.size(); ++i) {
+      lab.frames.rows.push_back(row0 + one.frames.rows[i]);
+      lab.frames.y.push_back(one.frames.y[i]);
+      lab.frames.person.push_back(set.name + "/" + one.frames.person[i]);
+      lab.dataset.push_back(set.name);
+      ++per_class[one.frames.y[i]];
+    }
+    invalid += one.counts["invalid"].get<long>();
+    excluded += one.counts["excluded_by_mapping"].get<long>();
+    unlabelled += one.counts["without_activity"].get<long>();
+    per_set[set.name] = one.counts;
+  }
+  Json pc = Json::object();
+  for (int c = 0; c < lab.labels.size(); ++c) pc[lab.labels.name(c)] = per_class[c];
+  lab.counts = {{"frames", out.table.rows.size()},
+                {"labelled", lab.frames.rows.size()},
+                {"invalid", invalid},
+                {"excluded_by_mapping", excluded},
+                {"without_activity", unlabelled},
+                {"per_class", pc},
+                {"per_set", per_set}};
+  return out;
+}
+
 ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const SkeletonLabelling& lab,
                                    const std::string& protocol,
                                    const learn::SkeletonTrainOptions& options, double r_split_mm,
@@ -118,8 +174,14 @@ ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const Skel
   } else if (protocol == "lfo") {
     folds = learn::LeaveFramesOut(static_cast<int>(all.rows.size()), options.lfo_test_fraction,
                                   options.lfo_repeats, seed, all.y);
+  } else if (protocol == "lodo") {
+    const std::set<std::string> sets(lab.dataset.begin(), lab.dataset.end());
+    HSM_CHECK(lab.dataset.size() == all.rows.size() && sets.size() >= 2, DataError,
+              "leave-one-data-set-out needs labelled frames of at least 2 data sets (found ",
+              sets.size(), ")");
+    folds = learn::LeaveOneGroupOut(lab.dataset);
   } else {
-    throw UsageError("unknown protocol '" + protocol + "' (expected lopo or lfo)");
+    throw UsageError("unknown protocol '" + protocol + "' (expected lopo, lfo or lodo)");
   }
   std::vector<bool> present(k, false);
   for (int c : all.y) present[c] = true;
@@ -234,8 +296,10 @@ Json ProtocolToJson(const ProtocolResult& r, const LabelSet& labels) {
 
 std::string ProtocolMarkdown(const ProtocolResult& r, const LabelSet& labels) {
   std::string md;
-  const std::string title = r.protocol == "lopo" ? "Leave one person out (user-independent)"
-                                                 : "Leave frames out (user-dependent)";
+  const std::string title =
+      r.protocol == "lopo"   ? "Leave one person out (user-independent)"
+      : r.protocol == "lodo" ? "Leave one data set out (every parameter chosen on the other sets)"
+                             : "Leave frames out (user-dependent)";
   md += "## " + title + "\n\n";
   md += std::to_string(r.folds.size()) +
         " folds. Accuracy is the mean ± sample std over folds (number of folds); pooled counts "
@@ -252,6 +316,22 @@ std::string ProtocolMarkdown(const ProtocolResult& r, const LabelSet& labels) {
   md +=
       "\nSmoothed: each frame scored by the mean distribution over the trailing window of its "
       "sequence's test frames (classify.window_s), as `hsm classify` writes its evidence.\n";
+  if (r.protocol == "lodo") {
+    // Each held-out set: the figure on data no parameter was chosen on.
+    md += "\n### Per held-out data set\n\n| held-out set | test frames |";
+    for (const SystemResult& s : r.systems) Cell(&md, s.name);
+    md += "\n| --- | ---: |";
+    for (size_t i = 0; i < r.systems.size(); ++i) md += " ---: |";
+    md += "\n";
+    for (const Json& f : r.folds) {
+      md += "| " + f["name"].get<std::string>() + " |";
+      Cell(&md, std::to_string(f["test_frames"].get<long>()));
+      for (const SystemResult& s : r.systems)
+        Cell(&md, f.contains("results") ? Fixed(f["results"][s.name]["accuracy"].get<double>())
+                                        : std::string("-"));
+      md += "\n";
+    }
+  }
   md += "\n### Per-class recall (pooled)\n\n| class | support |";
   for (const SystemResult& s : r.systems) Cell(&md, s.name);
   md += "\n| --- | ---: |";

@@ -21,10 +21,28 @@ struct SkeletonLabelling {
   learn::LabelledFrames frames;
   std::string mapping;  // mapping file, or "" when the data set's activities are the classes
   Json counts;          // frames: total, invalid, excluded (activity mapped to null), per class
+  // Per labelled frame, its data set (CombineSkeletonSets); empty for a single table.
+  std::vector<std::string> dataset;
 };
 // mapping_path "" = the activities themselves are the classes (sorted by name). DataError when
 // no frame is labelled; ConfigError from the mapping (unknown context, unmapped activity).
 SkeletonLabelling LabelFrames(const perception::FeatureTable& t, const std::string& mapping_path);
+
+// One data set's feature table and the mapping of its activities onto the shared classes.
+struct SkeletonSet {
+  std::string name;  // e.g. "kard": the prefix of its sequences and persons
+  perception::FeatureTable table;
+  std::string mapping;  // label-mapping YAML (hsm.label-mapping)
+};
+// Several data sets as one table, for the leave-one-data-set-out protocol: sequence ids and
+// persons prefixed "<name>/" (persons of different sets never merge), each set's frames labelled
+// through its own mapping. DataError when the mappings give different classes, when two sets
+// share a name, or fewer than two sets are given.
+struct CombinedSkeletonSets {
+  perception::FeatureTable table;
+  SkeletonLabelling labelling;  // dataset: the set of every labelled frame; counts per set too
+};
+CombinedSkeletonSets CombineSkeletonSets(const std::vector<SkeletonSet>& sets);
 
 struct SystemResult {
   std::string name;  // "posture" or "joint"
@@ -46,7 +64,8 @@ struct ProtocolResult {
   double seconds = 0;  // wall time (reported in timing.json only: reports stay deterministic)
 };
 
-// protocol "lopo" or "lfo". `progress` (may be empty) is called before the first fold and after
+// protocol "lopo", "lfo" or "lodo" (leave one data set out: labelling.dataset names the sets; at
+// least two). `progress` (may be empty) is called before the first fold and after
 // each fold with (folds done, folds).
 ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t,
                                    const SkeletonLabelling& labelling, const std::string& protocol,

@@ -40,11 +40,17 @@ void WriteSorted(const std::string& path, const LabelSet& labels,
   w.Close();
 }
 
-std::vector<std::string> ParseProtocols(const std::string& protocol) {
-  if (protocol == "all") return {"lopo", "lfo"};
+std::vector<std::string> ParseProtocols(const std::string& protocol, bool several_sets) {
+  if (protocol == "all")
+    return several_sets ? std::vector<std::string>{"lopo", "lfo", "lodo"}
+                        : std::vector<std::string>{"lopo", "lfo"};
   if (protocol == "none") return {};
-  HSM_CHECK(protocol == "lopo" || protocol == "lfo", UsageError,
-            "--protocol must be lopo, lfo, all or none (got '", protocol, "')");
+  HSM_CHECK(protocol != "lodo" || several_sets, UsageError,
+            "--protocol lodo (leave one data set out) needs the feature tables of at least two "
+            "data sets");
+  HSM_CHECK(protocol == "lopo" || protocol == "lfo" || protocol == "lodo", UsageError,
+            "--protocol must be lopo, lfo, ", several_sets ? "lodo, " : "", "all or none (got '",
+            protocol, "')");
   return {protocol};
 }
 

@@ -61,9 +61,10 @@ struct TimedRecord {
 void WriteSorted(const std::string& path, const LabelSet& labels,
                  std::vector<TimedRecord>* records);
 
-// --protocol of the training commands: "all" = {lopo, lfo}, "none" = {}, or one of them
-// (UsageError otherwise).
-std::vector<std::string> ParseProtocols(const std::string& protocol);
+// --protocol of the training commands: "all" = {lopo, lfo} (and lodo with `several_sets`),
+// "none" = {}, or one of them; lodo (leave one data set out) needs several sets (UsageError
+// otherwise).
+std::vector<std::string> ParseProtocols(const std::string& protocol, bool several_sets = false);
 
 // A classifier protocol's report: its JSON into protocols[r.protocol], its Markdown section
 // appended to `md`, its seconds into timing[<protocol>_s]; per system a log line and the pooled

@@ -15,12 +15,53 @@
 
 namespace hsm::pipeline {
 
+namespace {
+
+// The feature tables to train on: NAME=PATH, or PATH named after its folder.
+std::vector<eval::SkeletonSet> ReadSets(const std::vector<std::string>& features,
+                                        const std::vector<std::string>& mappings) {
+  HSM_CHECK(mappings.size() == 1 || mappings.size() == features.size(), UsageError, "give one ",
+            "--mapping for every feature table, or one for all (", features.size(), " tables, ",
+            mappings.size(), " mappings)");
+  std::vector<eval::SkeletonSet> sets;
+  for (size_t i = 0; i < features.size(); ++i) {
+    eval::SkeletonSet s;
+    std::string path = features[i];
+    if (const size_t eq = path.find('='); eq != std::string::npos && !FileExists(path)) {
+      s.name = path.substr(0, eq);
+      path = path.substr(eq + 1);
+    } else {
+      const std::string dir = DirName(path);
+      s.name = dir.substr(dir.find_last_of('/') + 1);
+    }
+    HSM_CHECK(!s.name.empty() && s.name != "." && s.name != "..", UsageError, features[i],
+              ": name the data set (NAME=", path, ")");
+    s.table = perception::ReadFeatureTable(path);
+    s.mapping = mappings[mappings.size() == 1 ? 0 : i];
+    sets.push_back(std::move(s));
+  }
+  return sets;
+}
+
+std::string Joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const std::string& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+}  // namespace
+
 void RunTrainSkeleton(const TrainSkeletonOptions& f) {
   SetQuiet(f.run.quiet);
   const auto start = std::chrono::steady_clock::now();
+  HSM_CHECK(!f.features.empty(), UsageError, "give a feature table");
   HSM_CHECK(f.activities != !f.mapping.empty(), UsageError,
             "give either --mapping FILE (activities -> contexts) or --activities (the data "
             "set's own activity labels)");
+  const bool several = f.features.size() > 1;
+  HSM_CHECK(!several || !f.activities, UsageError,
+            "several feature tables need --mapping onto shared classes, not --activities");
+  HSM_CHECK(several || f.mapping.size() <= 1, UsageError, "one feature table takes one --mapping");
   const Config cfg = LoadConfig(f.run);
   SkeletonConfig sc = ReadSkeletonConfig(cfg);
   cfg.Finish();
@@ -35,11 +76,25 @@ void RunTrainSkeleton(const TrainSkeletonOptions& f) {
   if (f.frame_stride > 0) o.frame_stride = f.frame_stride;
   if (f.no_calibration) o.calibrate = false;
   CheckAsUsage([&] { o.Check(); });
-  const std::vector<std::string> protocols = ParseProtocols(f.protocol);
+  const std::vector<std::string> protocols = ParseProtocols(f.protocol, several);
 
   auto t_read = std::chrono::steady_clock::now();
-  const perception::FeatureTable table = perception::ReadFeatureTable(f.features);
-  const eval::SkeletonLabelling lab = eval::LabelFrames(table, f.mapping);
+  const std::string mapping = f.mapping.empty() ? std::string() : f.mapping.front();
+  perception::FeatureTable table;
+  eval::SkeletonLabelling lab;
+  Json sets_json = Json::array();
+  if (several) {
+    const std::vector<eval::SkeletonSet> sets = ReadSets(f.features, f.mapping);
+    for (const auto& s : sets)
+      sets_json.push_back(
+          {{"name", s.name}, {"sequences", s.table.sequences.size()}, {"mapping", s.mapping}});
+    eval::CombinedSkeletonSets c = eval::CombineSkeletonSets(sets);
+    table = std::move(c.table);
+    lab = std::move(c.labelling);
+  } else {
+    table = perception::ReadFeatureTable(f.features.front());
+    lab = eval::LabelFrames(table, mapping);
+  }
   const double read_s = SecondsSince(t_read);
   LogInfo(internal::Concat(table.rows.size(), " frames, ", lab.frames.rows.size(), " labelled (",
                            lab.counts["invalid"].get<long>(), " invalid, ",
@@ -47,19 +102,24 @@ void RunTrainSkeleton(const TrainSkeletonOptions& f) {
                            " excluded by the mapping), ", lab.labels.size(), " classes"));
   MakeDirs(f.run.out);
   const double r_split = sc.features.r_split_mm;
-  const std::string title = f.title.empty() ? f.features : f.title;
+  const std::string features_text = Joined(f.features);
+  const std::string title = f.title.empty() ? features_text : f.title;
 
   Json report = JsonHeader("skeleton-report", 1);
-  report["features"] = f.features;
-  report["mapping"] = f.mapping.empty() ? Json("activities") : Json(f.mapping);
+  report["features"] = several ? Json(f.features) : Json(f.features.front());
+  report["mapping"] = f.mapping.empty() ? Json("activities")
+                      : several         ? Json(f.mapping)
+                                        : Json(mapping);
+  if (several) report["data_sets"] = sets_json;
   report["labels"] = lab.labels.names();
   report["counts"] = lab.counts;
   report["options"] = o.ToJson();
   report["seed"] = f.run.seed;
   Json timing = {{"read_s", read_s}};
   std::string md = "# Skeleton context classifier: " + title + "\n\n";
-  md += "Features `" + f.features + "`, classes from " +
-        (f.mapping.empty() ? std::string("the activity labels") : "`" + f.mapping + "`") +
+  const std::string classes = f.mapping.empty() ? std::string("the activity labels")
+                                                : internal::Concat("`", Joined(f.mapping), "`");
+  md += "Features `" + features_text + "`, classes from " + classes +
         ", feature set " + std::string(perception::FeatureSetName(o.feature_set)) +
         (perception::IsPerFrame(o.feature_set) ? std::string()
                                                : internal::Concat(" (window ", o.window_s, " s)")) +
@@ -104,8 +164,8 @@ void RunTrainSkeleton(const TrainSkeletonOptions& f) {
   WriteTrainingReport(f.run.out, report, md, &timing,
                       {{"skeleton_train", o.ToJson()},
                        {"skeleton_features", sc.features.ToJson()},
-                       {"features", f.features},
-                       {"mapping", f.mapping},
+                       {"features", several ? Json(f.features) : Json(f.features.front())},
+                       {"mapping", several ? Json(f.mapping) : Json(mapping)},
                        {"protocol", f.protocol},
                        {"seed", f.run.seed}},
                       model_path, start);

@@ -9,12 +9,17 @@
 namespace hsm::pipeline {
 
 struct TrainSkeletonOptions {
-  RunOptions run;           // the common flags the command takes
-  std::string features;     // <features>: features.csv of 'hsm extract skeleton'
-  std::string mapping;      // --mapping: activity -> context mapping (hsm.label-mapping YAML)
+  RunOptions run;  // the common flags the command takes
+  // <features>: features.csv of 'hsm extract skeleton'; several (each NAME=PATH, or PATH named
+  // after its folder) are combined, their sequences and persons prefixed by the set's name, for
+  // the leave-one-data-set-out protocol
+  std::vector<std::string> features;
+  // --mapping: activity -> context mapping (hsm.label-mapping YAML): one, or one per feature table
+  // in their order
+  std::vector<std::string> mapping;
   bool activities = false;  // --activities: classify the data set's own activity labels
-  // --protocol: lopo (leave one person out), lfo (leave 1/5 of the frames out, 10 repeats), all, or
-  // none (final model only)
+  // --protocol: lopo (leave one person out), lfo (leave 1/5 of the frames out, 10 repeats), lodo
+  // (leave one data set out; several feature tables), all, or none (final model only)
   std::string protocol = "lopo";
   // --feature-set: thesis (9 values), quantised (§2.4.1 bins), cartesian (hands as body-frame xyz)
   // or windowed (cartesian + the hands' range and mean speed over the trailing
