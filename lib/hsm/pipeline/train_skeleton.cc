@@ -119,8 +119,8 @@ void RunTrainSkeleton(const TrainSkeletonOptions& f) {
   std::string md = "# Skeleton context classifier: " + title + "\n\n";
   const std::string classes = f.mapping.empty() ? std::string("the activity labels")
                                                 : internal::Concat("`", Joined(f.mapping), "`");
-  md += "Features `" + features_text + "`, classes from " + classes +
-        ", feature set " + std::string(perception::FeatureSetName(o.feature_set)) +
+  md += "Features `" + features_text + "`, classes from " + classes + ", feature set " +
+        std::string(perception::FeatureSetName(o.feature_set)) +
         (perception::IsPerFrame(o.feature_set) ? std::string()
                                                : internal::Concat(" (window ", o.window_s, " s)")) +
         ", models " + o.models + ", frame stride " +
