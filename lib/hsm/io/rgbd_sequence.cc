@@ -132,16 +132,9 @@ std::vector<Entry> ReadList(const std::string& path) {
   return out;
 }
 
-// A frame's image (or mask): "<what>: not a readable image (<why>)" when it is no PNG.
+// A frame's image (or mask); a DataError "<what>: not a readable image: <why>" when it is no PNG.
 cv::Mat ReadFrameImage(const std::string& path, const std::string& what) {
-  try {
-    return ReadPng(path);
-  } catch (const DataError& e) {
-    const std::string why = e.what();
-    const size_t cut = why.rfind(": ");
-    throw DataError(what + ": not a readable image (" +
-                    (cut == std::string::npos ? why : why.substr(cut + 2)) + ")");
-  }
+  return DecodePngBytes(ReadTextFile(path), what + ": not a readable image");
 }
 
 }  // namespace

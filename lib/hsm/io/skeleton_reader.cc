@@ -26,6 +26,7 @@
 #include "hsm/core/file.h"
 #include "hsm/core/json.h"
 #include "hsm/core/log.h"
+#include "hsm/io/text_lines.h"
 
 namespace hsm::io {
 namespace {
@@ -787,6 +788,18 @@ struct LabelRow {
 
 std::string Key(const fs::path& p) { return p.lexically_normal().string(); }
 
+// The comma-separated fields of a line, each trimmed.
+std::vector<std::string_view> SplitCommas(std::string_view s) {
+  std::vector<std::string_view> f;
+  size_t b = 0;
+  while (true) {
+    const size_t c = s.find(',', b);
+    f.push_back(Trim(s.substr(b, c == std::string_view::npos ? c : c - b)));
+    if (c == std::string_view::npos) return f;
+    b = c + 1;
+  }
+}
+
 // Rows of a labels CSV, keyed by Key(folder / file). `folder_files`: every regular file of the
 // folder (by Key), to check that the rows name existing files; `is_data_file(key)`: whether a
 // file may be labelled (it fits the format's pattern, or is the one file being loaded).
@@ -795,31 +808,18 @@ std::map<std::string, LabelRow> ReadLabels(
     SkeletonFormat format, const std::function<bool(const std::string&)>& is_data_file) {
   const std::string text = ReadTextFile(csv);
   std::map<std::string, LabelRow> rows;
-  long line = 0;
   bool header = false;
-  size_t pos = 0;
-  while (pos < text.size()) {
-    size_t e = text.find('\n', pos);
-    if (e == std::string::npos) e = text.size();
-    std::string_view s = Trim(std::string_view(text).substr(pos, e - pos));
-    pos = e + 1;
-    ++line;
+  ForEachLine(text, [&](long line, std::string_view raw) {
+    std::string_view s = Trim(raw);
     if (line == 1 && s.starts_with("\xEF\xBB\xBF")) s.remove_prefix(3);  // UTF-8 BOM (Excel)
-    if (s.empty()) continue;
-    std::vector<std::string_view> f;
-    size_t b = 0;
-    while (true) {
-      const size_t c = s.find(',', b);
-      f.push_back(Trim(s.substr(b, c == std::string_view::npos ? c : c - b)));
-      if (c == std::string_view::npos) break;
-      b = c + 1;
-    }
+    if (s.empty()) return;
+    const std::vector<std::string_view> f = SplitCommas(s);
     if (!header) {
       HSM_CHECK(f.size() == 3 && f[0] == "file" && f[1] == "person" && f[2] == "activity",
                 DataError, Where(csv, line), "the header must be `file,person,activity`, not ",
                 Quoted(s));
       header = true;
-      continue;
+      return;
     }
     HSM_CHECK(f.size() == 3, DataError, Where(csv, line), f.size(),
               " columns, expected 3 (file,person,activity)");
@@ -836,7 +836,7 @@ std::map<std::string, LabelRow> ReadLabels(
         rows.try_emplace(key, LabelRow{std::string(f[1]), std::string(f[2]), line});
     HSM_CHECK(inserted, DataError, Where(csv, line), "file ", f[0], " is named twice (also line ",
               it->second.line, ")");
-  }
+  });
   HSM_CHECK(header, DataError, Where(csv), "empty file (expected the header file,person,activity)");
   return rows;
 }
@@ -887,22 +887,14 @@ std::map<std::string, LabelRow> ReadCad60ActivityLabels(const std::vector<fs::pa
     const std::string person = Cad60Person(dir);
     const std::string text = ReadTextFile(lf.string());
     const std::string where = lf.string();
-    long line = 0;
-    size_t pos = 0;
-    while (pos < text.size()) {
-      size_t e = text.find('\n', pos);
-      if (e == std::string::npos) e = text.size();
-      const std::string_view s = Trim(std::string_view(text).substr(pos, e - pos));
-      pos = e + 1;
-      ++line;
-      if (s.empty()) continue;
-      const size_t c1 = s.find(',');
-      const std::string_view id = Trim(s.substr(0, c1));
-      const std::string_view rest = c1 == std::string_view::npos ? "" : s.substr(c1 + 1);
-      const std::string activity = SnakeCase(rest.substr(0, rest.find(',')));
+    ForEachLine(text, [&](long line, std::string_view raw) {
+      const std::string_view s = Trim(raw);
+      if (s.empty()) return;
+      const std::vector<std::string_view> f = SplitCommas(s);
+      const std::string_view id = f[0];
+      const std::string activity = f.size() > 1 ? SnakeCase(f[1]) : std::string();
       HSM_CHECK(!id.empty(), DataError, Where(where, line),
-                "empty recording id (expected "
-                "`id,activity`)");
+                "empty recording id (expected `id,activity`)");
       HSM_CHECK(!activity.empty(), DataError, Where(where, line), "no activity for recording ",
                 Quoted(id), " (expected `id,activity`)");
       const std::string key = Key(dir / (std::string(id) + ".txt"));
@@ -911,7 +903,7 @@ std::map<std::string, LabelRow> ReadCad60ActivityLabels(const std::vector<fs::pa
       const auto [it, inserted] = rows.try_emplace(key, LabelRow{person, activity, line});
       HSM_CHECK(inserted, DataError, Where(where, line), "recording ", id,
                 " is listed twice (also line ", it->second.line, ")");
-    }
+    });
   }
   for (const fs::path& f : data_files) {
     const fs::path dir = f.parent_path();
@@ -1013,9 +1005,7 @@ SkeletonDataset LoadSkeletonDataset(const std::string& path, SkeletonFormat form
     HSM_CHECK(fs::is_regular_file(st), IoError, path, ": not a regular file or folder");
     data_files.push_back(fs::path(path));
   }
-  std::sort(data_files.begin(), data_files.end(), [&](const fs::path& a, const fs::path& b) {
-    return a.lexically_relative(folder) < b.lexically_relative(folder);
-  });
+  std::sort(data_files.begin(), data_files.end());  // all below `folder`: by relative path
   std::sort(cad60_label_files.begin(), cad60_label_files.end());
   HSM_CHECK(!data_files.empty(), DataError, path, ": no ", FormatName(format),
             " data files (expected names ", PatternText(format), ")");

@@ -9,6 +9,7 @@
 #include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
+#include "hsm/io/text_lines.h"
 
 namespace hsm::io {
 namespace {
@@ -19,20 +20,6 @@ std::string_view Trim(std::string_view s) {
   while (!s.empty() && IsSpace(s.front())) s.remove_prefix(1);
   while (!s.empty() && IsSpace(s.back())) s.remove_suffix(1);
   return s;
-}
-
-// Calls fn(line_number, line) for every line of `text` (1-based, without the '\n'). A final
-// '\n' does not start another line.
-template <typename Fn>
-void ForEachLine(std::string_view text, Fn&& fn) {
-  long line = 0;
-  size_t pos = 0;
-  while (pos < text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    fn(++line, text.substr(pos, end - pos));
-    pos = end + 1;
-  }
 }
 
 // One name per line, trimmed; trailing blank lines are ignored, other blank lines and

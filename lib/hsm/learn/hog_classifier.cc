@@ -88,9 +88,8 @@ HogModel HogModel::FromJson(const Json& j) {
   }
   HSM_CHECK(m.svm.classes() == m.labels.size(), DataError, "HOG model: ", m.svm.classes(),
             " classes but ", m.labels.size(), " labels");
-  HSM_CHECK(m.svm.dim() == perception::HogExtractor(m.hog).dim(), DataError,
-            "HOG model: ", m.svm.dim(), " weights per subclass, its HOG options give ",
-            perception::HogExtractor(m.hog).dim(), " features");
+  HSM_CHECK(m.svm.dim() == m.hog.Dim(), DataError, "HOG model: ", m.svm.dim(),
+            " weights per subclass, its HOG options give ", m.hog.Dim(), " features");
   return m;
 }
 

@@ -83,10 +83,7 @@ const Plugin& GetPlugin() {
 }  // namespace
 
 HogDescriptor::HogDescriptor(int window_w, int window_h, int cell_px, int bins)
-    : window_w_(window_w),
-      window_h_(window_h),
-      size_(((window_w - 2 * cell_px) / cell_px + 1) * ((window_h - 2 * cell_px) / cell_px + 1) *
-            4 * bins) {
+    : window_w_(window_w), window_h_(window_h), size_(SizeOf(window_w, window_h, cell_px, bins)) {
   const Plugin& p = GetPlugin();
   plugin_ = &p;
   char err[512] = {};

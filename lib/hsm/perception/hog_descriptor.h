@@ -26,6 +26,10 @@ class HogDescriptor {
 
   // Values per window: ((w - 2c) / c + 1) ((h - 2c) / c + 1) 4 bins.
   int size() const { return size_; }
+  static int SizeOf(int window_w, int window_h, int cell_px, int bins) {
+    return ((window_w - 2 * cell_px) / cell_px + 1) * ((window_h - 2 * cell_px) / cell_px + 1) * 4 *
+           bins;
+  }
   // The descriptor of `window` (CV_8UC1, window_w x window_h) into *out (resized to size()).
   // DataError on another type or size. Thread-safe.
   void Compute(const cv::Mat& window, std::vector<float>* out) const;

@@ -24,6 +24,10 @@ void HogOptions::Check() const {
             "hog.depth_range_m must be > 0, got ", depth_range_m);
 }
 
+int HogOptions::Dim() const {
+  return HogDescriptor::SizeOf(window_w, window_h, cell_px, bins) * (channels == "both" ? 2 : 1);
+}
+
 Json HogOptions::ToJson() const {
   return {{"window_w", window_w}, {"window_h", window_h}, {"cell_px", cell_px},
           {"bins", bins},         {"channels", channels}, {"depth_range_m", depth_range_m}};
@@ -66,7 +70,7 @@ HogExtractor::HogExtractor(const HogOptions& o) : o_(o) {
   hog_ = std::make_shared<const HogDescriptor>(o_.window_w, o_.window_h, o_.cell_px, o_.bins);
 }
 
-int HogExtractor::dim() const { return hog_->size() * ((depth_ ? 1 : 0) + (intensity_ ? 1 : 0)); }
+int HogExtractor::dim() const { return o_.Dim(); }
 
 cv::Rect HogExtractor::Window(const cv::Rect& box, const cv::Size& image) const {
   HSM_CHECK(box.width > 0 && box.height > 0, DataError, "HOG: empty detection box");

@@ -32,6 +32,7 @@ struct HogOptions {
   std::string channels = "both";      // "depth", "intensity" or "both"
   double depth_range_m = 0.6;         // metres of relief mapped onto the 8-bit range
   void Check() const;                 // ConfigError naming hog.<key>
+  int Dim() const;                    // values per detection (no descriptor needs loading)
   Json ToJson() const;
   static HogOptions FromJson(const Json& j);  // DataError on a bad layout
 };

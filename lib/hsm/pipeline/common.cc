@@ -8,6 +8,7 @@
 #include "hsm/core/log.h"
 #include "hsm/core/progress.h"
 #include "hsm/core/version.h"
+#include "hsm/eval/skeleton_eval.h"
 #include "hsm/viz/render.h"
 
 namespace hsm::pipeline {

@@ -12,8 +12,11 @@
 #include "hsm/core/error.h"
 #include "hsm/core/json.h"
 #include "hsm/core/labels.h"
-#include "hsm/eval/skeleton_eval.h"
 #include "hsm/io/observation_log.h"
+
+namespace hsm::eval {
+struct ProtocolResult;  // eval/skeleton_eval.h: only the training commands include it
+}  // namespace hsm::eval
 
 namespace hsm::pipeline {
 

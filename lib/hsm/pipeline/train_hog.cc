@@ -305,11 +305,11 @@ void RunTrainHog(const TrainHogOptions& f) {
   });
   if (load_bar) load_bar->Finish();
   const double read_s = SecondsSince(t_read);
-  LogInfo(internal::Concat(
-      d.samples.size(), " frames with features from ", d.views.size(), " views (",
-      d.counts["missed_detections"].get<long>(), " frames without a matching detection, ",
-      d.counts["invalid_skeletons"].get<long>(), " invalid skeletons), ",
-      perception::HogExtractor(d.hog).dim(), " HOG values each, in ", read_s, " s"));
+  LogInfo(internal::Concat(d.samples.size(), " frames with features from ", d.views.size(),
+                           " views (", d.counts["missed_detections"].get<long>(),
+                           " frames without a matching detection, ",
+                           d.counts["invalid_skeletons"].get<long>(), " invalid skeletons), ",
+                           d.hog.Dim(), " HOG values each, in ", read_s, " s"));
   int classes = 0;
   for (const auto& [name, n] : d.counts["per_class"].items()) classes += n.get<long>() > 0;
   HSM_CHECK(classes >= 2, DataError, f.render, ": the frames show ", classes,
@@ -338,8 +338,7 @@ void RunTrainHog(const TrainHogOptions& f) {
   md += "Rendered data `" + f.render + "`, contexts from `" + f.mapping + "`; HOG on " +
         d.hog.channels + " (window " + std::to_string(d.hog.window_w) + " x " +
         std::to_string(d.hog.window_h) + ", cells " + std::to_string(d.hog.cell_px) + " px, " +
-        std::to_string(d.hog.bins) +
-        " bins: " + std::to_string(perception::HogExtractor(d.hog).dim()) + " values), " +
+        std::to_string(d.hog.bins) + " bins: " + std::to_string(d.hog.Dim()) + " values), " +
         std::to_string(d.segments) + " view segments x " + std::to_string(d.labels.size()) +
         " contexts as subclasses, linear SVM C " + internal::Concat(po.svm.c) + ", seed " +
         std::to_string(f.run.seed) + ".\n\n";
