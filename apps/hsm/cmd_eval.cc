@@ -48,6 +48,7 @@ void RegisterEval(CLI::App& app) {
       ->capture_default_str();
   t->callback([f] { RunEvalTimeline(*f); });
   RegisterEvalGroups(eval);
+  RegisterEvalPosture(eval);
 }
 
 }  // namespace hsm::app

@@ -40,14 +40,7 @@ void RegisterTrain(CLI::App& app) {
                 "features.csv of 'hsm extract skeleton'; several ([NAME=]PATH, NAME default: the "
                 "file's folder) are combined for --protocol lodo")
       ->required()
-      ->check(CLI::Validator(
-          [](std::string& v) {
-            const size_t eq = v.find('=');
-            const std::string path =
-                eq == std::string::npos || CLI::ExistingFile(v).empty() ? v : v.substr(eq + 1);
-            return CLI::ExistingFile(path);
-          },
-          "FILE"));
+      ->check(NamedExistingFile());
   c->add_option("--mapping", f->mapping,
                 "activity -> context mapping (hsm.label-mapping YAML); one, or one per feature "
                 "table")
@@ -59,9 +52,10 @@ void RegisterTrain(CLI::App& app) {
                 "model only)")
       ->capture_default_str();
   c->add_option("--feature-set", f->feature_set,
-                "thesis (9 values), quantised (§2.4.1 bins), cartesian (hands as body-frame xyz) "
-                "or windowed (cartesian + the hands' range and mean speed over the trailing "
-                "skeleton_train.window_s); overrides the config");
+                "thesis (9 values), quantised (§2.4.1 bins), cartesian (hands as body-frame xyz), "
+                "windowed (cartesian + the hands' range and mean speed over the trailing "
+                "skeleton_train.window_s) or body (windowed in the person's arm lengths); "
+                "overrides the config");
   c->add_option("--models", f->models,
                 "posture (sitting + standing models, and joint) or joint; overrides the config");
   c->add_option("--c", f->c, "fix C (with --gamma): no grid search")->check(CLI::PositiveNumber);

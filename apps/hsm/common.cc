@@ -29,4 +29,15 @@ void AddCommonFlags(CLI::App* cmd, pipeline::RunOptions* f, const std::string& d
   cmd->add_flag("--quiet", f->quiet, "no progress or info messages (errors still print)");
 }
 
+CLI::Validator NamedExistingFile() {
+  return CLI::Validator(
+      [](std::string& v) {
+        const size_t eq = v.find('=');
+        const std::string path =
+            eq == std::string::npos || CLI::ExistingFile(v).empty() ? v : v.substr(eq + 1);
+        return CLI::ExistingFile(path);
+      },
+      "FILE");
+}
+
 }  // namespace hsm::app

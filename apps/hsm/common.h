@@ -14,6 +14,9 @@ namespace hsm::app {
 CLI::App* AddCommand(CLI::App* parent, const std::string& name, const std::string& help);
 // The common flags a command takes: --out and --quiet always, the others where they mean
 // something for that command (no flag is accepted and then ignored).
+// Checks a [NAME=]PATH argument: PATH must be an existing file (a whole argument that names an
+// existing file is a PATH, '=' or not).
+CLI::Validator NamedExistingFile();
 enum CommonFlag : int { kConfigFlag = 1, kSeedFlag = 2, kThreadsFlag = 4 };
 void AddCommonFlags(CLI::App* cmd, pipeline::RunOptions* f, const std::string& default_out,
                     int which = kConfigFlag | kSeedFlag | kThreadsFlag);
@@ -39,5 +42,7 @@ void RegisterExtractRgbd(CLI::App* extract);
 void RegisterTrainHog(CLI::App* train);
 // The `eval groups` subcommand (cmd_eval_groups.cc), added by RegisterEval.
 void RegisterEvalGroups(CLI::App* eval);
+// The `eval posture` subcommand (cmd_eval_posture.cc), added by RegisterEval.
+void RegisterEvalPosture(CLI::App* eval);
 
 }  // namespace hsm::app

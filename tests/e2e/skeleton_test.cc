@@ -417,5 +417,58 @@ TEST_F(Skeleton, RealFlorenceLopo) {
   EXPECT_GE(lopo["systems"]["posture"]["accuracy"]["mean"].get<double>(), 0.7);
 }
 
+TEST_F(Skeleton, RealPostureRulesLeavingOneSetOut) {
+  const std::string flo = DataDir() + "/skeletons/florence",
+                    utk = DataDir() + "/skeletons/utkinect";
+  if (!Exists(flo) || !Exists(utk)) GTEST_SKIP() << "real data absent under " << DataDir();
+  for (const auto& [dir, format] : {std::pair{flo, "florence"}, std::pair{utk, "utkinect"}}) {
+    const RunResult r = Hsm({"extract", "skeleton", dir, "--format", format, "--out",
+                             P(std::string("x-") + format), "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r;
+  }
+  const std::string flo_truth = SourceDir() + "/datasets/florence/posture.yaml";
+  const std::string utk_truth = SourceDir() + "/datasets/utkinect/posture.yaml";
+  RunResult r = Hsm({"eval", "posture", "florence=" + P("x-florence/features.csv"),
+                     "utkinect=" + P("x-utkinect/features.csv"), "--truth", flo_truth, "--truth",
+                     utk_truth, "--out", P("post"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json j = ReadJson(P("post/posture-report.json"));
+  ASSERT_EQ(j["data_sets"].size(), 2u);
+  const Json& utkinect = j["data_sets"][1];
+  EXPECT_EQ(utkinect["name"], "utkinect");
+  // UTKinect's tall people sit with their heads near 1.3 m: the thesis' 1,350 mm misses a
+  // quarter of them (measured 0.774), the thighs do not (0.932).
+  const double head = utkinect["head_height"]["at_default"]["sitting_recall"].get<double>();
+  const double legs = utkinect["legs"]["at_default"]["sitting_recall"].get<double>();
+  EXPECT_LT(head, 0.85);
+  EXPECT_GT(legs, 0.9);
+  EXPECT_GT(utkinect["legs"]["at_default"]["standing_recall"].get<double>(), 0.99);
+  EXPECT_GT(utkinect["legs"]["at_default"]["sitting_frames"].get<long>(), 100);
+  // The threshold chosen on Florence alone, scored on UTKinect.
+  EXPECT_TRUE(utkinect["legs"].contains("held_out_chosen"));
+  const std::string md = ReadFile(P("post/posture-report.md"));
+  EXPECT_NE(md.find("## Leave one data set out"), std::string::npos);
+  EXPECT_NE(md.find("| utkinect |"), std::string::npos);
+
+  // Bad input: a truth file that misses an activity, truth files not matching the tables, a
+  // table that is not one.
+  WriteFile(P("short.yaml"),
+            "format: hsm.label-mapping\nversion: 1\n"
+            "labels: [standing, sitting, sitting_down, standing_up]\nmap: {wave: standing}\n");
+  r = Hsm({"eval", "posture", P("x-florence/features.csv"), "--truth", P("short.yaml"), "--out",
+           P("bad1")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("short.yaml"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("not mapped"), std::string::npos) << r;
+  r = Hsm({"eval", "posture", "a=" + P("x-florence/features.csv"),
+           "b=" + P("x-utkinect/features.csv"), "c=" + P("x-utkinect/features.csv"), "--truth",
+           flo_truth, "--truth", utk_truth, "--out", P("bad2")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("one --truth for every feature table"), std::string::npos) << r;
+  r = Hsm({"eval", "posture", flo_truth, "--truth", flo_truth, "--out", P("bad3")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("not an hsm skeleton feature table"), std::string::npos) << r;
+}
+
 }  // namespace
 }  // namespace hsm::e2e

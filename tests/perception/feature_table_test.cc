@@ -61,6 +61,64 @@ TEST(FeatureTable, RoundTrip) {
   EXPECT_EQ(r.rows[2].features.speed_mm_s, 8.5);
 }
 
+TEST(FeatureTable, BodyColumnsRoundTripAndOlderTablesStillRead) {
+  TempDir dir;
+  FeatureTable t;
+  SkeletonFeatures f = Example(0);
+  f.legs_seen = true;
+  f.thigh_angle_deg = 87.5;
+  f.hip_height_ratio = 0.51;
+  f.shoulder_width_mm = 352;
+  f.trunk_mm = 214;
+  f.arm_mm = 577;
+  f.body_scale_mm = 575.5;
+  t.Add({"s", "p", "sit_down"}, {0}, {0}, {f});
+  WriteFeatureTable(dir.File("f.csv"), t);
+  const FeatureTable r = ReadFeatureTable(dir.File("f.csv"));
+  EXPECT_TRUE(r.body_columns);
+  const SkeletonFeatures& g = r.rows[0].features;
+  EXPECT_TRUE(g.legs_seen);
+  EXPECT_EQ(g.thigh_angle_deg, 87.5);
+  EXPECT_EQ(g.hip_height_ratio, 0.51);
+  EXPECT_EQ(g.shoulder_width_mm, 352);
+  EXPECT_EQ(g.trunk_mm, 214);
+  EXPECT_EQ(g.arm_mm, 577);
+  EXPECT_EQ(g.body_scale_mm, 575.5);
+  // A table written before the body columns: read, its body values 0 and its legs unseen.
+  const FeatureTable old = ReadFeatureTable(
+      dir.Write("old.csv", std::string(kHeader) + "s,p,a,0,0,1,sitting,1,2,3,4,5,6,7,8,9,10\n"));
+  EXPECT_FALSE(old.body_columns);
+  EXPECT_FALSE(old.rows[0].features.legs_seen);
+  EXPECT_EQ(old.rows[0].features.body_scale_mm, 0);
+  EXPECT_EQ(old.rows[0].features.speed_mm_s, 10);
+  std::vector<double> v(FeatureDim(FeatureSet::kBody));
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { TableFeatureVector(old, 0, FeatureSet::kBody, 400, 1.0, v); },
+                            {"body columns", "extract it again"}));
+  // A bad body value names its column and line.
+  const std::string body_header = std::string(kHeader).substr(0, std::string(kHeader).size() - 1) +
+                                  ",legs_seen,thigh_angle_deg,hip_height_ratio,shoulder_width_mm,"
+                                  "trunk_mm,arm_mm,body_scale_mm\n";
+  EXPECT_TRUE(ThrowsWith<DataError>(
+      [&] {
+        ReadFeatureTable(dir.Write(
+            "b.csv", body_header + "s,p,a,0,0,1,sitting,1,2,3,4,5,6,7,8,9,10,2,1,1,1,1,1,1\n"));
+      },
+      {"b.csv:2", "legs_seen"}));
+  EXPECT_TRUE(ThrowsWith<DataError>(
+      [&] {
+        ReadFeatureTable(dir.Write(
+            "a.csv", body_header + "s,p,a,0,0,1,sitting,1,2,3,4,5,6,7,8,9,10,1,1,1,1,1,x,1\n"));
+      },
+      {"a.csv:2", "arm_mm"}));
+  EXPECT_TRUE(ThrowsWith<DataError>(
+      [&] {
+        ReadFeatureTable(
+            dir.Write("n.csv", body_header + "s,p,a,0,0,1,sitting,1,2,3,4,5,6,7,8,9,10\n"));
+      },
+      {"n.csv:2", "17 columns, expected 24"}));
+}
+
 TEST(FeatureTable, BadFilesNameTheLine) {
   TempDir dir;
   const std::string row = "s,p,a,0,0,1,standing,1,2,3,4,5,6,7,8,9,10\n";
@@ -208,6 +266,23 @@ TEST(TableFeatureVector, NamesAndErrors) {
       [&] { TableFeatureVector(t, 8, FeatureSet::kWindowed, 400, 1.0, v); }, {"row 8"}));
   EXPECT_TRUE(ThrowsWith<UsageError>(
       [&] { TableFeatureVector(t, 2, FeatureSet::kWindowed, 400, 0.0, v); }, {"window", "> 0"}));
+}
+
+TEST(TableFeatureVector, BodySetIsWindowedInArmLengths) {
+  FeatureTable t = WindowTable();
+  for (auto& r : t.rows) r.features.body_scale_mm = 500;
+  t.rows[0].features.body_scale_mm = 0;  // no arm seen yet: the nominal arm
+  const int dim = FeatureDim(FeatureSet::kBody);
+  for (int row : {0, 5, 7}) {
+    std::vector<double> w(dim), b(dim);
+    TableFeatureVector(t, row, FeatureSet::kWindowed, 400, 1.0, w);
+    TableFeatureVector(t, row, FeatureSet::kBody, 400, 1.0, b);
+    const double scale = row == 0 ? kNominalArmMm : 500;
+    for (int c = 0; c < dim; ++c) {
+      const bool angle = c == 6 || c == 7;  // head and back leaning stay in degrees
+      EXPECT_NEAR(b[c], angle ? w[c] : w[c] / scale, 1e-12) << "row " << row << " value " << c;
+    }
+  }
 }
 
 }  // namespace

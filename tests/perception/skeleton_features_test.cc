@@ -217,6 +217,7 @@ TEST(SkeletonFeatures, UpFromLegsFallsBackWhenImplausibleOrUnknown) {
 
 TEST(SkeletonFeatures, SittingWhenTheHeadIsLow) {
   SkeletonFeatureOptions opt;
+  opt.posture_rule = PostureRule::kHeadHeight;  // the thesis' rule
   Skeleton s = Upright();
   SkeletonFeatures f = FrameFeatures(s, kUp, opt);
   EXPECT_NEAR(f.head_height_mm, 1540, 1e-9);
@@ -228,6 +229,93 @@ TEST(SkeletonFeatures, SittingWhenTheHeadIsLow) {
   EXPECT_EQ(f.posture, Posture::kSitting);
   opt.sitting_head_height_mm = 1000;
   EXPECT_EQ(FrameFeatures(s, kUp, opt).posture, Posture::kStanding);
+}
+
+// Seated on a chair: hips at seat height, thighs level and pointing forward (-z), shanks
+// down to the feet.
+Skeleton Seated() {
+  Skeleton s = Upright();
+  for (auto& p : s.position_mm)
+    if (p.y() > 800) p.y() -= 450;  // the upper body sinks onto the seat
+  s[Joint::kLeftHip] = {-100, 500, 0};
+  s[Joint::kRightHip] = {100, 500, 0};
+  s[Joint::kLeftKnee] = {-100, 500, -450};
+  s[Joint::kRightKnee] = {100, 500, -450};
+  s[Joint::kLeftFoot] = {-100, 60, -450};
+  s[Joint::kRightFoot] = {100, 60, -450};
+  return s;
+}
+
+TEST(SkeletonFeatures, PostureFromTheThighsWhateverTheBodysSize) {
+  const SkeletonFeatureOptions opt;  // the default legs rule
+  ASSERT_EQ(opt.posture_rule, PostureRule::kLegs);
+  const SkeletonFeatures up = FrameFeatures(Upright(), kUp, opt);
+  EXPECT_TRUE(up.legs_seen);
+  EXPECT_NEAR(up.thigh_angle_deg, 0, 1e-9);
+  EXPECT_NEAR(up.hip_height_ratio, (950.0 - 60) / (450 + 440), 1e-9);
+  EXPECT_EQ(up.posture, Posture::kStanding);
+  const SkeletonFeatures seated = FrameFeatures(Seated(), kUp, opt);
+  EXPECT_NEAR(seated.thigh_angle_deg, 90, 1e-9);
+  EXPECT_NEAR(seated.hip_height_ratio, 440.0 / (450 + 440), 1e-9);
+  EXPECT_EQ(seated.posture, Posture::kSitting);
+  // A small person (0.75 of the size): head 1.16 m above the feet, which the thesis' absolute
+  // rule calls sitting; the thighs still hang.
+  const Skeleton small =
+      Transformed(Upright(), 0.75 * Eigen::Matrix3d::Identity(), Vector3d(0, 0, 2000));
+  const SkeletonFeatures f = FrameFeatures(small, kUp, opt);
+  EXPECT_NEAR(f.head_height_mm, 0.75 * 1540, 1e-9);
+  EXPECT_EQ(f.posture, Posture::kStanding);
+  SkeletonFeatureOptions thesis = opt;
+  thesis.posture_rule = PostureRule::kHeadHeight;
+  EXPECT_EQ(FrameFeatures(small, kUp, thesis).posture, Posture::kSitting);
+  // Thighs at 60 degrees: sitting at the default 45, standing with a threshold of 70.
+  Skeleton perched = Seated();
+  for (Joint k : {Joint::kLeftKnee, Joint::kRightKnee})
+    perched[k] = perched[k == Joint::kLeftKnee ? Joint::kLeftHip : Joint::kRightHip] +
+                 Vector3d(0, -450 * std::cos(kPi / 3), -450 * std::sin(kPi / 3));
+  EXPECT_NEAR(FrameFeatures(perched, kUp, opt).thigh_angle_deg, 60, 1e-9);
+  EXPECT_EQ(FrameFeatures(perched, kUp, opt).posture, Posture::kSitting);
+  SkeletonFeatureOptions wide = opt;
+  wide.sitting_thigh_angle_deg = 70;
+  EXPECT_EQ(FrameFeatures(perched, kUp, wide).posture, Posture::kStanding);
+}
+
+TEST(SkeletonFeatures, UnseenLegsFallBackToTheHeadHeight) {
+  const SkeletonFeatureOptions opt;
+  Skeleton s = Seated();
+  s.confidence[static_cast<int>(Joint::kLeftKnee)] = 0;
+  SkeletonFeatures f = FrameFeatures(s, kUp, opt);
+  EXPECT_FALSE(f.legs_seen);
+  EXPECT_TRUE(f.valid);  // the knees are not among the thesis features' joints
+  EXPECT_NEAR(f.head_height_mm, 1090, 1e-9);
+  EXPECT_EQ(f.posture, Posture::kSitting);  // 1,090 mm < 1,350 mm
+  f.head_height_mm = 1500;
+  EXPECT_EQ(ClassifyPosture(f, opt), Posture::kStanding);
+  // A thigh of zero length (hip on the knee) is not a seen leg either.
+  s = Upright();
+  s[Joint::kRightKnee] = s[Joint::kRightHip];
+  EXPECT_FALSE(FrameFeatures(s, kUp, opt).legs_seen);
+}
+
+TEST(SkeletonFeatures, BodyScaleIsTheRunningMedianArmLength) {
+  const SkeletonFeatureOptions opt;
+  const double arm = std::hypot(20.0, 300.0) + 300;  // shoulder -> elbow -> hand
+  EXPECT_NEAR(FrameFeatures(Upright(), kUp, opt).arm_mm, arm, 1e-9);
+  EXPECT_NEAR(FrameFeatures(Upright(), kUp, opt).shoulder_width_mm, 360, 1e-9);
+  EXPECT_NEAR(FrameFeatures(Upright(), kUp, opt).trunk_mm, 300, 1e-9);
+  // Frames of sizes 1, 1.2, 0.9, 3 (a tracking glitch), 1.1; frame 1 has unconfident elbows.
+  const double size[] = {1, 1.2, 0.9, 3, 1.1};
+  std::vector<Skeleton> frames;
+  for (double k : size)
+    frames.push_back(Transformed(Upright(), k * Eigen::Matrix3d::Identity(), Vector3d::Zero()));
+  frames[1].confidence[static_cast<int>(Joint::kLeftElbow)] = 0;
+  const auto f = SequenceFeatures(Sequence(frames, 30), kUp, opt);
+  EXPECT_EQ(f[1].arm_mm, 0);
+  EXPECT_NEAR(f[0].body_scale_mm, arm, 1e-9);
+  EXPECT_NEAR(f[1].body_scale_mm, arm, 1e-9);         // not measured: unchanged
+  EXPECT_NEAR(f[2].body_scale_mm, 0.95 * arm, 1e-9);  // median of 1, 0.9
+  EXPECT_NEAR(f[3].body_scale_mm, arm, 1e-9);         // of 1, 0.9, 3: the glitch ignored
+  EXPECT_NEAR(f[4].body_scale_mm, 1.05 * arm, 1e-9);  // of 1, 0.9, 3, 1.1
 }
 
 TEST(SkeletonFeatures, SpeedOfTheTorsoOverTheWindow) {
@@ -353,8 +441,25 @@ TEST(SkeletonFeatures, OptionsFromConfigAreStrict) {
   EXPECT_TRUE(hsm::testing::ThrowsWith<ConfigError>(
       [] { ReadSkeletonFeatureOptions(Config::Parse("speed_window_s: 0\n", "t.yaml")); },
       {"speed_window_s", "> 0"}));
+  EXPECT_EQ(o.posture_rule, PostureRule::kLegs);
+  o = ReadSkeletonFeatureOptions(
+      Config::Parse("posture_rule: head_height\nsitting_thigh_angle_deg: 50\n", "t.yaml"));
+  EXPECT_EQ(o.posture_rule, PostureRule::kHeadHeight);
+  EXPECT_EQ(o.sitting_thigh_angle_deg, 50);
+  EXPECT_EQ(o.ToJson().at("posture_rule"), "head_height");
+  EXPECT_TRUE(hsm::testing::ThrowsWith<ConfigError>(
+      [] { ReadSkeletonFeatureOptions(Config::Parse("posture_rule: knees\n", "t.yaml")); },
+      {"t.yaml", "posture_rule", "legs or head_height"}));
+  EXPECT_TRUE(hsm::testing::ThrowsWith<ConfigError>(
+      [] { ReadSkeletonFeatureOptions(Config::Parse("sitting_thigh_angle_deg: 180\n", "t.yaml")); },
+      {"sitting_thigh_angle_deg", "(0, 180)"}));
   EXPECT_TRUE(hsm::testing::ThrowsWith<UsageError>(
-      [] { ParseFeatureSet("hog"); }, {"hog", "thesis, quantised, cartesian or windowed"}));
+      [] { ParseFeatureSet("hog"); }, {"hog", "thesis, quantised, cartesian, windowed or body"}));
+  EXPECT_EQ(ParseFeatureSet("body"), FeatureSet::kBody);
+  EXPECT_FALSE(IsPerFrame(FeatureSet::kBody));
+  EXPECT_EQ(FeatureNames(FeatureSet::kBody).size(),
+            static_cast<size_t>(FeatureDim(FeatureSet::kBody)));
+  EXPECT_EQ(FeatureNames(FeatureSet::kBody)[9], "left_x_min_arm");
 }
 
 }  // namespace

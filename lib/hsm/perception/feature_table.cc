@@ -14,11 +14,16 @@
 namespace hsm::perception {
 namespace {
 
-constexpr std::string_view kHeader =
+// The tables of hsm before the body columns (still read: their body values are 0, legs unseen).
+constexpr std::string_view kHeaderV1 =
     "sequence,person,activity,frame,time_s,valid,posture,head_height_mm,left_r_mm,"
     "left_polar_deg,left_azimuth_deg,right_r_mm,right_polar_deg,right_azimuth_deg,"
     "head_lean_deg,back_lean_deg,speed_mm_s";
-constexpr int kColumns = 17;
+constexpr int kColumnsV1 = 17;
+constexpr std::string_view kBodyColumns =
+    ",legs_seen,thigh_angle_deg,hip_height_ratio,shoulder_width_mm,trunk_mm,arm_mm,"
+    "body_scale_mm";
+constexpr int kColumns = kColumnsV1 + 7;
 
 void CheckName(const std::string& s, const char* what, const std::string& seq) {
   HSM_CHECK(s.find_first_of(",\"\r\n") == std::string::npos, DataError, "feature table: ", what,
@@ -70,8 +75,11 @@ void TableFeatureVector(const FeatureTable& t, int row, FeatureSet set, double r
     FeatureVector(r.features, set, r_split_mm, out);
     return;
   }
-  HSM_CHECK(std::isfinite(window_s) && window_s > 0, UsageError,
-            "the windowed feature set needs a window > 0 s (got ", window_s, ")");
+  HSM_CHECK(std::isfinite(window_s) && window_s > 0, UsageError, "the ", FeatureSetName(set),
+            " feature set needs a window > 0 s (got ", window_s, ")");
+  HSM_CHECK(set != FeatureSet::kBody || t.body_columns, DataError,
+            "the body feature set needs a feature table with the body columns (body_scale_mm, "
+            "...): extract it again with this hsm");
   HSM_CHECK(out.size() >= static_cast<size_t>(FeatureDim(set)), UsageError,
             "feature vector: ", out.size(), " values for the ", FeatureDim(set), " of ",
             FeatureSetName(set));
@@ -101,6 +109,12 @@ void TableFeatureVector(const FeatureTable& t, int row, FeatureSet set, double r
     out[kFrame + 2 * c + 1] = hi[c];
   }
   out[kFrame + 2 * kHand] = speed_sum / n;
+  if (set == FeatureSet::kBody) {
+    const double scale = r.features.body_scale_mm > 0 ? r.features.body_scale_mm : kNominalArmMm;
+    for (int c = 0; c < kHand; ++c) out[c] /= scale;
+    out[kFrame - 1] /= scale;  // speed
+    for (int c = kFrame; c <= kFrame + 2 * kHand; ++c) out[c] /= scale;
+  }
 }
 
 void WriteFeatureTable(const std::string& path, const FeatureTable& t) {
@@ -112,7 +126,8 @@ void WriteFeatureTable(const std::string& path, const FeatureTable& t) {
   }
   std::string out;
   out.reserve(64 + t.rows.size() * 160);
-  out += kHeader;
+  out += kHeaderV1;
+  out += kBodyColumns;
   out += '\n';
   for (const FeatureRow& r : t.rows) {
     const FeatureSequenceInfo& s = t.sequences.at(r.sequence);
@@ -131,9 +146,18 @@ void WriteFeatureTable(const std::string& path, const FeatureTable& t) {
     const double v[] = {
         f.head_height_mm,  f.left_r_mm,         f.left_polar_deg, f.left_azimuth_deg, f.right_r_mm,
         f.right_polar_deg, f.right_azimuth_deg, f.head_lean_deg,  f.back_lean_deg,    f.speed_mm_s};
+    const double body[] = {f.thigh_angle_deg, f.hip_height_ratio, f.shoulder_width_mm,
+                           f.trunk_mm,        f.arm_mm,           f.body_scale_mm};
     for (double x : v) {
       HSM_CHECK(std::isfinite(x), DataError, "feature table: sequence '", s.id, "' frame ", r.frame,
                 " has a non-finite feature");
+      out += ',';
+      AppendNumber(&out, x);
+    }
+    out += f.legs_seen ? ",1" : ",0";
+    for (double x : body) {
+      HSM_CHECK(std::isfinite(x), DataError, "feature table: sequence '", s.id, "' frame ", r.frame,
+                " has a non-finite body value");
       out += ',';
       AppendNumber(&out, x);
     }
@@ -150,6 +174,7 @@ FeatureTable ReadFeatureTable(const std::string& path) {
   std::string_view rest(text);
   long line = 0;
   std::string_view cols[kColumns];
+  int columns = kColumns;  // of this file: kColumnsV1 for a table without the body columns
   int current = -1;
   while (!rest.empty()) {
     const size_t nl = rest.find('\n');
@@ -159,8 +184,12 @@ FeatureTable ReadFeatureTable(const std::string& path) {
     if (!ln.empty() && ln.back() == '\r') ln.remove_suffix(1);
     const Loc where{path, line};
     if (line == 1) {
-      HSM_CHECK(ln == kHeader, DataError, where,
-                "not an hsm skeleton feature table (expected the header '", kHeader, "')");
+      const bool v1 = ln == kHeaderV1;
+      HSM_CHECK(v1 || (ln.starts_with(kHeaderV1) && ln.substr(kHeaderV1.size()) == kBodyColumns),
+                DataError, where, "not an hsm skeleton feature table (expected the header '",
+                kHeaderV1, kBodyColumns, "')");
+      if (v1) columns = kColumnsV1;
+      t.body_columns = !v1;
       continue;
     }
     if (ln.empty()) continue;
@@ -168,12 +197,12 @@ FeatureTable ReadFeatureTable(const std::string& path) {
     size_t start = 0;
     while (true) {
       const size_t c = ln.find(',', start);
-      HSM_CHECK(n < kColumns, DataError, where, "more than ", kColumns, " columns");
+      HSM_CHECK(n < columns, DataError, where, "more than ", columns, " columns");
       cols[n++] = ln.substr(start, c == std::string_view::npos ? ln.npos : c - start);
       if (c == std::string_view::npos) break;
       start = c + 1;
     }
-    HSM_CHECK(n == kColumns, DataError, where, n, " columns, expected ", kColumns);
+    HSM_CHECK(n == columns, DataError, where, n, " columns, expected ", columns);
     HSM_CHECK(!cols[0].empty(), DataError, where, "empty sequence id");
     if (current < 0 || t.sequences[current].id != cols[0]) {
       const std::string id(cols[0]);
@@ -216,6 +245,16 @@ FeatureTable ReadFeatureTable(const std::string& path) {
                      &f.right_azimuth_deg, &f.head_lean_deg, &f.back_lean_deg,
                      &f.speed_mm_s};
     for (int k = 0; k < 10; ++k) *dst[k] = ParseDouble(cols[7 + k], where, kNames[k]);
+    if (columns == kColumns) {
+      HSM_CHECK(cols[17] == "0" || cols[17] == "1", DataError, where,
+                "legs_seen must be 0 or 1, not '", cols[17], "'");
+      f.legs_seen = cols[17] == "1";
+      static const char* kBodyNames[] = {"thigh_angle_deg", "hip_height_ratio", "shoulder_width_mm",
+                                         "trunk_mm",        "arm_mm",           "body_scale_mm"};
+      double* body[] = {&f.thigh_angle_deg, &f.hip_height_ratio, &f.shoulder_width_mm,
+                        &f.trunk_mm,        &f.arm_mm,           &f.body_scale_mm};
+      for (int k = 0; k < 6; ++k) *body[k] = ParseDouble(cols[18 + k], where, kBodyNames[k]);
+    }
     t.rows.push_back(r);
   }
   HSM_CHECK(line >= 1, DataError, Where(path), "empty file (expected the feature table header)");

@@ -2,8 +2,11 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <queue>
 
 #include "hsm/core/error.h"
 
@@ -20,6 +23,8 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr Joint kUsedJoints[] = {Joint::kHead,         Joint::kNeck,     Joint::kTorso,
                                  Joint::kLeftShoulder, Joint::kLeftHand, Joint::kRightShoulder,
                                  Joint::kRightHand,    Joint::kLeftFoot, Joint::kRightFoot};
+// The elbows (arm length, the body's scale) are read too: a frame with unconfident elbows keeps
+// its thesis features, and its arm length is 0 and does not enter the body scale.
 
 // (r, θp, θa) of `d` (hand minus origin) in the body frame (v1 left, v2 forward, v3 up).
 void HandSpherical(const Vector3d& d, const Vector3d& v1, const Vector3d& v2, const Vector3d& v3,
@@ -47,8 +52,9 @@ FeatureSet ParseFeatureSet(std::string_view name) {
   if (name == "quantised") return FeatureSet::kQuantised;
   if (name == "cartesian") return FeatureSet::kCartesian;
   if (name == "windowed") return FeatureSet::kWindowed;
+  if (name == "body") return FeatureSet::kBody;
   throw UsageError(internal::Concat("unknown feature set '", name,
-                                    "' (expected thesis, quantised, cartesian or windowed)"));
+                                    "' (expected thesis, quantised, cartesian, windowed or body)"));
 }
 
 std::string_view FeatureSetName(FeatureSet f) {
@@ -61,6 +67,8 @@ std::string_view FeatureSetName(FeatureSet f) {
       return "cartesian";
     case FeatureSet::kWindowed:
       return "windowed";
+    case FeatureSet::kBody:
+      return "body";
   }
   return "?";
 }
@@ -71,6 +79,10 @@ void SkeletonFeatureOptions::Check() const {
   HSM_CHECK(std::isfinite(sitting_head_height_mm) && sitting_head_height_mm > 0, ConfigError,
             "skeleton_features.sitting_head_height_mm must be > 0 (got ", sitting_head_height_mm,
             ")");
+  HSM_CHECK(std::isfinite(sitting_thigh_angle_deg) && sitting_thigh_angle_deg > 0 &&
+                sitting_thigh_angle_deg < 180,
+            ConfigError, "skeleton_features.sitting_thigh_angle_deg must be in (0, 180) (got ",
+            sitting_thigh_angle_deg, ")");
   HSM_CHECK(up_max_tilt_deg > 0 && up_max_tilt_deg <= 90, ConfigError,
             "skeleton_features.up_max_tilt_deg must be in (0, 90] (got ", up_max_tilt_deg, ")");
   HSM_CHECK(min_confidence >= 0 && min_confidence <= 1, ConfigError,
@@ -82,6 +94,8 @@ void SkeletonFeatureOptions::Check() const {
 Json SkeletonFeatureOptions::ToJson() const {
   return Json{{"speed_window_s", speed_window_s},
               {"sitting_head_height_mm", sitting_head_height_mm},
+              {"posture_rule", posture_rule == PostureRule::kLegs ? "legs" : "head_height"},
+              {"sitting_thigh_angle_deg", sitting_thigh_angle_deg},
               {"up", up == UpMode::kLegs ? "legs" : "hint"},
               {"up_max_tilt_deg", up_max_tilt_deg},
               {"min_confidence", min_confidence},
@@ -92,6 +106,18 @@ SkeletonFeatureOptions ReadSkeletonFeatureOptions(const Config& c) {
   SkeletonFeatureOptions o;
   c.Get("speed_window_s", &o.speed_window_s);
   c.Get("sitting_head_height_mm", &o.sitting_head_height_mm);
+  std::string rule;
+  if (c.Get("posture_rule", &rule)) {
+    if (rule == "legs") {
+      o.posture_rule = PostureRule::kLegs;
+    } else if (rule == "head_height") {
+      o.posture_rule = PostureRule::kHeadHeight;
+    } else {
+      throw ConfigError(c.Where("posture_rule") + "must be legs or head_height (got '" + rule +
+                        "')");
+    }
+  }
+  c.Get("sitting_thigh_angle_deg", &o.sitting_thigh_angle_deg);
   std::string up;
   if (c.Get("up", &up)) {
     if (up == "hint") {
@@ -117,12 +143,13 @@ int FeatureDim(FeatureSet set) {
     case FeatureSet::kQuantised:
       return 31;
     case FeatureSet::kWindowed:
+    case FeatureSet::kBody:
       return kThesisFeatureCount + 13;  // + min and max of 6 hand coordinates, mean speed
   }
   return 0;
 }
 
-bool IsPerFrame(FeatureSet set) { return set != FeatureSet::kWindowed; }
+bool IsPerFrame(FeatureSet set) { return set != FeatureSet::kWindowed && set != FeatureSet::kBody; }
 
 std::vector<std::string> FeatureNames(FeatureSet set) {
   std::vector<std::string> n;
@@ -142,6 +169,17 @@ std::vector<std::string> FeatureNames(FeatureSet set) {
       }
       n.push_back("speed_mean_mm_s");
     }
+    return n;
+  }
+  if (set == FeatureSet::kBody) {
+    n = {"left_x_arm",  "left_y_arm",    "left_z_arm",    "right_x_arm", "right_y_arm",
+         "right_z_arm", "head_lean_deg", "back_lean_deg", "speed_arm_s"};
+    for (int c = 0; c < 6; ++c) {
+      const std::string base = n[c].substr(0, n[c].size() - 4);  // "left_x"
+      n.push_back(base + "_min_arm");
+      n.push_back(base + "_max_arm");
+    }
+    n.push_back("speed_mean_arm_s");
     return n;
   }
   for (const char* hand : {"left", "right"}) {
@@ -235,6 +273,12 @@ UpEstimate EstimateUp(const geometry::SkeletonSequence& seq, const SkeletonFeatu
   return e;
 }
 
+Posture ClassifyPosture(const SkeletonFeatures& f, const SkeletonFeatureOptions& opt) {
+  if (opt.posture_rule == PostureRule::kLegs && f.legs_seen)
+    return f.thigh_angle_deg > opt.sitting_thigh_angle_deg ? Posture::kSitting : Posture::kStanding;
+  return f.head_height_mm < opt.sitting_head_height_mm ? Posture::kSitting : Posture::kStanding;
+}
+
 SkeletonFeatures FrameFeatures(const Skeleton& s, const Vector3d& up,
                                const SkeletonFeatureOptions& opt) {
   SkeletonFeatures f;
@@ -292,18 +336,49 @@ SkeletonFeatures FrameFeatures(const Skeleton& s, const Vector3d& up,
 
   const double foot = std::min(s[Joint::kLeftFoot].dot(up), s[Joint::kRightFoot].dot(up));
   f.head_height_mm = head.dot(up) - foot;
+  f.shoulder_width_mm = (ls - rs).norm();
+  f.trunk_mm = back_len;
+  if (s.Confidence(Joint::kLeftElbow) >= opt.min_confidence &&
+      s.Confidence(Joint::kRightElbow) >= opt.min_confidence)
+    f.arm_mm = 0.5 * ((s[Joint::kLeftElbow] - ls).norm() +
+                      (s[Joint::kLeftHand] - s[Joint::kLeftElbow]).norm() +
+                      (s[Joint::kRightElbow] - rs).norm() +
+                      (s[Joint::kRightHand] - s[Joint::kRightElbow]).norm());
+
+  // The legs: thigh direction against "down", and the hips' height in leg lengths.
+  f.legs_seen = true;
+  for (Joint j : {Joint::kLeftHip, Joint::kLeftKnee, Joint::kLeftFoot, Joint::kRightHip,
+                  Joint::kRightKnee, Joint::kRightFoot})
+    if (s.Confidence(j) < opt.min_confidence) f.legs_seen = false;
+  double thigh_sum = 0, leg_sum = 0;
+  for (const auto& [hip, knee, ankle] :
+       {std::array{Joint::kLeftHip, Joint::kLeftKnee, Joint::kLeftFoot},
+        std::array{Joint::kRightHip, Joint::kRightKnee, Joint::kRightFoot}}) {
+    const Vector3d thigh = s[knee] - s[hip];
+    const double len = thigh.norm();
+    if (len < 1e-6) f.legs_seen = false;
+    thigh_sum += len > 0 ? std::acos(std::clamp(-thigh.dot(up) / len, -1.0, 1.0)) * kRadToDeg : 0;
+    leg_sum += len + (s[ankle] - s[knee]).norm();
+  }
+  f.thigh_angle_deg = thigh_sum / 2;
+  const double hip_height = 0.5 * (s[Joint::kLeftHip] + s[Joint::kRightHip]).dot(up) - foot;
+  f.hip_height_ratio = leg_sum > 1e-6 ? hip_height / (leg_sum / 2) : 0;
+  if (leg_sum <= 1e-6) f.legs_seen = false;
   // A finite but absurd coordinate (1e200) can overflow to inf or NaN: such a frame is invalid,
   // and its unusable values are written as 0.
-  for (double* v :
-       {&f.left_r_mm, &f.left_polar_deg, &f.left_azimuth_deg, &f.right_r_mm, &f.right_polar_deg,
-        &f.right_azimuth_deg, &f.head_lean_deg, &f.back_lean_deg, &f.head_height_mm}) {
+  for (double* v : {&f.left_r_mm, &f.left_polar_deg, &f.left_azimuth_deg, &f.right_r_mm,
+                    &f.right_polar_deg, &f.right_azimuth_deg, &f.head_lean_deg, &f.back_lean_deg,
+                    &f.head_height_mm, &f.shoulder_width_mm, &f.trunk_mm, &f.arm_mm}) {
     if (!std::isfinite(*v)) {
       f.valid = false;
       *v = 0;
     }
   }
-  f.posture =
-      f.head_height_mm < opt.sitting_head_height_mm ? Posture::kSitting : Posture::kStanding;
+  if (!std::isfinite(f.thigh_angle_deg) || !std::isfinite(f.hip_height_ratio)) {
+    f.legs_seen = false;
+    f.thigh_angle_deg = f.hip_height_ratio = 0;
+  }
+  f.posture = ClassifyPosture(f, opt);
   return f;
 }
 
@@ -315,6 +390,29 @@ std::vector<SkeletonFeatures> SequenceFeatures(const geometry::SkeletonSequence&
             seq.time_s.size(), " timestamps");
   std::vector<SkeletonFeatures> out(n);
   for (size_t i = 0; i < n; ++i) out[i] = FrameFeatures(seq.frames[i], up, opt);
+  // The body's size: running median of shoulder width + trunk over the valid frames so far
+  // (two heaps: `low` holds the smaller half, its top is the median).
+  std::priority_queue<double> low;
+  std::priority_queue<double, std::vector<double>, std::greater<>> high;
+  double scale = 0;
+  for (SkeletonFeatures& f : out) {
+    if (f.valid && f.arm_mm > 0) {
+      const double v = f.arm_mm;
+      if (low.empty() || v <= low.top())
+        low.push(v);
+      else
+        high.push(v);
+      if (low.size() > high.size() + 1) {
+        high.push(low.top());
+        low.pop();
+      } else if (high.size() > low.size()) {
+        low.push(high.top());
+        high.pop();
+      }
+      scale = low.size() > high.size() ? low.top() : 0.5 * (low.top() + high.top());
+    }
+    f.body_scale_mm = scale;
+  }
   // Speed of the torso over a trailing window, between frames whose torso is confident (a lost
   // torso's guessed position would fake a jump). The first window of a track, which has no
   // past of its full length, uses the span [first frame, first frame + window] instead.

@@ -44,6 +44,13 @@ namespace hsm::perception {
 
 enum class UpMode { kHint, kLegs };
 enum class Posture : int { kStanding = 0, kSitting = 1 };
+// kHeadHeight: the thesis' rule, the head's height above the lower foot against an absolute
+//   height (sitting_head_height_mm).
+// kLegs: the body's own geometry: sitting when the thighs (hip -> knee, the mean of both) point
+//   more than sitting_thigh_angle_deg away from "down" -- a standing thigh hangs near vertical, a
+//   seated one near horizontal, whatever the person's size or where the sensor stands. Frames
+//   whose hips, knees or feet are not confident fall back to kHeadHeight.
+enum class PostureRule { kHeadHeight, kLegs };
 std::string_view PostureName(Posture p);  // "standing", "sitting"
 
 // The feature vector an SVM sees.
@@ -64,15 +71,22 @@ std::string_view PostureName(Posture p);  // "standing", "sitting"
 //               the hands did over the recent past, which a single frame of a wave cannot show.
 //               Causal, so usable online. Needs the sequence: see TableFeatureVector
 //               (perception/feature_table.h); FeatureVector refuses it.
-enum class FeatureSet { kThesis, kQuantised, kCartesian, kWindowed };
-// "thesis", "quantised", "cartesian", "windowed"; UsageError otherwise.
+//   kBody:      kWindowed with every length in the person's own arm lengths instead of mm
+//               (hand coordinates and their ranges / body_scale_mm, speeds in arm lengths per
+//               second; the angles as they are), so that a child, a tall adult and a skeleton
+//               model with other joint positions give the same values for the same gesture.
+//               Needs the table's body columns (TableFeatureVector).
+enum class FeatureSet { kThesis, kQuantised, kCartesian, kWindowed, kBody };
+// "thesis", "quantised", "cartesian", "windowed", "body"; UsageError otherwise.
 FeatureSet ParseFeatureSet(std::string_view name);
 std::string_view FeatureSetName(FeatureSet f);
 
 struct SkeletonFeatureOptions {
-  double speed_window_s = 0.5;           // seconds of the trailing speed window (> 0)
-  double sitting_head_height_mm = 1350;  // head above the lower foot: below = sitting (mm)
-  UpMode up = UpMode::kHint;             // where "up" comes from
+  double speed_window_s = 0.5;                    // seconds of the trailing speed window (> 0)
+  double sitting_head_height_mm = 1350;           // head above the lower foot: below = sitting (mm)
+  PostureRule posture_rule = PostureRule::kLegs;  // how sitting is told from standing
+  double sitting_thigh_angle_deg = 45;  // legs rule: thighs further than this from "down" = sitting
+  UpMode up = UpMode::kHint;            // where "up" comes from
   double up_max_tilt_deg = 45;  // `legs` estimates further than this from the hint fall back
   double min_confidence = 0.5;  // joints below it make the frame invalid (CAD-60 0/1 flags)
   double r_split_mm = 400;      // quantised r: [0, split) and [split, inf) (mm)
@@ -89,6 +103,18 @@ struct SkeletonFeatures {
   double head_lean_deg = 0, back_lean_deg = 0;
   double speed_mm_s = 0;
   double head_height_mm = 0;  // head above the lower foot along "up"
+  // The legs and the body's size, for the posture rule and the body-normalised feature set:
+  double thigh_angle_deg = 0;    // mean angle of the two thighs (hip -> knee) to "down", 0..180
+  double hip_height_ratio = 0;   // hips' mean height above the lower foot / mean leg length
+  bool legs_seen = false;        // hips, knees and feet confident: the two values above are real
+  double shoulder_width_mm = 0;  // left to right shoulder
+  double trunk_mm = 0;           // neck to torso
+  double arm_mm = 0;  // mean over both arms of shoulder -> elbow -> hand; 0: elbows unconfident
+  // The person's size (mm) that body-normalised lengths are divided by: the running median of
+  // arm_mm over this and the sequence's earlier valid frames (SequenceFeatures; 0 for a lone
+  // frame). The arm is what the hands' positions are measured against (its reach), and it is
+  // the same chain of joints in every skeleton model.
+  double body_scale_mm = 0;
   Posture posture = Posture::kStanding;
   bool valid = true;  // every joint used had confidence >= min_confidence and a sane geometry
 };
@@ -98,10 +124,10 @@ int FeatureDim(FeatureSet set);
 // Column names of the feature vector ("left_r_mm", ... / "left_r_near", ... /
 // "left_x_min_mm", ...).
 std::vector<std::string> FeatureNames(FeatureSet set);
-// True for the feature sets computed from one frame alone (all but kWindowed).
+// True for the feature sets computed from one frame alone (all but kWindowed and kBody).
 bool IsPerFrame(FeatureSet set);
-// Writes FeatureDim(set) values of one frame. UsageError for kWindowed, which needs the
-// frame's sequence (TableFeatureVector).
+// Writes FeatureDim(set) values of one frame. UsageError for kWindowed and kBody, which need
+// the frame's sequence (TableFeatureVector).
 void FeatureVector(const SkeletonFeatures& f, FeatureSet set, double r_split_mm,
                    std::span<double> out);
 
@@ -116,6 +142,10 @@ struct UpEstimate {
 // person stands, walks or sits on a chair, so its average is the floor normal. Falls back to
 // the hint when fewer than 3 frames qualify or the estimate is more than up_max_tilt_deg away.
 UpEstimate EstimateUp(const geometry::SkeletonSequence& seq, const SkeletonFeatureOptions& opt);
+
+// The posture of one frame's features by opt.posture_rule (reads head_height_mm, legs_seen and
+// thigh_angle_deg).
+Posture ClassifyPosture(const SkeletonFeatures& f, const SkeletonFeatureOptions& opt);
 
 // The features of one frame, without speed (needs the sequence); `up` is a unit vector.
 SkeletonFeatures FrameFeatures(const geometry::Skeleton& s, const Eigen::Vector3d& up,

@@ -106,4 +106,19 @@ void WriteTrainingReport(const std::string& out, const Json& report, const std::
                            " (", SecondsSince(start), " s)"));
 }
 
+NamedPath ParseNamedPath(const std::string& arg) {
+  NamedPath n;
+  n.path = arg;
+  if (const size_t eq = arg.find('='); eq != std::string::npos && !FileExists(arg)) {
+    n.name = arg.substr(0, eq);
+    n.path = arg.substr(eq + 1);
+  } else {
+    const std::string dir = DirName(arg);
+    n.name = dir.substr(dir.find_last_of('/') + 1);
+  }
+  HSM_CHECK(!n.name.empty() && n.name != "." && n.name != "..", UsageError, arg,
+            ": name the data set (NAME=", n.path, ")");
+  return n;
+}
+
 }  // namespace hsm::pipeline

@@ -64,6 +64,13 @@ struct TimedRecord {
 void WriteSorted(const std::string& path, const LabelSet& labels,
                  std::vector<TimedRecord>* records);
 
+// A data set argument NAME=PATH (unless PATH names an existing file as a whole), or PATH named
+// after its folder ("out/kard/features.csv" -> kard). UsageError when no name results.
+struct NamedPath {
+  std::string name, path;
+};
+NamedPath ParseNamedPath(const std::string& arg);
+
 // --protocol of the training commands: "all" = {lopo, lfo} (and lodo with `several_sets`),
 // "none" = {}, or one of them; lodo (leave one data set out) needs several sets (UsageError
 // otherwise).

@@ -26,17 +26,9 @@ std::vector<eval::SkeletonSet> ReadSets(const std::vector<std::string>& features
   std::vector<eval::SkeletonSet> sets;
   for (size_t i = 0; i < features.size(); ++i) {
     eval::SkeletonSet s;
-    std::string path = features[i];
-    if (const size_t eq = path.find('='); eq != std::string::npos && !FileExists(path)) {
-      s.name = path.substr(0, eq);
-      path = path.substr(eq + 1);
-    } else {
-      const std::string dir = DirName(path);
-      s.name = dir.substr(dir.find_last_of('/') + 1);
-    }
-    HSM_CHECK(!s.name.empty() && s.name != "." && s.name != "..", UsageError, features[i],
-              ": name the data set (NAME=", path, ")");
-    s.table = perception::ReadFeatureTable(path);
+    const NamedPath np = ParseNamedPath(features[i]);
+    s.name = np.name;
+    s.table = perception::ReadFeatureTable(np.path);
     s.mapping = mappings[mappings.size() == 1 ? 0 : i];
     sets.push_back(std::move(s));
   }
