@@ -44,7 +44,7 @@ group_detection:
     sigma_d_m: 1.0             # distance scale, metres
     sigma_a_rad: 3.141592653589793  # angular scale, radians (pi)
   proximity_threshold: 0.5     # link two people when prox >= this, in (0, 1]
-  stride_m: 0.3                # person to the o-space centre he or she votes for, metres
+  stride_m: 0.4                # person to the o-space centre he or she votes for, metres
   mdl_m2: 0.8                  # cost of one group (or singleton), m^2
   crowding_exponent: 2.0       # gamma of the crowding prior mdl (k_ref / n)^gamma (0 = off)
   crowding_radius_m: 4.0       # n = people within this radius of the group's centre, metres
@@ -53,4 +53,5 @@ group_detection:
   body_radius_m: 0.2           # half-width of such an occluder, metres
   max_heading_offset_rad: 2.356194490192345  # facing further from the centre: no group (3 pi/4)
   max_moves: 1000              # local-search moves per frame
-  temporal_bonus_m2: 0.8       # per pair grouped together in the previous frame, m^2 (0 = off)
+  temporal_bonus_m2: 0.4       # per pair grouped together in the previous frame, m^2 (0 = off)
+  heading_smoothing_frames: 5  # circular mean of each track's last n headings (1 = off)

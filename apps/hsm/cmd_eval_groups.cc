@@ -22,11 +22,20 @@ void RegisterEvalGroups(CLI::App* eval) {
       "groups-eval.json (deterministic, whatever --threads).\n\n"
       "Example:\n"
       "  hsm eval groups $HSM_DATA/groups --out out/groups-eval --threads 2");
-  AddCommonFlags(c, &f->run, "out/eval-groups", kThreadsFlag);
+  AddCommonFlags(c, &f->run, "out/eval-groups", kThreadsFlag | kSeedFlag);
   c->add_option("dir", f->dir, "root folder of the group data sets")
       ->required()
       ->check(CLI::ExistingDirectory);
   c->add_option("--unit-m", f->unit_m, "metres per position unit of the data sets")
+      ->capture_default_str();
+  c->add_option("--heading-noise-deg", f->heading_noise_deg,
+                "perturb every heading by von Mises noise of about this many degrees (--seed), "
+                "as a body-orientation tracker would; 0 = the data as it is")
+      ->capture_default_str();
+  c->add_option("--heading-smoothing", f->heading_smoothing,
+                "comma-separated heading smoothing windows (frames) searched in the o-space grid "
+                "(1 = none)")
+      ->delimiter(',')
       ->capture_default_str();
   c->callback([f] { pipeline::RunEvalGroups(*f); });
 }

@@ -152,7 +152,7 @@ TEST(GroupEval, DefaultGridsAreValidAndModest) {
     for (const auto& o : g.candidates) EXPECT_NO_THROW(o.Check());
     n += g.candidates.size();
   }
-  EXPECT_LE(n, 2000u);
+  EXPECT_LE(n, 3300u);
   // The defaults are in the full method's grid.
   bool found = false;
   for (const auto& o : grids[2].candidates) found |= o.ToJson() == GroupDetectionOptions{}.ToJson();
@@ -161,6 +161,62 @@ TEST(GroupEval, DefaultGridsAreValidAndModest) {
 
 // Three tiny sets of pairs; a grid with a detector that never links (proximity threshold 1) and
 // one that finds the pairs: every fold must choose the latter.
+TEST(GroupEval, SmoothingWindowsWidenTheOspaceGridOnly) {
+  const auto one = DefaultGroupGrids({1});
+  const auto two = DefaultGroupGrids();  // {1, 5}
+  EXPECT_EQ(two[0].candidates.size(), one[0].candidates.size());
+  EXPECT_EQ(two[1].candidates.size(), one[1].candidates.size());
+  EXPECT_EQ(two[2].candidates.size(), 2 * one[2].candidates.size());
+  int smoothed = 0;
+  for (const auto& o : two[2].candidates) smoothed += o.heading_smoothing_frames == 5;
+  EXPECT_EQ(smoothed, static_cast<int>(one[2].candidates.size()));
+  EXPECT_TRUE(ThrowsWith<ConfigError>([] { DefaultGroupGrids({}); }, {"smoothing grid"}));
+}
+
+TEST(GroupEval, HeadingNoiseIsVonMisesAndSeeded) {
+  std::vector<GroupSet> sets(1);
+  sets[0].name = "s";
+  io::GroupSequence seq;
+  seq.name = "s/a";
+  for (int t = 0; t < 4000; ++t) {
+    io::GroupFrame f;
+    f.t = t;
+    f.people = {{1, 0, 0, 1.0}, {2, 1, 0, -2.0}};
+    seq.frames.push_back(f);
+  }
+  sets[0].sequences = {seq};
+  std::vector<GroupSet> a = sets, b = sets, c = sets, none = sets;
+  const double sigma = 20 * kPi / 180;
+  PerturbHeadings(&a, sigma, 7);
+  PerturbHeadings(&b, sigma, 7);
+  PerturbHeadings(&c, sigma, 8);
+  PerturbHeadings(&none, 0, 7);
+  double s = 0, co = 0;
+  int n = 0;
+  bool differs = false;
+  for (size_t k = 0; k < seq.frames.size(); ++k)
+    for (size_t i = 0; i < 2; ++i) {
+      const double d =
+          a[0].sequences[0].frames[k].people[i].theta_rad - seq.frames[k].people[i].theta_rad;
+      EXPECT_EQ(d + seq.frames[k].people[i].theta_rad,
+                b[0].sequences[0].frames[k].people[i].theta_rad);  // same seed, same noise
+      differs |= c[0].sequences[0].frames[k].people[i].theta_rad !=
+                 a[0].sequences[0].frames[k].people[i].theta_rad;
+      EXPECT_EQ(none[0].sequences[0].frames[k].people[i].theta_rad,
+                seq.frames[k].people[i].theta_rad);
+      EXPECT_LE(std::abs(d), kPi);
+      s += std::sin(d);
+      co += std::cos(d);
+      ++n;
+    }
+  EXPECT_TRUE(differs);
+  // Mean direction about 0; circular standard deviation sqrt(-2 ln R) about sigma.
+  EXPECT_NEAR(std::atan2(s, co), 0, 0.02);
+  const double r = std::hypot(s, co) / n;
+  EXPECT_NEAR(std::sqrt(-2 * std::log(r)), sigma, 0.02);
+  EXPECT_TRUE(ThrowsWith<UsageError>([&] { PerturbHeadings(&a, -1, 1); }, {"heading noise"}));
+}
+
 TEST(GroupEval, CrossValidationChoosesOnTheOtherSets) {
   const auto sets = GroupSetsOf({PairSequence("a/1"), PairSequence("b/1"), PairSequence("c/1")});
   GroupDetectionOptions never;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <numbers>
 #include <stdexcept>
@@ -319,6 +320,47 @@ TEST(ObservationLogWriter, RoundTrips) {
     EXPECT_EQ(read[i].line, static_cast<long>(i) + 2);
     EXPECT_EQ(ObservationToJson(read[i]), ObservationToJson(written[i]));
   }
+}
+
+TEST(ObservationLogWriter, RepeatedRecordsAreWrittenAsInFull) {
+  TempDir dir;
+  const std::string p = dir.File("out.jsonl");
+  Observation b = SampleObservations()[1];
+  b.people[0].truth.reset();
+  std::vector<Observation> written;
+  for (double t : {1.0, 2.0, 2.5, 3.0}) {
+    b.t = t;
+    written.push_back(b);
+  }
+  written[2].people[1].x = 0.5;  // a change in the middle, then the old people again
+  Observation with_truth = SampleObservations()[0];  // a record whose truth follows t
+  for (double t : {4.0, 5.0}) {
+    with_truth.t = t;
+    written.push_back(with_truth);
+  }
+  {
+    ObservationLogWriter w(p, kLabels);
+    for (const auto& o : written) w.Write(o);
+    w.Close();
+  }
+  std::vector<std::string> lines;
+  const std::string text = ReadTextFile(p);
+  for (size_t at = 0, nl; (nl = text.find('\n', at)) != std::string::npos; at = nl + 1)
+    lines.push_back(text.substr(at, nl - at));
+  ASSERT_EQ(lines.size(), written.size() + 1);  // the header, then one line per record
+  for (size_t i = 0; i < written.size(); ++i)
+    EXPECT_EQ(lines[i + 1], ObservationToJson(written[i]).dump()) << "record " << i;
+  // A repeat is still checked: time may not go backwards nor be NaN.
+  ObservationLogWriter w(dir.File("bad.jsonl"), kLabels);
+  b.t = 2;
+  w.Write(b);
+  b.t = 1;
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { w.Write(b); }, {"record 2", "goes backwards"}));
+  ObservationLogWriter v(dir.File("nan.jsonl"), kLabels);
+  b.t = 2;
+  v.Write(b);
+  b.t = std::nan("");
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { v.Write(b); }, {"record 2", "finite"}));
 }
 
 TEST(ObservationLogWriter, ReplacesAnExistingFileOnlyOnClose) {

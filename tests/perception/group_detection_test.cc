@@ -254,13 +254,91 @@ TEST(GroupDetection, TemporalPriorResolvesAnAmbiguousFrame) {
   EXPECT_EQ(DetectGroupsSequence(seq, o, 0).size(), 0u);
 }
 
+TEST(GroupDetection, SequenceDetectorReusesRepeatedFramesWithTheSameResult) {
+  // Two circles of three; each pose held for 5 frames (a tracker slower than the camera), then
+  // moved a little; one frame in the middle swaps two people's order (not a repeat).
+  std::vector<std::vector<GroupPerson>> frames;
+  for (int k = 0; k < 6; ++k) {
+    std::vector<GroupPerson> people = Circle(3, 0.05 * k, 0, 0.7, 1, 0.3 + 0.1 * k);
+    const std::vector<GroupPerson> other = Circle(3, 4, 0.05 * k, 0.7, 4);
+    people.insert(people.end(), other.begin(), other.end());
+    for (int r = 0; r < 5; ++r) frames.push_back(people);
+  }
+  std::swap(frames[12][0], frames[12][1]);
+  GroupDetectionOptions o;
+  o.heading_smoothing_frames = 1;  // DetectGroups below sees the raw headings
+  ASSERT_GT(o.temporal_bonus_m2, 0);
+  GroupSequenceDetector d(o);
+  Groups previous;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const Groups want = DetectGroups(frames[k], o, previous);
+    EXPECT_EQ(d.Next(frames[k]), want) << "frame " << k;
+    previous = want;
+  }
+  EXPECT_EQ(d.solved() + d.reused(), static_cast<long>(frames.size()));
+  // A new pose is solved; the frame after it too (its prior changed from the last solve's
+  // prior unless the groups stayed); the swapped frame and the one after it are solved.
+  EXPECT_LE(d.solved(), 6 * 2 + 2);
+  EXPECT_GE(d.reused(), static_cast<long>(frames.size()) - 14);
+  EXPECT_TRUE(SamePeople(frames[0], frames[1]));
+  EXPECT_FALSE(SamePeople(frames[0], frames[5]));
+  EXPECT_FALSE(SamePeople(frames[11], frames[12]));
+  EXPECT_FALSE(
+      SamePeople(frames[0], std::vector<GroupPerson>(frames[0].begin(), frames[0].end() - 1)));
+}
+
+TEST(GroupDetection, HeadingSmoothingIsTheCircularMeanOfEachTracksLatestFrames) {
+  // A pair facing each other; in frame 6 person 1's tracker flips the heading by 175 degrees,
+  // person 3 appears from frame 4 on; poses are otherwise held, so reuse is exercised too.
+  std::vector<std::vector<GroupPerson>> frames;
+  for (int k = 0; k < 12; ++k) {
+    std::vector<GroupPerson> p = {{1, 0, 0, 0.1}, {2, 1.2, 0, kPi - 0.1}};
+    if (k == 6) p[0].theta_rad += 175 * kPi / 180;
+    if (k >= 4) p.push_back({3, 5, 5, 1.0 + 0.01 * (k % 3)});
+    frames.push_back(p);
+  }
+  GroupDetectionOptions o;
+  o.heading_smoothing_frames = 4;
+  o.temporal_bonus_m2 = 0;  // the heading alone holds the pair, not the previous frame's groups
+  GroupSequenceDetector d(o);
+  GroupDetectionOptions plain = o;
+  plain.heading_smoothing_frames = 1;
+  GroupSequenceDetector raw(plain);
+  Groups previous;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    // The reference: each person's circular mean over their last <= 4 frames (all present).
+    std::vector<GroupPerson> smoothed = frames[k];
+    for (GroupPerson& p : smoothed) {
+      double s = 0, c = 0;
+      for (size_t j = k >= 3 ? k - 3 : 0; j <= k; ++j)
+        for (const GroupPerson& q : frames[j])
+          if (q.id == p.id) {
+            s += std::sin(q.theta_rad);
+            c += std::cos(q.theta_rad);
+          }
+      p.theta_rad = std::atan2(s, c);
+    }
+    const Groups want = DetectGroups(smoothed, o, previous);
+    EXPECT_EQ(d.Next(frames[k]), want) << "frame " << k;
+    previous = want;
+    const Groups unsmoothed = raw.Next(frames[k]);
+    if (k == 6) {
+      EXPECT_EQ(unsmoothed, Groups{}) << "the flipped heading breaks the pair";
+      EXPECT_EQ(want, (Groups{{1, 2}})) << "smoothed, the pair holds";
+    }
+  }
+  GroupDetectionOptions bad;
+  bad.heading_smoothing_frames = 0;
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { bad.Check(); }, {"heading_smoothing_frames"}));
+}
+
 TEST(GroupDetection, ReadsEveryOptionFromAConfig) {
   const Config c = Config::Parse(
       "method: proximity\nproximity: {sigma_d_m: 0.7, sigma_a_rad: 1.5}\n"
       "proximity_threshold: 0.2\nstride_m: 0.6\nmdl_m2: 1.6\ncrowding_exponent: 1\n"
       "crowding_radius_m: 3\ncrowding_reference_people: 6\nvisibility_cost_m2: 0\n"
       "body_radius_m: 0.25\nmax_heading_offset_rad: 3\nmax_moves: 50\n"
-      "temporal_bonus_m2: 0.2\n",
+      "temporal_bonus_m2: 0.2\nheading_smoothing_frames: 5\n",
       "test");
   const GroupDetectionOptions o = ReadGroupDetectionOptions(c);
   c.Finish();
@@ -278,6 +356,7 @@ TEST(GroupDetection, ReadsEveryOptionFromAConfig) {
   EXPECT_EQ(o.max_heading_offset_rad, 3);
   EXPECT_EQ(o.max_moves, 50);
   EXPECT_EQ(o.temporal_bonus_m2, 0.2);
+  EXPECT_EQ(o.heading_smoothing_frames, 5);
   // Absent keys keep the defaults; unknown keys and bad values are errors.
   const Config empty = Config::Parse("{}", "test");
   EXPECT_EQ(ReadGroupDetectionOptions(empty).FullJson(), GroupDetectionOptions{}.FullJson());

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <set>
 
+#include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
 #include "hsm/eval/report.h"
 #include "hsm/learn/parallel.h"
@@ -150,7 +151,9 @@ std::vector<GroupSet> LoadGroupSets(const std::string& root, const io::GroupRead
   return GroupSetsOf(io::LoadGroupSequences(root, options));
 }
 
-std::vector<GroupGrid> DefaultGroupGrids() {
+std::vector<GroupGrid> DefaultGroupGrids(const std::vector<int>& heading_smoothing_frames) {
+  HSM_CHECK(!heading_smoothing_frames.empty(), ConfigError,
+            "the heading smoothing grid is empty (give at least 1)");
   constexpr double kPi = std::numbers::pi;
   std::vector<GroupGrid> grids(3);
   grids[0].name = "proximity";
@@ -159,6 +162,7 @@ std::vector<GroupGrid> DefaultGroupGrids() {
       for (double thr : {0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7}) {
         GroupDetectionOptions o;
         o.method = GroupMethod::kProximity;
+        o.heading_smoothing_frames = 1;  // the thesis' baseline sees the headings as they are
         o.proximity.sigma_d_m = sd;
         o.proximity.sigma_a_rad = sa;
         o.proximity_threshold = thr;
@@ -178,13 +182,16 @@ std::vector<GroupGrid> DefaultGroupGrids() {
         gcff.crowding_exponent = 0;
         gcff.max_heading_offset_rad = kPi;
         gcff.temporal_bonus_m2 = 0;
+        gcff.heading_smoothing_frames = 1;
         grids[1].candidates.push_back(gcff);
         for (double crowding : {0.0, 0.5, 1.0, 1.5, 2.0})
-          for (double temporal : {0.0, 0.2, 0.4, 0.8}) {
-            o.crowding_exponent = crowding;
-            o.temporal_bonus_m2 = temporal;
-            grids[2].candidates.push_back(o);
-          }
+          for (double temporal : {0.0, 0.2, 0.4, 0.8})
+            for (int smoothing : heading_smoothing_frames) {
+              o.crowding_exponent = crowding;
+              o.temporal_bonus_m2 = temporal;
+              o.heading_smoothing_frames = smoothing;
+              grids[2].candidates.push_back(o);
+            }
       }
   return grids;
 }
@@ -206,7 +213,8 @@ GroupCvResult RunGroupCrossValidation(const std::vector<GroupSet>& sets,
     HSM_CHECK(annotated > 0, DataError, "group data set '", sets[s].name,
               "' has no annotated frame");
   }
-  const std::vector<GroupGrid> grids = options.grids.empty() ? DefaultGroupGrids() : options.grids;
+  const std::vector<GroupGrid> grids =
+      options.grids.empty() ? DefaultGroupGrids(options.heading_smoothing_frames) : options.grids;
   std::vector<GroupDetectionOptions> grid;
   std::vector<std::pair<int, int>> ranges;  // per grid: [begin, end) in `grid`
   for (const auto& g : grids) {
@@ -326,6 +334,37 @@ Json GroupCvToJson(const GroupCvResult& r) {
   }
   j["methods"] = ms;
   return j;
+}
+
+namespace {
+
+// One draw of the von Mises distribution VM(0, kappa) (Best and Fisher 1979), in (-pi, pi].
+double VonMises(double kappa, Rng* rng) {
+  const double tau = 1 + std::sqrt(1 + 4 * kappa * kappa);
+  const double rho = (tau - std::sqrt(2 * tau)) / (2 * kappa);
+  const double r = (1 + rho * rho) / (2 * rho);
+  while (true) {
+    const double u1 = rng->Uniform01(), u2 = rng->Uniform01(), u3 = rng->Uniform01();
+    const double z = std::cos(M_PI * u1);
+    const double f = (1 + r * z) / (r + z);
+    const double c = kappa * (r - f);
+    if (c * (2 - c) - u2 > 0 || std::log(c / u2) + 1 - c >= 0)
+      return (u3 > 0.5 ? 1 : -1) * std::acos(std::clamp(f, -1.0, 1.0));
+  }
+}
+
+}  // namespace
+
+void PerturbHeadings(std::vector<GroupSet>* sets, double sigma_rad, uint64_t seed) {
+  HSM_CHECK(std::isfinite(sigma_rad) && sigma_rad >= 0, UsageError,
+            "the heading noise must be >= 0, got ", sigma_rad);
+  if (sigma_rad == 0) return;
+  const double kappa = 1 / (sigma_rad * sigma_rad);
+  Rng rng(seed);
+  for (GroupSet& set : *sets)
+    for (io::GroupSequence& seq : set.sequences)
+      for (io::GroupFrame& f : seq.frames)
+        for (io::GroupPerson& p : f.people) p.theta_rad += VonMises(kappa, &rng);
 }
 
 std::string GroupCvMarkdown(const GroupCvResult& r) {

@@ -25,6 +25,7 @@
 // parameters are chosen the same way on all sets (they are GroupDetectionOptions' defaults). The
 // selection is run per grid (the proximity baseline, GCFF's energy, the full o-space method) and
 // over all grids together ("best").
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -79,23 +80,35 @@ std::vector<GroupSet> GroupSetsOf(std::vector<io::GroupSequence> sequences);
 std::vector<GroupSet> LoadGroupSets(const std::string& root,
                                     const io::GroupReadOptions& options = {});
 
+// Adds heading noise to every person of every frame: theta += von Mises(0, kappa) with
+// kappa = 1 / sigma_rad^2 (for small sigma the circular standard deviation is about sigma_rad),
+// drawn from one stream seeded by `seed` in set, sequence, frame and file order, so a seed
+// gives the same noisy copy. A body-orientation tracker is this noisy, the development sets
+// are not (their headings lie on a pi/2 or pi/12 grid). sigma_rad = 0 leaves the sets as they
+// are; UsageError for a negative or non-finite sigma.
+void PerturbHeadings(std::vector<GroupSet>* sets, double sigma_rad, uint64_t seed);
+
 // A named list of candidate parameter sets.
 struct GroupGrid {
   std::string name;
   std::vector<perception::GroupDetectionOptions> candidates;
 };
-// The grids of the protocol (modest: 1800 candidates in all, about 10 s on 2 cores):
+// The grids of the protocol (3240 candidates with the default smoothing list, about 20 s on 2
+// cores):
 //   "proximity"  the thesis baseline: sigma_d x sigma_a x threshold (6 x 6 x 8);
 //   "gcff"       o-space voting with GCFF's energy only (no crowding prior, no facing
 //                constraint): stride x mdl x visibility (6 x 6 x 2), an ablation;
 //   "ospace"     the full method: stride x mdl x visibility x crowding exponent x temporal bonus
-//                (6 x 6 x 2 x 5 x 4; the bonus 0, 0.2, 0.4, 0.8 m^2, 0 = frames independent), the
-//                facing constraint at its default.
-std::vector<GroupGrid> DefaultGroupGrids();
+//                x heading smoothing (6 x 6 x 2 x 5 x 4 x n; the bonus 0, 0.2, 0.4, 0.8 m^2, 0 =
+//                frames independent; the smoothing windows given, default 1 (none) and 5
+//                frames), the facing constraint at its default.
+// ConfigError for an empty smoothing list.
+std::vector<GroupGrid> DefaultGroupGrids(const std::vector<int>& heading_smoothing_frames = {1, 5});
 
 struct GroupCvOptions {
   int threads = 2;               // worker threads for the grid (results do not depend on it)
-  std::vector<GroupGrid> grids;  // empty = DefaultGroupGrids()
+  std::vector<GroupGrid> grids;  // empty = DefaultGroupGrids(heading_smoothing_frames)
+  std::vector<int> heading_smoothing_frames = {1, 5};
 };
 
 struct GroupFold {

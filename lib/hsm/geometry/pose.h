@@ -12,6 +12,7 @@ struct Pose2 {
   double y = 0;      // metres
   double theta = 0;  // heading, radians, counter-clockwise from +x
   Eigen::Vector2d position() const { return {x, y}; }
+  bool operator==(const Pose2&) const = default;
 };
 
 }  // namespace hsm::geometry

@@ -85,14 +85,19 @@ CsvTable ReadCsv(const std::string& path) {
 
 void WriteCsv(const std::string& path, std::span<const std::string> header,
               const std::vector<std::vector<std::string>>& rows) {
-  std::ostringstream out;
+  std::string out;
+  size_t bytes = 0;
+  for (const auto& r : rows)
+    for (const auto& f : r) bytes += f.size() + 1;
+  out.reserve(bytes + 256);
   auto line = [&](std::span<const std::string> fields, size_t row) {
     for (size_t i = 0; i < fields.size(); ++i) {
       HSM_CHECK(fields[i].find_first_of(",\n\r") == std::string::npos, DataError, path, ": row ",
                 row, ": field '", fields[i], "' contains a comma or a line break");
-      out << (i ? "," : "") << fields[i];
+      if (i) out += ',';
+      out += fields[i];
     }
-    out << '\n';
+    out += '\n';
   };
   line(header, 0);
   for (size_t r = 0; r < rows.size(); ++r) {
@@ -100,7 +105,7 @@ void WriteCsv(const std::string& path, std::span<const std::string> header,
               rows[r].size(), " fields for ", header.size(), " columns");
     line(rows[r], r + 1);
   }
-  AtomicWriteFile(path, out.str());
+  AtomicWriteFile(path, out);
 }
 
 }  // namespace hsm::io

@@ -314,19 +314,48 @@ ObservationLogWriter::~ObservationLogWriter() {
   ::unlink(tmp_.c_str());
 }
 
+namespace {
+
+// Everything of a record but its time (and source line).
+bool SameButTime(const Observation& a, const Observation& b) {
+  return a.robot == b.robot && a.place == b.place && a.pose == b.pose && a.fov_rad == b.fov_rad &&
+         a.range_m == b.range_m && a.evidence == b.evidence && a.people == b.people &&
+         a.truth == b.truth;
+}
+
+}  // namespace
+
 void ObservationLogWriter::Write(const Observation& o) {
   HSM_CHECK(!closed_, IoError, path_, ": Write() after Close()");
   const long n = records_ + 1;
-  const Json j = ObservationToJson(o);
-  // The reader's checks, so that what we write always reads back.
-  const std::string where =
-      path_ + ": record " + std::to_string(n) + " (line " + std::to_string(n + 1) + "): ";
-  ParseRecord(j, labels_, ObservationLogOptions{}.sum_tolerance, where);
-  HSM_CHECK(o.t >= last_t_, DataError, where, "t = ", o.t,
+  const auto where = [&] {
+    return path_ + ": record " + std::to_string(n) + " (line " + std::to_string(n + 1) + "): ";
+  };
+  // A repeat of the last record but for t: that record passed the reader's checks, so only t
+  // needs them. Its line ends in ',"t":<t>}' when no later key follows (records without truth).
+  bool repeated = false;
+  if (records_ > 0 && SameButTime(o, last_)) {
+    const std::string tail = ",\"t\":" + Json(last_.t).dump() + "}";
+    if (last_line_.size() > tail.size() && last_line_.ends_with(tail)) {
+      HSM_CHECK(std::isfinite(o.t), DataError, where(), "t must be a finite number, got ", o.t);
+      last_line_.replace(last_line_.size() - tail.size(), tail.size(),
+                         ",\"t\":" + Json(o.t).dump() + "}");
+      repeated = true;
+    }
+  }
+  if (!repeated) {
+    const Json j = ObservationToJson(o);
+    // The reader's checks, so that what we write always reads back.
+    ParseRecord(j, labels_, ObservationLogOptions{}.sum_tolerance, where());
+    last_line_ = j.dump();
+    last_ = o;
+  }
+  HSM_CHECK(o.t >= last_t_, DataError, where(), "t = ", o.t,
             " goes backwards (previous record has t = ", last_t_, ")");
   last_t_ = o.t;
+  last_.t = o.t;
   records_ = n;
-  out_ << j.dump() << '\n';
+  out_ << last_line_ << '\n';
   HSM_CHECK(out_.good(), IoError, path_, ": write to ", tmp_, " failed: ", std::strerror(errno));
 }
 

@@ -49,6 +49,7 @@ struct EvidenceTerm {
   std::string source;                // evidence source name, e.g. "S", "H", "L.monitor"
   std::optional<Distribution> dist;  // P(E | source), K values summing to 1
   std::optional<double> value;       // scalar evidence C (turned into P(E|C) by eq. 2.5)
+  bool operator==(const EvidenceTerm&) const = default;
 };
 
 struct PersonObservation {
@@ -57,6 +58,7 @@ struct PersonObservation {
   std::optional<double> theta;  // radians
   std::vector<EvidenceTerm> evidence;
   std::optional<std::string> truth;  // ground-truth context label
+  bool operator==(const PersonObservation&) const = default;
 };
 
 struct Observation {
@@ -131,6 +133,10 @@ class ObservationLogWriter {
   bool closed_ = false;
   long records_ = 0;
   double last_t_ = -1e300;
+  // The last record written and its line: a record that repeats it but for t (a tracker that
+  // updates slower than the camera) is checked and written by changing t alone.
+  Observation last_;
+  std::string last_line_;
 };
 
 }  // namespace hsm::io

@@ -278,6 +278,9 @@ void GroupDetectionOptions::Check() const {
   HSM_CHECK(std::isfinite(temporal_bonus_m2) && temporal_bonus_m2 >= 0, ConfigError,
             "group detection temporal_bonus_m2 must be >= 0 square metres, got ",
             temporal_bonus_m2);
+  HSM_CHECK(heading_smoothing_frames >= 1 && heading_smoothing_frames <= 1000, ConfigError,
+            "group detection heading_smoothing_frames must be in 1..1000, got ",
+            heading_smoothing_frames);
 }
 
 Json GroupDetectionOptions::ToJson() const {
@@ -311,6 +314,7 @@ Json GroupDetectionOptions::FullJson() const {
   j["max_heading_offset_rad"] = max_heading_offset_rad;
   j["max_moves"] = max_moves;
   j["temporal_bonus_m2"] = temporal_bonus_m2;
+  j["heading_smoothing_frames"] = heading_smoothing_frames;
   return j;
 }
 
@@ -328,6 +332,8 @@ std::string GroupDetectionOptions::Describe() const {
   if (max_heading_offset_rad < std::numbers::pi)
     s += internal::Concat(", max heading offset=", max_heading_offset_rad, " rad");
   if (temporal_bonus_m2 > 0) s += internal::Concat(", temporal=", temporal_bonus_m2, " m2");
+  if (heading_smoothing_frames > 1)
+    s += internal::Concat(", headings over ", heading_smoothing_frames, " frames");
   return s;
 }
 
@@ -350,15 +356,70 @@ Groups DetectGroups(std::span<const io::GroupPerson> people, const GroupDetectio
   return OspaceSolver(people, options, previous).Solve();
 }
 
+bool SamePeople(std::span<const io::GroupPerson> a, std::span<const io::GroupPerson> b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const io::GroupPerson& p, const io::GroupPerson& q) {
+                      return p.id == q.id && p.x_m == q.x_m && p.y_m == q.y_m &&
+                             p.theta_rad == q.theta_rad;
+                    });
+}
+
+GroupSequenceDetector::GroupSequenceDetector(const GroupDetectionOptions& options)
+    : options_(options) {
+  options_.Check();
+}
+
+const Groups& GroupSequenceDetector::Next(std::span<const io::GroupPerson> people) {
+  const int window = options_.heading_smoothing_frames;
+  std::vector<io::GroupPerson> input(people.begin(), people.end());
+  if (window > 1) {
+    // Smoothed headings: circular mean over each person's latest `window` frames. Once a
+    // frame has repeated its predecessor window - 1 times in a row, every window holds the same
+    // headings and the input equals the last one: skip the arithmetic, reuse below.
+    unchanged_ = SamePeople(people, raw_) ? unchanged_ + 1 : 0;
+    raw_ = input;
+    if (unchanged_ >= window && started_) {
+      input = people_;
+    } else {
+      std::unordered_map<int, std::deque<double>> next;
+      for (io::GroupPerson& p : input) {
+        std::deque<double> h;
+        if (auto it = headings_.find(p.id); it != headings_.end()) h = std::move(it->second);
+        h.push_back(p.theta_rad);
+        if (static_cast<int>(h.size()) > window) h.pop_front();
+        double s = 0, c = 0;
+        for (double a : h) {
+          s += std::sin(a);
+          c += std::cos(a);
+        }
+        if (h.size() > 1 && std::hypot(s, c) > 1e-9) p.theta_rad = std::atan2(s, c);
+        next.emplace(p.id, std::move(h));
+      }
+      headings_ = std::move(next);  // people absent from this frame start again
+    }
+  }
+  // The inputs of this call are (input, last_); the last solve's were (people_, prior_).
+  if (started_ && SamePeople(input, people_) && last_ == prior_) {
+    ++reused_;
+    return last_;
+  }
+  Groups g = DetectGroups(input, options_, last_);
+  prior_ = std::move(last_);
+  last_ = std::move(g);
+  people_ = std::move(input);
+  started_ = true;
+  ++solved_;
+  return last_;
+}
+
 std::vector<Groups> DetectGroupsSequence(const io::GroupSequence& seq,
                                          const GroupDetectionOptions& options, long frames) {
-  options.Check();
   const size_t n =
       frames < 0 ? seq.frames.size() : std::min(seq.frames.size(), static_cast<size_t>(frames));
+  GroupSequenceDetector detector(options);
   std::vector<Groups> out;
   out.reserve(n);
-  for (size_t k = 0; k < n; ++k)
-    out.push_back(DetectGroups(seq.frames[k].people, options, k == 0 ? Groups{} : out[k - 1]));
+  for (size_t k = 0; k < n; ++k) out.push_back(detector.Next(seq.frames[k].people));
   return out;
 }
 
@@ -380,6 +441,7 @@ GroupDetectionOptions ReadGroupDetectionOptions(const Config& c) {
   c.Get("max_heading_offset_rad", &o.max_heading_offset_rad);
   c.Get("max_moves", &o.max_moves);
   c.Get("temporal_bonus_m2", &o.temporal_bonus_m2);
+  c.Get("heading_smoothing_frames", &o.heading_smoothing_frames);
   o.Check();
   return o;
 }

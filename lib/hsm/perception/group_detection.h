@@ -63,10 +63,12 @@
 // Defaults are the parameters chosen by eval::RunGroupCrossValidation on all three data sets
 // (Coffee Break, GDet, Synthetic): the o-space method, and for the proximity fields the
 // baseline's own choice.
+#include <deque>
 #include <numbers>
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "hsm/core/config.h"
@@ -91,7 +93,7 @@ struct GroupDetectionOptions {
   double proximity_threshold = 0.5;  // link when prox >= this, in (0, 1]
 
   // kOspace.
-  double stride_m = 0.3;                 // person to o-space centre, metres (> 0)
+  double stride_m = 0.4;                 // person to o-space centre, metres (> 0)
   double mdl_m2 = 0.8;                   // cost of one group (or singleton), m^2 (> 0)
   double crowding_exponent = 2.0;        // gamma of the crowding prior (>= 0; 0 = off)
   double crowding_radius_m = 4.0;        // people counted around a centre, metres (> 0)
@@ -107,7 +109,13 @@ struct GroupDetectionOptions {
   // cost of a group holding both by this much, m^2 (>= 0; 0 = off, frames independent). Only
   // DetectGroups with `previous` / DetectGroupsSequence use it; single-frame DetectGroups
   // behaves as for the first frame of a sequence.
-  double temporal_bonus_m2 = 0.8;
+  double temporal_bonus_m2 = 0.4;
+  // Heading smoothing (hsm's, GroupSequenceDetector / DetectGroupsSequence only): each person's
+  // heading is the circular mean over this many of their latest consecutive frames, this one
+  // included (>= 1; 1 = the frame's own heading). A body-orientation tracker's headings are
+  // noisy from frame to frame; the people of a conversation turn slowly. Single-frame
+  // DetectGroups ignores it.
+  int heading_smoothing_frames = 5;
 
   void Check() const;            // ConfigError naming the bad field and value
   Json ToJson() const;           // the fields of the chosen method (and "method")
@@ -128,6 +136,36 @@ Groups DetectGroups(std::span<const io::GroupPerson> people, const GroupDetectio
 // With temporal_bonus_m2 = 0, or the proximity method, `previous` is ignored.
 Groups DetectGroups(std::span<const io::GroupPerson> people, const GroupDetectionOptions& options,
                     const Groups& previous);
+
+// Frame-by-frame detection along one sequence with the temporal prior: Next(people) is
+// DetectGroups(people with their smoothed headings, options, the groups Next returned last).
+// When a frame's (smoothed) people repeat those of the last frame solved exactly (ids,
+// positions, headings) and the prior is the one that frame was solved with, its result is
+// returned without solving again -- the same output, and most frames of a tracker that updates
+// slower than the camera cost nothing.
+class GroupSequenceDetector {
+ public:
+  explicit GroupSequenceDetector(const GroupDetectionOptions& options);
+  const Groups& Next(std::span<const io::GroupPerson> people);
+  long solved() const { return solved_; }  // frames solved (the others reused)
+  long reused() const { return reused_; }
+
+ private:
+  GroupDetectionOptions options_;
+  std::vector<io::GroupPerson> people_;  // of the last frame solved
+  Groups prior_;                         // the prior that frame was solved with
+  Groups last_;                          // its result
+  bool started_ = false;
+  long solved_ = 0, reused_ = 0;
+  // Heading smoothing: each present person's latest headings (at most heading_smoothing_frames),
+  // the frame before's raw people, and for how many frames in a row they have not changed.
+  std::unordered_map<int, std::deque<double>> headings_;
+  std::vector<io::GroupPerson> raw_;
+  long unchanged_ = 0;
+};
+
+// True when two frames hold the same people in the same order with the same poses.
+bool SamePeople(std::span<const io::GroupPerson> a, std::span<const io::GroupPerson> b);
 
 // Every frame of `seq` in order (annotated or not), causally: frame k sees the groups detected in
 // frame k - 1 (DetectGroups with `previous`), never later frames. One Groups per frame.

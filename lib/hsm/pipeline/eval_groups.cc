@@ -1,5 +1,7 @@
 #include "hsm/pipeline/eval_groups.h"
 
+#include <cmath>
+
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
 #include "hsm/core/log.h"
@@ -12,14 +14,37 @@ void RunEvalGroups(const EvalGroupsOptions& f) {
   io::GroupReadOptions read;
   read.unit_m = f.unit_m;
   CheckAsUsage([&] { read.Check(); });
-  const std::vector<eval::GroupSet> sets = eval::LoadGroupSets(f.dir, read);
+  HSM_CHECK(
+      std::isfinite(f.heading_noise_deg) && f.heading_noise_deg >= 0 && f.heading_noise_deg <= 180,
+      UsageError, "--heading-noise-deg must be in [0, 180], got ", f.heading_noise_deg);
+  std::vector<eval::GroupSet> sets = eval::LoadGroupSets(f.dir, read);
+  eval::PerturbHeadings(&sets, f.heading_noise_deg * M_PI / 180, f.run.seed);
   eval::GroupCvOptions o;
   o.threads = f.run.threads;
+  o.heading_smoothing_frames = f.heading_smoothing;
+  for (int w : f.heading_smoothing)
+    HSM_CHECK(w >= 1 && w <= 1000, UsageError,
+              "--heading-smoothing values must be in 1..1000, got ", w);
   const eval::GroupCvResult r = eval::RunGroupCrossValidation(sets, o);
+  Json j = eval::GroupCvToJson(r);
+  std::string md = eval::GroupCvMarkdown(r);
+  j["heading_smoothing"] = f.heading_smoothing;
+  if (f.heading_noise_deg > 0) {
+    j["heading_noise_deg"] = f.heading_noise_deg;
+    j["seed"] = f.run.seed;
+    const size_t title_end = md.find("\n\n") + 2;
+    md.insert(title_end,
+              internal::Concat("Every heading perturbed by von Mises noise of about ",
+                               f.heading_noise_deg, " deg (seed ", f.run.seed, ").\n\n"));
+  }
   MakeDirs(f.run.out);
-  WriteJsonFile(JoinPath(f.run.out, "groups-eval.json"), eval::GroupCvToJson(r));
-  AtomicWriteFile(JoinPath(f.run.out, "groups-eval.md"), eval::GroupCvMarkdown(r));
-  WriteProvenance(f.run.out, {{"data", f.dir}, {"unit_m", f.unit_m}});
+  WriteJsonFile(JoinPath(f.run.out, "groups-eval.json"), j);
+  AtomicWriteFile(JoinPath(f.run.out, "groups-eval.md"), md);
+  WriteProvenance(f.run.out, {{"data", f.dir},
+                              {"unit_m", f.unit_m},
+                              {"heading_noise_deg", f.heading_noise_deg},
+                              {"heading_smoothing", f.heading_smoothing},
+                              {"seed", f.run.seed}});
   for (const auto& m : r.methods)
     LogInfo(internal::Concat(m.method, ": held-out F1 ", m.pooled_held_out.loose.F1(), " (T=2/3), ",
                              m.pooled_held_out.strict.F1(), " (T=1), pooled over the sets"));

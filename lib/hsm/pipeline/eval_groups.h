@@ -9,9 +9,11 @@
 namespace hsm::pipeline {
 
 struct EvalGroupsOptions {
-  RunOptions run;        // the common flags the command takes
-  std::string dir;       // <dir>: root folder of the group data sets
-  double unit_m = 0.01;  // --unit-m: metres per position unit of the data sets
+  RunOptions run;                // the common flags the command takes
+  std::string dir;               // <dir>: root folder of the group data sets
+  double unit_m = 0.01;          // --unit-m: metres per position unit of the data sets
+  double heading_noise_deg = 0;  // --heading-noise-deg: von Mises heading noise (run.seed)
+  std::vector<int> heading_smoothing = {1, 5};  // --heading-smoothing: the o-space grid's windows
 };
 
 // Runs `hsm eval groups` (docs/commands/groups.md): reads, computes and writes into o.run.out;

@@ -141,15 +141,29 @@ GroupExtractSummary ExtractGroupSequence(const io::GroupSequence& seq, const Lab
 
   io::ObservationLogWriter log(JoinPath(dir, "evidence.jsonl"), labels);
   std::string groups_jsonl;
-  perception::Groups previous;  // the temporal prior: last frame's detections
+  perception::GroupSequenceDetector detector(o.detection);  // with the temporal prior
+  std::vector<perception::PersonEvidence> ev;
+  std::vector<std::vector<std::string>> cells;  // per person: id, x, y, theta, ..., max_prox
+  const io::GroupFrame* last = nullptr;         // the frame `ev` was computed on
   for (const io::GroupFrame& f : seq.frames) {
     ++s.frames;
     s.people += static_cast<long>(f.people.size());
-    const std::vector<perception::ScenePerson> people = SceneOf(f);
-    const std::vector<perception::PersonEvidence> ev =
-        perception::ComputeHumanEvidence(people, {}, nullptr, o.evidence);
-    const perception::Groups detected = perception::DetectGroups(f.people, o.detection, previous);
-    previous = detected;
+    // The evidence depends on the people alone: a frame repeating the last one's keeps it.
+    if (!last || !perception::SamePeople(f.people, last->people)) {
+      ev = perception::ComputeHumanEvidence(SceneOf(f), {}, nullptr, o.evidence);
+      last = &f;
+      if (rows) {  // people.csv's cells that depend on the people alone, formatted once
+        cells.clear();
+        for (size_t i = 0; i < f.people.size(); ++i) {
+          const io::GroupPerson& p = f.people[i];
+          cells.push_back({std::to_string(p.id), Num(p.x_m), Num(p.y_m), Num(p.theta_rad),
+                           std::to_string(ev[i].nearby), std::to_string(ev[i].lines),
+                           ev[i].exact ? "1" : "0", Num(ev[i].mprox), Num(ev[i].ord),
+                           Num(ev[i].max_prox)});
+        }
+      }
+    }
+    const perception::Groups& detected = detector.Next(f.people);
     if (f.annotated) {
       ++s.annotated_frames;
       s.detection += eval::ScoreFrame(detected, f.groups);
@@ -180,13 +194,14 @@ GroupExtractSummary ExtractGroupSequence(const io::GroupSequence& seq, const Lab
         if (!t.empty()) po.truth = t;
       }
       obs.people.push_back(std::move(po));
-      if (rows)
-        rows->push_back(
-            {seq.name, set, std::to_string(f.t), std::to_string(p.id), Num(p.x_m), Num(p.y_m),
-             Num(p.theta_rad), std::to_string(ev[i].nearby), std::to_string(ev[i].lines),
-             ev[i].exact ? "1" : "0", Num(ev[i].mprox), Num(ev[i].ord), Num(ev[i].max_prox),
-             std::to_string(DetectedSize(detected, p.id)), std::to_string(group_of(detected, p.id)),
-             f.annotated ? (in_truth_group ? "social" : "alone") : ""});
+      if (rows) {
+        std::vector<std::string> row = {seq.name, set, std::to_string(f.t)};
+        row.insert(row.end(), cells[i].begin(), cells[i].end());
+        row.push_back(std::to_string(DetectedSize(detected, p.id)));
+        row.push_back(std::to_string(group_of(detected, p.id)));
+        row.push_back(f.annotated ? (in_truth_group ? "social" : "alone") : "");
+        rows->push_back(std::move(row));
+      }
     }
     log.Write(obs);
     Json g = {{"t", f.t}, {"detected", detected}};
@@ -211,6 +226,7 @@ long AddEvidenceToLog(const std::string& in_path, const std::string& out_path,
       std::vector<perception::ScenePerson> people;
       for (const auto& p : obs.people) people.push_back({p.id, p.x, p.y, p.theta});
       std::vector<perception::PersonEvidence> ev;
+      std::vector<std::vector<std::string>> cells;  // per person: id, x, y, theta, ..., max_prox
       try {
         ev = perception::ComputeHumanEvidence(people, objects, occupancy, o);
       } catch (const DataError& e) {
