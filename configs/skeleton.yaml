@@ -4,6 +4,13 @@
 skeleton_features:
   # Speed (thesis eq. 2.13's |v|): torso displacement over this trailing window, seconds.
   speed_window_s: 0.5
+  # Sitting vs standing: legs (sitting when the thighs, hip -> knee, point more than
+  # sitting_thigh_angle_deg from "down"; standing thighs measure 5-16 degrees and seated ones
+  # 52-87 in KARD, Florence and UTKinect; 45 is the midpoint of hanging and level, not fitted)
+  # or head_height (the thesis: the head's height above the lower foot below
+  # sitting_head_height_mm, also the fallback for frames whose legs are not confident).
+  posture_rule: legs
+  sitting_thigh_angle_deg: 45
   # Head height above the lower foot (along "up") below which a person is sitting, mm. KARD and
   # Florence: ~1,450-1,530 standing, ~1,060-1,130 sitting; UTKinect 1,530-1,660 and ~1,300.
   sitting_head_height_mm: 1350
