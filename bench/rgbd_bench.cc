@@ -17,6 +17,9 @@
 // an office with a chair and a table near the camera, 1.3 m up, looking level; two people
 // standing 1.2-1.6 m away (arms down, an arm held out, one behind the other), one person alone
 // and the furniture alone: 13 people.
+//  * BM_DetectAndHogRange/thesis:N: detection + HOG on 6 frames at office ranges (people 1-5 m
+//    away, one behind a desk, walls and a cupboard in range): the defaults (0) and the thesis'
+//    detector (1), which sees only the people within 2 m.
 // OpenCV runs single-threaded (cv::setNumThreads(0)). Each benchmark reports frames_per_s and
 // s_per_frame (CPU time, and items_per_second = frames); the end of the run prints a summary
 // against both targets.
@@ -117,6 +120,50 @@ const Data& GetData() {
   return data;
 }
 
+// Office ranges: a camera 1.3 m up at (6, 0) looking along -x; people 1-5 m away, alone,
+// several at once and behind a desk, with side walls, a cupboard and a partition in range.
+const Data& GetRangeData() {
+  static const Data data = [] {
+    Data d;
+    d.cam.height_m = 1.3;
+    auto at = [](double range, double side, double height = 1.65) {
+      return Standing(6.0 - range, side, height);
+    };
+    hsm::sim::OfficeScene room;
+    room.boxes = {{"wall_left", {0, 2.2, 0}, {6, 2.3, 2.6}, 0.8},
+                  {"wall_right", {0, -2.3, 0}, {6, -2.2, 2.6}, 0.8},
+                  {"cupboard", {2.4, 1.5, 0}, {3.0, 2.2, 1.9}, 0.5},
+                  {"partition", {1.7, -2.2, 0}, {1.8, -1.2, 1.5}, 0.6},
+                  {"desk", {2.2, -0.6, 0}, {2.8, 0.6, 0.74}, 0.55}};
+    const Eigen::Isometry3d pose = hsm::sim::LookAt({6, 0, 1.3}, {0, 0, 1.3});
+    const std::vector<std::vector<hsm::sim::JointsWorld>> scenes = {
+        {at(1.0, 0.2)},
+        {at(2.5, -0.3, 1.75), at(4.5, 0.4)},
+        {at(1.5, 0.4), at(3.8, -0.5, 1.75)},
+        {at(3.5, 0.0, 1.7)},  // behind the desk
+        {at(2.0, 0.5, 1.7), at(2.8, -0.6), at(4.6, 0.1, 1.8)},
+        {at(4.9, -0.2, 1.6)},
+    };
+    uint64_t k = 0;
+    size_t people = 0;
+    HumanDetector detector;
+    for (const auto& p : scenes) {
+      const hsm::sim::RenderedFrame r = hsm::sim::RenderFrame(
+          d.cam, pose, p, hsm::sim::BodyShape{}, room, hsm::sim::DepthSensor{}, 7, k++);
+      Frame f;
+      cv::cvtColor(r.intensity, f.bgr, cv::COLOR_GRAY2BGR);
+      f.depth_m = r.depth_m;
+      people += detector.Detect(f.depth_m, f.bgr, d.cam).size();
+      d.frames.push_back(std::move(f));
+    }
+    d.hog.emplace();
+    d.label = std::to_string(d.frames.size()) + " frames at 1-5 m, " + std::to_string(people) +
+              " detections";
+    return d;
+  }();
+  return data;
+}
+
 std::string Fixed(double v, int digits) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -184,6 +231,31 @@ void BM_DetectAndHog(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectAndHog)->ArgName("decimate")->Arg(kDefaultDecimate)->Arg(1);
 
+// Detection + HOG on the office-range frames: the defaults (arg 0) and the thesis' detector
+// (arg 1: 2 m cut, fixed counts, no shape checks), which finds only the people within 2 m.
+void BM_DetectAndHogRange(benchmark::State& state) {
+  const Data& d = GetRangeData();
+  HumanDetectionOptions o;
+  if (state.range(0) == 1) {
+    o.depth_cut_m = 2.0;
+    o.range_scaled = false;
+    o.max_above_head_m = o.max_head_width_m = 0;
+    o.exclude_flat = false;
+  }
+  HumanDetector detector(o);
+  std::vector<float> features;
+  for (auto _ : state) {
+    for (const Frame& f : d.frames) {
+      for (const HumanDetection& h : detector.Detect(f.depth_m, f.bgr, d.cam)) {
+        d.hog->Compute(f.depth_m, f.bgr, h, &features);
+        benchmark::DoNotOptimize(features.data());
+      }
+    }
+  }
+  ReportFrameRate(state, d);
+}
+BENCHMARK(BM_DetectAndHogRange)->ArgName("thesis")->Arg(0)->Arg(1);
+
 // The console reporter, keeping each benchmark's frames/s for the summary.
 class SummaryReporter : public hsm::bench::FrameRateReporter {
  public:
@@ -211,6 +283,16 @@ class SummaryReporter : public hsm::bench::FrameRateReporter {
                             .c_str()
                       : "");
     }
+    const auto range = get("BM_DetectAndHogRange/thesis:0");
+    const auto range_thesis = get("BM_DetectAndHogRange/thesis:1");
+    if (range)
+      std::printf("  %-28s %7.0f frames/s  %6.3f ms/frame (1-5 m, %s the %.0f frames/s target)\n",
+                  "DetectAndHogRange", *range, 1e3 / *range,
+                  *range >= kTargetFramesPerS ? "MEETS" : "MISSES", kTargetFramesPerS);
+    if (range && range_thesis)
+      std::printf("  %-28s %7.0f frames/s  %6.3f ms/frame (the defaults take %.2fx its time)\n",
+                  "DetectAndHogRange/thesis", *range_thesis, 1e3 / *range_thesis,
+                  *range_thesis / *range);
     if (const auto v = get("BM_DetectAndHog" + dflt)) {
       std::printf("  detection + HOG: %.0f frames/s, %s the %.0f frames/s target", *v,
                   *v >= kTargetFramesPerS ? "MEETS" : "MISSES", kTargetFramesPerS);

@@ -10,6 +10,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/test_util.h"
+#include "hsm/core/config.h"
+#include "hsm/core/error.h"
 #include "hsm/sim/rgbd_render.h"
 
 namespace hsm::perception {
@@ -67,9 +69,18 @@ TEST(DepthHumanDetection, FindsTwoPeopleAmongFurnitureWithTheirHeadsAndPlaces) {
 }
 
 TEST(DepthHumanDetection, DepthCutAndScanRangeBoundWhatIsFound) {
-  // Beyond 2 m: background. A 0.9 m "person" (a child, a coat stand) is below the scan.
-  EXPECT_TRUE(
-      DetectHumans(Render({Standing(-1.0, 0.3)}).frame.depth_m, {}, Render({}).cam, {}).empty());
+  // The thesis' detector: beyond 2 m is background. The defaults look as far as the sensor.
+  HumanDetectionOptions thesis;
+  thesis.depth_cut_m = 2.0;
+  thesis.range_scaled = false;
+  thesis.max_above_head_m = thesis.max_head_width_m = 0;
+  thesis.exclude_flat = false;
+  const Scene far = Render({Standing(-1.0, 0.3)});  // 2.6 m from the camera
+  EXPECT_TRUE(DetectHumans(far.frame.depth_m, {}, far.cam, thesis).empty());
+  const auto found_far = DetectHumans(far.frame.depth_m, {}, far.cam, {});
+  ASSERT_EQ(found_far.size(), 1u);
+  EXPECT_GT(BoxIou(found_far[0].box, MaskBox(far.frame.mask, 1)), 0.9);
+  // A 0.9 m "person" (a child, a coat stand) is below the scan.
   const Scene low = Render({Standing(0.3, 0.0, 0.85)});
   EXPECT_TRUE(DetectHumans(low.frame.depth_m, {}, low.cam, {}).empty());
   // Scanning down to 0.5 m finds it, and the near table (0.74 m) too: why the scan stops at 1 m.
@@ -83,6 +94,31 @@ TEST(DepthHumanDetection, DepthCutAndScanRangeBoundWhatIsFound) {
   // Furniture alone is never a person.
   const Scene empty = Render({});
   EXPECT_TRUE(DetectHumans(empty.frame.depth_m, {}, empty.cam, {}).empty());
+  // Options come from the config's detection section; bad ones name their key.
+  HumanDetectionOptions read;
+  ReadHumanDetectionOptions(
+      Config::Parse("depth_cut_m: 2\nrange_scaled: false\nreference_range_m: 3\n"
+                    "max_above_head_m: 0\nmax_head_width_m: 0.8\nexclude_flat: false\n",
+                    "t.yaml"),
+      &read);
+  EXPECT_EQ(read.depth_cut_m, 2);
+  EXPECT_FALSE(read.range_scaled);
+  EXPECT_EQ(read.reference_range_m, 3);
+  EXPECT_EQ(read.max_above_head_m, 0);
+  EXPECT_EQ(read.max_head_width_m, 0.8);
+  EXPECT_FALSE(read.exclude_flat);
+  EXPECT_TRUE(hsm::testing::ThrowsWith<ConfigError>(
+      [] {
+        HumanDetectionOptions o;
+        ReadHumanDetectionOptions(Config::Parse("reference_range_m: 0\n", "t.yaml"), &o);
+      },
+      {"detection.reference_range_m"}));
+  EXPECT_TRUE(hsm::testing::ThrowsWith<ConfigError>(
+      [] {
+        HumanDetectionOptions o;
+        ReadHumanDetectionOptions(Config::Parse("max_head_width_m: -1\n", "t.yaml"), &o);
+      },
+      {"detection.max_head_width_m"}));
   // Options and inputs are checked.
   HumanDetectionOptions bad;
   bad.scan_top_m = 0.9;

@@ -40,6 +40,12 @@ void HumanDetectionOptions::Check() const {
             ConfigError, "detection.skin_ratio_min must be in [0, 1], got ", skin_ratio_min);
   HSM_CHECK(decimate >= 1 && decimate <= 4, ConfigError, "detection.decimate must be in 1..4, got ",
             decimate);
+  HSM_CHECK(pos(reference_range_m), ConfigError, "detection.reference_range_m must be > 0, got ",
+            reference_range_m);
+  HSM_CHECK(std::isfinite(max_above_head_m) && max_above_head_m >= 0, ConfigError,
+            "detection.max_above_head_m must be >= 0 (0 = off), got ", max_above_head_m);
+  HSM_CHECK(std::isfinite(max_head_width_m) && max_head_width_m >= 0, ConfigError,
+            "detection.max_head_width_m must be >= 0 (0 = off), got ", max_head_width_m);
 }
 
 void ReadHumanDetectionOptions(const Config& c, HumanDetectionOptions* o) {
@@ -58,6 +64,11 @@ void ReadHumanDetectionOptions(const Config& c, HumanDetectionOptions* o) {
   c.Get("limb_max_share", &o->limb_max_share);
   c.Get("skin_ratio_min", &o->skin_ratio_min);
   c.Get("decimate", &o->decimate);
+  c.Get("range_scaled", &o->range_scaled);
+  c.Get("reference_range_m", &o->reference_range_m);
+  c.Get("max_above_head_m", &o->max_above_head_m);
+  c.Get("max_head_width_m", &o->max_head_width_m);
+  c.Get("exclude_flat", &o->exclude_flat);
   o->Check();
 }
 
@@ -88,7 +99,14 @@ struct PaintInput {
   const uint16_t* owner;
   int pw, pad;
   float height, cut, floor_cut, gate2;
+  float inv_ref;  // 1 / reference range when the gate widens with range, else 0
 };
+
+// The squared growth gate at range z: gate2 max(1, z / reference)^2.
+inline float GateAt(float gate2, float inv_ref, float z) {
+  const float r = z * inv_ref;
+  return r > 1 ? gate2 * r * r : gate2;
+}
 
 // Paints the body `id`, whose samples lie in the grid box [gu0, gu1] x [gv0, gv1], into *mask:
 // its samples, and every other pixel with depth above the floor cut whose point is within the
@@ -137,7 +155,7 @@ int PaintBody(const PaintInput& in, int gu0, int gv0, int gu1, int gv1, uint16_t
         const float pz = z * (in.col[2][u] + rz[dv]) + in.height;
         if (pz < in.floor_cut) return;
         const float px = z * (in.col[0][u] + rx[dv]), py = z * (in.col[1][u] + ry[dv]);
-        float best = in.gate2;
+        float best = GateAt(in.gate2, in.inv_ref, z);
         bool take = false;
         for (int c = 0; c < 4; ++c) {
           if (o[c] == 0 || (!others && o[c] != id)) continue;
@@ -177,6 +195,33 @@ int PaintBody(const PaintInput& in, int gu0, int gv0, int gu1, int gv1, uint16_t
   return points;
 }
 
+// The widest part of a component's seed band (its points within epsilon of the seed height h)
+// along the band's longer floor axis, parts split where consecutive points are more than `gap`
+// apart: a head, or each of two raised hands, not the two hands together.
+float WidestBandPart(const std::vector<int>& component,
+                     const std::vector<HumanDetector::Point>& pts, double h, double epsilon,
+                     double gap, std::vector<float>* proj) {
+  float x0 = std::numeric_limits<float>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (int i : component)
+    if (std::abs(pts[i].z - h) <= epsilon) {
+      x0 = std::min(x0, pts[i].x), x1 = std::max(x1, pts[i].x);
+      y0 = std::min(y0, pts[i].y), y1 = std::max(y1, pts[i].y);
+    }
+  if (!(x1 >= x0)) return 0;
+  const bool along_x = x1 - x0 >= y1 - y0;
+  proj->clear();
+  for (int i : component)
+    if (std::abs(pts[i].z - h) <= epsilon) proj->push_back(along_x ? pts[i].x : pts[i].y);
+  std::sort(proj->begin(), proj->end());
+  float widest = 0, start = (*proj)[0];
+  for (size_t k = 1; k <= proj->size(); ++k)
+    if (k == proj->size() || (*proj)[k] - (*proj)[k - 1] > gap) {
+      widest = std::max(widest, (*proj)[k - 1] - start);
+      if (k < proj->size()) start = (*proj)[k];
+    }
+  return widest;
+}
+
 }  // namespace
 
 HumanDetector::HumanDetector(const HumanDetectionOptions& o) { set_options(o); }
@@ -203,6 +248,8 @@ std::vector<HumanDetection> HumanDetector::Detect(const cv::Mat& depth_m, const 
     grid_w_ = gw + 2 * pad, grid_h_ = gh + 2 * pad, pad_ = pad;
     const size_t n = static_cast<size_t>(grid_w_) * grid_h_;
     pts_.assign(n, {0, 0, 0});
+    weight_.assign(n, 0);
+    gate2_.assign(n, 0);
     free_.assign(n + 8, 0);  // + 8: whole-word reads at the last row
     slice_.assign(n, -1);
     owner_.assign(n, 0);
@@ -228,7 +275,10 @@ std::vector<HumanDetection> HumanDetector::Detect(const cv::Mat& depth_m, const 
   const int slices =
       static_cast<int>(std::floor((o.scan_top_m - o.scan_bottom_m) / o.slice_m + 1e-9)) + 1;
   const double top = o.scan_top_m, inv_slice = 1.0 / o.slice_m;
-  count_.assign(slices, 0);
+  count_.assign(slices, 0.0f);
+  const int per_sample = dec * dec;  // the full-resolution pixels a sample stands for
+  const float gate2 = static_cast<float>(o.neighbour_m * o.neighbour_m);
+  const float inv_ref = o.range_scaled ? static_cast<float>(1.0 / o.reference_range_m) : 0.0f;
   // Seed bins, slice_m high, from the lowest slice's h - epsilon up to the top's h + epsilon.
   const double bin_lo = top - (slices - 1) * o.slice_m - o.epsilon_m;
   const int nbins = static_cast<int>(std::floor((top + o.epsilon_m - bin_lo) * inv_slice)) + 1;
@@ -249,18 +299,44 @@ std::vector<HumanDetection> HumanDetector::Detect(const cv::Mat& depth_m, const 
       if (pz < floor_cut) continue;
       free_[g] = 1;
       pts_[g] = {z * (col_[0][u] + rx), z * (col_[1][u] + ry), pz};
+      const float zr = z * inv_ref;  // range in reference ranges (0: not scaled)
+      weight_[g] = o.range_scaled ? per_sample * zr * zr : static_cast<float>(per_sample);
+      gate2_[g] = GateAt(gate2, inv_ref, z);
       // Slice k covers heights (top - (k + 1/2) slice, top - (k - 1/2) slice].
       const double t = (top - pz) * inv_slice + 0.5;  // k = floor(t)
       const int k = t >= 0 && t < slices ? static_cast<int>(t) : -1;
       slice_[g] = k;
-      if (k >= 0) ++count_[k];
+      if (k >= 0) count_[k] += weight_[g];
       const double b = (pz - bin_lo) * inv_slice;
       if (b >= 0 && b < nbins) bins_[static_cast<int>(b)].push_back(g);
     }
   }
+  // Horizontal surfaces (hsm, exclude_flat): a sample whose point kFlatRows pixel rows
+  // below lies farther along the floor than twice it drops (and on the same surface, within two
+  // gates) is on a table top or a seat, not on a standing body, whose surfaces face the camera;
+  // the growth does not enter it, so a desk in front of a person stays out of the body. Eight
+  // rows, so that depth noise between neighbouring rows does not make a body look flat.
+  constexpr int kFlatRows = 8;
+  const int flat_step = std::max(1, kFlatRows / dec);
+  if (o.exclude_flat) {
+    for (int gv = 0; gv + flat_step < gh; ++gv) {
+      const int g0 = (gv + pad) * pw + pad;
+      for (int gu = 0; gu < gw; ++gu) {
+        const int g = g0 + gu, n = g + flat_step * pw;
+        if (!free_[g] || !free_[n] || pts_[g].z > cam.height_m) continue;
+        const float dx = pts_[n].x - pts_[g].x, dy = pts_[n].y - pts_[g].y;
+        const float dz = pts_[n].z - pts_[g].z;
+        const float run2 = dx * dx + dy * dy;
+        if (run2 > 4 * dz * dz && run2 <= 4 * gate2_[g]) {
+          free_[g] = 0;
+          if (slice_[g] >= 0) count_[slice_[g]] -= weight_[g];
+        }
+      }
+    }
+  }
   auto take = [&](int g) {
     free_[g] = 0;
-    if (slice_[g] >= 0) --count_[slice_[g]];
+    if (slice_[g] >= 0) count_[slice_[g]] -= weight_[g];
   };
   // A box of samples (inclusive grid coordinates) in pixels: with the pixels up to dec - 1 on
   // either side that the samples' grid cells may give the body (PaintBody).
@@ -270,21 +346,20 @@ std::vector<HumanDetection> HumanDetector::Detect(const cv::Mat& depth_m, const 
     return cv::Rect(u0, v0, std::min(w, (gu1 - pad + 1) * dec) - u0,
                     std::min(h, (gv1 - pad + 1) * dec) - v0);
   };
-  const float gate2 = static_cast<float>(o.neighbour_m * o.neighbour_m);
   // A neighbourhood row fits an 8-byte word of free_ up to radius 3.
   const bool word_rows = 2 * pad + 1 <= 8;
   const uint64_t row_mask =
       word_rows && 2 * pad + 1 < 8 ? (uint64_t{1} << (8 * (2 * pad + 1))) - 1 : ~uint64_t{0};
   int row_start[7] = {};  // offsets of the neighbourhood rows' first samples
   for (int r = 0; word_rows && r <= 2 * pad; ++r) row_start[r] = (r - pad) * pw - pad;
-  const int per_sample = dec * dec;  // the full-resolution pixels a sample stands for
-  const int min_slice_samples = (o.min_slice_points + per_sample - 1) / per_sample;
+  // A slice's weight may drift below a whole count by float rounding as samples are taken.
+  const float min_slice_weight = static_cast<float>(o.min_slice_points) - 1e-3f;
   std::vector<HumanDetection> out;
   bodies_.clear();
   cv::Mat ycrcb;
   // 3: the scan, top down.
   for (int k = 0; k < slices; ++k) {
-    if (count_[k] < min_slice_samples) continue;
+    if (count_[k] < min_slice_weight) continue;
     const double hk = top - k * o.slice_m;
     seeds_.clear();
     const int b0 = static_cast<int>(std::floor((hk - o.epsilon_m - bin_lo) * inv_slice)) - 1;
@@ -301,9 +376,10 @@ std::vector<HumanDetection> HumanDetector::Detect(const cv::Mat& depth_m, const 
       for (size_t q = 0; q < queue_.size(); ++q) {
         const int i = queue_[q];
         const Point pi = pts_[i];
+        const float gi = gate2_[i];
         auto visit = [&](int j) {
           const float dx = pts_[j].x - pi.x, dy = pts_[j].y - pi.y, dz = pts_[j].z - pi.z;
-          if (dx * dx + dy * dy + dz * dz > gate2) return;
+          if (dx * dx + dy * dy + dz * dz > gi) return;
           take(j);
           queue_.push_back(j);
         };
@@ -326,9 +402,12 @@ std::vector<HumanDetection> HumanDetector::Detect(const cv::Mat& depth_m, const 
       }
       const int nq = static_cast<int>(queue_.size());
       Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-      Body part{nq, pw, grid_h_, -1, -1};
+      Body part{nq, 0.0, pw, grid_h_, -1, -1};
+      float top_z = -std::numeric_limits<float>::infinity();
       for (int i : queue_) {
         centroid += Eigen::Vector2d(pts_[i].x, pts_[i].y);
+        part.weight += weight_[i];
+        top_z = std::max(top_z, pts_[i].z);
         const int gu = i % pw, gv = i / pw;
         part.gu0 = std::min(part.gu0, gu), part.gv0 = std::min(part.gv0, gv);
         part.gu1 = std::max(part.gu1, gu), part.gv1 = std::max(part.gv1, gv);
@@ -343,7 +422,7 @@ std::vector<HumanDetection> HumanDetector::Detect(const cv::Mat& depth_m, const 
       for (size_t e = 0; e < out.size(); ++e) {
         const Body& body = bodies_[e];
         const double d = (out[e].floor_xy - centroid).norm();
-        const bool limb = nq < o.limb_max_share * body.samples && d < o.limb_radius_m &&
+        const bool limb = part.weight < o.limb_max_share * body.weight && d < o.limb_radius_m &&
                           (pixels(body.gu0, body.gv0, body.gu1, body.gv1) & near_part).area() > 0;
         if (d < o.merge_radius_m || limb) into = static_cast<int>(e);
       }
@@ -352,12 +431,18 @@ std::vector<HumanDetection> HumanDetector::Detect(const cv::Mat& depth_m, const 
         const double n0 = body.samples, n1 = nq;
         out[into].floor_xy = (n0 * out[into].floor_xy + n1 * centroid) / (n0 + n1);
         body.samples += nq;
+        body.weight += part.weight;
         body.gu0 = std::min(body.gu0, part.gu0), body.gv0 = std::min(body.gv0, part.gv0);
         body.gu1 = std::max(body.gu1, part.gu1), body.gv1 = std::max(body.gv1, part.gv1);
         for (int i : queue_) owner_[i] = static_cast<uint16_t>(into + 1);
         continue;
       }
-      if (nq * per_sample < o.min_body_points) continue;  // rejected, stays used
+      if (part.weight < o.min_body_points) continue;  // rejected, stays used
+      // Shape: nothing far above the seed slice, and a head-sized seed band.
+      if (o.max_above_head_m > 0 && top_z > hk + o.max_above_head_m) continue;
+      if (o.max_head_width_m > 0 &&
+          WidestBandPart(queue_, pts_, hk, o.epsilon_m, o.neighbour_m, &band_) > o.max_head_width_m)
+        continue;
       HumanDetection d;
       if (!bgr.empty() && o.skin_ratio_min > 0) {
         // The share of skin among the body's pixels in the upper fifth of its box (the head).
@@ -403,7 +488,8 @@ std::vector<HumanDetection> HumanDetector::Detect(const cv::Mat& depth_m, const 
                 height,
                 cut,
                 floor_cut,
-                gate2};
+                gate2,
+                inv_ref};
   for (size_t e = 0; e < out.size(); ++e) {
     HumanDetection& d = out[e];
     const Body& b = bodies_[e];

@@ -11,6 +11,10 @@
 //      smaller than min_body_points or (with a colour image and skin_ratio_min > 0) when the share
 //      of skin-coloured pixels in its upper fifth is below skin_ratio_min. The scan then goes on
 //      below h with the remaining points, so several people are found.
+// Range (hsm's addition): the thesis cuts at 2 m; hsm looks as far as the sensor (5 m), counts
+// points by the surface they stand for and widens the growth gate with range (range_scaled),
+// and rejects what is taller than a person above its seed or wider than a head at the top (the
+// walls and cupboards that the 2 m cut used to remove).
 // Speed (hsm's addition): with decimate > 1, steps 2-3 run on samples, every
 // decimate-th pixel in u and v. Counts stay in full-resolution pixels (a sample stands for
 // decimate^2 of them in min_slice_points, min_body_points and limb_max_share) and neighbour_px
@@ -32,7 +36,9 @@
 namespace hsm::perception {
 
 struct HumanDetectionOptions {
-  double depth_cut_m = 2.0;    // farther pixels are background
+  // Farther pixels are background: the depth sensor's range by default (hsm); the thesis cuts at
+  // 2 m (with range_scaled false and the shape checks off: its detector exactly).
+  double depth_cut_m = 5.0;
   double floor_cut_m = 0.05;   // points lower than this are floor, never part of a body
   double scan_top_m = 1.8;     // the scan plane's start, above the floor
   double scan_bottom_m = 1.0;  // ... and end
@@ -53,7 +59,24 @@ struct HumanDetectionOptions {
   double limb_max_share = 0.25;
   double skin_ratio_min = 0;  // 0: no skin check
   int decimate = 2;           // 1..4: scan and growth on every decimate-th pixel (Speed above)
-  void Check() const;         // ConfigError naming detection.<key>
+  // Range scaling (hsm): the counts above (min_slice_points, min_body_points, limb_max_share) are
+  // pixels of a surface at reference_range_m; a pixel at range z counts (z / reference)^2 of
+  // them, i.e. counts measure surface area, so a far person's few pixels weigh what a near
+  // person's many do. The growth gate neighbour_m (and the mask's) widens as max(1, z /
+  // reference): neighbouring pixels lie farther apart and depth steps grow with range.
+  bool range_scaled = true;
+  double reference_range_m = 2.0;  // where counts are pixels and the gate is neighbour_m (> 0)
+  // Shape checks (hsm; 0 = off), which a cut beyond the room's walls needs: a component with
+  // points more than max_above_head_m above the slice that seeded it (a wall, a door, a shelf:
+  // a person's head is the top of the body, raised hands aside) or whose seed band -- the head,
+  // or each raised hand: parts apart by more than neighbour_m count apart -- spans more than
+  // max_head_width_m on the floor (the top of a partition or a cupboard) is not a person.
+  double max_above_head_m = 0.5;
+  double max_head_width_m = 0.6;
+  // Horizontal surfaces below the camera (table tops, seats, a seated person's lap) are kept out
+  // of the growth, so that a desk in front of a person does not join the body (hsm).
+  bool exclude_flat = true;
+  void Check() const;  // ConfigError naming detection.<key>
 };
 void ReadHumanDetectionOptions(const Config& c, HumanDetectionOptions* o);
 
@@ -90,15 +113,19 @@ class HumanDetector {
   std::vector<Point> pts_;              // floor-frame point of each valid sample
   std::vector<uint8_t> free_;           // 1: a valid sample in no component yet
   std::vector<int> slice_;              // scan slice of a valid sample, -1 outside the scan
-  std::vector<int> count_;              // free samples per slice
+  std::vector<float> count_;            // free samples' weight per slice
+  std::vector<float> weight_;           // per valid sample: full-resolution pixels it counts for
+  std::vector<float> gate2_;            // per valid sample: its squared growth gate
   std::vector<std::vector<int>> bins_;  // valid samples by height (slice_m bins), raster order
   std::vector<uint16_t> owner_;         // 1 + the detection a sample belongs to, 0 none
   struct Body {
     int samples;             // its samples
+    double weight;           // their weight (range-scaled pixels)
     int gu0, gv0, gu1, gv1;  // their box, grid coordinates
   };
   std::vector<Body> bodies_;  // per detection
   std::vector<int> offsets_, queue_, seeds_;
+  std::vector<float> band_;  // the seed band's points along its axis (the head-width check)
   std::vector<float> col_[3], row_[3];  // back-projection: point = z (col + row) + (0, 0, h)
 };
 
