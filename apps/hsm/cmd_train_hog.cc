@@ -31,15 +31,23 @@ void RegisterTrainHog(CLI::App* train) {
       "  hsm render --skeletons $HSM_DATA/skeletons/kard --format kard --views 8 --stride 10\n"
       "      --mapping datasets/kard/office-contexts.yaml --out out/render-kard\n"
       "  hsm train hog out/render-kard --mapping datasets/kard/office-contexts.yaml --threads 2\n"
-      "      --out out/hog-kard");
+      "      --out out/hog-kard\n"
+      "  hsm train hog kard=out/render-kard florence=out/render-florence --mapping\n"
+      "      datasets/kard/office-contexts.yaml --mapping datasets/florence/office-contexts.yaml\n"
+      "      --protocol lodo --threads 2 --out out/hog-lodo");
   AddCommonFlags(c, &f->run, "out/train-hog");
-  c->add_option("render", f->render, "output folder of hsm render")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-  c->add_option("--mapping", f->mapping, "activity -> context mapping (hsm.label-mapping YAML)")
+  c->add_option("render", f->renders,
+                "output folder(s) of hsm render; several ([NAME=]DIR, NAME default: the folder's "
+                "name) are combined for --protocol lodo")
+      ->required();
+  c->add_option("--mapping", f->mappings,
+                "activity -> context mapping (hsm.label-mapping YAML): one for every render "
+                "folder, or one for all")
       ->required()
       ->check(CLI::ExistingFile);
-  c->add_option("--protocol", f->protocol, "lopo, lfo, all or none (final model only)")
+  c->add_option("--protocol", f->protocol,
+                "lopo, lfo, lodo (leave one data set out: several render folders), all or none "
+                "(final model only)")
       ->capture_default_str();
   c->add_option("--channels", f->channels, "HOG on depth, intensity or both (overrides hog:)");
   c->add_option("--c", f->c, "the linear SVM's C (overrides hog.c)")->check(CLI::PositiveNumber);

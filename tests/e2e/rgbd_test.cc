@@ -23,31 +23,17 @@ const std::string kKard = DataDir() + "/skeletons/kard";
 const std::string kMapping = SourceDir() + "/datasets/kard/office-contexts.yaml";
 
 // draw_x (concentrating) and drink (relaxed) by two people: two contexts, two folds of LOPO.
-RunResult RenderKard(const TempDir& tmp, const std::string& out) {
+RunResult RenderKard(const TempDir& tmp, const std::string& out,
+                     const std::string& sequences =
+                         "a06_s01_e01_realworld,a06_s02_e01_realworld,a16_s01_e01_realworld,"
+                         "a16_s02_e01_realworld") {
   const std::string cam = tmp.path() + "/cam.yaml";
   WriteFile(cam, "camera:\n  height_m: 1.3\n");
-  return RunHsm({"render",
-                 "--skeletons",
-                 kKard,
-                 "--format",
-                 "kard",
-                 "--sequence",
-                 "a06_s01_e01_realworld,a06_s02_e01_realworld,a16_s01_e01_realworld,"
-                 "a16_s02_e01_realworld",
-                 "--views",
-                 "4",
-                 "--max-frames",
-                 "3",
-                 "--stride",
-                 "8",
-                 "--people",
-                 "2",
-                 "--config",
-                 cam,
-                 "--out",
-                 out,
-                 "--quiet"},
-                tmp.path());
+  return RunHsm(
+      {"render", "--skeletons",  kKard, "--format", "kard", "--sequence", sequences, "--views",
+       "4",      "--max-frames", "3",   "--stride", "8",    "--people",   "2",       "--config",
+       cam,      "--out",        out,   "--quiet"},
+      tmp.path());
 }
 
 TEST(RgbdPipeline, RenderTrainHogAndExtractEvidence) {
@@ -207,6 +193,49 @@ TEST(RgbdPipeline, BadFramesAreNamedOrSkippedAndCounted) {
              tmp.path());
   EXPECT_EQ(r.exit_code, 2) << r;
   EXPECT_NE(r.err.find("--model"), std::string::npos) << r;
+}
+
+TEST(RgbdPipeline, HogLeavingOneDataSetOut) {
+  if (!Exists(kKard)) GTEST_SKIP() << kKard << " is not there";
+  TempDir tmp;
+  const std::string a = tmp.path() + "/render-a", b = tmp.path() + "/render-b";
+  ASSERT_EQ(RenderKard(tmp, a).exit_code, 0);
+  ASSERT_EQ(RenderKard(tmp, b,
+                       "a06_s03_e01_realworld,a06_s04_e01_realworld,a16_s03_e01_realworld,"
+                       "a16_s04_e01_realworld")
+                .exit_code,
+            0);
+  const std::string out = tmp.path() + "/hog";
+  RunResult r = RunHsm({"train", "hog", "first=" + a, b, "--mapping", kMapping, "--protocol",
+                        "lodo", "--threads", "2", "--out", out, "--quiet"},
+                       tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json report = ReadJson(out + "/report.json");
+  const Json& lodo = report["protocols"]["lodo"];
+  ASSERT_EQ(lodo["folds"].size(), 2u);
+  for (const char* s : {"hog", "hog-flat", "posture", "joint"}) {
+    ASSERT_TRUE(lodo["systems"].contains(s)) << s;
+    // Every frame of both sets is scored once, by the model of the other set.
+    EXPECT_EQ(lodo["systems"][s]["pooled"]["total"].get<int>(), 96) << s;
+  }
+  EXPECT_EQ(report["counts"]["samples"].get<int>(), 96);
+  const std::string md = ReadFile(out + "/report.md");
+  EXPECT_NE(md.find("| first |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| render-b |"), std::string::npos) << md;
+  // Bad input: lodo needs several folders; mappings must match the folders; not a render.
+  r = RunHsm({"train", "hog", a, "--mapping", kMapping, "--protocol", "lodo", "--out",
+              tmp.path() + "/bad1"},
+             tmp.path());
+  EXPECT_EQ(r.exit_code, 2) << r;
+  r = RunHsm({"train", "hog", a, b, "--mapping", kMapping, "--mapping", kMapping, "--mapping",
+              kMapping, "--out", tmp.path() + "/bad2"},
+             tmp.path());
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("one --mapping for every render folder"), std::string::npos) << r;
+  r = RunHsm({"train", "hog", a, tmp.path(), "--mapping", kMapping, "--out", tmp.path() + "/bad3"},
+             tmp.path());
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("no render.json"), std::string::npos) << r;
 }
 
 }  // namespace

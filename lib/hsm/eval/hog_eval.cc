@@ -16,9 +16,75 @@ using learn::HogData;
 using learn::HogModel;
 using learn::HogSample;
 
+CombinedHogSets CombineHogSets(const std::vector<std::pair<std::string, HogData>>& sets) {
+  HSM_CHECK(sets.size() >= 2, DataError, "combining data sets needs at least two (got ",
+            sets.size(), ")");
+  CombinedHogSets out;
+  HogData& d = out.data;
+  std::set<std::string> names;
+  Json per_set = Json::object();
+  for (const auto& [name, one] : sets) {
+    HSM_CHECK(!name.empty() && names.insert(name).second, DataError, "data set name '", name,
+              "' is empty or given twice");
+    if (d.views.empty() && d.samples.empty()) {
+      d.labels = one.labels;
+      d.hog = one.hog;
+      d.segments = one.segments;
+    }
+    HSM_CHECK(one.labels == d.labels, DataError, name, ": its classes (",
+              Json(one.labels.names()).dump(), ") differ from the first set's (",
+              Json(d.labels.names()).dump(), "): every set must map onto the same classes");
+    HSM_CHECK(one.hog.ToJson() == d.hog.ToJson() && one.segments == d.segments, DataError, name,
+              ": HOG options or view segments differ from the first set's");
+    const int view0 = static_cast<int>(d.views.size());
+    for (learn::HogView v : one.views) {
+      v.sequence = name + "/" + v.sequence;
+      v.person = name + "/" + v.person;
+      d.views.push_back(std::move(v));
+    }
+    for (HogSample s : one.samples) {
+      s.view += view0;
+      d.samples.push_back(std::move(s));
+      out.dataset.push_back(name);
+    }
+    const int seq0 = static_cast<int>(d.skeleton.sequences.size());
+    for (perception::FeatureSequenceInfo q : one.skeleton.sequences) {
+      q.id = name + "/" + q.id;
+      q.person = name + "/" + q.person;
+      d.skeleton.sequences.push_back(std::move(q));
+    }
+    for (perception::FeatureRow r : one.skeleton.rows) {
+      r.sequence += seq0;
+      d.skeleton.rows.push_back(std::move(r));
+    }
+    per_set[name] = one.counts;
+  }
+  // The sets' counts summed (numbers) and joined (the bad frames' reasons), and each set's own.
+  d.counts = Json::object();
+  for (const auto& [name, one] : sets)
+    for (const auto& [key, v] : one.counts.items()) {
+      if (v.is_number_integer()) {
+        d.counts[key] = d.counts.value(key, 0L) + v.get<long>();
+      } else if (v.is_array()) {
+        if (!d.counts.contains(key)) d.counts[key] = Json::array();
+        for (const Json& e : v) d.counts[key].push_back(name + ": " + e.get<std::string>());
+      }
+    }
+  d.counts["samples"] = d.samples.size();
+  d.counts["views"] = d.views.size();
+  d.counts["data_sets"] = per_set;
+  Json pc = Json::object();
+  std::vector<long> n(d.labels.size(), 0);
+  for (const HogSample& s : d.samples) ++n[s.context];
+  for (int c = 0; c < d.labels.size(); ++c) pc[d.labels.name(c)] = n[c];
+  d.counts["per_class"] = pc;
+  return out;
+}
+
 ProtocolResult RunHogProtocol(const HogData& d, const std::string& protocol,
                               const HogProtocolOptions& o,
-                              const std::function<void(int, int)>& progress) {
+                              const std::function<void(int, int)>& progress,
+                              const std::vector<std::string>& dataset) {
   const auto start = std::chrono::steady_clock::now();
   const int k = d.labels.size();
   // The skeleton systems first: they fix the folds (same frames, same seed, same order), and
@@ -41,8 +107,15 @@ ProtocolResult RunHogProtocol(const HogData& d, const std::string& protocol,
   } else if (protocol == "lfo") {
     folds = learn::LeaveFramesOut(static_cast<int>(d.samples.size()), o.skeleton.lfo_test_fraction,
                                   o.skeleton.lfo_repeats, o.seed, lab.frames.y);
+  } else if (protocol == "lodo") {
+    const std::set<std::string> sets(dataset.begin(), dataset.end());
+    HSM_CHECK(dataset.size() == d.samples.size() && sets.size() >= 2, DataError,
+              "leave-one-data-set-out needs frames of at least 2 data sets (found ", sets.size(),
+              ")");
+    lab.dataset = dataset;
+    folds = learn::LeaveOneGroupOut(dataset);
   } else {
-    throw UsageError("unknown protocol '" + protocol + "' (expected lopo or lfo)");
+    throw UsageError("unknown protocol '" + protocol + "' (expected lopo, lfo or lodo)");
   }
   const int nf = static_cast<int>(folds.size());
   const int steps = nf * (o.with_skeleton ? 2 : 1);

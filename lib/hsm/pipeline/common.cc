@@ -106,19 +106,26 @@ void WriteTrainingReport(const std::string& out, const Json& report, const std::
                            " (", SecondsSince(start), " s)"));
 }
 
-NamedPath ParseNamedPath(const std::string& arg) {
+NamedPath ParseNamedPath(const std::string& arg, bool is_folder) {
   NamedPath n;
   n.path = arg;
   if (const size_t eq = arg.find('='); eq != std::string::npos && !FileExists(arg)) {
     n.name = arg.substr(0, eq);
     n.path = arg.substr(eq + 1);
   } else {
-    const std::string dir = DirName(arg);
+    std::string dir = is_folder ? arg : DirName(arg);
+    while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
     n.name = dir.substr(dir.find_last_of('/') + 1);
   }
   HSM_CHECK(!n.name.empty() && n.name != "." && n.name != "..", UsageError, arg,
             ": name the data set (NAME=", n.path, ")");
   return n;
+}
+
+std::string Joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const std::string& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
 }
 
 }  // namespace hsm::pipeline

@@ -64,12 +64,16 @@ struct TimedRecord {
 void WriteSorted(const std::string& path, const LabelSet& labels,
                  std::vector<TimedRecord>* records);
 
-// A data set argument NAME=PATH (unless PATH names an existing file as a whole), or PATH named
-// after its folder ("out/kard/features.csv" -> kard). UsageError when no name results.
+// A data set argument NAME=PATH (unless the whole argument names an existing path), or PATH
+// named after its folder ("out/kard/features.csv" -> kard), or with `is_folder` after PATH itself
+// ("out/render-kard/" -> render-kard). UsageError when no name results.
 struct NamedPath {
   std::string name, path;
 };
-NamedPath ParseNamedPath(const std::string& arg);
+NamedPath ParseNamedPath(const std::string& arg, bool is_folder = false);
+
+// "a, b, c".
+std::string Joined(const std::vector<std::string>& v);
 
 // --protocol of the training commands: "all" = {lopo, lfo} (and lodo with `several_sets`),
 // "none" = {}, or one of them; lodo (leave one data set out) needs several sets (UsageError

@@ -295,15 +295,38 @@ void RunTrainHog(const TrainHogOptions& f) {
   po.seed = f.run.seed;
   po.threads = f.run.threads;
   po.smooth_window_s = sc.classify.window_s;
-  const std::vector<std::string> protocols = ParseProtocols(f.protocol);
+  HSM_CHECK(!f.renders.empty(), UsageError, "give a render folder");
+  HSM_CHECK(f.mappings.size() == 1 || f.mappings.size() == f.renders.size(), UsageError,
+            "give one --mapping for every render folder, or one for all (", f.renders.size(),
+            " folders, ", f.mappings.size(), " mappings)");
+  const bool several = f.renders.size() > 1;
+  const std::vector<std::string> protocols = ParseProtocols(f.protocol, several);
 
   const auto t_read = std::chrono::steady_clock::now();
-  std::optional<Progress> load_bar;
-  const learn::HogData d = LoadHogData(f.render, f.mapping, data, [&](int done, int total) {
-    if (!load_bar) load_bar.emplace("hog features", f.run.quiet ? 0 : total);
-    load_bar->Update(done);
-  });
-  if (load_bar) load_bar->Finish();
+  std::vector<std::pair<std::string, learn::HogData>> sets;
+  for (size_t i = 0; i < f.renders.size(); ++i) {
+    const NamedPath np = several ? ParseNamedPath(f.renders[i], true) : NamedPath{"", f.renders[i]};
+    HSM_CHECK(FileExists(JoinPath(np.path, "render.json")), UsageError, np.path,
+              ": not the output of hsm render (no render.json)");
+    std::optional<Progress> load_bar;
+    sets.emplace_back(np.name, LoadHogData(np.path, f.mappings[f.mappings.size() == 1 ? 0 : i],
+                                           data, [&](int done, int total) {
+                                             if (!load_bar)
+                                               load_bar.emplace("hog features " + np.name,
+                                                                f.run.quiet ? 0 : total);
+                                             load_bar->Update(done);
+                                           }));
+    if (load_bar) load_bar->Finish();
+  }
+  std::vector<std::string> dataset;
+  learn::HogData combined;
+  if (several) {
+    eval::CombinedHogSets c = eval::CombineHogSets(sets);
+    combined = std::move(c.data);
+    dataset = std::move(c.dataset);
+  }
+  const learn::HogData& d = several ? combined : sets.front().second;
+  const std::string renders_text = Joined(f.renders), mappings_text = Joined(f.mappings);
   const double read_s = SecondsSince(t_read);
   LogInfo(internal::Concat(d.samples.size(), " frames with features from ", d.views.size(),
                            " views (", d.counts["missed_detections"].get<long>(),
@@ -312,7 +335,7 @@ void RunTrainHog(const TrainHogOptions& f) {
                            d.hog.Dim(), " HOG values each, in ", read_s, " s"));
   int classes = 0;
   for (const auto& [name, n] : d.counts["per_class"].items()) classes += n.get<long>() > 0;
-  HSM_CHECK(classes >= 2, DataError, f.render, ": the frames show ", classes,
+  HSM_CHECK(classes >= 2, DataError, renders_text, ": the frames show ", classes,
             " context(s); a classifier needs at least 2 (render more sequences, e.g. "
             "hsm render --max-sequences 0 --mapping ...)");
   for (const Json& why : d.counts["bad_frame_reasons"])
@@ -321,10 +344,10 @@ void RunTrainHog(const TrainHogOptions& f) {
   // The skeleton side's features, as hsm extract skeleton writes them (hsm train skeleton reads
   // it).
   perception::WriteFeatureTable(JoinPath(f.run.out, "skeleton-features.csv"), d.skeleton);
-  const std::string title = f.title.empty() ? f.render : f.title;
+  const std::string title = f.title.empty() ? renders_text : f.title;
   Json report = JsonHeader("hog-report", 1);
-  report["render"] = f.render;
-  report["mapping"] = f.mapping;
+  report["render"] = several ? Json(f.renders) : Json(f.renders.front());
+  report["mapping"] = f.mappings.size() > 1 ? Json(f.mappings) : Json(f.mappings.front());
   report["labels"] = d.labels.names();
   report["counts"] = d.counts;
   report["hog"] = d.hog.ToJson();
@@ -335,7 +358,7 @@ void RunTrainHog(const TrainHogOptions& f) {
                  {"features_ms_per_frame",
                   1000 * read_s / std::max<double>(1, d.counts["frames"].get<double>())}};
   std::string md = "# HOG context classifier: " + title + "\n\n";
-  md += "Rendered data `" + f.render + "`, contexts from `" + f.mapping + "`; HOG on " +
+  md += "Rendered data `" + renders_text + "`, contexts from `" + mappings_text + "`; HOG on " +
         d.hog.channels + " (window " + std::to_string(d.hog.window_w) + " x " +
         std::to_string(d.hog.window_h) + ", cells " + std::to_string(d.hog.cell_px) + " px, " +
         std::to_string(d.hog.bins) + " bins: " + std::to_string(d.hog.Dim()) + " values), " +
@@ -353,7 +376,7 @@ void RunTrainHog(const TrainHogOptions& f) {
   RunAndReportProtocols(
       protocols,
       [&](const std::string& p, const std::function<void(int, int)>& fold_progress) {
-        return eval::RunHogProtocol(d, p, po, fold_progress);
+        return eval::RunHogProtocol(d, p, po, fold_progress, dataset);
       },
       d.labels, title, f.run.out, &report, &timing, &md);
 
@@ -368,8 +391,8 @@ void RunTrainHog(const TrainHogOptions& f) {
         " subclasses present, softmax temperature " + internal::Concat(model.svm.temperature()) +
         ". Use it with `hsm extract rgbd --model`.\n";
   WriteTrainingReport(f.run.out, report, md, &timing,
-                      {{"render", f.render},
-                       {"mapping", f.mapping},
+                      {{"render", f.renders},
+                       {"mapping", f.mappings},
                        {"hog", d.hog.ToJson()},
                        {"segments", d.segments},
                        {"frame_stride", data.frame_stride},

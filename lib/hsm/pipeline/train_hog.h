@@ -39,16 +39,16 @@ learn::HogData LoadHogData(const std::string& render_dir, const std::string& map
                            const std::function<void(int, int)>& progress = {});
 
 struct TrainHogOptions {
-  RunOptions run;                // the common flags the command takes
-  std::string render;            // <render>: output folder of hsm render
-  std::string mapping;           // --mapping: activity -> context mapping (hsm.label-mapping YAML)
-  std::string protocol = "all";  // --protocol: lopo, lfo, all or none (final model only)
-  std::string channels;          // --channels: HOG on depth, intensity or both (overrides hog:)
-  double c = 0;                  // --c: the linear SVM's C (overrides hog.c)
-  int frame_stride = 0;          // --frame-stride: use every n-th frame of each view
-  bool skip_bad = false;         // --skip-bad: skip and count bad frames instead of stopping
-  bool no_skeleton = false;      // --no-skeleton: leave the skeleton classifier out
-  std::string title;             // --title: data set name for the report and figures
+  RunOptions run;                     // the common flags the command takes
+  std::vector<std::string> renders;   // <render>...: output folder(s) of hsm render, [NAME=]DIR
+  std::vector<std::string> mappings;  // --mapping: activity -> context (one, or one per render)
+  std::string protocol = "all";       // --protocol: lopo, lfo, lodo, all or none (final model only)
+  std::string channels;      // --channels: HOG on depth, intensity or both (overrides hog:)
+  double c = 0;              // --c: the linear SVM's C (overrides hog.c)
+  int frame_stride = 0;      // --frame-stride: use every n-th frame of each view
+  bool skip_bad = false;     // --skip-bad: skip and count bad frames instead of stopping
+  bool no_skeleton = false;  // --no-skeleton: leave the skeleton classifier out
+  std::string title;         // --title: data set name for the report and figures
 };
 
 // Runs `hsm train hog` (docs/commands/rgbd.md): reads, computes and writes into o.run.out;

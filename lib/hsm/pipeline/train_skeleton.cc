@@ -35,12 +35,6 @@ std::vector<eval::SkeletonSet> ReadSets(const std::vector<std::string>& features
   return sets;
 }
 
-std::string Joined(const std::vector<std::string>& v) {
-  std::string out;
-  for (const std::string& s : v) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
-
 }  // namespace
 
 void RunTrainSkeleton(const TrainSkeletonOptions& f) {
