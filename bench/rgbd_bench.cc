@@ -215,9 +215,8 @@ void BM_Detect(benchmark::State& state) {
 }
 BENCHMARK(BM_Detect)->ArgName("decimate")->Arg(kDefaultDecimate)->Arg(1);
 
-void BM_DetectAndHog(benchmark::State& state) {
-  const Data& d = GetData();
-  HumanDetector detector = MakeDetector(state);
+// Detection and the HOG vector of every detection, over d's frames.
+void DetectAndHog(benchmark::State& state, const Data& d, HumanDetector& detector) {
   std::vector<float> features;
   for (auto _ : state) {
     for (const Frame& f : d.frames) {
@@ -229,30 +228,19 @@ void BM_DetectAndHog(benchmark::State& state) {
   }
   ReportFrameRate(state, d);
 }
+
+void BM_DetectAndHog(benchmark::State& state) {
+  HumanDetector detector = MakeDetector(state);
+  DetectAndHog(state, GetData(), detector);
+}
 BENCHMARK(BM_DetectAndHog)->ArgName("decimate")->Arg(kDefaultDecimate)->Arg(1);
 
 // Detection + HOG on the office-range frames: the defaults (arg 0) and the thesis' detector
 // (arg 1: 2 m cut, fixed counts, no shape checks), which finds only the people within 2 m.
 void BM_DetectAndHogRange(benchmark::State& state) {
-  const Data& d = GetRangeData();
-  HumanDetectionOptions o;
-  if (state.range(0) == 1) {
-    o.depth_cut_m = 2.0;
-    o.range_scaled = false;
-    o.max_above_head_m = o.max_head_width_m = 0;
-    o.exclude_flat = false;
-  }
-  HumanDetector detector(o);
-  std::vector<float> features;
-  for (auto _ : state) {
-    for (const Frame& f : d.frames) {
-      for (const HumanDetection& h : detector.Detect(f.depth_m, f.bgr, d.cam)) {
-        d.hog->Compute(f.depth_m, f.bgr, h, &features);
-        benchmark::DoNotOptimize(features.data());
-      }
-    }
-  }
-  ReportFrameRate(state, d);
+  HumanDetector detector(state.range(0) == 1 ? HumanDetectionOptions::Thesis()
+                                             : HumanDetectionOptions{});
+  DetectAndHog(state, GetRangeData(), detector);
 }
 BENCHMARK(BM_DetectAndHogRange)->ArgName("thesis")->Arg(0)->Arg(1);
 

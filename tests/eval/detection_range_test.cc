@@ -100,12 +100,7 @@ DetectionScore Score(const perception::HumanDetectionOptions& o, double truth_cu
 
 TEST(DetectionRange, EveryPersonAtOfficeRangesWithTheDefaults) {
   const DetectionScore hsm = Score({}, 5.0);
-  perception::HumanDetectionOptions thesis;
-  thesis.depth_cut_m = 2.0;
-  thesis.range_scaled = false;
-  thesis.max_above_head_m = 0;
-  thesis.max_head_width_m = 0;
-  const DetectionScore old = Score(thesis, 2.0);
+  const DetectionScore old = Score(perception::HumanDetectionOptions::Thesis(), 2.0);
   std::printf(
       "range 1-5 m: defaults precision %.3f recall %.3f (%lld people, %lld detections); "
       "thesis precision %.3f recall %.3f (recall within 2 m %.3f)\n",

@@ -70,11 +70,7 @@ TEST(DepthHumanDetection, FindsTwoPeopleAmongFurnitureWithTheirHeadsAndPlaces) {
 
 TEST(DepthHumanDetection, DepthCutAndScanRangeBoundWhatIsFound) {
   // The thesis' detector: beyond 2 m is background. The defaults look as far as the sensor.
-  HumanDetectionOptions thesis;
-  thesis.depth_cut_m = 2.0;
-  thesis.range_scaled = false;
-  thesis.max_above_head_m = thesis.max_head_width_m = 0;
-  thesis.exclude_flat = false;
+  const HumanDetectionOptions thesis = HumanDetectionOptions::Thesis();
   const Scene far = Render({Standing(-1.0, 0.3)});  // 2.6 m from the camera
   EXPECT_TRUE(DetectHumans(far.frame.depth_m, {}, far.cam, thesis).empty());
   const auto found_far = DetectHumans(far.frame.depth_m, {}, far.cam, {});

@@ -16,16 +16,16 @@ using learn::HogData;
 using learn::HogModel;
 using learn::HogSample;
 
-CombinedHogSets CombineHogSets(const std::vector<std::pair<std::string, HogData>>& sets) {
+CombinedHogSets CombineHogSets(std::vector<std::pair<std::string, HogData>> sets) {
   HSM_CHECK(sets.size() >= 2, DataError, "combining data sets needs at least two (got ",
             sets.size(), ")");
   CombinedHogSets out;
   HogData& d = out.data;
   std::set<std::string> names;
   Json per_set = Json::object();
-  for (const auto& [name, one] : sets) {
-    HSM_CHECK(!name.empty() && names.insert(name).second, DataError, "data set name '", name,
-              "' is empty or given twice");
+  d.counts = Json::object();
+  for (auto& [name, one] : sets) {
+    AppendDataSetTable(one.skeleton, name, &names, &d.skeleton);
     if (d.views.empty() && d.samples.empty()) {
       d.labels = one.labels;
       d.hog = one.hog;
@@ -42,26 +42,12 @@ CombinedHogSets CombineHogSets(const std::vector<std::pair<std::string, HogData>
       v.person = name + "/" + v.person;
       d.views.push_back(std::move(v));
     }
-    for (HogSample s : one.samples) {
+    for (HogSample& s : one.samples) {  // moved: the HOG vectors are most of the memory
       s.view += view0;
       d.samples.push_back(std::move(s));
       out.dataset.push_back(name);
     }
-    const int seq0 = static_cast<int>(d.skeleton.sequences.size());
-    for (perception::FeatureSequenceInfo q : one.skeleton.sequences) {
-      q.id = name + "/" + q.id;
-      q.person = name + "/" + q.person;
-      d.skeleton.sequences.push_back(std::move(q));
-    }
-    for (perception::FeatureRow r : one.skeleton.rows) {
-      r.sequence += seq0;
-      d.skeleton.rows.push_back(std::move(r));
-    }
-    per_set[name] = one.counts;
-  }
-  // The sets' counts summed (numbers) and joined (the bad frames' reasons), and each set's own.
-  d.counts = Json::object();
-  for (const auto& [name, one] : sets)
+    // The sets' counts summed (numbers) and joined (the bad frames' reasons), and each set's own.
     for (const auto& [key, v] : one.counts.items()) {
       if (v.is_number_integer()) {
         d.counts[key] = d.counts.value(key, 0L) + v.get<long>();
@@ -70,6 +56,8 @@ CombinedHogSets CombineHogSets(const std::vector<std::pair<std::string, HogData>
         for (const Json& e : v) d.counts[key].push_back(name + ": " + e.get<std::string>());
       }
     }
+    per_set[name] = one.counts;
+  }
   d.counts["samples"] = d.samples.size();
   d.counts["views"] = d.views.size();
   d.counts["data_sets"] = per_set;

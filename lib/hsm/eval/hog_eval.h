@@ -44,12 +44,13 @@ struct HogProtocolOptions {
 // Several data sets' HOG data as one, for leave one data set out: views' sequences and persons
 // prefixed "<name>/" (persons of different sets never merge), the skeleton tables appended;
 // `dataset` names every sample's set. DataError when the sets' labels, HOG options or segments
-// differ, a name repeats or is empty, or fewer than two sets are given.
+// differ, a name repeats or is empty, or fewer than two sets are given. Takes the sets (their
+// samples are moved, not copied).
 struct CombinedHogSets {
   learn::HogData data;
   std::vector<std::string> dataset;  // per sample
 };
-CombinedHogSets CombineHogSets(const std::vector<std::pair<std::string, learn::HogData>>& sets);
+CombinedHogSets CombineHogSets(std::vector<std::pair<std::string, learn::HogData>> sets);
 
 // One protocol ("lopo", "lfo", or with `dataset` (one name per sample) "lodo") for every system
 // on the same folds, in the skeleton report's layout (ProtocolToJson / ProtocolMarkdown).

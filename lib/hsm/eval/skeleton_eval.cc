@@ -99,6 +99,22 @@ SkeletonLabelling LabelFrames(const perception::FeatureTable& t, const std::stri
   return out;
 }
 
+void AppendDataSetTable(const perception::FeatureTable& from, const std::string& name,
+                        std::set<std::string>* names, perception::FeatureTable* to) {
+  HSM_CHECK(!name.empty() && names->insert(name).second, DataError, "data set name '", name,
+            "' is empty or given twice");
+  const int seq0 = static_cast<int>(to->sequences.size());
+  for (perception::FeatureSequenceInfo s : from.sequences) {
+    s.id = name + "/" + s.id;
+    s.person = name + "/" + s.person;
+    to->sequences.push_back(std::move(s));
+  }
+  for (perception::FeatureRow r : from.rows) {
+    r.sequence += seq0;
+    to->rows.push_back(std::move(r));
+  }
+}
+
 CombinedSkeletonSets CombineSkeletonSets(const std::vector<SkeletonSet>& sets) {
   HSM_CHECK(sets.size() >= 2, DataError, "combining data sets needs at least two (got ",
             sets.size(), ")");
@@ -109,8 +125,8 @@ CombinedSkeletonSets CombineSkeletonSets(const std::vector<SkeletonSet>& sets) {
   long invalid = 0, excluded = 0, unlabelled = 0;
   std::vector<long> per_class;
   for (const SkeletonSet& set : sets) {
-    HSM_CHECK(!set.name.empty() && names.insert(set.name).second, DataError, "data set name '",
-              set.name, "' is empty or given twice");
+    const int row0 = static_cast<int>(out.table.rows.size());
+    AppendDataSetTable(set.table, set.name, &names, &out.table);
     const SkeletonLabelling one = LabelFrames(set.table, set.mapping);
     if (per_class.empty()) {
       lab.labels = one.labels;
@@ -120,17 +136,6 @@ CombinedSkeletonSets CombineSkeletonSets(const std::vector<SkeletonSet>& sets) {
     HSM_CHECK(one.labels == lab.labels, DataError, set.mapping, ": its classes (",
               Json(one.labels.names()).dump(), ") differ from ", lab.mapping, "'s (",
               Json(lab.labels.names()).dump(), "): every set must map onto the same classes");
-    const int seq0 = static_cast<int>(out.table.sequences.size());
-    const int row0 = static_cast<int>(out.table.rows.size());
-    for (perception::FeatureSequenceInfo s : set.table.sequences) {
-      s.id = set.name + "/" + s.id;
-      s.person = set.name + "/" + s.person;
-      out.table.sequences.push_back(std::move(s));
-    }
-    for (perception::FeatureRow r : set.table.rows) {
-      r.sequence += seq0;
-      out.table.rows.push_back(std::move(r));
-    }
     for (size_t i = 0; i < one.frames.rows.size(); ++i) {
       lab.frames.rows.push_back(row0 + one.frames.rows[i]);
       lab.frames.y.push_back(one.frames.y[i]);

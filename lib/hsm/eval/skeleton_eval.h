@@ -6,6 +6,7 @@
 // its own inner grid search) and scores every labelled frame of the test set, for the posture
 // system (sitting / standing models, thesis) and the joint model side by side.
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,11 @@ struct CombinedSkeletonSets {
   SkeletonLabelling labelling;  // dataset: the set of every labelled frame; counts per set too
 };
 CombinedSkeletonSets CombineSkeletonSets(const std::vector<SkeletonSet>& sets);
+
+// For combining data sets: appends `from`'s sequences (ids and persons prefixed "<name>/") and
+// rows to *to. DataError when `name` is empty or already in *names (which it joins).
+void AppendDataSetTable(const perception::FeatureTable& from, const std::string& name,
+                        std::set<std::string>* names, perception::FeatureTable* to);
 
 struct SystemResult {
   std::string name;  // "posture" or "joint"

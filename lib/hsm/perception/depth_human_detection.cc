@@ -48,6 +48,15 @@ void HumanDetectionOptions::Check() const {
             "detection.max_head_width_m must be >= 0 (0 = off), got ", max_head_width_m);
 }
 
+HumanDetectionOptions HumanDetectionOptions::Thesis() {
+  HumanDetectionOptions o;
+  o.depth_cut_m = 2.0;
+  o.range_scaled = false;
+  o.max_above_head_m = o.max_head_width_m = 0;
+  o.exclude_flat = false;
+  return o;
+}
+
 void ReadHumanDetectionOptions(const Config& c, HumanDetectionOptions* o) {
   c.Get("depth_cut_m", &o->depth_cut_m);
   c.Get("floor_cut_m", &o->floor_cut_m);

@@ -77,6 +77,9 @@ struct HumanDetectionOptions {
   // of the growth, so that a desk in front of a person does not join the body (hsm).
   bool exclude_flat = true;
   void Check() const;  // ConfigError naming detection.<key>
+  // The thesis' detector exactly: the 2 m cut, counts in pixels, no shape checks, flat surfaces
+  // kept (the other fields at their defaults).
+  static HumanDetectionOptions Thesis();
 };
 void ReadHumanDetectionOptions(const Config& c, HumanDetectionOptions* o);
 

@@ -371,18 +371,21 @@ GroupSequenceDetector::GroupSequenceDetector(const GroupDetectionOptions& option
 
 const Groups& GroupSequenceDetector::Next(std::span<const io::GroupPerson> people) {
   const int window = options_.heading_smoothing_frames;
-  std::vector<io::GroupPerson> input(people.begin(), people.end());
+  std::span<const io::GroupPerson> input = people;  // what the detector sees
+  std::vector<io::GroupPerson> smoothed;
   if (window > 1) {
     // Smoothed headings: circular mean over each person's latest `window` frames. Once a
     // frame has repeated its predecessor window - 1 times in a row, every window holds the same
     // headings and the input equals the last one: skip the arithmetic, reuse below.
     unchanged_ = SamePeople(people, raw_) ? unchanged_ + 1 : 0;
-    raw_ = input;
+    raw_.assign(people.begin(), people.end());
     if (unchanged_ >= window && started_) {
       input = people_;
     } else {
+      smoothed = raw_;
+      input = smoothed;
       std::unordered_map<int, std::deque<double>> next;
-      for (io::GroupPerson& p : input) {
+      for (io::GroupPerson& p : smoothed) {
         std::deque<double> h;
         if (auto it = headings_.find(p.id); it != headings_.end()) h = std::move(it->second);
         h.push_back(p.theta_rad);
@@ -406,7 +409,7 @@ const Groups& GroupSequenceDetector::Next(std::span<const io::GroupPerson> peopl
   Groups g = DetectGroups(input, options_, last_);
   prior_ = std::move(last_);
   last_ = std::move(g);
-  people_ = std::move(input);
+  if (input.data() != people_.data()) people_.assign(input.begin(), input.end());
   started_ = true;
   ++solved_;
   return last_;

@@ -1,22 +1,20 @@
 #include "hsm/pipeline/eval_posture.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
 #include "hsm/core/log.h"
 #include "hsm/eval/posture_eval.h"
+#include "hsm/eval/report.h"
 #include "hsm/pipeline/skeleton_config.h"
 
 namespace hsm::pipeline {
 namespace {
 
+// eval::Fixed, "–" for a recall without frames (NaN).
 std::string Fixed(double v, int digits = 3) {
-  if (!std::isfinite(v)) return "–";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
+  return std::isfinite(v) ? eval::Fixed(v, digits) : "–";
 }
 
 // "0.962 / 0.997 (0.980)": sitting recall / standing recall (balanced accuracy).

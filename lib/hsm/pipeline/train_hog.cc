@@ -318,14 +318,13 @@ void RunTrainHog(const TrainHogOptions& f) {
                                            }));
     if (load_bar) load_bar->Finish();
   }
-  std::vector<std::string> dataset;
-  learn::HogData combined;
-  if (several) {
-    eval::CombinedHogSets c = eval::CombineHogSets(sets);
-    combined = std::move(c.data);
-    dataset = std::move(c.dataset);
-  }
-  const learn::HogData& d = several ? combined : sets.front().second;
+  eval::CombinedHogSets combined;  // several sets as one (lodo), else the one set
+  if (several)
+    combined = eval::CombineHogSets(std::move(sets));
+  else
+    combined.data = std::move(sets.front().second);
+  const learn::HogData& d = combined.data;
+  const std::vector<std::string>& dataset = combined.dataset;
   const std::string renders_text = Joined(f.renders), mappings_text = Joined(f.mappings);
   const double read_s = SecondsSince(t_read);
   LogInfo(internal::Concat(d.samples.size(), " frames with features from ", d.views.size(),
