@@ -12,8 +12,9 @@ void RegisterRender(CLI::App& app) {
   CLI::App* c = AddCommand(
       &app, "render",
       "Render RGB-D sequences (TUM layout) from real skeleton motion (thesis §4.1.2).\n\n"
-      "A body of capsules around the 15 joints moves as the recorded skeleton, in a simple\n"
-      "office (floor, walls, desk, chair, sofa), seen by a pinhole camera with the Kinect's\n"
+      "A body of capsules around the 15 joints moves as the recorded skeleton (in colour: a\n"
+      "skin-coloured face and hands, hair, clothes, drawn from the seed per sequence), in a\n"
+      "simple office (floor, walls, desk, chair, sofa), seen by a pinhole camera with the Kinect's\n"
       "faults (range limits, disparity noise and 1/8-pixel quantisation, no depth at depth\n"
       "edges) from --views viewpoints on a circle of --radius around the person (the thesis:\n"
       "1.5 m, 240 views per turn). --config may hold camera: (fx fy cx cy width height\n"

@@ -1,6 +1,6 @@
 // Depth human detection at office ranges (0.8-5 m) on renders: people at 1-5 m from the camera,
-// alone and several at once, partly hidden by a desk, with a cupboard, a partition and walls
-// in range as hard negatives; scored with the detection metric of `hsm extract rgbd` (box IoU
+// alone and several at once, in profile, partly hidden by a desk, with a cupboard, a partition and
+// walls in range as hard negatives; scored with the detection metric of `hsm extract rgbd` (box IoU
 // >= 0.5 with the mask's box, one to one). The thesis' detector (2 m cut, fixed counts, no
 // shape checks) against the defaults. HSM_DEBUG_RANGE=1 prints every frame's boxes and matches.
 #include <gtest/gtest.h>
@@ -41,6 +41,9 @@ std::vector<RangeScene> Scenes() {
   int k = 0;
   for (double r : {1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 4.9})
     s.push_back({{At(r, 0.2 * (k % 3 - 1), heights[k++])}, {}});
+  // In profile, the narrowest a body is seen.
+  for (double r : {1.5, 3.0, 4.5})
+    s.push_back({{sim::Turned(At(r, 0.3 * (r - 3.0), 1.6 + 0.05 * r), M_PI / 2)}, {}});
   // Several at once, one behind another, an arm held out.
   s.push_back({{At(1.5, 0.4), At(3.8, -0.5, 1.75)}, {}});
   s.push_back({{At(1.2, -0.3, 1.6), At(3.5, 0.6, 1.7)}, {}});
@@ -101,15 +104,21 @@ DetectionScore Score(const perception::HumanDetectionOptions& o, double truth_cu
 TEST(DetectionRange, EveryPersonAtOfficeRangesWithTheDefaults) {
   const DetectionScore hsm = Score({}, 5.0);
   const DetectionScore old = Score(perception::HumanDetectionOptions::Thesis(), 2.0);
+  perception::HumanDetectionOptions no_width;
+  no_width.min_body_width_m = 0;
+  const DetectionScore wide = Score(no_width, 5.0);
   std::printf(
       "range 1-5 m: defaults precision %.3f recall %.3f (%lld people, %lld detections); "
-      "thesis precision %.3f recall %.3f (recall within 2 m %.3f)\n",
-      hsm.precision(), hsm.recall(), hsm.truth, hsm.detections, old.precision(), old.recall(),
-      old.recall_in_range());
-  // Measured 0.920 / 0.958 (24 people): the false detections are slivers of a partly hidden
-  // person or cupboard beside a nearer person; one person hidden behind a nearer one is missed.
-  EXPECT_GE(hsm.precision(), 0.9);
+      "without min_body_width_m %.3f / %.3f; thesis precision %.3f recall %.3f (recall within "
+      "2 m %.3f)\n",
+      hsm.precision(), hsm.recall(), hsm.truth, hsm.detections, wide.precision(), wide.recall(),
+      old.precision(), old.recall(), old.recall_in_range());
+  // Measured 1.000 / 0.963 (27 people): one person hidden behind a nearer one is missed. Without
+  // the width check, slivers of a partly hidden person and of a cupboard beside a nearer person
+  // were detected too (0.929 / 0.963).
+  EXPECT_GE(hsm.precision(), 0.95);
   EXPECT_GE(hsm.recall(), 0.95);
+  EXPECT_LT(wide.precision(), hsm.precision());
   EXPECT_LT(old.recall(), 0.6);  // the 2 m cut misses everyone farther away
 }
 

@@ -94,7 +94,8 @@ TEST(DepthHumanDetection, DepthCutAndScanRangeBoundWhatIsFound) {
   HumanDetectionOptions read;
   ReadHumanDetectionOptions(
       Config::Parse("depth_cut_m: 2\nrange_scaled: false\nreference_range_m: 3\n"
-                    "max_above_head_m: 0\nmax_head_width_m: 0.8\nexclude_flat: false\n",
+                    "max_above_head_m: 0\nmax_head_width_m: 0.8\nmin_body_width_m: 0.3\n"
+                    "exclude_flat: false\n",
                     "t.yaml"),
       &read);
   EXPECT_EQ(read.depth_cut_m, 2);
@@ -102,6 +103,7 @@ TEST(DepthHumanDetection, DepthCutAndScanRangeBoundWhatIsFound) {
   EXPECT_EQ(read.reference_range_m, 3);
   EXPECT_EQ(read.max_above_head_m, 0);
   EXPECT_EQ(read.max_head_width_m, 0.8);
+  EXPECT_EQ(read.min_body_width_m, 0.3);
   EXPECT_FALSE(read.exclude_flat);
   EXPECT_TRUE(hsm::testing::ThrowsWith<ConfigError>(
       [] {
@@ -115,6 +117,12 @@ TEST(DepthHumanDetection, DepthCutAndScanRangeBoundWhatIsFound) {
         ReadHumanDetectionOptions(Config::Parse("max_head_width_m: -1\n", "t.yaml"), &o);
       },
       {"detection.max_head_width_m"}));
+  EXPECT_TRUE(hsm::testing::ThrowsWith<ConfigError>(
+      [] {
+        HumanDetectionOptions o;
+        ReadHumanDetectionOptions(Config::Parse("min_body_width_m: -0.1\n", "t.yaml"), &o);
+      },
+      {"detection.min_body_width_m"}));
   // Options and inputs are checked.
   HumanDetectionOptions bad;
   bad.scan_top_m = 0.9;

@@ -63,6 +63,56 @@ TEST(RgbdRender, SphereDepthMaskAndEdgesWithoutNoise) {
   EXPECT_NEAR(f.joints_camera_m[0][0].z(), 2.0, 1e-12);
 }
 
+TEST(RgbdRender, ColourFaceHairClothesAndFurniture) {
+  // A person 2 m in front of the camera facing it: the face is the person's skin tone, the
+  // shirt its colour; turned away, the head is hair. Furniture has its colour, or the grey of
+  // its albedo.
+  const io::CameraConfig cam = Cam(161, 121);
+  const JointsWorld front = StandingPose(0, 0, 1.65);  // faces +x
+  const Eigen::Isometry3d pose = LookAt({2.0, 0, 1.4}, {0, 0, 1.4});
+  OfficeScene room;
+  room.floor = false;
+  room.boxes = {{"wood", {-1.1, -2, 0}, {-1.0, 0, 2}, 0.5, {0.55, 0.38, 0.22}},
+                {"grey", {-1.1, 0, 0}, {-1.0, 2, 2}, 0.5}};
+  Appearance look;
+  look.skin = SkinTone(5);
+  look.hair = {0.06, 0.05, 0.05};
+  look.shirt = {0.62, 0.14, 0.14};
+  const std::vector<Appearance> looks = {look};
+  auto colour_at = [&](const RenderedFrame& f, const Eigen::Vector3d& world) -> Eigen::Vector3d {
+    const Eigen::Vector3d c = pose.inverse() * world;
+    const int u = static_cast<int>(std::lround(cam.fx * c.x() / c.z() + cam.cx));
+    const int v = static_cast<int>(std::lround(cam.fy * c.y() / c.z() + cam.cy));
+    const cv::Vec3b bgr = f.bgr.at<cv::Vec3b>(v, u);
+    return Eigen::Vector3d(bgr[2], bgr[1], bgr[0]) / 255.0;
+  };
+  auto hue_of = [](const Eigen::Vector3d& c) { return Eigen::Vector3d(c / c.maxCoeff()); };
+  const RenderedFrame f = RenderFrame(cam, pose, {front}, BodyShape{}, room, Exact(), 1, 0, looks);
+  ASSERT_EQ(f.bgr.type(), CV_8UC3);
+  EXPECT_TRUE(hue_of(colour_at(f, front[0] + Eigen::Vector3d(0, 0, -0.02)))
+                  .isApprox(hue_of(look.skin), 0.05));
+  EXPECT_TRUE(
+      hue_of(colour_at(f, front[2])).isApprox(hue_of(look.shirt), 0.05));  // the torso joint
+  const RenderedFrame back =
+      RenderFrame(cam, pose, {Turned(front, M_PI)}, BodyShape{}, room, Exact(), 1, 0, looks);
+  EXPECT_LT(colour_at(back, front[0]).maxCoeff(), 0.07);  // black hair
+  EXPECT_TRUE(hue_of(colour_at(f, {-1.0, -1.0, 0.3})).isApprox(hue_of({0.55, 0.38, 0.22}), 0.05));
+  const Eigen::Vector3d grey = colour_at(f, {-1.0, 1.5, 0.3});
+  EXPECT_NEAR(grey.x(), grey.z(), 1.5 / 255);
+  // Turned keeps the hips' midpoint and the heights; the Monk scale has ten swatches, light to
+  // dark; appearances are drawn deterministically.
+  const JointsWorld side = Turned(front, M_PI / 2);
+  const int lh = static_cast<int>(geometry::Joint::kLeftHip),
+            rh = static_cast<int>(geometry::Joint::kRightHip);
+  EXPECT_TRUE((side[lh] + side[rh]).isApprox(front[lh] + front[rh], 1e-9));
+  EXPECT_FALSE(side[lh].isApprox(front[lh], 1e-3));
+  for (int j = 0; j < geometry::kJointCount; ++j) EXPECT_NEAR(side[j].z(), front[j].z(), 1e-12);
+  EXPECT_GT(SkinTone(0).sum(), SkinTone(9).sum());
+  EXPECT_THROW(SkinTone(10), DataError);
+  EXPECT_EQ(AppearanceFromSeed(7).shirt, AppearanceFromSeed(7).shirt);
+  EXPECT_EQ(AppearanceFromSeed(7).skin, AppearanceFromSeed(7).skin);
+}
+
 TEST(RgbdRender, FloorDepthMatchesThePinholeModelAndRangeLimits) {
   const io::CameraConfig cam = Cam(160, 121);
   OfficeScene floor_only;

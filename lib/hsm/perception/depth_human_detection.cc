@@ -46,13 +46,15 @@ void HumanDetectionOptions::Check() const {
             "detection.max_above_head_m must be >= 0 (0 = off), got ", max_above_head_m);
   HSM_CHECK(std::isfinite(max_head_width_m) && max_head_width_m >= 0, ConfigError,
             "detection.max_head_width_m must be >= 0 (0 = off), got ", max_head_width_m);
+  HSM_CHECK(std::isfinite(min_body_width_m) && min_body_width_m >= 0, ConfigError,
+            "detection.min_body_width_m must be >= 0 (0 = off), got ", min_body_width_m);
 }
 
 HumanDetectionOptions HumanDetectionOptions::Thesis() {
   HumanDetectionOptions o;
   o.depth_cut_m = 2.0;
   o.range_scaled = false;
-  o.max_above_head_m = o.max_head_width_m = 0;
+  o.max_above_head_m = o.max_head_width_m = o.min_body_width_m = 0;
   o.exclude_flat = false;
   return o;
 }
@@ -77,6 +79,7 @@ void ReadHumanDetectionOptions(const Config& c, HumanDetectionOptions* o) {
   c.Get("reference_range_m", &o->reference_range_m);
   c.Get("max_above_head_m", &o->max_above_head_m);
   c.Get("max_head_width_m", &o->max_head_width_m);
+  c.Get("min_body_width_m", &o->min_body_width_m);
   c.Get("exclude_flat", &o->exclude_flat);
   o->Check();
 }
@@ -229,6 +232,22 @@ float WidestBandPart(const std::vector<int>& component,
       if (k < proj->size()) start = (*proj)[k];
     }
   return widest;
+}
+
+// A component's extent across the line of sight: its floor points projected on the horizontal
+// axis perpendicular to the direction from the camera (the floor frame's origin) to `centroid`.
+float WidthAcrossSight(const std::vector<int>& component,
+                       const std::vector<HumanDetector::Point>& pts,
+                       const Eigen::Vector2d& centroid) {
+  const double n = centroid.norm();
+  const float ax = n > 0 ? static_cast<float>(-centroid.y() / n) : 0.0f;
+  const float ay = n > 0 ? static_cast<float>(centroid.x() / n) : 1.0f;
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (int i : component) {
+    const float s = ax * pts[i].x + ay * pts[i].y;
+    lo = std::min(lo, s), hi = std::max(hi, s);
+  }
+  return hi >= lo ? hi - lo : 0.0f;
 }
 
 }  // namespace
@@ -452,9 +471,12 @@ std::vector<HumanDetection> HumanDetector::Detect(const cv::Mat& depth_m, const 
       if (o.max_head_width_m > 0 &&
           WidestBandPart(queue_, pts_, hk, o.epsilon_m, o.neighbour_m, &band_) > o.max_head_width_m)
         continue;
+      if (o.min_body_width_m > 0 && WidthAcrossSight(queue_, pts_, centroid) < o.min_body_width_m)
+        continue;
       HumanDetection d;
-      if (!bgr.empty() && o.skin_ratio_min > 0) {
-        // The share of skin among the body's pixels in the upper fifth of its box (the head).
+      if (!bgr.empty()) {
+        // The share of skin among the body's pixels in the upper fifth of its box (the head),
+        // reported with every colour image, a reason to reject with skin_ratio_min > 0.
         const int rows = std::max(1, part_box.height / 5);
         cv::cvtColor(bgr(cv::Rect(part_box.x, part_box.y, part_box.width, rows)), ycrcb,
                      cv::COLOR_BGR2YCrCb);

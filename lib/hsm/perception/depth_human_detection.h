@@ -14,7 +14,8 @@
 // Range (hsm's addition): the thesis cuts at 2 m; hsm looks as far as the sensor (5 m), counts
 // points by the surface they stand for and widens the growth gate with range (range_scaled),
 // and rejects what is taller than a person above its seed or wider than a head at the top (the
-// walls and cupboards that the 2 m cut used to remove).
+// walls and cupboards that the 2 m cut used to remove), and what is narrower than a body seen in
+// profile (slivers of furniture or of a person behind a nearer one).
 // Speed (hsm's addition): with decimate > 1, steps 2-3 run on samples, every
 // decimate-th pixel in u and v. Counts stay in full-resolution pixels (a sample stands for
 // decimate^2 of them in min_slice_points, min_body_points and limb_max_share) and neighbour_px
@@ -73,6 +74,12 @@ struct HumanDetectionOptions {
   // max_head_width_m on the floor (the top of a partition or a cupboard) is not a person.
   double max_above_head_m = 0.5;
   double max_head_width_m = 0.6;
+  // A component narrower than min_body_width_m across the line of sight (its floor points'
+  // extent perpendicular to the direction from the camera to its centroid) is not a whole
+  // person: a body is at least its chest depth wide, seen in profile (about 0.2 m for a slim
+  // adult); what is narrower is a sliver of furniture or of a person hidden behind another one
+  // beside a nearer person (hsm; 0 = off).
+  double min_body_width_m = 0.2;
   // Horizontal surfaces below the camera (table tops, seats, a seated person's lap) are kept out
   // of the growth, so that a desk in front of a person does not join the body (hsm).
   bool exclude_flat = true;
@@ -90,7 +97,7 @@ struct HumanDetection {
   Eigen::Vector3d head = Eigen::Vector3d::Zero();      // floor frame: the seed band's centroid
   Eigen::Vector2d floor_xy = Eigen::Vector2d::Zero();  // floor frame: the body's centroid
   double head_height_m = 0;                            // h of the slice that started it
-  double skin_ratio = -1;                              // -1: not checked
+  double skin_ratio = -1;  // skin share of its upper fifth; -1: no colour image
 };
 
 // The detector with its work buffers, reused from frame to frame (one per thread).

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgproc.hpp>
 
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
@@ -126,6 +125,10 @@ void RunRender(const RenderCommandOptions& f) {
     const geometry::SkeletonSequence* other =
         f.people == 2 ? &ds.sequences[(si + 1) % ds.sequences.size()] : nullptr;
     sim::Placement other_place;
+    // Each sequence's person keeps its colours in every view and as the second person.
+    std::vector<sim::Appearance> looks = {sim::AppearanceFromSeed(Mix(f.run.seed, si))};
+    if (other)
+      looks.push_back(sim::AppearanceFromSeed(Mix(f.run.seed, (si + 1) % ds.sequences.size())));
     const Eigen::Vector2d other_xy(1.2, 2.0);
     if (other)
       other_place = sim::PlaceOnFloor(other->frames[0], other->up_hint, other_xy,
@@ -162,12 +165,10 @@ void RunRender(const RenderCommandOptions& f) {
           people.push_back(sim::ToWorld(other->frames[oi], other_place));
         }
         const sim::RenderedFrame r =
-            sim::RenderFrame(cam, pose, people, body, scene, sensor, seed, fi);
+            sim::RenderFrame(cam, pose, people, body, scene, sensor, seed, fi, looks);
         // The time as the TUM lists and file names carry it (microseconds).
         const double t = std::stod(Stamp(s.t0_s + s.time_s[fi]));
-        cv::Mat bgr;
-        cv::cvtColor(r.intensity, bgr, cv::COLOR_GRAY2BGR);
-        writer.Write(t, bgr, r.depth_m);
+        writer.Write(t, r.bgr, r.depth_m);
         io::WritePng(JoinPath(dir, "mask/" + Stamp(t) + ".png"), r.mask);
         Json rec = {{"t", t},
                     {"frame", s.frame_number.empty() ? static_cast<long>(fi) : s.frame_number[fi]},

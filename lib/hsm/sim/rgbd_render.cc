@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "hsm/core/distribution.h"
@@ -200,42 +201,47 @@ JointsWorld ToWorld(const geometry::Skeleton& s, const Placement& p) {
 std::vector<Capsule> BodyCapsules(const JointsWorld& q, const BodyShape& s) {
   auto at = [&](Joint j) { return q[J(j)]; };
   const Eigen::Vector3d hip_centre = 0.5 * (at(Joint::kLeftHip) + at(Joint::kRightHip));
+  using P = Part;
   std::vector<Capsule> c = {
-      {at(Joint::kHead), at(Joint::kHead), s.head},
-      {at(Joint::kHead), at(Joint::kNeck), s.neck},
-      {at(Joint::kNeck), at(Joint::kTorso), s.torso},
-      {at(Joint::kTorso), hip_centre, s.torso},
-      {at(Joint::kLeftHip), at(Joint::kRightHip), s.hips},
-      {at(Joint::kNeck), at(Joint::kLeftShoulder), s.upper_arm},
-      {at(Joint::kNeck), at(Joint::kRightShoulder), s.upper_arm},
-      {at(Joint::kLeftShoulder), at(Joint::kLeftElbow), s.upper_arm},
-      {at(Joint::kRightShoulder), at(Joint::kRightElbow), s.upper_arm},
-      {at(Joint::kLeftElbow), at(Joint::kLeftHand), s.forearm},
-      {at(Joint::kRightElbow), at(Joint::kRightHand), s.forearm},
-      {at(Joint::kLeftHand), at(Joint::kLeftHand), s.hand},
-      {at(Joint::kRightHand), at(Joint::kRightHand), s.hand},
-      {at(Joint::kLeftHip), at(Joint::kLeftKnee), s.thigh},
-      {at(Joint::kRightHip), at(Joint::kRightKnee), s.thigh},
-      {at(Joint::kLeftKnee), at(Joint::kLeftFoot), s.shin},
-      {at(Joint::kRightKnee), at(Joint::kRightFoot), s.shin},
-      {at(Joint::kLeftFoot), at(Joint::kLeftFoot), s.foot},
-      {at(Joint::kRightFoot), at(Joint::kRightFoot), s.foot},
+      {at(Joint::kHead), at(Joint::kHead), s.head, P::kHead},
+      {at(Joint::kHead), at(Joint::kNeck), s.neck, P::kSkin},
+      {at(Joint::kNeck), at(Joint::kTorso), s.torso, P::kShirt},
+      {at(Joint::kTorso), hip_centre, s.torso, P::kShirt},
+      {at(Joint::kLeftHip), at(Joint::kRightHip), s.hips, P::kTrousers},
+      {at(Joint::kNeck), at(Joint::kLeftShoulder), s.upper_arm, P::kShirt},
+      {at(Joint::kNeck), at(Joint::kRightShoulder), s.upper_arm, P::kShirt},
+      {at(Joint::kLeftShoulder), at(Joint::kLeftElbow), s.upper_arm, P::kShirt},
+      {at(Joint::kRightShoulder), at(Joint::kRightElbow), s.upper_arm, P::kShirt},
+      {at(Joint::kLeftElbow), at(Joint::kLeftHand), s.forearm, P::kSleeve},
+      {at(Joint::kRightElbow), at(Joint::kRightHand), s.forearm, P::kSleeve},
+      {at(Joint::kLeftHand), at(Joint::kLeftHand), s.hand, P::kSkin},
+      {at(Joint::kRightHand), at(Joint::kRightHand), s.hand, P::kSkin},
+      {at(Joint::kLeftHip), at(Joint::kLeftKnee), s.thigh, P::kTrousers},
+      {at(Joint::kRightHip), at(Joint::kRightKnee), s.thigh, P::kTrousers},
+      {at(Joint::kLeftKnee), at(Joint::kLeftFoot), s.shin, P::kTrousers},
+      {at(Joint::kRightKnee), at(Joint::kRightFoot), s.shin, P::kTrousers},
+      {at(Joint::kLeftFoot), at(Joint::kLeftFoot), s.foot, P::kShoes},
+      {at(Joint::kRightFoot), at(Joint::kRightFoot), s.foot, P::kShoes},
   };
   return c;
 }
 
 OfficeScene DefaultOfficeScene() {
+  // Off-white walls, a wooden desk (wood is skin-coloured to a colour rule), a blue-grey chair
+  // and a green sofa.
+  const Rgb kWall{0.85, 0.83, 0.78}, kWood{0.55, 0.38, 0.22}, kFabric{0.25, 0.28, 0.35},
+      kSofa{0.30, 0.42, 0.32};
   OfficeScene s;
   const double wall = 4.0, h = 2.6;
   s.boxes = {
-      {"wall_north", {-wall, wall, 0}, {wall, wall + 0.1, h}, 0.8},
-      {"wall_west", {-wall - 0.1, -wall, 0}, {-wall, wall, h}, 0.75},
-      {"wall_east", {wall, -wall, 0}, {wall + 0.1, wall, h}, 0.75},
-      {"desk", {-0.7, 2.0, 0}, {0.7, 2.7, 0.74}, 0.55},
-      {"chair", {2.2, -0.3, 0}, {2.7, 0.2, 0.46}, 0.35},
-      {"chair_back", {2.62, -0.3, 0.46}, {2.7, 0.2, 0.95}, 0.35},
-      {"sofa", {-3.0, -1.2, 0}, {-2.1, 1.2, 0.45}, 0.6},
-      {"sofa_back", {-3.0, -1.2, 0.45}, {-2.75, 1.2, 0.85}, 0.6},
+      {"wall_north", {-wall, wall, 0}, {wall, wall + 0.1, h}, 0.8, kWall},
+      {"wall_west", {-wall - 0.1, -wall, 0}, {-wall, wall, h}, 0.75, kWall},
+      {"wall_east", {wall, -wall, 0}, {wall + 0.1, wall, h}, 0.75, kWall},
+      {"desk", {-0.7, 2.0, 0}, {0.7, 2.7, 0.74}, 0.55, kWood},
+      {"chair", {2.2, -0.3, 0}, {2.7, 0.2, 0.46}, 0.35, kFabric},
+      {"chair_back", {2.62, -0.3, 0.46}, {2.7, 0.2, 0.95}, 0.35, kFabric},
+      {"sofa", {-3.0, -1.2, 0}, {-2.1, 1.2, 0.45}, 0.6, kSofa},
+      {"sofa_back", {-3.0, -1.2, 0.45}, {-2.75, 1.2, 0.85}, 0.6, kSofa},
   };
   return s;
 }
@@ -264,6 +270,55 @@ JointsWorld StandingPose(double x, double y, double height, double reach) {
   return q;
 }
 
+JointsWorld Turned(const JointsWorld& q, double yaw) {
+  const Eigen::Vector3d c =
+      0.5 * (q[J(Joint::kLeftHip)] + q[J(Joint::kRightHip)]).cwiseProduct(Eigen::Vector3d(1, 1, 0));
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  JointsWorld out;
+  for (int j = 0; j < geometry::kJointCount; ++j) out[j] = r * (q[j] - c) + c;
+  return out;
+}
+
+Rgb SkinTone(int index) {
+  // Monk Skin Tone scale (Monk, 2019), swatches #f6ede4 ... #292420.
+  static constexpr std::array<std::array<int, 3>, 10> kMonk = {{{246, 237, 228},
+                                                                {243, 231, 219},
+                                                                {247, 234, 208},
+                                                                {234, 218, 186},
+                                                                {215, 189, 150},
+                                                                {160, 126, 86},
+                                                                {130, 92, 67},
+                                                                {96, 65, 52},
+                                                                {58, 49, 42},
+                                                                {41, 36, 32}}};
+  HSM_CHECK(index >= 0 && index < 10, DataError, "SkinTone: index ", index, " not in [0, 9]");
+  const auto& c = kMonk[index];
+  return Rgb(c[0], c[1], c[2]) / 255.0;
+}
+
+Appearance AppearanceFromSeed(uint64_t seed) {
+  static const Rgb kHair[] = {{0.06, 0.05, 0.05},
+                              {0.23, 0.16, 0.11},
+                              {0.45, 0.32, 0.18},
+                              {0.78, 0.66, 0.42},
+                              {0.62, 0.62, 0.60}};
+  static const Rgb kShirt[] = {{0.20, 0.28, 0.45}, {0.88, 0.88, 0.86}, {0.62, 0.14, 0.14},
+                               {0.25, 0.45, 0.30}, {0.45, 0.45, 0.47}, {0.10, 0.10, 0.12},
+                               {0.55, 0.70, 0.85}};
+  static const Rgb kTrousers[] = {
+      {0.18, 0.18, 0.20}, {0.12, 0.16, 0.30}, {0.50, 0.44, 0.34}, {0.30, 0.30, 0.32}};
+  auto pick = [&](uint64_t k, size_t n) {
+    return static_cast<size_t>(std::min<double>(n - 1, HashUniform01(seed, k) * n));
+  };
+  Appearance a;
+  a.skin = SkinTone(static_cast<int>(pick(0, 10)));
+  a.hair = kHair[pick(1, std::size(kHair))];
+  a.shirt = kShirt[pick(2, std::size(kShirt))];
+  a.trousers = kTrousers[pick(3, std::size(kTrousers))];
+  a.short_sleeves = HashUniform01(seed, 4) < 0.25;
+  return a;
+}
+
 Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
   const Eigen::Vector3d z = (target - eye).normalized();
   Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
@@ -281,7 +336,7 @@ Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& targ
 RenderedFrame RenderFrame(const io::CameraConfig& cam, const Eigen::Isometry3d& world_from_camera,
                           const std::vector<JointsWorld>& people, const BodyShape& shape,
                           const OfficeScene& scene, const DepthSensor& sensor, uint64_t seed,
-                          uint64_t frame) {
+                          uint64_t frame, const std::vector<Appearance>& looks) {
   cam.Check();
   shape.Check();
   sensor.Check();
@@ -296,8 +351,15 @@ RenderedFrame RenderFrame(const io::CameraConfig& cam, const Eigen::Isometry3d& 
   // Per person: the pixel rectangle its capsules can cover (all pixels when it reaches behind
   // the camera).
   std::vector<cv::Rect> rect;
+  std::vector<Appearance> look(people.size());
+  std::copy_n(looks.begin(), std::min(looks.size(), people.size()), look.begin());
+  std::vector<Eigen::Vector3d> facing;  // per person: (left hip - right hip) x up, horizontal
   for (const JointsWorld& q : people) {
     bodies.push_back(BodyCapsules(q, shape));
+    Eigen::Vector3d left = q[J(Joint::kLeftHip)] - q[J(Joint::kRightHip)];
+    left.z() = 0;
+    const Eigen::Vector3d f = left.cross(Eigen::Vector3d::UnitZ());
+    facing.push_back(f.norm() > 1e-9 ? Eigen::Vector3d(f.normalized()) : Eigen::Vector3d::UnitX());
     std::array<Eigen::Vector3d, geometry::kJointCount> jc;
     std::array<Eigen::Vector2d, geometry::kJointCount> jp;
     for (int j = 0; j < geometry::kJointCount; ++j) {
@@ -338,6 +400,7 @@ RenderedFrame RenderFrame(const io::CameraConfig& cam, const Eigen::Isometry3d& 
 
   cv::Mat truth(h, w, CV_32FC1, cv::Scalar(0));
   out.intensity = cv::Mat(h, w, CV_8UC1, cv::Scalar(0));
+  out.bgr = cv::Mat(h, w, CV_8UC3, cv::Scalar(0, 0, 0));
   out.mask = cv::Mat(h, w, CV_8UC1, cv::Scalar(0));
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
@@ -346,6 +409,8 @@ RenderedFrame RenderFrame(const io::CameraConfig& cam, const Eigen::Isometry3d& 
       const Eigen::Vector3d d = rot * (dc / dc_norm);
       double best = kInf, albedo = 0;
       Eigen::Vector3d normal(0, 0, 1);
+      Rgb colour(-1, -1, -1);  // negative: grey of the albedo
+      const Capsule* hit = nullptr;
       int who = -1;
       if (scene.floor && d.z() < -1e-12) {
         const double t = -eye.z() / d.z();
@@ -354,7 +419,7 @@ RenderedFrame RenderFrame(const io::CameraConfig& cam, const Eigen::Isometry3d& 
       for (const Box& b : scene.boxes) {
         Eigen::Vector3d n;
         const double t = HitBox(eye, d, b, &n);
-        if (t < best) best = t, albedo = b.albedo, normal = n, who = -1;
+        if (t < best) best = t, albedo = b.albedo, normal = n, colour = b.rgb, who = -1;
       }
       for (size_t p = 0; p < bodies.size(); ++p) {
         if (!rect[p].contains(cv::Point(u, v))) continue;
@@ -365,6 +430,7 @@ RenderedFrame RenderFrame(const io::CameraConfig& cam, const Eigen::Isometry3d& 
             who = static_cast<int>(p);
             normal = CapsuleNormal(eye + t * d, c);
             albedo = sensor.person_albedo;
+            hit = &c;
           }
         }
       }
@@ -373,6 +439,33 @@ RenderedFrame RenderFrame(const io::CameraConfig& cam, const Eigen::Isometry3d& 
       const double shade = 0.25 + 0.75 * std::abs(normal.dot(d));
       out.intensity.at<uint8_t>(v, u) =
           static_cast<uint8_t>(std::clamp(255.0 * albedo * shade, 0.0, 255.0));
+      if (hit) {
+        const Appearance& a = look[who];
+        switch (hit->part) {
+          case Part::kHead:  // the face: the front of the head below the hairline
+            colour = normal.dot(facing[who]) > 0.25 && normal.z() < 0.45 ? a.skin : a.hair;
+            break;
+          case Part::kSkin:
+            colour = a.skin;
+            break;
+          case Part::kShirt:
+            colour = a.shirt;
+            break;
+          case Part::kSleeve:
+            colour = a.short_sleeves ? a.skin : a.shirt;
+            break;
+          case Part::kTrousers:
+            colour = a.trousers;
+            break;
+          case Part::kShoes:
+            colour = a.shoes;
+            break;
+        }
+      }
+      if (colour.minCoeff() < 0) colour.setConstant(albedo);
+      cv::Vec3b& px = out.bgr.at<cv::Vec3b>(v, u);
+      for (int k = 0; k < 3; ++k)
+        px[2 - k] = static_cast<uint8_t>(std::clamp(255.0 * colour[k] * shade, 0.0, 255.0));
       if (who >= 0) {
         out.mask.at<uint8_t>(v, u) = static_cast<uint8_t>(std::min(255, who + 1));
         ++out.person_pixels[who];

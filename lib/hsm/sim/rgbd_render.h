@@ -5,6 +5,10 @@
 // pixels at depth edges). Each frame gives depth, intensity, a person mask and the ground-truth
 // skeleton in the camera frame and in pixels.
 //
+// Colour: people have a skin-coloured face, neck and hands (and forearms with short sleeves),
+// hair on the back and top of the head, and coloured clothes; furniture has its own colour; the
+// colour image is the same Lambertian shading of these reflectances under white light.
+//
 // Frames: world x, y on the floor, z up, metres. Camera (OpenCV): x right, y down, z forward;
 // depth is the camera-frame z. Deterministic: the noise of a frame depends only on (seed, frame).
 #include <Eigen/Geometry>
@@ -35,10 +39,30 @@ struct BodyShape {
   void Check() const;        // ConfigError naming render.body.<key>
 };
 
+// What a capsule is made of (its colour in the colour image).
+enum class Part { kHead, kSkin, kShirt, kSleeve, kTrousers, kShoes };
+
 struct Capsule {
   Eigen::Vector3d a, b;  // segment ends, world metres (a == b: a sphere)
   double radius = 0;
+  Part part = Part::kShirt;
 };
+
+// Linear RGB reflectances in [0, 1].
+using Rgb = Eigen::Vector3d;
+
+// A person's colours. The head sphere is skin on the face (the front of the head below the
+// hairline, the person facing (left hip - right hip) x up) and hair elsewhere.
+struct Appearance {
+  Rgb skin{0.84, 0.74, 0.59}, hair{0.23, 0.16, 0.11};
+  Rgb shirt{0.20, 0.28, 0.45}, trousers{0.18, 0.18, 0.20}, shoes{0.08, 0.07, 0.07};
+  bool short_sleeves = false;  // forearms skin, else shirt
+};
+// The Monk Skin Tone scale's ten swatches, light (0) to dark (9), as reflectances.
+Rgb SkinTone(int index);  // index in [0, 9]
+// A person's colours drawn from `seed` (deterministic): a skin tone of the Monk scale, a hair
+// colour, shirt and trousers from office clothes, sleeves short one time in four.
+Appearance AppearanceFromSeed(uint64_t seed);
 
 // The skeleton's joints in world metres (index = geometry::Joint).
 using JointsWorld = std::array<Eigen::Vector3d, geometry::kJointCount>;
@@ -56,10 +80,12 @@ struct Placement {
 Placement PlaceOnFloor(const geometry::Skeleton& reference, const Eigen::Vector3d& up,
                        const Eigen::Vector2d& floor_xy, double heading_rad);
 JointsWorld ToWorld(const geometry::Skeleton& s, const Placement& p);
-// A synthetic person standing at floor point (x, y) facing -x (towards a camera on +x), the head
-// joint at `height` m, arms down; with reach > 0 the left arm is held out towards -x by that many
-// metres. For tests and benchmarks of the detector.
+// A synthetic person standing at floor point (x, y) facing +x (towards a camera on +x; the left
+// side +y), the head joint at `height` m, arms down; with reach > 0 the left arm is held out
+// backwards (towards -x) by that many metres. For tests and benchmarks of the detector.
 JointsWorld StandingPose(double x, double y, double height = 1.65, double reach = 0);
+// The joints turned by yaw_rad about the vertical axis through the hips' midpoint.
+JointsWorld Turned(const JointsWorld& joints, double yaw_rad);
 
 std::vector<Capsule> BodyCapsules(const JointsWorld& joints, const BodyShape& shape);
 
@@ -67,6 +93,7 @@ struct Box {
   std::string name;
   Eigen::Vector3d lo, hi;  // axis-aligned corners, world metres, lo < hi
   double albedo = 0.5;     // intensity factor in (0, 1]
+  Rgb rgb{-1, -1, -1};     // colour reflectances; negative: grey of the albedo
 };
 struct OfficeScene {
   bool floor = true;  // the plane z = 0
@@ -94,6 +121,7 @@ struct DepthSensor {
 struct RenderedFrame {
   cv::Mat depth_m;    // CV_32FC1 metres, 0 = no depth
   cv::Mat intensity;  // CV_8UC1 (Lambertian shading of the albedo, light at the camera)
+  cv::Mat bgr;        // CV_8UC3 colour (the same shading of the colours), OpenCV's BGR order
   cv::Mat mask;       // CV_8UC1: 0 background, 1 + index of the person visible at the pixel
   std::vector<int> person_pixels;  // per person: mask pixels
   // Per person, per joint: camera-frame metres and pixel coordinates (may be outside the image).
@@ -104,12 +132,13 @@ struct RenderedFrame {
 // A camera at `eye` looking at `target` (world metres), world z up.
 Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
 
-// Renders people (their joints in world metres) in the scene from world_from_camera.
+// Renders people (their joints in world metres) in the scene from world_from_camera; person p
+// looks as looks[p] (people beyond looks.size(): the default Appearance).
 RenderedFrame RenderFrame(const io::CameraConfig& camera,
                           const Eigen::Isometry3d& world_from_camera,
                           const std::vector<JointsWorld>& people, const BodyShape& shape,
                           const OfficeScene& scene, const DepthSensor& sensor, uint64_t seed,
-                          uint64_t frame);
+                          uint64_t frame, const std::vector<Appearance>& looks = {});
 
 // The `render:` section: body: {BodyShape keys}, sensor: {DepthSensor keys}. Finish() on the
 // caller.
