@@ -3,7 +3,7 @@
 # of three, 28 minutes), written by this script: a tracker that updates poses once a second,
 # so each pose is held for 15 frames ("held"), and the same scene with every frame moved
 # ("moving"), where nothing can be reused. Prints the median wall time of each, and with a
-# baseline binary (OLD) its time on the held scene and the ratio. Builds nothing.
+# baseline binary (OLD) its times and the ratios; and the peak memory of each. Builds nothing.
 #
 # Usage: bench/extract_groups.sh [path/to/hsm]             (default build/hsm)
 #        OLD=/path/to/old/hsm FRAMES=25000 RUNS=3 bench/extract_groups.sh
@@ -63,7 +63,17 @@ moving=$(median "$HSM" "$TMP/moving")
 echo "extract_groups: $FRAMES frames of 6 people, median of $RUNS runs"
 echo "  held poses (15 frames each): ${held} s"
 echo "  moving every frame:          ${moving} s   (held / moving = $(python3 -c "print(f'{$held / $moving:.2f}')"))"
+# peak BINARY SCENE: peak resident memory of one run, MB (GNU time; "?" without it).
+peak() {
+  [[ -x /usr/bin/time ]] || { echo "?"; return; }
+  /usr/bin/time -f %M "$1" extract groups "$2" --fps 15 --out "$TMP/out" --quiet 2>&1 > /dev/null |
+    tail -1 | awk '{printf "%.0f", $1 / 1024}'
+}
+echo "  peak memory, held poses:     $(peak "$HSM" "$TMP/held") MB"
 if [[ -n "$OLD" ]]; then
   old=$(median "$OLD" "$TMP/held")
+  old_moving=$(median "$OLD" "$TMP/moving")
   echo "  baseline $OLD, held poses:   ${old} s   (baseline / this = $(python3 -c "print(f'{$old / $held:.2f}')")x)"
+  echo "  baseline, moving every frame: ${old_moving} s   (baseline / this = $(python3 -c "print(f'{$old_moving / $moving:.2f}')")x)"
+  echo "  baseline peak memory, held:  $(peak "$OLD" "$TMP/held") MB"
 fi

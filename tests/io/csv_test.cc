@@ -55,5 +55,39 @@ TEST(Csv, WriteRoundTripsAndRefusesCommas) {
   EXPECT_FALSE(FileExists(dir.File("p.csv")));
 }
 
+TEST(Csv, StreamedWriterPublishesOnCloseOnly) {
+  TempDir dir;
+  const std::vector<std::string> header{"a", "b"};
+  AtomicWriteFile(dir.File("o.csv"), "old\n");
+  {
+    CsvWriter w(dir.File("o.csv"), header);
+    w.Field("1");
+    w.Field("x");
+    w.EndRow();
+    EXPECT_EQ(ReadTextFile(dir.File("o.csv")), "old\n");  // not yet published
+    EXPECT_TRUE(ThrowsWith<DataError>([&] { w.Field("a\nb"); }, {"o.csv", "row 2", "line break"}));
+  }  // destroyed without Close(): the old file stays, no temporary is left
+  EXPECT_EQ(ReadTextFile(dir.File("o.csv")), "old\n");
+  EXPECT_EQ(dir.List(), std::vector<std::string>{"o.csv"});
+  CsvWriter w(dir.File("o.csv"), header);
+  // Many rows: written through the buffer, the same bytes as WriteCsv.
+  std::vector<std::vector<std::string>> rows;
+  for (int i = 0; i < 100000; ++i) rows.push_back({std::to_string(i), std::to_string(-i)});
+  for (const auto& r : rows) w.Row(r);
+  EXPECT_EQ(w.rows(), 100000);
+  w.Field("only one");
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { w.EndRow(); }, {"1 fields for 2 columns"}));
+  CsvWriter x(dir.File("x.csv"), header);
+  x.Field("1");
+  x.Field("2");
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { x.Field("3"); }, {"more than 2 fields"}));
+  CsvWriter y(dir.File("y.csv"), header);
+  for (const auto& r : rows) y.Row(r);
+  y.Close();
+  WriteCsv(dir.File("z.csv"), header, rows);
+  EXPECT_EQ(ReadTextFile(dir.File("y.csv")), ReadTextFile(dir.File("z.csv")));
+  EXPECT_EQ(ReadCsv(dir.File("y.csv")).rows.size(), 100000u);
+}
+
 }  // namespace
 }  // namespace hsm::io

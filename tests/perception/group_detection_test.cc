@@ -90,6 +90,27 @@ TEST(GroupDetection, TwoSeparateCirclesAreTwoGroups) {
     EXPECT_EQ(DetectGroups(people, o), (Groups{{1, 2, 3}, {20, 21, 22, 23}})) << o.Describe();
 }
 
+TEST(GroupDetection, CrowdsBeyondSixtyFourPeopleGiveTheSameGroups) {
+  // Up to 64 people the o-space solver keeps its groups as bit masks, beyond as index lists:
+  // a crowd of triples 4 m apart gives every triple either way, and the first 21 triples (63
+  // people) give the same groups alone as within the crowd of 25 (75 people).
+  std::vector<GroupPerson> crowd;
+  Groups expected;
+  for (int t = 0; t < 25; ++t) {
+    const auto c = Circle(3, 4.0 * (t % 5), 4.0 * (t / 5), 0.5, 10 * t + 1, 0.2 * t);
+    crowd.insert(crowd.end(), c.begin(), c.end());
+    expected.push_back({10 * t + 1, 10 * t + 2, 10 * t + 3});
+  }
+  std::sort(expected.begin(), expected.end());
+  const GroupDetectionOptions o;
+  EXPECT_EQ(DetectGroups(crowd, o), expected);
+  const std::vector<GroupPerson> part(crowd.begin(), crowd.begin() + 63);
+  Groups part_expected;
+  for (const auto& g : expected)
+    if (g[0] < 210) part_expected.push_back(g);
+  EXPECT_EQ(DetectGroups(part, o), part_expected);
+}
+
 TEST(GroupDetection, ALonePersonIsNotGrouped) {
   // A pair, and a third person 3 m away facing elsewhere.
   const std::vector<GroupPerson> people = {{1, 0, 0, 0}, {2, 1, 0, kPi}, {3, 0.5, 3.0, kPi / 2}};

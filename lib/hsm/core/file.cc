@@ -53,30 +53,75 @@ std::string JoinPath(const std::string& a, const std::string& b) {
 }
 
 void AtomicWriteFile(const std::string& path, std::string_view content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  HSM_CHECK(fd >= 0, IoError, path, ": cannot write: ", std::strerror(errno));
+  AtomicFileWriter w(path);
+  w.Write(content);
+  w.Close();
+}
+
+namespace {
+constexpr size_t kWriteBuffer = size_t{1} << 20;  // bytes buffered before a write(2)
+}  // namespace
+
+AtomicFileWriter::AtomicFileWriter(std::string path)
+    : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())) {
+  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  HSM_CHECK(fd_ >= 0, IoError, path_, ": cannot write: ", std::strerror(errno));
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(tmp_.c_str());
+}
+
+void AtomicFileWriter::Fail(const std::string& what) {
+  const std::string err = std::strerror(errno);
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  ::unlink(tmp_.c_str());
+  throw IoError(path_ + ": " + what + " failed: " + err);
+}
+
+void AtomicFileWriter::WriteAll(std::string_view data) {
   size_t done = 0;
-  while (done < content.size()) {
-    ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+  while (done < data.size()) {
+    const ssize_t n = ::write(fd_, data.data() + done, data.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
-      const std::string err = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw IoError(path + ": write failed: " + err);
+      Fail("write");
     }
     done += static_cast<size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const std::string err = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw IoError(path + ": flush failed: " + err);
+}
+
+void AtomicFileWriter::Write(std::string_view data) {
+  HSM_CHECK(fd_ >= 0, IoError, path_, ": write after Close()");
+  if (buf_.size() + data.size() > kWriteBuffer) {
+    WriteAll(buf_);
+    buf_.clear();
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (data.size() >= kWriteBuffer)
+    WriteAll(data);  // large pieces go straight to the file
+  else
+    buf_.append(data);
+}
+
+void AtomicFileWriter::Close() {
+  if (fd_ < 0) return;
+  WriteAll(buf_);
+  buf_.clear();
+  if (::fsync(fd_) != 0) Fail("flush");
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) {
     const std::string err = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw IoError(path + ": rename failed: " + err);
+    ::unlink(tmp_.c_str());
+    throw IoError(path_ + ": flush failed: " + err);
+  }
+  if (::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    const std::string err = std::strerror(errno);
+    ::unlink(tmp_.c_str());
+    throw IoError(path_ + ": rename failed: " + err);
   }
 }
 

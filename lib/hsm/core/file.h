@@ -13,6 +13,29 @@ bool FileExists(const std::string& path);
 void MakeDirs(const std::string& path);
 // Writes `content` to `path` atomically. Throws IoError; leaves no temporary file behind.
 void AtomicWriteFile(const std::string& path, std::string_view content);
+
+// A file written in pieces and published atomically: the pieces go (buffered) to a temporary
+// file beside `path`, which Close() flushes, syncs and renames to `path`. Destroyed without
+// Close() (an error, an exception), it removes the temporary file and leaves any earlier `path`
+// as it was. Memory stays bounded by the buffer however large the file grows. IoError on
+// failure, naming the path.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(std::string path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  void Write(std::string_view data);
+  void Close();
+  const std::string& path() const { return path_; }
+  bool closed() const { return fd_ < 0; }
+
+ private:
+  void WriteAll(std::string_view data);
+  [[noreturn]] void Fail(const std::string& what);
+  std::string path_, tmp_, buf_;
+  int fd_ = -1;
+};
 // Folder part of a path ("." when none).
 std::string DirName(const std::string& path);
 // a/b joined with a separator.

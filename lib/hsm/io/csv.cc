@@ -85,27 +85,40 @@ CsvTable ReadCsv(const std::string& path) {
 
 void WriteCsv(const std::string& path, std::span<const std::string> header,
               const std::vector<std::vector<std::string>>& rows) {
-  std::string out;
-  size_t bytes = 0;
-  for (const auto& r : rows)
-    for (const auto& f : r) bytes += f.size() + 1;
-  out.reserve(bytes + 256);
-  auto line = [&](std::span<const std::string> fields, size_t row) {
-    for (size_t i = 0; i < fields.size(); ++i) {
-      HSM_CHECK(fields[i].find_first_of(",\n\r") == std::string::npos, DataError, path, ": row ",
-                row, ": field '", fields[i], "' contains a comma or a line break");
-      if (i) out += ',';
-      out += fields[i];
-    }
-    out += '\n';
-  };
-  line(header, 0);
-  for (size_t r = 0; r < rows.size(); ++r) {
-    HSM_CHECK(rows[r].size() == header.size(), DataError, path, ": row ", r + 1, " has ",
-              rows[r].size(), " fields for ", header.size(), " columns");
-    line(rows[r], r + 1);
-  }
-  AtomicWriteFile(path, out);
+  CsvWriter w(path, header);
+  for (const auto& r : rows) w.Row(r);
+  w.Close();
 }
+
+CsvWriter::CsvWriter(const std::string& path, std::span<const std::string> header)
+    : out_(path), width_(header.size()), rows_(-1) {  // row 0: the header
+  Row(header);
+}
+
+void CsvWriter::Field(std::string_view field) {
+  HSM_CHECK(field.find_first_of(",\n\r") == std::string_view::npos, DataError, out_.path(),
+            ": row ", rows_ + 1, ": field '", field, "' contains a comma or a line break");
+  HSM_CHECK(fields_ < width_, DataError, out_.path(), ": row ", rows_ + 1, " has more than ",
+            width_, " fields");
+  if (fields_++) row_ += ',';
+  row_ += field;
+}
+
+void CsvWriter::EndRow() {
+  HSM_CHECK(fields_ == width_, DataError, out_.path(), ": row ", rows_ + 1, " has ", fields_,
+            " fields for ", width_, " columns");
+  row_ += '\n';
+  out_.Write(row_);
+  row_.clear();
+  fields_ = 0;
+  ++rows_;
+}
+
+void CsvWriter::Row(std::span<const std::string> fields) {
+  for (const std::string& f : fields) Field(f);
+  EndRow();
+}
+
+void CsvWriter::Close() { out_.Close(); }
 
 }  // namespace hsm::io

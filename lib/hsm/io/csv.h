@@ -4,7 +4,10 @@
 // tolerated; surrounding spaces of a field are trimmed. Errors name the file and line.
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "hsm/core/file.h"
 
 namespace hsm::io {
 
@@ -27,5 +30,24 @@ CsvTable ReadCsv(const std::string& path);
 // break is a DataError (this format has no quoting).
 void WriteCsv(const std::string& path, std::span<const std::string> header,
               const std::vector<std::vector<std::string>>& rows);
+
+// The same, streamed: fields are written as they come (memory stays bounded however many rows),
+// and Close() publishes the file atomically; destroyed without Close(), nothing is published.
+// DataError for a field with a comma or a line break, or a row of the wrong width.
+class CsvWriter {
+ public:
+  CsvWriter(const std::string& path, std::span<const std::string> header);
+  void Field(std::string_view field);
+  void EndRow();
+  void Row(std::span<const std::string> fields);
+  void Close();
+  long rows() const { return rows_; }
+
+ private:
+  AtomicFileWriter out_;
+  std::string row_;  // the row being written
+  size_t width_ = 0, fields_ = 0;
+  long rows_ = 0;
+};
 
 }  // namespace hsm::io

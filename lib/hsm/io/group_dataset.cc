@@ -12,6 +12,7 @@
 
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
+#include "hsm/io/text_lines.h"
 
 namespace hsm::io {
 namespace {
@@ -22,17 +23,16 @@ constexpr double kThetaLimitRad = 2 * std::numbers::pi + 1e-6;
 
 bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
-// Splits a line on spaces and tabs (a trailing '\r' is whitespace).
-std::vector<std::string_view> Tokens(std::string_view line) {
-  std::vector<std::string_view> out;
+// Splits a line on spaces and tabs (a trailing '\r' is whitespace) into *out.
+void Tokens(std::string_view line, std::vector<std::string_view>* out) {
+  out->clear();
   size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() && IsSpace(line[i])) ++i;
     const size_t b = i;
     while (i < line.size() && !IsSpace(line[i])) ++i;
-    if (i > b) out.push_back(line.substr(b, i - b));
+    if (i > b) out->push_back(line.substr(b, i - b));
   }
-  return out;
 }
 
 std::string Quoted(std::string_view s) {
@@ -63,44 +63,41 @@ bool ParseDouble(std::string_view s, double* out) {
   return ec == std::errc();
 }
 
-// Calls fn(line_number, tokens) for every non-blank line of `text`.
+// Calls fn(where, tokens) for every non-blank line of `text`; where() is "path:line: ", built
+// only for an error message.
 template <typename Fn>
-void ForEachLine(const std::string& text, Fn&& fn) {
-  long line_no = 0;
-  size_t pos = 0;
-  while (pos < text.size()) {
-    size_t nl = text.find('\n', pos);
-    if (nl == std::string::npos) nl = text.size();
-    ++line_no;
-    const auto tokens = Tokens(std::string_view(text).substr(pos, nl - pos));
-    if (!tokens.empty()) fn(line_no, tokens);
-    pos = nl + 1;
-  }
+void ForEachTokenLine(const std::string& path, const std::string& text, Fn&& fn) {
+  std::vector<std::string_view> tokens;
+  ForEachLine(text, [&](long line_no, std::string_view line) {
+    Tokens(line, &tokens);
+    if (!tokens.empty()) fn([&] { return Where(path, line_no); }, tokens);
+  });
 }
 
 // `frame <t>` -> true and *t; anything else starting with "frame": DataError.
-bool ParseFrameLine(const std::vector<std::string_view>& tok, const std::string& where, long* t) {
+template <typename W>
+bool ParseFrameLine(const std::vector<std::string_view>& tok, const W& where, long* t) {
   if (tok[0] != "frame") return false;
-  HSM_CHECK(tok.size() == 2, DataError, where, "expected 'frame <t>' (one integer), got ",
+  HSM_CHECK(tok.size() == 2, DataError, where(), "expected 'frame <t>' (one integer), got ",
             tok.size() - 1, " values after 'frame'");
-  HSM_CHECK(ParseInt(tok[1], t), DataError, where, "expected an integer frame t, got ",
+  HSM_CHECK(ParseInt(tok[1], t), DataError, where(), "expected an integer frame t, got ",
             Quoted(tok[1]));
   return true;
 }
 
-void CheckNextT(bool have_prev, long prev, long t, const std::string& where) {
+template <typename W>
+void CheckNextT(bool have_prev, long prev, long t, const W& where) {
   if (!have_prev) return;
-  HSM_CHECK(t != prev, DataError, where, "frame ", t, " repeats the previous frame's t");
-  HSM_CHECK(t > prev, DataError, where, "frames out of order: t = ", t, " comes after t = ", prev,
+  HSM_CHECK(t != prev, DataError, where(), "frame ", t, " repeats the previous frame's t");
+  HSM_CHECK(t > prev, DataError, where(), "frames out of order: t = ", t, " comes after t = ", prev,
             " (t must increase)");
 }
 
 std::vector<GroupFrame> ReadFeatures(const std::string& path, const GroupReadOptions& opt) {
   const std::string text = ReadTextFile(path);
   std::vector<GroupFrame> frames;
-  std::set<int> ids;  // ids of the current frame
-  ForEachLine(text, [&](long line_no, const std::vector<std::string_view>& tok) {
-    const std::string where = Where(path, line_no);
+  std::set<int> ids;  // ids of the current frame, once it has many people
+  ForEachTokenLine(path, text, [&](const auto& where, const std::vector<std::string_view>& tok) {
     long t = 0;
     if (ParseFrameLine(tok, where, &t)) {
       CheckNextT(!frames.empty(), frames.empty() ? 0 : frames.back().t, t, where);
@@ -109,20 +106,21 @@ std::vector<GroupFrame> ReadFeatures(const std::string& path, const GroupReadOpt
       ids.clear();
       return;
     }
-    HSM_CHECK(!frames.empty(), DataError, where, "a person line before the first 'frame <t>' line");
+    HSM_CHECK(!frames.empty(), DataError, where(),
+              "a person line before the first 'frame <t>' line");
     const long ft = frames.back().t;
-    HSM_CHECK(tok.size() == 4, DataError, where, "frame ", ft,
+    HSM_CHECK(tok.size() == 4, DataError, where(), "frame ", ft,
               ": expected 'frame <t>' or a person '<id> <x> <y> <theta>' (4 values), got ",
               tok.size(), " values");
     GroupPerson p;
-    HSM_CHECK(ParseInt(tok[0], &p.id), DataError, where, "frame ", ft,
+    HSM_CHECK(ParseInt(tok[0], &p.id), DataError, where(), "frame ", ft,
               ": expected an integer person id, got ", Quoted(tok[0]));
     double v[3];
     static const char* const kNames[3] = {"x", "y", "theta"};
     for (int k = 0; k < 3; ++k) {
-      HSM_CHECK(ParseDouble(tok[k + 1], &v[k]), DataError, where, "frame ", ft, ", person ", p.id,
+      HSM_CHECK(ParseDouble(tok[k + 1], &v[k]), DataError, where(), "frame ", ft, ", person ", p.id,
                 ": expected a number for ", kNames[k], ", got ", Quoted(tok[k + 1]));
-      HSM_CHECK(std::isfinite(v[k]), DataError, where, "frame ", ft, ", person ", p.id, ": ",
+      HSM_CHECK(std::isfinite(v[k]), DataError, where(), "frame ", ft, ", person ", p.id, ": ",
                 kNames[k], " must be finite, got ", Quoted(tok[k + 1]));
     }
     p.x_m = v[0] * opt.unit_m;
@@ -130,14 +128,26 @@ std::vector<GroupFrame> ReadFeatures(const std::string& path, const GroupReadOpt
     p.theta_rad = v[2];
     HSM_CHECK(
         std::abs(p.x_m) <= opt.max_abs_position_m && std::abs(p.y_m) <= opt.max_abs_position_m,
-        DataError, where, "frame ", ft, ", person ", p.id, ": position (", p.x_m, ", ", p.y_m,
+        DataError, where(), "frame ", ft, ", person ", p.id, ": position (", p.x_m, ", ", p.y_m,
         ") m is absurd (|x|, |y| must be <= ", opt.max_abs_position_m,
         " m; check GroupReadOptions::unit_m)");
-    HSM_CHECK(std::abs(p.theta_rad) <= kThetaLimitRad, DataError, where, "frame ", ft, ", person ",
-              p.id, ": theta ", p.theta_rad, " rad is outside [-2 pi, 2 pi] (expected radians)");
-    HSM_CHECK(ids.insert(p.id).second, DataError, where, "frame ", ft, ": person id ", p.id,
+    HSM_CHECK(std::abs(p.theta_rad) <= kThetaLimitRad, DataError, where(), "frame ", ft,
+              ", person ", p.id, ": theta ", p.theta_rad,
+              " rad is outside [-2 pi, 2 pi] (expected radians)");
+    // A repeated id: a scan of the frame's people while it has few, a set beyond.
+    std::vector<GroupPerson>& people = frames.back().people;
+    constexpr size_t kScan = 32;
+    bool fresh = true;
+    if (people.size() < kScan) {
+      for (const GroupPerson& q : people) fresh = fresh && q.id != p.id;
+    } else {
+      if (ids.empty())
+        for (const GroupPerson& q : people) ids.insert(q.id);
+      fresh = ids.insert(p.id).second;
+    }
+    HSM_CHECK(fresh, DataError, where(), "frame ", ft, ": person id ", p.id,
               " appears twice in the frame");
-    frames.back().people.push_back(p);
+    people.push_back(p);
   });
   return frames;
 }
@@ -150,32 +160,31 @@ void ReadGroundTruth(const std::string& path, std::vector<GroupFrame>* frames) {
   bool have_prev = false;
   long prev = 0;
   std::set<int> ids;  // ids of the current ground-truth frame
-  ForEachLine(text, [&](long line_no, const std::vector<std::string_view>& tok) {
-    const std::string where = Where(path, line_no);
+  ForEachTokenLine(path, text, [&](const auto& where, const std::vector<std::string_view>& tok) {
     long t = 0;
     if (ParseFrameLine(tok, where, &t)) {
       CheckNextT(have_prev, prev, t, where);
       have_prev = true;
       prev = t;
       const auto it = index.find(t);
-      HSM_CHECK(it != index.end(), DataError, where, "ground-truth frame ", t,
+      HSM_CHECK(it != index.end(), DataError, where(), "ground-truth frame ", t,
                 " has no frame in features.txt");
       cur = &(*frames)[it->second];
       cur->annotated = true;
       ids.clear();
       return;
     }
-    HSM_CHECK(cur != nullptr, DataError, where, "a group line before the first 'frame <t>' line");
+    HSM_CHECK(cur != nullptr, DataError, where(), "a group line before the first 'frame <t>' line");
     std::vector<int> group;
     for (const auto& s : tok) {
       int id = 0;
-      HSM_CHECK(ParseInt(s, &id), DataError, where, "frame ", cur->t,
+      HSM_CHECK(ParseInt(s, &id), DataError, where(), "frame ", cur->t,
                 ": expected a group as integer member ids, got ", Quoted(s));
-      HSM_CHECK(ids.insert(id).second, DataError, where, "frame ", cur->t, ": person id ", id,
+      HSM_CHECK(ids.insert(id).second, DataError, where(), "frame ", cur->t, ": person id ", id,
                 " is listed twice in the frame's ground truth");
       group.push_back(id);
     }
-    HSM_CHECK(group.size() >= 2, DataError, where, "frame ", cur->t,
+    HSM_CHECK(group.size() >= 2, DataError, where(), "frame ", cur->t,
               ": a ground-truth group needs at least 2 members, got ", group.size());
     std::sort(group.begin(), group.end());
     for (int id : group) {

@@ -300,19 +300,14 @@ Json ObservationToJson(const Observation& o) {
 }
 
 ObservationLogWriter::ObservationLogWriter(const std::string& path, const LabelSet& labels)
-    : path_(path), tmp_(path + ".tmp." + std::to_string(::getpid())), labels_(labels) {
-  out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  HSM_CHECK(out_.is_open(), IoError, path_, ": cannot write ", tmp_, ": ", std::strerror(errno));
+    : path_(path), labels_(labels), out_(path) {
   Json h = JsonHeader("observations", 1);
   h["labels"] = labels_.names();
-  out_ << h.dump() << '\n';
+  out_.Write(h.dump());
+  out_.Write("\n");
 }
 
-ObservationLogWriter::~ObservationLogWriter() {
-  if (closed_) return;
-  out_.close();
-  ::unlink(tmp_.c_str());
-}
+ObservationLogWriter::~ObservationLogWriter() = default;
 
 namespace {
 
@@ -326,7 +321,7 @@ bool SameButTime(const Observation& a, const Observation& b) {
 }  // namespace
 
 void ObservationLogWriter::Write(const Observation& o) {
-  HSM_CHECK(!closed_, IoError, path_, ": Write() after Close()");
+  HSM_CHECK(!out_.closed(), IoError, path_, ": Write() after Close()");
   const long n = records_ + 1;
   const auto where = [&] {
     return path_ + ": record " + std::to_string(n) + " (line " + std::to_string(n + 1) + "): ";
@@ -335,11 +330,14 @@ void ObservationLogWriter::Write(const Observation& o) {
   // needs them. Its line ends in ',"t":<t>}' when no later key follows (records without truth).
   bool repeated = false;
   if (records_ > 0 && SameButTime(o, last_)) {
-    const std::string tail = ",\"t\":" + Json(last_.t).dump() + "}";
+    const std::string tail = ",\"t\":" + last_t_text_ + "}";
     if (last_line_.size() > tail.size() && last_line_.ends_with(tail)) {
       HSM_CHECK(std::isfinite(o.t), DataError, where(), "t must be a finite number, got ", o.t);
-      last_line_.replace(last_line_.size() - tail.size(), tail.size(),
-                         ",\"t\":" + Json(o.t).dump() + "}");
+      last_t_text_ = Json(o.t).dump();
+      last_line_.resize(last_line_.size() - tail.size());
+      last_line_ += ",\"t\":";
+      last_line_ += last_t_text_;
+      last_line_ += '}';
       repeated = true;
     }
   }
@@ -349,40 +347,17 @@ void ObservationLogWriter::Write(const Observation& o) {
     ParseRecord(j, labels_, ObservationLogOptions{}.sum_tolerance, where());
     last_line_ = j.dump();
     last_ = o;
+    last_t_text_ = Json(o.t).dump();
   }
   HSM_CHECK(o.t >= last_t_, DataError, where(), "t = ", o.t,
             " goes backwards (previous record has t = ", last_t_, ")");
   last_t_ = o.t;
   last_.t = o.t;
   records_ = n;
-  out_ << last_line_ << '\n';
-  HSM_CHECK(out_.good(), IoError, path_, ": write to ", tmp_, " failed: ", std::strerror(errno));
+  out_.Write(last_line_);
+  out_.Write("\n");
 }
 
-void ObservationLogWriter::Close() {
-  if (closed_) return;
-  closed_ = true;
-  out_.flush();
-  const bool ok = out_.good();
-  out_.close();
-  if (!ok || out_.fail()) {
-    const std::string err = std::strerror(errno);
-    ::unlink(tmp_.c_str());
-    throw IoError(path_ + ": writing " + tmp_ + " failed: " + err);
-  }
-  const int fd = ::open(tmp_.c_str(), O_RDONLY);
-  if (fd < 0 || ::fsync(fd) != 0) {
-    const std::string err = std::strerror(errno);
-    if (fd >= 0) ::close(fd);
-    ::unlink(tmp_.c_str());
-    throw IoError(path_ + ": flush failed: " + err);
-  }
-  ::close(fd);
-  if (::rename(tmp_.c_str(), path_.c_str()) != 0) {
-    const std::string err = std::strerror(errno);
-    ::unlink(tmp_.c_str());
-    throw IoError(path_ + ": rename failed: " + err);
-  }
-}
+void ObservationLogWriter::Close() { out_.Close(); }
 
 }  // namespace hsm::io

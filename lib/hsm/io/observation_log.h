@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "hsm/core/distribution.h"
+#include "hsm/core/file.h"
 #include "hsm/core/json.h"
 #include "hsm/core/labels.h"
 #include "hsm/geometry/pose.h"
@@ -127,16 +128,15 @@ class ObservationLogWriter {
   void Close();
 
  private:
-  std::string path_, tmp_;
+  std::string path_;
   LabelSet labels_;
-  std::ofstream out_;
-  bool closed_ = false;
+  AtomicFileWriter out_;
   long records_ = 0;
   double last_t_ = -1e300;
   // The last record written and its line: a record that repeats it but for t (a tracker that
   // updates slower than the camera) is checked and written by changing t alone.
   Observation last_;
-  std::string last_line_;
+  std::string last_line_, last_t_text_;  // ... and its t as the line has it
 };
 
 }  // namespace hsm::io

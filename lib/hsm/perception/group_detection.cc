@@ -1,13 +1,16 @@
 #include "hsm/perception/group_detection.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <iterator>
 #include <limits>
 #include <map>
 #include <numbers>
 #include <numeric>
 #include <set>
+#include <unordered_map>
 
 #include "hsm/core/error.h"
 #include "hsm/geometry/pose.h"
@@ -52,7 +55,57 @@ Groups DetectByProximity(std::span<const io::GroupPerson> people, const GroupDet
 
 // ---- O-space voting ----------------------------------------------------------------------------
 
+// Member sets of the o-space solver (member indices into the frame's people). Sorted vectors
+// serve any frame; frames of up to 64 people use bit masks, which need no allocation. Both visit
+// members in increasing index order, so sums and results are the same.
+struct VectorSets {
+  using Set = std::vector<int>;
+  static Set One(int i) { return {i}; }
+  static Set Union(const Set& a, const Set& b) {
+    Set u;
+    u.reserve(a.size() + b.size());
+    std::merge(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(u));
+    return u;
+  }
+  static Set Without(const Set& a, int i) {
+    Set r;
+    r.reserve(a.size());
+    for (int x : a)
+      if (x != i) r.push_back(x);
+    return r;
+  }
+  static size_t Size(const Set& a) { return a.size(); }
+  template <class F>
+  static void ForEach(const Set& a, F&& f) {
+    for (int i : a) f(i);
+  }
+  struct Hash {
+    size_t operator()(const Set& s) const {
+      size_t h = s.size();
+      for (int i : s) h = h * 1000003u ^ static_cast<size_t>(i);
+      return h;
+    }
+  };
+};
+
+struct MaskSets {
+  using Set = uint64_t;
+  static constexpr int kMaxPeople = 64;
+  static Set One(int i) { return uint64_t{1} << i; }
+  static Set Union(Set a, Set b) { return a | b; }
+  static Set Without(Set a, int i) { return a & ~One(i); }
+  static size_t Size(Set a) { return static_cast<size_t>(std::popcount(a)); }
+  template <class F>
+  static void ForEach(Set a, F&& f) {
+    for (; a != 0; a &= a - 1) f(std::countr_zero(a));
+  }
+  using Hash = std::hash<uint64_t>;
+};
+
+template <class S>
 class OspaceSolver {
+  using Set = typename S::Set;
+
  public:
   OspaceSolver(std::span<const io::GroupPerson> people, const GroupDetectionOptions& o,
                const Groups& previous)
@@ -78,10 +131,10 @@ class OspaceSolver {
 
   Groups Solve() {
     const int n = static_cast<int>(people_.size());
-    std::vector<std::vector<int>> groups(n);  // member indices, sorted
+    std::vector<Set> groups(n);
     std::vector<double> cost(n);
     for (int i = 0; i < n; ++i) {
-      groups[i] = {i};
+      groups[i] = S::One(i);
       cost[i] = Cost(groups[i]);
     }
     constexpr double kEps = 1e-12;  // a move must lower E by more than rounding
@@ -91,66 +144,52 @@ class OspaceSolver {
       const int k = static_cast<int>(groups.size());
       for (int a = 0; a < k; ++a)
         for (int b = a + 1; b < k; ++b) {
-          const double d = Cost(Union(groups[a], groups[b])) - cost[a] - cost[b];
+          const double d = Cost(S::Union(groups[a], groups[b])) - cost[a] - cost[b];
           if (d < best) best = d, ba = a, bb = b;
         }
       // Moves of one person out of a group of >= 2 (moving a singleton is a merge); b == k:
       // out alone.
       for (int a = 0; a < k; ++a) {
-        if (groups[a].size() < 2) continue;
-        for (int i : groups[a]) {
-          const double base = Cost(Without(groups[a], i)) - cost[a];
+        if (S::Size(groups[a]) < 2) continue;
+        S::ForEach(groups[a], [&](int i) {
+          const double base = Cost(S::Without(groups[a], i)) - cost[a];
           for (int b = 0; b <= k; ++b) {
             if (b == a) continue;
-            const double d =
-                b == k ? base + Cost({i}) : base + Cost(Union(groups[b], {i})) - cost[b];
+            const double d = b == k ? base + Cost(S::One(i))
+                                    : base + Cost(S::Union(groups[b], S::One(i))) - cost[b];
             if (d < best) best = d, ba = a, bb = b, bi = i;
           }
-        }
+        });
       }
       if (ba < 0) break;  // no move lowers E: a local minimum
       if (bi < 0) {
-        groups[ba] = Union(groups[ba], groups[bb]);
+        groups[ba] = S::Union(groups[ba], groups[bb]);
         cost[ba] = Cost(groups[ba]);
         groups.erase(groups.begin() + bb);
         cost.erase(cost.begin() + bb);
         continue;
       }
-      groups[ba] = Without(groups[ba], bi);
+      groups[ba] = S::Without(groups[ba], bi);
       cost[ba] = Cost(groups[ba]);
       if (bb == k) {
-        groups.push_back({bi});
-        cost.push_back(Cost({bi}));
+        groups.push_back(S::One(bi));
+        cost.push_back(Cost(S::One(bi)));
       } else {
-        groups[bb] = Union(groups[bb], {bi});
+        groups[bb] = S::Union(groups[bb], S::One(bi));
         cost[bb] = Cost(groups[bb]);
       }
     }
     Groups out;
-    for (const auto& g : groups) {
-      if (g.size() < 2) continue;
+    for (const Set& g : groups) {
+      if (S::Size(g) < 2) continue;
       std::vector<int> ids;
-      for (int i : g) ids.push_back(people_[i].id);
+      S::ForEach(g, [&](int i) { ids.push_back(people_[i].id); });
       out.push_back(std::move(ids));
     }
     return Canonical(std::move(out));
   }
 
  private:
-  static std::vector<int> Union(const std::vector<int>& a, const std::vector<int>& b) {
-    std::vector<int> u;
-    u.reserve(a.size() + b.size());
-    std::merge(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(u));
-    return u;
-  }
-  static std::vector<int> Without(const std::vector<int>& a, int i) {
-    std::vector<int> r;
-    r.reserve(a.size());
-    for (int x : a)
-      if (x != i) r.push_back(x);
-    return r;
-  }
-
   // mdl(G) at centre (cx, cy): mdl_m2 (k_ref / n)^gamma, n = people within the crowding
   // radius, at least 2.
   double Mdl(double cx, double cy) const {
@@ -163,30 +202,37 @@ class OspaceSolver {
            std::pow(o_.crowding_reference_people / std::max(2.0, n), o_.crowding_exponent);
   }
 
-  // The cost of one group (sorted member indices), cached: mdl + vote scatter + visibility.
-  double Cost(const std::vector<int>& g) {
-    if (g.empty()) return 0.0;
+  // The cost of one group, cached: mdl + vote scatter + visibility.
+  double Cost(const Set& g) {
+    const size_t size = S::Size(g);
+    if (size == 0) return 0.0;
     const auto it = cache_.find(g);
     if (it != cache_.end()) return it->second;
     double cx = 0, cy = 0;
-    for (int i : g) cx += vx_[i], cy += vy_[i];
-    cx /= static_cast<double>(g.size());
-    cy /= static_cast<double>(g.size());
+    S::ForEach(g, [&](int i) { cx += vx_[i], cy += vy_[i]; });
+    cx /= static_cast<double>(size);
+    cy /= static_cast<double>(size);
     double cost = Mdl(cx, cy);
-    for (int i : g) cost += (vx_[i] - cx) * (vx_[i] - cx) + (vy_[i] - cy) * (vy_[i] - cy);
-    if (o_.visibility_cost_m2 > 0 && g.size() >= 2)
-      for (int i : g)
+    S::ForEach(
+        g, [&](int i) { cost += (vx_[i] - cx) * (vx_[i] - cx) + (vy_[i] - cy) * (vy_[i] - cy); });
+    if (o_.visibility_cost_m2 > 0 && size >= 2)
+      S::ForEach(g, [&](int i) {
         if (Occluded(i, cx, cy)) cost += o_.visibility_cost_m2;
+      });
     if (o_.temporal_bonus_m2 > 0) {
       int kept = 0;
-      for (size_t a = 0; a < g.size(); ++a)
-        for (size_t b = a + 1; b < g.size(); ++b)
-          if (previous_group_[g[a]] >= 0 && previous_group_[g[a]] == previous_group_[g[b]]) ++kept;
+      S::ForEach(g, [&](int a) {
+        S::ForEach(g, [&](int b) {
+          if (b > a && previous_group_[a] >= 0 && previous_group_[a] == previous_group_[b]) ++kept;
+        });
+      });
       cost -= o_.temporal_bonus_m2 * kept;
     }
-    if (g.size() >= 2 && o_.max_heading_offset_rad < std::numbers::pi)
-      for (int i : g)
-        if (FacesAway(i, cx, cy)) cost = std::numeric_limits<double>::infinity();
+    if (size >= 2 && o_.max_heading_offset_rad < std::numbers::pi) {
+      bool away = false;
+      S::ForEach(g, [&](int i) { away = away || FacesAway(i, cx, cy); });
+      if (away) cost = std::numeric_limits<double>::infinity();
+    }
     cache_.emplace(g, cost);
     return cost;
   }
@@ -222,7 +268,7 @@ class OspaceSolver {
   const GroupDetectionOptions& o_;
   std::vector<double> vx_, vy_;      // votes, metres
   std::vector<int> previous_group_;  // per person: group index in the previous frame, or -1
-  std::map<std::vector<int>, double> cache_;
+  std::unordered_map<Set, double, typename S::Hash> cache_;
 };
 
 }  // namespace
@@ -353,7 +399,9 @@ Groups DetectGroups(std::span<const io::GroupPerson> people, const GroupDetectio
   }
   if (people.size() < 2) return {};
   if (options.method == GroupMethod::kProximity) return DetectByProximity(people, options);
-  return OspaceSolver(people, options, previous).Solve();
+  if (people.size() <= MaskSets::kMaxPeople)
+    return OspaceSolver<MaskSets>(people, options, previous).Solve();
+  return OspaceSolver<VectorSets>(people, options, previous).Solve();
 }
 
 bool SamePeople(std::span<const io::GroupPerson> a, std::span<const io::GroupPerson> b) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 
 #include "hsm/core/config.h"
 #include "hsm/core/error.h"
@@ -109,7 +110,7 @@ std::vector<std::string> PeopleCsvHeader(const perception::HumanEvidenceOptions&
 
 GroupExtractSummary ExtractGroupSequence(const io::GroupSequence& seq, const LabelSet& labels,
                                          const GroupExtractOptions& o, const std::string& dir,
-                                         std::vector<std::vector<std::string>>* rows) {
+                                         io::CsvWriter* people) {
   o.Check(labels);
   MakeDirs(dir);
   GroupExtractSummary s;
@@ -140,11 +141,25 @@ GroupExtractSummary ExtractGroupSequence(const io::GroupSequence& seq, const Lab
   const double range = 0.5 * std::hypot(w, h) * o.map_resolution_m + 1.0;
 
   io::ObservationLogWriter log(JoinPath(dir, "evidence.jsonl"), labels);
-  std::string groups_jsonl;
+  AtomicFileWriter groups_jsonl(JoinPath(dir, "groups.jsonl"));
   perception::GroupSequenceDetector detector(o.detection);  // with the temporal prior
   std::vector<perception::PersonEvidence> ev;
   std::vector<std::vector<std::string>> cells;  // per person: id, x, y, theta, ..., max_prox
   const io::GroupFrame* last = nullptr;         // the frame `ev` was computed on
+  // The last frame's record, groups and their JSON, reused while they repeat.
+  io::Observation obs;
+  obs.robot = "overhead";
+  obs.pose = camera;
+  obs.fov_rad = 2 * M_PI;
+  obs.range_m = range;
+  bool obs_current = false;  // obs.people hold this frame's people and no truth
+  perception::Groups last_detected;
+  std::string detected_json = "[]";
+  auto group_of = [](const perception::Groups& g, int id) {
+    for (size_t i = 0; i < g.size(); ++i)
+      if (std::find(g[i].begin(), g[i].end(), id) != g[i].end()) return static_cast<int>(i);
+    return -1;
+  };
   for (const io::GroupFrame& f : seq.frames) {
     ++s.frames;
     s.people += static_cast<long>(f.people.size());
@@ -152,7 +167,8 @@ GroupExtractSummary ExtractGroupSequence(const io::GroupSequence& seq, const Lab
     if (!last || !perception::SamePeople(f.people, last->people)) {
       ev = perception::ComputeHumanEvidence(SceneOf(f), {}, nullptr, o.evidence);
       last = &f;
-      if (rows) {  // people.csv's cells that depend on the people alone, formatted once
+      obs_current = false;
+      if (people) {  // people.csv's cells that depend on the people alone, formatted once
         cells.clear();
         for (size_t i = 0; i < f.people.size(); ++i) {
           const io::GroupPerson& p = f.people[i];
@@ -164,52 +180,58 @@ GroupExtractSummary ExtractGroupSequence(const io::GroupSequence& seq, const Lab
       }
     }
     const perception::Groups& detected = detector.Next(f.people);
+    if (detected != last_detected) {
+      last_detected = detected;
+      detected_json = Json(detected).dump();
+    }
     if (f.annotated) {
       ++s.annotated_frames;
       s.detection += eval::ScoreFrame(detected, f.groups);
     }
-    auto group_of = [](const perception::Groups& g, int id) {
-      for (size_t i = 0; i < g.size(); ++i)
-        if (std::find(g[i].begin(), g[i].end(), id) != g[i].end()) return static_cast<int>(i);
-      return -1;
-    };
-    io::Observation obs;
-    obs.t = static_cast<double>(f.t) / o.fps;
-    obs.robot = "overhead";
-    obs.pose = camera;
-    obs.fov_rad = 2 * M_PI;
-    obs.range_m = range;
-    for (size_t i = 0; i < f.people.size(); ++i) {
-      const io::GroupPerson& p = f.people[i];
+    for (size_t i = 0; i < f.people.size(); ++i)
       if (!ev[i].exact) ++s.inexact_covers;
-      const bool in_truth_group = f.annotated && group_of(f.groups, p.id) >= 0;
-      io::PersonObservation po;
-      po.id = "p" + std::to_string(p.id);
-      po.x = p.x_m;
-      po.y = p.y_m;
-      po.theta = p.theta_rad;
-      po.evidence = Terms(ev[i], o.evidence);
-      if (f.annotated) {
-        const std::string& t = in_truth_group ? o.group_label : o.alone_label;
-        if (!t.empty()) po.truth = t;
+    obs.t = static_cast<double>(f.t) / o.fps;
+    if (!obs_current || f.annotated) {
+      obs.people.clear();
+      for (size_t i = 0; i < f.people.size(); ++i) {
+        const io::GroupPerson& p = f.people[i];
+        io::PersonObservation po;
+        po.id = "p" + std::to_string(p.id);
+        po.x = p.x_m;
+        po.y = p.y_m;
+        po.theta = p.theta_rad;
+        po.evidence = Terms(ev[i], o.evidence);
+        if (f.annotated) {
+          const std::string& t = group_of(f.groups, p.id) >= 0 ? o.group_label : o.alone_label;
+          if (!t.empty()) po.truth = t;
+        }
+        obs.people.push_back(std::move(po));
       }
-      obs.people.push_back(std::move(po));
-      if (rows) {
-        std::vector<std::string> row = {seq.name, set, std::to_string(f.t)};
-        row.insert(row.end(), cells[i].begin(), cells[i].end());
-        row.push_back(std::to_string(DetectedSize(detected, p.id)));
-        row.push_back(std::to_string(group_of(detected, p.id)));
-        row.push_back(f.annotated ? (in_truth_group ? "social" : "alone") : "");
-        rows->push_back(std::move(row));
+      obs_current = !f.annotated;
+    }
+    if (people) {
+      const std::string t = std::to_string(f.t);
+      for (size_t i = 0; i < f.people.size(); ++i) {
+        const int id = f.people[i].id;
+        people->Field(seq.name);
+        people->Field(set);
+        people->Field(t);
+        for (const std::string& c : cells[i]) people->Field(c);
+        people->Field(std::to_string(DetectedSize(detected, id)));
+        people->Field(std::to_string(group_of(detected, id)));
+        people->Field(f.annotated ? (group_of(f.groups, id) >= 0 ? "social" : "alone") : "");
+        people->EndRow();
       }
     }
     log.Write(obs);
-    Json g = {{"t", f.t}, {"detected", detected}};
-    if (f.annotated) g["truth"] = f.groups;
-    groups_jsonl += g.dump() + "\n";
+    // As Json {"detected", "t", "truth"} dumps it (keys sorted).
+    std::string line = "{\"detected\":" + detected_json + ",\"t\":" + std::to_string(f.t);
+    if (f.annotated) line += ",\"truth\":" + Json(f.groups).dump();
+    line += "}\n";
+    groups_jsonl.Write(line);
   }
   log.Close();
-  AtomicWriteFile(JoinPath(dir, "groups.jsonl"), groups_jsonl);
+  groups_jsonl.Close();
   return s;
 }
 
@@ -308,7 +330,7 @@ void RunExtractGroups(const ExtractGroupsOptions& f) {
   MakeDirs(out);
   const auto start = std::chrono::steady_clock::now();
 
-  std::vector<std::vector<std::string>> rows;
+  std::optional<io::CsvWriter> rows;  // people.csv, opened with the first group data set
   Json summary = JsonHeader("groups-extract", 1);
   Json seqs = Json::array();
   std::vector<std::vector<std::string>> md_rows;
@@ -325,11 +347,12 @@ void RunExtractGroups(const ExtractGroupsOptions& f) {
     HSM_CHECK(f.map_yaml.empty() && objects.empty(), UsageError,
               "--map and --objects apply to observation logs (.jsonl), not to group data sets");
     const std::vector<io::GroupSequence> list = io::LoadGroupSequences(in, read);
+    if (!rows) rows.emplace(JoinPath(out, "people.csv"), PeopleCsvHeader(o.evidence));
     Progress bar("extract groups " + in, static_cast<long long>(list.size()));
     long long done = 0;
     for (const io::GroupSequence& seq : list) {
       const GroupExtractSummary s =
-          ExtractGroupSequence(seq, labels, o, JoinPath(out, seq.name), &rows);
+          ExtractGroupSequence(seq, labels, o, JoinPath(out, seq.name), &*rows);
       bar.Update(++done);
       people += s.people;
       frames += s.frames;
@@ -352,8 +375,8 @@ void RunExtractGroups(const ExtractGroupsOptions& f) {
     }
     bar.Finish();
   }
-  if (!rows.empty()) {
-    io::WriteCsv(JoinPath(out, "people.csv"), PeopleCsvHeader(o.evidence), rows);
+  if (rows && rows->rows() > 0) {
+    rows->Close();
     summary["sequences"] = seqs;
     summary["pooled_detection"] = all.ToJson();
     summary["detection"] = o.detection.ToJson();

@@ -13,6 +13,7 @@
 #include "hsm/core/labels.h"
 #include "hsm/eval/group_eval.h"
 #include "hsm/grid/occupancy_grid.h"
+#include "hsm/io/csv.h"
 #include "hsm/io/group_dataset.h"
 #include "hsm/perception/group_detection.h"
 #include "hsm/perception/human_evidence.h"
@@ -45,10 +46,11 @@ struct GroupExtractSummary {
 // record per frame, an overhead camera at the scene's centre seeing everything, each person with
 // the H evidence values and their truth), scene.yaml + scene.pgm (free space around the people,
 // for map-replay's --map), groups.jsonl (per frame: t, detected groups, ground truth), and
-// appends one row per person and frame to `rows` (columns of PeopleCsvHeader()).
+// writes one row per person and frame to `people` (columns of PeopleCsvHeader(); may be null).
+// Every file is streamed: memory does not grow with the sequence's length.
 GroupExtractSummary ExtractGroupSequence(const io::GroupSequence& seq, const LabelSet& labels,
                                          const GroupExtractOptions& o, const std::string& dir,
-                                         std::vector<std::vector<std::string>>* rows);
+                                         io::CsvWriter* people);
 
 // sequence, set, t, id, x_m, y_m, theta_rad, nearby, lines, exact, <mprox source>,
 // <ord source>, <maxprox source>, detected_size (members of the person's detected group, 1
