@@ -283,6 +283,17 @@ TEST_F(Skeleton, LeaveOneDataSetOut) {
   EXPECT_TRUE(lodo["systems"]["joint"]["per_person_accuracy"].contains("kard_b/s03"));
   EXPECT_NE(ReadFile(P("m/report.md")).find("### Per held-out data set"), std::string::npos);
   EXPECT_TRUE(Exists(P("m/model.json")));
+  // Each feature's distribution per set: kard_b is shifted sideways, so some feature's sets
+  // differ; a picture per feature, linked from the report.
+  const Json& shift = rep["feature_shift"];
+  ASSERT_EQ(shift.size(), 9u);  // the thesis features
+  EXPECT_GT(shift[0]["ks"].get<double>(), 0.0);
+  EXPECT_GE(shift[0]["ks"].get<double>(), shift[8]["ks"].get<double>());  // most shifted first
+  EXPECT_EQ(shift[0]["pair"], "a / kard_b");
+  EXPECT_TRUE(shift[0]["sets"].contains("kard_b"));
+  for (const auto& x : shift)
+    EXPECT_TRUE(Exists(P("m/feature-shift/" + x["feature"].get<std::string>() + ".png"))) << x;
+  EXPECT_NE(ReadFile(P("m/report.md")).find("## Features by data set"), std::string::npos);
   // lodo with one table, a mapping count that fits neither, --activities with several tables.
   r = Hsm({"train", "skeleton", P("feat/kard_a/features.csv"), "--mapping", mapping, "--protocol",
            "lodo", "--out", P("m2")});

@@ -96,5 +96,15 @@ TEST(MeanStd, SampleStandardDeviation) {
   EXPECT_EQ(MeanStd({}).n, 0);
 }
 
+TEST(KsDistance, GapBetweenTheEmpiricalCdfs) {
+  EXPECT_DOUBLE_EQ(KsDistance({1, 2, 3}, {1, 2, 3}), 0.0);
+  EXPECT_DOUBLE_EQ(KsDistance({1, 2}, {3, 4}), 1.0);  // no overlap
+  // a: 1, 2, 3, 4; b: 3, 4, 5, 6: after 2 the CDFs are 0.5 and 0.
+  EXPECT_DOUBLE_EQ(KsDistance({4, 3, 2, 1}, {6, 5, 4, 3}), 0.5);
+  // Ties step both CDFs at once: {0, 0, 1} against {0, 1, 1} differ by 1/3 after 0.
+  EXPECT_NEAR(KsDistance({0, 0, 1}, {0, 1, 1}), 1.0 / 3, 1e-12);
+  EXPECT_DOUBLE_EQ(KsDistance({}, {1}), 0.0);
+}
+
 }  // namespace
 }  // namespace hsm::learn

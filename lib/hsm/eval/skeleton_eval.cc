@@ -414,4 +414,60 @@ std::string ProtocolMarkdown(const ProtocolResult& r, const LabelSet& labels) {
   return md;
 }
 
+FeatureShifts FeatureShiftsBySet(const perception::FeatureTable& t, const SkeletonLabelling& lab,
+                                 perception::FeatureSet set, double r_split_mm, double window_s) {
+  HSM_CHECK(!lab.dataset.empty() && lab.dataset.size() == lab.frames.rows.size(), DataError,
+            "feature shifts need a table combined from several data sets");
+  FeatureShifts out;
+  std::map<std::string, int> index;
+  std::vector<int> set_of(lab.dataset.size());
+  for (size_t i = 0; i < lab.dataset.size(); ++i) {
+    const auto [it, fresh] = index.emplace(lab.dataset[i], static_cast<int>(out.sets.size()));
+    if (fresh) out.sets.push_back(lab.dataset[i]);
+    set_of[i] = it->second;
+  }
+  const std::vector<std::string> names = perception::FeatureNames(set);
+  const size_t nsets = out.sets.size();
+  out.features.resize(names.size());
+  for (size_t f = 0; f < names.size(); ++f) {
+    out.features[f].feature = names[f];
+    out.features[f].values.resize(nsets);
+  }
+  // by_class[f][class][set]: the values of feature f.
+  const int k = lab.labels.size();
+  std::vector<std::vector<std::vector<std::vector<double>>>> by_class(
+      names.size(),
+      std::vector<std::vector<std::vector<double>>>(k, std::vector<std::vector<double>>(nsets)));
+  std::vector<double> x(perception::FeatureDim(set));
+  for (size_t i = 0; i < lab.frames.rows.size(); ++i) {
+    perception::TableFeatureVector(t, lab.frames.rows[i], set, r_split_mm, window_s, x);
+    for (size_t f = 0; f < names.size(); ++f) {
+      out.features[f].values[set_of[i]].push_back(x[f]);
+      by_class[f][lab.frames.y[i]][set_of[i]].push_back(x[f]);
+    }
+  }
+  constexpr size_t kMinClassFrames = 20;
+  for (size_t f = 0; f < names.size(); ++f) {
+    FeatureShift& fs = out.features[f];
+    for (const auto& v : fs.values) fs.per_set.push_back(learn::MeanStd(v));
+    for (size_t a = 0; a < nsets; ++a)
+      for (size_t b = a + 1; b < nsets; ++b) {
+        const double d = learn::KsDistance(fs.values[a], fs.values[b]);
+        if (d > fs.ks || fs.pair.empty()) fs.ks = d, fs.pair = out.sets[a] + " / " + out.sets[b];
+      }
+    double sum = 0;
+    int classes = 0;
+    for (const auto& per_set : by_class[f]) {
+      double worst = -1;
+      for (size_t a = 0; a < nsets; ++a)
+        for (size_t b = a + 1; b < nsets; ++b)
+          if (per_set[a].size() >= kMinClassFrames && per_set[b].size() >= kMinClassFrames)
+            worst = std::max(worst, learn::KsDistance(per_set[a], per_set[b]));
+      if (worst >= 0) sum += worst, ++classes;
+    }
+    if (classes > 0) fs.ks_within_class = sum / classes;
+  }
+  return out;
+}
+
 }  // namespace hsm::eval

@@ -45,6 +45,30 @@ struct CombinedSkeletonSets {
 };
 CombinedSkeletonSets CombineSkeletonSets(const std::vector<SkeletonSet>& sets);
 
+// How each feature of `set` is distributed in each data set of a combined table (its labelled
+// frames), to see what shifts between sets: per feature, each set's values, mean and standard
+// deviation, the largest two-sample Kolmogorov-Smirnov distance between two sets, and that
+// distance within the classes the sets share. Sets in
+// order of first appearance; features in FeatureNames(set) order. DataError when the labelling
+// has no data sets (a single table).
+struct FeatureShift {
+  std::string feature;
+  std::vector<std::vector<double>> values;  // per set
+  std::vector<learn::MeanAndStd> per_set;
+  double ks = 0;     // the largest pairwise KS distance
+  std::string pair;  // "a / b": the two sets furthest apart
+  // The same within each class that at least two sets have (>= 20 frames in each), averaged
+  // over those classes: what shifts for the same label, not because the sets' class mixes
+  // differ (-1: no such class).
+  double ks_within_class = -1;
+};
+struct FeatureShifts {
+  std::vector<std::string> sets;
+  std::vector<FeatureShift> features;
+};
+FeatureShifts FeatureShiftsBySet(const perception::FeatureTable& t, const SkeletonLabelling& lab,
+                                 perception::FeatureSet set, double r_split_mm, double window_s);
+
 // For combining data sets: appends `from`'s sequences (ids and persons prefixed "<name>/") and
 // rows to *to. DataError when `name` is empty or already in *names (which it joins).
 void AppendDataSetTable(const perception::FeatureTable& from, const std::string& name,

@@ -1,5 +1,6 @@
 #include "hsm/learn/metrics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hsm/core/error.h"
@@ -128,6 +129,22 @@ MeanAndStd MeanStd(std::span<const double> v) {
     r.std = std::sqrt(ss / (r.n - 1));
   }
   return r;
+}
+
+double KsDistance(std::vector<double> a, std::vector<double> b) {
+  if (a.empty() || b.empty()) return 0;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  const double na = static_cast<double>(a.size()), nb = static_cast<double>(b.size());
+  size_t i = 0, j = 0;
+  double d = 0;
+  while (i < a.size() && j < b.size()) {
+    const double x = std::min(a[i], b[j]);  // both CDFs step past every copy of x
+    while (i < a.size() && a[i] == x) ++i;
+    while (j < b.size() && b[j] == x) ++j;
+    d = std::max(d, std::abs(static_cast<double>(i) / na - static_cast<double>(j) / nb));
+  }
+  return d;
 }
 
 }  // namespace hsm::learn

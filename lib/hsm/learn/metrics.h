@@ -60,4 +60,8 @@ struct MeanAndStd {
 // Mean and sample std of v; {0, 0, 0} for an empty span.
 MeanAndStd MeanStd(std::span<const double> v);
 
+// The two-sample Kolmogorov-Smirnov distance: the largest gap between the empirical CDFs of a
+// and b, in [0, 1] (0 when either is empty).
+double KsDistance(std::vector<double> a, std::vector<double> b);
+
 }  // namespace hsm::learn

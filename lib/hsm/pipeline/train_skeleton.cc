@@ -8,6 +8,7 @@
 #include "hsm/core/file.h"
 #include "hsm/core/log.h"
 #include "hsm/core/progress.h"
+#include "hsm/eval/report.h"
 #include "hsm/eval/skeleton_eval.h"
 #include "hsm/learn/svm.h"
 #include "hsm/pipeline/skeleton_config.h"
@@ -33,6 +34,62 @@ std::vector<eval::SkeletonSet> ReadSets(const std::vector<std::string>& features
     sets.push_back(std::move(s));
   }
   return sets;
+}
+
+std::string Short(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+// Each feature's distribution per data set: a picture per feature (feature-shift/<name>.png),
+// and a table, the most shifted feature first.
+void WriteFeatureShifts(const perception::FeatureTable& table, const eval::SkeletonLabelling& lab,
+                        const learn::SkeletonTrainOptions& o, double r_split_mm,
+                        const std::string& out, Json* report, std::string* md) {
+  const eval::FeatureShifts fs =
+      eval::FeatureShiftsBySet(table, lab, o.feature_set, r_split_mm, o.window_s);
+  const std::string dir = JoinPath(out, "feature-shift");
+  MakeDirs(dir);
+  std::vector<const eval::FeatureShift*> order;
+  for (const auto& x : fs.features) order.push_back(&x);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto* a, const auto* b) { return a->ks > b->ks; });
+  std::vector<std::string> header = {"feature"};
+  header.insert(header.end(), fs.sets.begin(), fs.sets.end());
+  header.insert(header.end(), {"KS", "furthest apart", "KS within classes"});
+  std::vector<std::vector<std::string>> rows;
+  Json j = Json::array();
+  for (const eval::FeatureShift* x : order) {
+    viz::RenderDistributions(x->values, fs.sets, x->feature + " by data set", x->feature,
+                             JoinPath(dir, x->feature + ".png"));
+    std::vector<std::string> row = {"[" + x->feature + "](feature-shift/" + x->feature + ".png)"};
+    Json sets = Json::object();
+    for (size_t k = 0; k < fs.sets.size(); ++k) {
+      row.push_back(Short(x->per_set[k].mean) + " ± " + Short(x->per_set[k].std));
+      sets[fs.sets[k]] = {
+          {"n", x->per_set[k].n}, {"mean", x->per_set[k].mean}, {"std", x->per_set[k].std}};
+    }
+    row.push_back(eval::Fixed(x->ks, 3));
+    row.push_back(x->pair);
+    row.push_back(x->ks_within_class >= 0 ? eval::Fixed(x->ks_within_class, 3) : "-");
+    rows.push_back(std::move(row));
+    j.push_back({{"feature", x->feature},
+                 {"ks", x->ks},
+                 {"pair", x->pair},
+                 {"ks_within_class", x->ks_within_class},
+                 {"sets", sets}});
+  }
+  (*report)["feature_shift"] = j;
+  *md += "## Features by data set\n\nEach feature of the `" +
+         std::string(perception::FeatureSetName(o.feature_set)) +
+         "` set over each data set's labelled frames (mean ± standard deviation; the picture "
+         "overlays the sets' histograms) and the largest two-sample Kolmogorov-Smirnov distance "
+         "between two sets (0: the same distribution, 1: no overlap), the most shifted first; "
+         "within classes: the same distance between the sets within each class that two sets "
+         "have (at least 20 frames each), averaged over those classes, i.e. what differs for "
+         "the same label rather than because the sets' class mixes differ.\n\n" +
+         eval::MarkdownTable(header, rows) + "\n";
 }
 
 }  // namespace
@@ -122,6 +179,8 @@ void RunTrainSkeleton(const TrainSkeletonOptions& f) {
                                          sc.classify.window_s, fold_progress);
       },
       lab.labels, title, f.run.out, &report, &timing, &md);
+
+  if (several) WriteFeatureShifts(table, lab, o, r_split, f.run.out, &report, &md);
 
   // The final model, on every labelled frame.
   const auto t_train = std::chrono::steady_clock::now();

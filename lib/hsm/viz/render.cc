@@ -395,4 +395,54 @@ void RenderEvidenceCurves(const learn::MultinomialLogistic& model,
   io::WritePng(path, img);
 }
 
+void RenderDistributions(const std::vector<std::vector<double>>& values,
+                         const std::vector<std::string>& names, const std::string& title,
+                         const std::string& xlabel, const std::string& path) {
+  HSM_CHECK(values.size() == names.size(), ConfigError, "distributions: ", names.size(),
+            " names for ", values.size(), " groups");
+  std::vector<double> pooled;
+  for (const auto& v : values) pooled.insert(pooled.end(), v.begin(), v.end());
+  std::sort(pooled.begin(), pooled.end());
+  double x0 = 0, x1 = 1;
+  if (!pooled.empty()) {
+    x0 = pooled[static_cast<size_t>(0.01 * (pooled.size() - 1))];
+    x1 = pooled[static_cast<size_t>(0.99 * (pooled.size() - 1))];
+  }
+  if (!(x1 > x0)) x1 = x0 + 1;
+  constexpr int kBins = 40;
+  std::vector<std::vector<double>> share(values.size(), std::vector<double>(kBins, 0.0));
+  double top = 0;
+  for (size_t g = 0; g < values.size(); ++g) {
+    for (double x : values[g]) {
+      const int b = std::clamp(static_cast<int>((x - x0) / (x1 - x0) * kBins), 0, kBins - 1);
+      share[g][b] += 1.0 / values[g].size();
+    }
+    for (double s : share[g]) top = std::max(top, s);
+  }
+  cv::Mat img(560, 760, CV_8UC3, kWhite);
+  const Plot plot{cv::Rect(80, 70, 440, 400), x0, x1};
+  for (size_t g = 0; g < values.size(); ++g) {
+    if (values[g].empty()) continue;
+    std::vector<cv::Point> line;
+    for (int b = 0; b < kBins; ++b) {
+      const double y = top > 0 ? share[g][b] / top : 0;
+      line.push_back(plot.At(x0 + (x1 - x0) * b / kBins, y));
+      line.push_back(plot.At(x0 + (x1 - x0) * (b + 1) / kBins, y));
+    }
+    cv::polylines(img, line, false, Bgr(ContextColour(static_cast<int>(g))), 2, cv::LINE_AA);
+  }
+  for (size_t g = 0; g < values.size(); ++g) {
+    const learn::MeanAndStd ms = learn::MeanStd(values[g]);
+    char stats[96];
+    std::snprintf(stats, sizeof stats, "n %zu, mean %.3g, sd %.3g", values[g].size(), ms.mean,
+                  ms.std);
+    cv::rectangle(img, cv::Rect(535, 80 + 40 * static_cast<int>(g), 14, 14),
+                  Bgr(ContextColour(static_cast<int>(g))), cv::FILLED);
+    Text(img, HersheyText(names[g]), {555, 92 + 40 * static_cast<int>(g)}, 0.5, kInk);
+    Text(img, stats, {555, 110 + 40 * static_cast<int>(g)}, 0.4, kNote);
+  }
+  plot.Frame(img, title, xlabel, "share per bin (tallest = 1)");
+  io::WritePng(path, img);
+}
+
 }  // namespace hsm::viz

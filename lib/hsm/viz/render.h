@@ -53,4 +53,13 @@ void RenderEvidenceCurves(const learn::MultinomialLogistic& model,
                           const std::vector<int>& sample_classes, const std::string& title,
                           const std::string& xlabel, const std::string& path);
 
+// One value's distribution in several groups (e.g. data sets): per group its histogram over the
+// pooled 1st-99th percentile range (40 bins; values outside go to the end bins), as the share
+// of the group's values per bin, drawn as a step line in ContextColour(group) and scaled so the
+// tallest bin of any group reaches the top; a legend with each group's name, count, mean and
+// standard deviation. Groups without values are listed but not drawn. Written atomically as PNG.
+void RenderDistributions(const std::vector<std::vector<double>>& values,
+                         const std::vector<std::string>& names, const std::string& title,
+                         const std::string& xlabel, const std::string& path);
+
 }  // namespace hsm::viz
