@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -320,6 +321,61 @@ TEST(ObservationLogWriter, RoundTrips) {
     EXPECT_EQ(read[i].line, static_cast<long>(i) + 2);
     EXPECT_EQ(ObservationToJson(read[i]), ObservationToJson(written[i]));
   }
+}
+
+TEST(ObservationLogWriter, WritesTheBytesOfTheJsonDocument) {
+  // The writer formats records itself; its lines are exactly ObservationToJson(o).dump(), for
+  // awkward numbers and strings too.
+  TempDir dir;
+  std::vector<Observation> written;
+  Observation pose;
+  pose.robot = "r\"1\\\x01 caf\xc3\xa9";  // quote, backslash, a control byte, UTF-8
+  pose.pose = geometry::Pose2{-0.0, 1e-300, 3.0};
+  pose.fov_rad = 1.0;
+  pose.range_m = 1e21;
+  for (double x : {0.1, 1.0, -2.5e-7, 123456789012.0, 1.0 / 3}) {
+    PersonObservation p;
+    p.id = "p\t" + std::to_string(written.size());
+    p.x = x;
+    p.y = -x;
+    p.theta = x * 7;
+    p.evidence = {{"H", std::nullopt, x}, {"S", Distribution{0.5, 0.25, 0.25}, -x}};
+    p.truth = "b";
+    pose.people.push_back(p);
+  }
+  for (double t : {0.0, 1.5, 1e9 + 0.125}) {
+    pose.t = t;
+    written.push_back(pose);
+  }
+  Observation place;
+  place.t = 1e9 + 1;
+  place.place = "3,-4";
+  place.evidence = {{"S", Distribution{1, 0, 0}, std::nullopt}};
+  place.truth = "c";
+  written.push_back(place);
+  const std::string p = dir.File("o.jsonl");
+  {
+    ObservationLogWriter w(p, kLabels);
+    for (const auto& o : written) w.Write(o);
+    w.Close();
+  }
+  const std::string text = ReadTextFile(p);
+  std::vector<std::string> lines;
+  for (size_t at = 0, nl; (nl = text.find('\n', at)) != std::string::npos; at = nl + 1)
+    lines.push_back(text.substr(at, nl - at));
+  ASSERT_EQ(lines.size(), written.size() + 1);
+  for (size_t i = 0; i < written.size(); ++i)
+    EXPECT_EQ(lines[i + 1], ObservationToJson(written[i]).dump()) << "record " << i;
+  EXPECT_EQ(ReadObservationLog(p, kLabels).size(), written.size());
+  // Value rules name the field: a person's theta, an evidence distribution of the wrong size.
+  ObservationLogWriter w(dir.File("bad.jsonl"), kLabels);
+  Observation bad = written[0];
+  bad.people[2].theta = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { w.Write(bad); }, {"people[2].theta", "finite"}));
+  bad = written[0];
+  bad.people[1].evidence[1].dist = Distribution{0.5, 0.5};
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { w.Write(bad); },
+                                    {"people[1].evidence[1].dist", "2 values, expected 3"}));
 }
 
 TEST(ObservationLogWriter, RepeatedRecordsAreWrittenAsInFull) {

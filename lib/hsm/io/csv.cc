@@ -96,8 +96,10 @@ CsvWriter::CsvWriter(const std::string& path, std::span<const std::string> heade
 }
 
 void CsvWriter::Field(std::string_view field) {
-  HSM_CHECK(field.find_first_of(",\n\r") == std::string_view::npos, DataError, out_.path(),
-            ": row ", rows_ + 1, ": field '", field, "' contains a comma or a line break");
+  bool bad = false;  // no early exit: the loop vectorises
+  for (const char c : field) bad |= (c == ',') | (c == '\n') | (c == '\r');
+  HSM_CHECK(!bad, DataError, out_.path(), ": row ", rows_ + 1, ": field '", field,
+            "' contains a comma or a line break");
   HSM_CHECK(fields_ < width_, DataError, out_.path(), ": row ", rows_ + 1, " has more than ",
             width_, " fields");
   if (fields_++) row_ += ',';

@@ -101,8 +101,10 @@ std::vector<GroupFrame> ReadFeatures(const std::string& path, const GroupReadOpt
     long t = 0;
     if (ParseFrameLine(tok, where, &t)) {
       CheckNextT(!frames.empty(), frames.empty() ? 0 : frames.back().t, t, where);
+      const size_t expect = frames.empty() ? 0 : frames.back().people.size();
       frames.emplace_back();
       frames.back().t = t;
+      frames.back().people.reserve(expect);  // frames mostly hold the last frame's people
       ids.clear();
       return;
     }

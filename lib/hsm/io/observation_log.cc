@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -72,15 +73,10 @@ std::string String(const Json& j, const std::string& where, const std::string& f
   return j.get<std::string>();
 }
 
-std::string Truth(const Json& j, const LabelSet& labels, const std::string& where,
-                  const std::string& field) {
-  std::string name = String(j, where, field);
-  labels.Index(name, At(where, field));  // throws DataError for an unknown label
-  return name;
-}
-
-std::vector<EvidenceTerm> ParseEvidence(const Json& j, const LabelSet& labels, double tolerance,
-                                        const std::string& where, const std::string& field) {
+// The evidence terms of `j` as written (dist as read, not normalised); CheckRecord checks their
+// values.
+std::vector<EvidenceTerm> ParseEvidence(const Json& j, const std::string& where,
+                                        const std::string& field) {
   HSM_CHECK(j.is_array(), DataError, At(where, field), "must be an array, found ", j.type_name());
   std::vector<EvidenceTerm> terms;
   terms.reserve(j.size());
@@ -92,13 +88,10 @@ std::vector<EvidenceTerm> ParseEvidence(const Json& j, const LabelSet& labels, d
     const auto src = e.find("source");
     HSM_CHECK(src != e.end(), DataError, At(where, f), "missing key 'source'");
     term.source = String(*src, where, Sub(f, "source"));
-    HSM_CHECK(!term.source.empty(), DataError, At(where, Sub(f, "source")), "must not be empty");
     if (const auto d = e.find("dist"); d != e.end()) {
       const std::string fd = Sub(f, "dist");
-      HSM_CHECK(d->is_array(), DataError, At(where, fd), "must be an array of ", labels.size(),
-                " numbers, found ", d->type_name());
-      HSM_CHECK(static_cast<int>(d->size()) == labels.size(), DataError, At(where, fd), "has ",
-                d->size(), " values, expected ", labels.size(), " (one per label)");
+      HSM_CHECK(d->is_array(), DataError, At(where, fd), "must be an array of numbers, found ",
+                d->type_name());
       Distribution p;
       p.reserve(d->size());
       for (size_t k = 0; k < d->size(); ++k) {
@@ -107,16 +100,83 @@ std::vector<EvidenceTerm> ParseEvidence(const Json& j, const LabelSet& labels, d
                   v.type_name());
         p.push_back(v.get<double>());
       }
-      CheckDistribution(p, tolerance, At(where, fd));
-      Normalize(p);
       term.dist = std::move(p);
     }
     if (const auto v = e.find("value"); v != e.end())
       term.value = FiniteNumber(*v, where, Sub(f, "value"));
-    HSM_CHECK(term.dist || term.value, DataError, At(where, f), "needs 'dist' and/or 'value'");
     terms.push_back(std::move(term));
   }
   return terms;
+}
+
+void CheckTerms(const std::vector<EvidenceTerm>& terms, const LabelSet& labels, double tolerance,
+                const std::string& where, const std::string& field) {
+  for (size_t i = 0; i < terms.size(); ++i) {
+    const EvidenceTerm& term = terms[i];
+    const std::string f = Indexed(field, i);
+    HSM_CHECK(!term.source.empty(), DataError, At(where, Sub(f, "source")), "must not be empty");
+    if (term.dist) {
+      const std::string fd = Sub(f, "dist");
+      HSM_CHECK(static_cast<int>(term.dist->size()) == labels.size(), DataError, At(where, fd),
+                "has ", term.dist->size(), " values, expected ", labels.size(), " (one per label)");
+      CheckDistribution(*term.dist, tolerance, At(where, fd));
+    }
+    HSM_CHECK(!term.value || std::isfinite(*term.value), DataError, At(where, Sub(f, "value")),
+              "must be finite");
+    HSM_CHECK(term.dist || term.value, DataError, At(where, f), "needs 'dist' and/or 'value'");
+  }
+}
+
+void CheckFinite(double v, const std::string& where, const std::string& field) {
+  HSM_CHECK(std::isfinite(v), DataError, At(where, field), "must be finite");
+}
+
+// The value rules of a record, shared by the reader (on what it parsed) and the writer (on what
+// it is given), so that whatever is written reads back. `where`: the "path:line: " prefix.
+void CheckRecord(const Observation& o, const LabelSet& labels, double tolerance,
+                 const std::string& where) {
+  CheckFinite(o.t, where, "t");
+  HSM_CHECK(o.place.has_value() != o.pose.has_value(), DataError, where,
+            o.place ? "has both 'place' and 'pose' (expected exactly one)"
+                    : "needs exactly one of 'place' (a cell) or 'pose' (a camera view)");
+  auto check_truth = [&](const std::optional<std::string>& truth, const std::string& field) {
+    if (truth) labels.Index(*truth, At(where, field));  // DataError for an unknown label
+  };
+  if (o.place) {
+    HSM_CHECK(!o.place->empty(), DataError, At(where, "place"), "must not be empty");
+    HSM_CHECK(o.people.empty(), DataError, At(where, "people"),
+              "is only allowed with 'pose', not with 'place'");
+    CheckTerms(o.evidence, labels, tolerance, where, "evidence");
+    check_truth(o.truth, "truth");
+    return;
+  }
+  CheckFinite(o.pose->x, where, "pose.x");
+  CheckFinite(o.pose->y, where, "pose.y");
+  CheckFinite(o.pose->theta, where, "pose.theta");
+  // A little slack above 2 pi for hand-written logs ("6.2831853072").
+  HSM_CHECK(o.fov_rad > 0 && o.fov_rad <= 2 * std::numbers::pi + 1e-9, DataError,
+            At(where, "fov.angle"), o.fov_rad, " is not in (0, 2 pi]");
+  HSM_CHECK(o.range_m > 0 && std::isfinite(o.range_m), DataError, At(where, "fov.range"), o.range_m,
+            " must be > 0");
+  HSM_CHECK(o.evidence.empty(), DataError, At(where, "evidence"),
+            "is only allowed with 'place'; with 'pose' evidence belongs to 'people'");
+  HSM_CHECK(!o.truth, DataError, At(where, "truth"),
+            "is only allowed with 'place'; with 'pose' truth belongs to 'people'");
+  for (size_t i = 0; i < o.people.size(); ++i) {
+    const PersonObservation& p = o.people[i];
+    const std::string f = Indexed("people", i);
+    CheckFinite(p.x, where, Sub(f, "x"));
+    CheckFinite(p.y, where, Sub(f, "y"));
+    if (p.theta) CheckFinite(*p.theta, where, Sub(f, "theta"));
+    CheckTerms(p.evidence, labels, tolerance, where, Sub(f, "evidence"));
+    check_truth(p.truth, Sub(f, "truth"));
+  }
+}
+
+// Distributions as the reader hands them on: normalised.
+void NormaliseTerms(std::vector<EvidenceTerm>* terms) {
+  for (EvidenceTerm& t : *terms)
+    if (t.dist) Normalize(*t.dist);
 }
 
 // Checks one record against the schema; `where` is the "path:line: " prefix of its messages.
@@ -129,42 +189,36 @@ Observation ParseRecord(const Json& j, const LabelSet& labels, double tolerance,
 
   const auto place = j.find("place");
   const auto pose = j.find("pose");
-  HSM_CHECK((place != j.end()) != (pose != j.end()), DataError, where,
-            place != j.end() ? "has both 'place' and 'pose' (expected exactly one)"
-                             : "needs exactly one of 'place' (a cell) or 'pose' (a camera view)");
   const auto fov = j.find("fov");
   const auto evidence = j.find("evidence");
   const auto people = j.find("people");
   const auto truth = j.find("truth");
-  if (place != j.end()) {
-    o.place = String(*place, where, "place");
-    HSM_CHECK(!o.place->empty(), DataError, At(where, "place"), "must not be empty");
+  if (place != j.end()) o.place = String(*place, where, "place");
+  if (evidence != j.end()) o.evidence = ParseEvidence(*evidence, where, "evidence");
+  if (truth != j.end()) o.truth = String(*truth, where, "truth");
+  if (place != j.end() && pose == j.end()) {
     HSM_CHECK(fov == j.end(), DataError, At(where, "fov"),
               "is only allowed with 'pose', not with 'place'");
     HSM_CHECK(people == j.end(), DataError, At(where, "people"),
               "is only allowed with 'pose', not with 'place'");
-    if (evidence != j.end())
-      o.evidence = ParseEvidence(*evidence, labels, tolerance, where, "evidence");
-    if (truth != j.end()) o.truth = Truth(*truth, labels, where, "truth");
-  } else {
+  }
+  if (pose != j.end()) {
     CheckObject(*pose, {"x", "y", "theta"}, where, "pose");
     geometry::Pose2 p;
     p.x = RequiredNumber(*pose, "x", where, "pose");
     p.y = RequiredNumber(*pose, "y", where, "pose");
     p.theta = RequiredNumber(*pose, "theta", where, "pose");
     o.pose = p;
-    HSM_CHECK(fov != j.end(), DataError, where,
+    HSM_CHECK(place != j.end() || fov != j.end(), DataError, where,
               "'pose' needs 'fov' ({\"angle\": radians, \"range\": metres})");
-    CheckObject(*fov, {"angle", "range"}, where, "fov");
-    o.fov_rad = RequiredNumber(*fov, "angle", where, "fov");
-    o.range_m = RequiredNumber(*fov, "range", where, "fov");
-    // A little slack above 2 pi for hand-written logs ("6.2831853072").
-    HSM_CHECK(o.fov_rad > 0 && o.fov_rad <= 2 * std::numbers::pi + 1e-9, DataError,
-              At(where, "fov.angle"), o.fov_rad, " is not in (0, 2 pi]");
-    HSM_CHECK(o.range_m > 0, DataError, At(where, "fov.range"), o.range_m, " must be > 0");
-    HSM_CHECK(evidence == j.end(), DataError, At(where, "evidence"),
+    if (fov != j.end()) {
+      CheckObject(*fov, {"angle", "range"}, where, "fov");
+      o.fov_rad = RequiredNumber(*fov, "angle", where, "fov");
+      o.range_m = RequiredNumber(*fov, "range", where, "fov");
+    }
+    HSM_CHECK(place != j.end() || evidence == j.end(), DataError, At(where, "evidence"),
               "is only allowed with 'place'; with 'pose' evidence belongs to 'people'");
-    HSM_CHECK(truth == j.end(), DataError, At(where, "truth"),
+    HSM_CHECK(place != j.end() || truth == j.end(), DataError, At(where, "truth"),
               "is only allowed with 'place'; with 'pose' truth belongs to 'people'");
     if (people != j.end()) {
       HSM_CHECK(people->is_array(), DataError, At(where, "people"), "must be an array, found ",
@@ -182,13 +236,16 @@ Observation ParseRecord(const Json& j, const LabelSet& labels, double tolerance,
         if (const auto it = pj.find("theta"); it != pj.end())
           person.theta = FiniteNumber(*it, where, Sub(f, "theta"));
         if (const auto it = pj.find("evidence"); it != pj.end())
-          person.evidence = ParseEvidence(*it, labels, tolerance, where, Sub(f, "evidence"));
+          person.evidence = ParseEvidence(*it, where, Sub(f, "evidence"));
         if (const auto it = pj.find("truth"); it != pj.end())
-          person.truth = Truth(*it, labels, where, Sub(f, "truth"));
+          person.truth = String(*it, where, Sub(f, "truth"));
         o.people.push_back(std::move(person));
       }
     }
   }
+  CheckRecord(o, labels, tolerance, where);
+  NormaliseTerms(&o.evidence);
+  for (PersonObservation& p : o.people) NormaliseTerms(&p.evidence);
   return o;
 }
 
@@ -299,6 +356,146 @@ Json ObservationToJson(const Observation& o) {
   return j;
 }
 
+namespace {
+
+// ---- Direct serialisation: the bytes ObservationToJson(o).dump() gives, without building the
+// JSON document (keys in nlohmann's sorted order, numbers through its own shortest
+// round-trip formatting).
+
+void AppendNumber(double v, std::string* out) {
+  std::array<char, 64> buf;
+  char* end = nlohmann::detail::to_chars(buf.data(), buf.data() + buf.size(), v);
+  out->append(buf.data(), end);
+}
+
+void AppendString(const std::string& s, std::string* out) {
+  bool plain = true;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    plain = plain && u >= 0x20 && u < 0x7f && c != '"' && c != '\\';
+  }
+  if (plain) {
+    *out += '"';
+    *out += s;
+    *out += '"';
+  } else {
+    *out += Json(s).dump();  // escapes, and rejects invalid UTF-8, as dump() does
+  }
+}
+
+void AppendTerms(const std::vector<EvidenceTerm>& terms, std::string* out) {
+  *out += '[';
+  for (size_t i = 0; i < terms.size(); ++i) {
+    const EvidenceTerm& e = terms[i];
+    if (i) *out += ',';
+    *out += '{';
+    if (e.dist) {
+      *out += "\"dist\":[";
+      for (size_t k = 0; k < e.dist->size(); ++k) {
+        if (k) *out += ',';
+        AppendNumber((*e.dist)[k], out);
+      }
+      *out += "],";
+    }
+    *out += "\"source\":";
+    AppendString(e.source, out);
+    if (e.value) {
+      *out += ",\"value\":";
+      AppendNumber(*e.value, out);
+    }
+    *out += '}';
+  }
+  *out += ']';
+}
+
+// Keys sorted: evidence, fov, people, place, pose, robot, t, truth (as ObservationToJson).
+void AppendRecord(const Observation& o, std::string* out) {
+  out->clear();
+  *out += '{';
+  bool first = true;
+  auto key = [&](const char* k) {
+    if (!first) *out += ',';
+    first = false;
+    *out += '"';
+    *out += k;
+    *out += "\":";
+  };
+  if (!o.evidence.empty()) {
+    key("evidence");
+    AppendTerms(o.evidence, out);
+  }
+  if (o.pose) {
+    key("fov");
+    *out += "{\"angle\":";
+    AppendNumber(o.fov_rad, out);
+    *out += ",\"range\":";
+    AppendNumber(o.range_m, out);
+    *out += '}';
+  }
+  if (!o.people.empty()) {
+    key("people");
+    *out += '[';
+    for (size_t i = 0; i < o.people.size(); ++i) {
+      const PersonObservation& p = o.people[i];
+      if (i) *out += ',';
+      *out += '{';
+      if (!p.evidence.empty()) {
+        *out += "\"evidence\":";
+        AppendTerms(p.evidence, out);
+        *out += ',';
+      }
+      if (!p.id.empty()) {
+        *out += "\"id\":";
+        AppendString(p.id, out);
+        *out += ',';
+      }
+      if (p.theta) {
+        *out += "\"theta\":";
+        AppendNumber(*p.theta, out);
+        *out += ',';
+      }
+      if (p.truth) {
+        *out += "\"truth\":";
+        AppendString(*p.truth, out);
+        *out += ',';
+      }
+      *out += "\"x\":";
+      AppendNumber(p.x, out);
+      *out += ",\"y\":";
+      AppendNumber(p.y, out);
+      *out += '}';
+    }
+    *out += ']';
+  }
+  if (o.place) {
+    key("place");
+    AppendString(*o.place, out);
+  }
+  if (o.pose) {
+    key("pose");
+    *out += "{\"theta\":";
+    AppendNumber(o.pose->theta, out);
+    *out += ",\"x\":";
+    AppendNumber(o.pose->x, out);
+    *out += ",\"y\":";
+    AppendNumber(o.pose->y, out);
+    *out += '}';
+  }
+  if (!o.robot.empty()) {
+    key("robot");
+    AppendString(o.robot, out);
+  }
+  key("t");
+  AppendNumber(o.t, out);
+  if (o.truth) {
+    key("truth");
+    AppendString(*o.truth, out);
+  }
+  *out += '}';
+}
+
+}  // namespace
+
 ObservationLogWriter::ObservationLogWriter(const std::string& path, const LabelSet& labels)
     : path_(path), labels_(labels), out_(path) {
   Json h = JsonHeader("observations", 1);
@@ -333,7 +530,8 @@ void ObservationLogWriter::Write(const Observation& o) {
     const std::string tail = ",\"t\":" + last_t_text_ + "}";
     if (last_line_.size() > tail.size() && last_line_.ends_with(tail)) {
       HSM_CHECK(std::isfinite(o.t), DataError, where(), "t must be a finite number, got ", o.t);
-      last_t_text_ = Json(o.t).dump();
+      last_t_text_.clear();
+      AppendNumber(o.t, &last_t_text_);
       last_line_.resize(last_line_.size() - tail.size());
       last_line_ += ",\"t\":";
       last_line_ += last_t_text_;
@@ -342,12 +540,12 @@ void ObservationLogWriter::Write(const Observation& o) {
     }
   }
   if (!repeated) {
-    const Json j = ObservationToJson(o);
-    // The reader's checks, so that what we write always reads back.
-    ParseRecord(j, labels_, ObservationLogOptions{}.sum_tolerance, where());
-    last_line_ = j.dump();
+    // The reader's value rules, so that what we write always reads back.
+    CheckRecord(o, labels_, ObservationLogOptions{}.sum_tolerance, where());
+    AppendRecord(o, &last_line_);
     last_ = o;
-    last_t_text_ = Json(o.t).dump();
+    last_t_text_.clear();
+    AppendNumber(o.t, &last_t_text_);
   }
   HSM_CHECK(o.t >= last_t_, DataError, where(), "t = ", o.t,
             " goes backwards (previous record has t = ", last_t_, ")");

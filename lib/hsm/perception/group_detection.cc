@@ -192,14 +192,19 @@ class OspaceSolver {
  private:
   // mdl(G) at centre (cx, cy): mdl_m2 (k_ref / n)^gamma, n = people within the crowding
   // radius, at least 2.
-  double Mdl(double cx, double cy) const {
+  double Mdl(double cx, double cy) {
     if (o_.crowding_exponent == 0) return o_.mdl_m2;
     const double r2 = o_.crowding_radius_m * o_.crowding_radius_m;
-    double n = 0;
+    size_t n = 0;
     for (const auto& p : people_)
       if ((p.x_m - cx) * (p.x_m - cx) + (p.y_m - cy) * (p.y_m - cy) <= r2) ++n;
-    return o_.mdl_m2 *
-           std::pow(o_.crowding_reference_people / std::max(2.0, n), o_.crowding_exponent);
+    n = std::max<size_t>(2, n);
+    if (mdl_of_count_.empty()) mdl_of_count_.assign(people_.size() + 3, -1.0);
+    double& m = mdl_of_count_[n];  // per count, computed once
+    if (m < 0)
+      m = o_.mdl_m2 *
+          std::pow(o_.crowding_reference_people / static_cast<double>(n), o_.crowding_exponent);
+    return m;
   }
 
   // The cost of one group, cached: mdl + vote scatter + visibility.
@@ -269,6 +274,7 @@ class OspaceSolver {
   std::vector<double> vx_, vy_;      // votes, metres
   std::vector<int> previous_group_;  // per person: group index in the previous frame, or -1
   std::unordered_map<Set, double, typename S::Hash> cache_;
+  std::vector<double> mdl_of_count_;  // Mdl's value per count of people around (-1: not yet)
 };
 
 }  // namespace
@@ -432,21 +438,22 @@ const Groups& GroupSequenceDetector::Next(std::span<const io::GroupPerson> peopl
     } else {
       smoothed = raw_;
       input = smoothed;
-      std::unordered_map<int, std::deque<double>> next;
+      ++frame_;
       for (io::GroupPerson& p : smoothed) {
-        std::deque<double> h;
-        if (auto it = headings_.find(p.id); it != headings_.end()) h = std::move(it->second);
-        h.push_back(p.theta_rad);
-        if (static_cast<int>(h.size()) > window) h.pop_front();
+        Track& track = headings_[p.id];
+        if (track.seen != frame_ - 1) track.window.clear();  // absent last frame: start again
+        track.seen = frame_;
+        track.window.emplace_back(std::sin(p.theta_rad), std::cos(p.theta_rad));
+        if (static_cast<int>(track.window.size()) > window)
+          track.window.erase(track.window.begin());
         double s = 0, c = 0;
-        for (double a : h) {
-          s += std::sin(a);
-          c += std::cos(a);
+        for (const auto& [sa, ca] : track.window) {
+          s += sa;
+          c += ca;
         }
-        if (h.size() > 1 && std::hypot(s, c) > 1e-9) p.theta_rad = std::atan2(s, c);
-        next.emplace(p.id, std::move(h));
+        if (track.window.size() > 1 && std::hypot(s, c) > 1e-9) p.theta_rad = std::atan2(s, c);
       }
-      headings_ = std::move(next);  // people absent from this frame start again
+      std::erase_if(headings_, [&](const auto& kv) { return kv.second.seen != frame_; });
     }
   }
   // The inputs of this call are (input, last_); the last solve's were (people_, prior_).

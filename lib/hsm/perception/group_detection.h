@@ -63,7 +63,6 @@
 // Defaults are the parameters chosen by eval::RunGroupCrossValidation on all three data sets
 // (Coffee Break, GDet, Synthetic): the o-space method, and for the proximity fields the
 // baseline's own choice.
-#include <deque>
 #include <numbers>
 #include <span>
 #include <string>
@@ -159,7 +158,12 @@ class GroupSequenceDetector {
   long solved_ = 0, reused_ = 0;
   // Heading smoothing: each present person's latest headings (at most heading_smoothing_frames),
   // the frame before's raw people, and for how many frames in a row they have not changed.
-  std::unordered_map<int, std::deque<double>> headings_;
+  struct Track {
+    std::vector<std::pair<double, double>> window;  // (sin, cos) of the latest headings
+    long seen = 0;                                  // the last frame the person was in
+  };
+  std::unordered_map<int, Track> headings_;
+  long frame_ = 0;
   std::vector<io::GroupPerson> raw_;
   long unchanged_ = 0;
 };
