@@ -1,6 +1,7 @@
 #include "hsm/pipeline/extract_groups.h"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -21,10 +22,11 @@ namespace hsm::pipeline {
 
 namespace {
 
+// As printf's "%.9g" (std::to_chars' general format is specified to match it), faster.
 std::string Num(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 9);
+  return std::string(buf, r.ptr);
 }
 
 std::vector<perception::ScenePerson> SceneOf(const io::GroupFrame& f) {
