@@ -55,7 +55,7 @@ TEST(RgbdPipeline, RenderTrainHogAndExtractEvidence) {
   EXPECT_EQ(report["counts"]["per_class"]["concentrating"].get<int>(), 24);
   for (const char* p : {"lopo", "lfo"}) {
     const Json& systems = report["protocols"][p]["systems"];
-    for (const char* s : {"hog", "hog-flat", "posture", "joint"}) {
+    for (const char* s : {"hog", "hog-flat", "posture", "joint", "majority"}) {
       ASSERT_TRUE(systems.contains(s)) << p << " " << s;
       const double acc = systems[s]["accuracy"]["mean"].get<double>();
       EXPECT_GE(acc, 0.0);

@@ -103,6 +103,9 @@ TEST_F(Skeleton, ExtractTrainClassifyReplay) {
   EXPECT_GE(lopo["systems"]["posture"]["accuracy"]["mean"].get<double>(), 0.95) << lopo.dump();
   EXPECT_GE(lopo["systems"]["joint"]["accuracy"]["mean"].get<double>(), 0.95);
   EXPECT_EQ(lopo["systems"]["joint"]["pooled"]["total"], 720);
+  // The majority-class baseline: three balanced classes, so about a third.
+  EXPECT_EQ(lopo["systems"]["majority"]["pooled"]["total"], 720);
+  EXPECT_LT(lopo["systems"]["majority"]["accuracy"]["mean"].get<double>(), 0.5);
   EXPECT_EQ(report["protocols"]["lfo"]["folds"].size(), 3u);
   for (const char* f : {"model.json", "report.md", "timing.json", "confusion-lopo-posture.png",
                         "confusion-lopo-joint.png", "confusion-lfo-joint.png"})

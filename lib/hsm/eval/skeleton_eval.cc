@@ -202,6 +202,15 @@ ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const Skel
     sr.pooled = sr.sitting = sr.standing = sr.smoothed = ConfusionMatrix(k);
     r.systems.push_back(std::move(sr));
   }
+  // The baseline every system must beat: each test frame gets the context most frequent among
+  // the fold's training frames (ties: the first label), whatever its input.
+  {
+    SystemResult sr;
+    sr.name = "majority";
+    sr.pooled = sr.sitting = sr.standing = sr.smoothed = ConfusionMatrix(k);
+    r.systems.push_back(std::move(sr));
+  }
+  const size_t majority_system = systems.size();
   std::vector<double> p(k);
   if (progress) progress(0, static_cast<int>(folds.size()));
   for (size_t f = 0; f < folds.size(); ++f) {
@@ -230,8 +239,12 @@ ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const Skel
     const SkeletonClassifier model =
         SkeletonClassifier::Train(t, train, lab.labels, options, r_split_mm, seed, threads);
     fj["models"] = model.Summary();
+    std::vector<long> train_count(k, 0);
+    for (int i : fold.train) ++train_count[all.y[i]];
+    const int majority = static_cast<int>(std::max_element(train_count.begin(), train_count.end()) -
+                                          train_count.begin());
     Json acc = Json::object();
-    for (size_t si = 0; si < systems.size(); ++si) {
+    for (size_t si = 0; si <= systems.size(); ++si) {
       SystemResult& sr = r.systems[si];
       ConfusionMatrix cm(k), sit(k), stand(k), smooth_cm(k);
       TrailingMean smooth(k, smooth_window_s);
@@ -239,7 +252,12 @@ ProtocolResult RunSkeletonProtocol(const perception::FeatureTable& t, const Skel
       for (int i : fold.test) {
         const perception::FeatureRow& row = t.rows[all.rows[i]];
         const auto& features = row.features;
-        model.Probabilities(t, all.rows[i], p, systems[si]);
+        if (si == majority_system) {
+          std::fill(p.begin(), p.end(), 0.0);
+          p[majority] = 1;
+        } else {
+          model.Probabilities(t, all.rows[i], p, systems[si]);
+        }
         const int pred = Argmax(p);
         const int truth = all.y[i];
         cm.Add(truth, pred);
