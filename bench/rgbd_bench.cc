@@ -3,7 +3,7 @@
 // PNGs.
 //  * BM_DecodePngs: what loading a frame costs, from memory: hsm::io::DecodePngBytes (libpng) of
 //  the 16-bit depth PNG
-//    (5000 units per metre, as io::EncodeDepth writes) and of the 8-bit BGR intensity PNG (as
+//    (5000 units per metre, as io::EncodeDepth writes) and of the 8-bit BGR colour PNG (as
 //    `hsm render` writes rgb/), the valid-pixel count and the depth's conversion to metres, as
 //    io::LoadRgbdFrame does;
 //  * BM_Detect/decimate:N: perception::HumanDetector::Detect alone (buffers reused from frame to
@@ -29,7 +29,6 @@
 #include <cstdio>
 #include <map>
 #include <opencv2/core/utility.hpp>
-#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -96,8 +95,7 @@ const Data& GetData() {
       const hsm::sim::RenderedFrame r = hsm::sim::RenderFrame(
           d.cam, pose, people, hsm::sim::BodyShape{}, office, hsm::sim::DepthSensor{}, 7, k++);
       Frame f;
-      cv::Mat bgr;
-      cv::cvtColor(r.intensity, bgr, cv::COLOR_GRAY2BGR);  // as `hsm render` writes rgb/
+      const cv::Mat& bgr = r.bgr;  // the colour image, as `hsm render` writes rgb/
       f.depth_png =
           hsm::io::EncodePngBytes(hsm::io::EncodeDepth(r.depth_m, d.cam.depth_scale), "depth");
       f.bgr_png = hsm::io::EncodePngBytes(bgr, "bgr");
@@ -151,7 +149,7 @@ const Data& GetRangeData() {
       const hsm::sim::RenderedFrame r = hsm::sim::RenderFrame(
           d.cam, pose, p, hsm::sim::BodyShape{}, room, hsm::sim::DepthSensor{}, 7, k++);
       Frame f;
-      cv::cvtColor(r.intensity, f.bgr, cv::COLOR_GRAY2BGR);
+      f.bgr = r.bgr;
       f.depth_m = r.depth_m;
       people += detector.Detect(f.depth_m, f.bgr, d.cam).size();
       d.frames.push_back(std::move(f));
