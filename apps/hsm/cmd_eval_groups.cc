@@ -28,6 +28,12 @@ void RegisterEvalGroups(CLI::App* eval) {
       ->check(CLI::ExistingDirectory);
   c->add_option("--unit-m", f->unit_m, "metres per position unit of the data sets")
       ->capture_default_str();
+  c->add_option("--resample", f->resample,
+                "frames per recorded frame: insert interpolated frames (positions linear, "
+                "headings along the shorter arc), as a faster tracker sees the scene; the noise "
+                "then applies to every frame")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   c->add_option("--heading-noise-deg", f->heading_noise_deg,
                 "perturb every heading by von Mises noise of about this many degrees (--seed), "
                 "as a body-orientation tracker would; 0 = the data as it is")

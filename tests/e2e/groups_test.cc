@@ -74,6 +74,28 @@ TEST_F(Groups, ExtractWritesEvidenceSamplesAndScoresDetection) {
   EXPECT_NE(m.err.find("H.mprox"), std::string::npos) << m;
 }
 
+TEST_F(Groups, EvalLeavesOneSetOutOnResampledNoisyCopies) {
+  WriteSet("evs/x/a", 6);
+  WriteSet("evs/y/b", 6);
+  RunResult r = Hsm({"eval", "groups", P("evs"), "--resample", "3", "--heading-noise-deg", "10",
+                     "--heading-smoothing", "1", "--threads", "2", "--out", P("ev"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json j = ReadJson(P("ev/groups-eval.json"));
+  EXPECT_EQ(j["resample"], 3);
+  EXPECT_EQ(j["heading_noise_deg"], 10.0);
+  const std::string md = ReadFile(P("ev/groups-eval.md"));
+  EXPECT_NE(md.find("resampled 3 times"), std::string::npos) << md.substr(0, 400);
+  // The interpolated frames carry no annotation: each held-out set is scored on its 6 recorded
+  // frames, 9 ground-truth groups (a pair in each, a trio in every other).
+  for (const auto& fold : j["methods"][0]["folds"]) {
+    const Json& sc = fold["held_out_score"]["t2_3"];
+    EXPECT_EQ(sc["tp"].get<int>() + sc["fn"].get<int>(), 9) << fold.dump();
+  }
+  r = Hsm({"eval", "groups", P("evs"), "--resample", "0", "--out", P("ev2")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("--resample"), std::string::npos) << r;
+}
+
 TEST_F(Groups, FitLogisticOnPeopleCsvThenReplayWithTheModel) {
   WriteSet("data/a", 30);
   WriteSet("data/b", 20);

@@ -173,6 +173,44 @@ TEST(GroupEval, SmoothingWindowsWidenTheOspaceGridOnly) {
   EXPECT_TRUE(ThrowsWith<ConfigError>([] { DefaultGroupGrids({}); }, {"smoothing grid"}));
 }
 
+TEST(GroupEval, ResamplingInterpolatesBetweenRecordedFrames) {
+  std::vector<GroupSet> sets(1);
+  sets[0].name = "s";
+  io::GroupSequence seq;
+  seq.name = "s/a";
+  io::GroupFrame f0, f1;
+  f0.t = 3;
+  f0.people = {{1, 0, 0, 3.0}, {2, 1, 1, 0.0}};  // 2 leaves
+  f0.annotated = true;
+  f0.groups = {{1, 2}};
+  f1.t = 4;
+  f1.people = {{1, 1, 2, -3.0}, {3, 5, 5, 1.0}};  // 3 arrives; 1 turns across +-pi
+  seq.frames = {f0, f1};
+  sets[0].sequences = {seq};
+  std::vector<GroupSet> same = sets;
+  ResampleSequences(&same, 1);
+  EXPECT_EQ(same[0].sequences[0].frames.size(), 2u);
+  ResampleSequences(&sets, 4);
+  const auto& fr = sets[0].sequences[0].frames;
+  ASSERT_EQ(fr.size(), 5u);  // 12, 13, 14, 15, 16
+  EXPECT_EQ(fr[0].t, 12);
+  EXPECT_EQ(fr[4].t, 16);
+  EXPECT_TRUE(fr[0].annotated);  // annotations stay on the recorded frames only
+  EXPECT_EQ(fr[0].groups, (Groups{{1, 2}}));
+  for (int k = 1; k <= 3; ++k) EXPECT_FALSE(fr[k].annotated) << k;
+  // Frame 14, halfway: person 1 at (0.5, 1), turned along the short arc through pi; person 2
+  // (only in the first frame) gone at the half, person 3 (only in the second) there.
+  ASSERT_EQ(fr[2].people.size(), 2u);
+  EXPECT_EQ(fr[2].people[0].id, 1);
+  EXPECT_NEAR(fr[2].people[0].x_m, 0.5, 1e-12);
+  EXPECT_NEAR(fr[2].people[0].y_m, 1.0, 1e-12);
+  EXPECT_NEAR(std::cos(fr[2].people[0].theta_rad), -1.0, 1e-3);
+  EXPECT_EQ(fr[2].people[1].id, 3);
+  ASSERT_EQ(fr[1].people.size(), 2u);  // a quarter of the way: 1 and 2
+  EXPECT_EQ(fr[1].people[1].id, 2);
+  EXPECT_TRUE(ThrowsWith<UsageError>([&] { ResampleSequences(&sets, 0); }, {"factor"}));
+}
+
 TEST(GroupEval, HeadingNoiseIsVonMisesAndSeeded) {
   std::vector<GroupSet> sets(1);
   sets[0].name = "s";

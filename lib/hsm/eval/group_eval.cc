@@ -10,6 +10,7 @@
 #include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
 #include "hsm/eval/report.h"
+#include "hsm/geometry/pose.h"
 #include "hsm/learn/parallel.h"
 
 namespace hsm::eval {
@@ -354,6 +355,49 @@ double VonMises(double kappa, Rng* rng) {
 }
 
 }  // namespace
+
+void ResampleSequences(std::vector<GroupSet>* sets, int factor) {
+  HSM_CHECK(factor >= 1, UsageError, "the resampling factor must be >= 1, got ", factor);
+  if (factor == 1) return;
+  for (GroupSet& set : *sets)
+    for (io::GroupSequence& seq : set.sequences) {
+      std::vector<io::GroupFrame> out;
+      out.reserve(seq.frames.size() * factor);
+      for (size_t i = 0; i < seq.frames.size(); ++i) {
+        io::GroupFrame f = seq.frames[i];
+        f.t *= factor;
+        out.push_back(std::move(f));
+        if (i + 1 == seq.frames.size()) break;
+        const io::GroupFrame& a = seq.frames[i];
+        const io::GroupFrame& b = seq.frames[i + 1];
+        for (int k = 1; k < factor; ++k) {
+          const double u = static_cast<double>(k) / factor;
+          io::GroupFrame m;
+          m.t = a.t * factor + k;
+          for (const io::GroupPerson& p : a.people) {
+            const auto q = std::find_if(b.people.begin(), b.people.end(),
+                                        [&](const io::GroupPerson& x) { return x.id == p.id; });
+            if (q == b.people.end()) {
+              if (2 * k < factor) m.people.push_back(p);
+              continue;
+            }
+            io::GroupPerson r = p;
+            r.x_m = p.x_m + u * (q->x_m - p.x_m);
+            r.y_m = p.y_m + u * (q->y_m - p.y_m);
+            r.theta_rad = p.theta_rad + u * geometry::WrapToPi(q->theta_rad - p.theta_rad);
+            m.people.push_back(r);
+          }
+          for (const io::GroupPerson& q : b.people) {
+            const bool in_a = std::any_of(a.people.begin(), a.people.end(),
+                                          [&](const io::GroupPerson& x) { return x.id == q.id; });
+            if (!in_a && 2 * k >= factor) m.people.push_back(q);
+          }
+          out.push_back(std::move(m));
+        }
+      }
+      seq.frames = std::move(out);
+    }
+}
 
 void PerturbHeadings(std::vector<GroupSet>* sets, double sigma_rad, uint64_t seed) {
   HSM_CHECK(std::isfinite(sigma_rad) && sigma_rad >= 0, UsageError,

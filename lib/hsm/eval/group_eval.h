@@ -80,6 +80,14 @@ std::vector<GroupSet> GroupSetsOf(std::vector<io::GroupSequence> sequences);
 std::vector<GroupSet> LoadGroupSets(const std::string& root,
                                     const io::GroupReadOptions& options = {});
 
+// Resamples every sequence `factor` times as densely, as a tracker running faster than the
+// annotation rate would see it: frame t becomes frame factor * t, and between two consecutive
+// frames factor - 1 frames are inserted in which everyone present in both moves linearly and
+// turns along the shorter arc; someone present in only one of them is there for the half of
+// the gap next to it. Annotations stay on the original frames. factor 1 leaves the sets as they
+// are; UsageError for factor < 1.
+void ResampleSequences(std::vector<GroupSet>* sets, int factor);
+
 // Adds heading noise to every person of every frame: theta += von Mises(0, kappa) with
 // kappa = 1 / sigma_rad^2 (for small sigma the circular standard deviation is about sigma_rad),
 // drawn from one stream seeded by `seed` in set, sequence, frame and file order, so a seed

@@ -17,7 +17,10 @@ void RunEvalGroups(const EvalGroupsOptions& f) {
   HSM_CHECK(
       std::isfinite(f.heading_noise_deg) && f.heading_noise_deg >= 0 && f.heading_noise_deg <= 180,
       UsageError, "--heading-noise-deg must be in [0, 180], got ", f.heading_noise_deg);
+  HSM_CHECK(f.resample >= 1 && f.resample <= 100, UsageError, "--resample must be in 1..100, got ",
+            f.resample);
   std::vector<eval::GroupSet> sets = eval::LoadGroupSets(f.dir, read);
+  eval::ResampleSequences(&sets, f.resample);  // first: a faster tracker's every frame is noisy
   eval::PerturbHeadings(&sets, f.heading_noise_deg * M_PI / 180, f.run.seed);
   eval::GroupCvOptions o;
   o.threads = f.run.threads;
@@ -29,13 +32,19 @@ void RunEvalGroups(const EvalGroupsOptions& f) {
   Json j = eval::GroupCvToJson(r);
   std::string md = eval::GroupCvMarkdown(r);
   j["heading_smoothing"] = f.heading_smoothing;
+  const size_t title_end = md.find("\n\n") + 2;
   if (f.heading_noise_deg > 0) {
     j["heading_noise_deg"] = f.heading_noise_deg;
     j["seed"] = f.run.seed;
-    const size_t title_end = md.find("\n\n") + 2;
     md.insert(title_end,
               internal::Concat("Every heading perturbed by von Mises noise of about ",
                                f.heading_noise_deg, " deg (seed ", f.run.seed, ").\n\n"));
+  }
+  if (f.resample > 1) {
+    j["resample"] = f.resample;
+    md.insert(title_end, internal::Concat("Every sequence resampled ", f.resample,
+                                          " times as densely (interpolated frames between the "
+                                          "recorded ones; annotations on the recorded ones).\n\n"));
   }
   MakeDirs(f.run.out);
   WriteJsonFile(JoinPath(f.run.out, "groups-eval.json"), j);
@@ -44,6 +53,7 @@ void RunEvalGroups(const EvalGroupsOptions& f) {
                               {"unit_m", f.unit_m},
                               {"heading_noise_deg", f.heading_noise_deg},
                               {"heading_smoothing", f.heading_smoothing},
+                              {"resample", f.resample},
                               {"seed", f.run.seed}});
   for (const auto& m : r.methods)
     LogInfo(internal::Concat(m.method, ": held-out F1 ", m.pooled_held_out.loose.F1(), " (T=2/3), ",

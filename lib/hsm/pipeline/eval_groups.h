@@ -13,6 +13,7 @@ struct EvalGroupsOptions {
   std::string dir;               // <dir>: root folder of the group data sets
   double unit_m = 0.01;          // --unit-m: metres per position unit of the data sets
   double heading_noise_deg = 0;  // --heading-noise-deg: von Mises heading noise (run.seed)
+  int resample = 1;              // --resample: frames per original frame (1 = as recorded)
   std::vector<int> heading_smoothing = {1, 5};  // --heading-smoothing: the o-space grid's windows
 };
 
