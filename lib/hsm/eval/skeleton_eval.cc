@@ -451,19 +451,20 @@ FeatureShifts FeatureShiftsBySet(const perception::FeatureTable& t, const Skelet
     out.features[f].feature = names[f];
     out.features[f].values.resize(nsets);
   }
-  // by_class[f][class][set]: the values of feature f.
-  const int k = lab.labels.size();
-  std::vector<std::vector<std::vector<std::vector<double>>>> by_class(
-      names.size(),
-      std::vector<std::vector<std::vector<double>>>(k, std::vector<std::vector<double>>(nsets)));
+  std::vector<std::vector<int>> class_of(nsets);  // per set: the class of each value, in order
   std::vector<double> x(perception::FeatureDim(set));
   for (size_t i = 0; i < lab.frames.rows.size(); ++i) {
     perception::TableFeatureVector(t, lab.frames.rows[i], set, r_split_mm, window_s, x);
-    for (size_t f = 0; f < names.size(); ++f) {
-      out.features[f].values[set_of[i]].push_back(x[f]);
-      by_class[f][lab.frames.y[i]][set_of[i]].push_back(x[f]);
-    }
+    for (size_t f = 0; f < names.size(); ++f) out.features[f].values[set_of[i]].push_back(x[f]);
+    class_of[set_of[i]].push_back(lab.frames.y[i]);
   }
+  // Set s's values of feature f in class c.
+  auto in_class = [&](const FeatureShift& fs, size_t s, int c) {
+    std::vector<double> v;
+    for (size_t i = 0; i < fs.values[s].size(); ++i)
+      if (class_of[s][i] == c) v.push_back(fs.values[s][i]);
+    return v;
+  };
   constexpr size_t kMinClassFrames = 20;
   for (size_t f = 0; f < names.size(); ++f) {
     FeatureShift& fs = out.features[f];
@@ -475,7 +476,9 @@ FeatureShifts FeatureShiftsBySet(const perception::FeatureTable& t, const Skelet
       }
     double sum = 0;
     int classes = 0;
-    for (const auto& per_set : by_class[f]) {
+    for (int c = 0; c < lab.labels.size(); ++c) {
+      std::vector<std::vector<double>> per_set(nsets);
+      for (size_t a = 0; a < nsets; ++a) per_set[a] = in_class(fs, a, c);
       double worst = -1;
       for (size_t a = 0; a < nsets; ++a)
         for (size_t b = a + 1; b < nsets; ++b)

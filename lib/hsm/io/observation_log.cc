@@ -497,7 +497,7 @@ void AppendRecord(const Observation& o, std::string* out) {
 }  // namespace
 
 ObservationLogWriter::ObservationLogWriter(const std::string& path, const LabelSet& labels)
-    : path_(path), labels_(labels), out_(path) {
+    : labels_(labels), out_(path) {
   Json h = JsonHeader("observations", 1);
   h["labels"] = labels_.names();
   out_.Write(h.dump());
@@ -518,39 +518,43 @@ bool SameButTime(const Observation& a, const Observation& b) {
 }  // namespace
 
 void ObservationLogWriter::Write(const Observation& o) {
-  HSM_CHECK(!out_.closed(), IoError, path_, ": Write() after Close()");
+  HSM_CHECK(!out_.closed(), IoError, out_.path(), ": Write() after Close()");
   const long n = records_ + 1;
   const auto where = [&] {
-    return path_ + ": record " + std::to_string(n) + " (line " + std::to_string(n + 1) + "): ";
+    return out_.path() + ": record " + std::to_string(n) + " (line " + std::to_string(n + 1) +
+           "): ";
   };
   // A repeat of the last record but for t: that record passed the reader's checks, so only t
   // needs them. Its line ends in ',"t":<t>}' when no later key follows (records without truth).
-  bool repeated = false;
-  if (records_ > 0 && SameButTime(o, last_)) {
-    const std::string tail = ",\"t\":" + last_t_text_ + "}";
-    if (last_line_.size() > tail.size() && last_line_.ends_with(tail)) {
-      HSM_CHECK(std::isfinite(o.t), DataError, where(), "t must be a finite number, got ", o.t);
-      last_t_text_.clear();
-      AppendNumber(o.t, &last_t_text_);
-      last_line_.resize(last_line_.size() - tail.size());
-      last_line_ += ",\"t\":";
-      last_line_ += last_t_text_;
-      last_line_ += '}';
-      repeated = true;
+  const std::string tail = ",\"t\":" + last_t_text_ + "}";
+  const bool repeated = records_ > 0 && SameButTime(o, last_) && last_line_.size() > tail.size() &&
+                        last_line_.ends_with(tail);
+  if (repeated) {
+    HSM_CHECK(std::isfinite(o.t), DataError, where(), "t must be a finite number, got ", o.t);
+  } else {
+    // The reader's value rules, so that what we write always reads back; the record's prefix
+    // is only built for a message.
+    try {
+      CheckRecord(o, labels_, ObservationLogOptions{}.sum_tolerance, "");
+    } catch (const DataError& e) {
+      throw DataError(where() + e.what());
     }
   }
-  if (!repeated) {
-    // The reader's value rules, so that what we write always reads back.
-    CheckRecord(o, labels_, ObservationLogOptions{}.sum_tolerance, where());
+  HSM_CHECK(records_ == 0 || o.t >= last_.t, DataError, where(), "t = ", o.t,
+            " goes backwards (previous record has t = ", last_.t, ")");
+  // Checked: now the record is written.
+  last_t_text_.clear();
+  AppendNumber(o.t, &last_t_text_);
+  if (repeated) {
+    last_line_.resize(last_line_.size() - tail.size());
+    last_line_ += ",\"t\":";
+    last_line_ += last_t_text_;
+    last_line_ += '}';
+    last_.t = o.t;
+  } else {
     AppendRecord(o, &last_line_);
     last_ = o;
-    last_t_text_.clear();
-    AppendNumber(o.t, &last_t_text_);
   }
-  HSM_CHECK(o.t >= last_t_, DataError, where(), "t = ", o.t,
-            " goes backwards (previous record has t = ", last_t_, ")");
-  last_t_ = o.t;
-  last_.t = o.t;
   records_ = n;
   out_.Write(last_line_);
   out_.Write("\n");

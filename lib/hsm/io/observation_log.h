@@ -128,13 +128,12 @@ class ObservationLogWriter {
   void Close();
 
  private:
-  std::string path_;
   LabelSet labels_;
   AtomicFileWriter out_;
   long records_ = 0;
-  double last_t_ = -1e300;
-  // The last record written and its line: a record that repeats it but for t (a tracker that
-  // updates slower than the camera) is checked and written by changing t alone.
+  // The last record written (its t is the time the next may not go below) and its line: a
+  // record that repeats it but for t (a tracker that updates slower than the camera) is checked
+  // and written by changing t alone.
   Observation last_;
   std::string last_line_, last_t_text_;  // ... and its t as the line has it
 };
