@@ -38,6 +38,11 @@ void RegisterEvalGroups(CLI::App* eval) {
                 "perturb every heading by von Mises noise of about this many degrees (--seed), "
                 "as a body-orientation tracker would; 0 = the data as it is")
       ->capture_default_str();
+  c->add_option("--noisy-copies-deg", f->noisy_copies_deg,
+                "also score a copy of every set whose headings carry von Mises noise of about "
+                "this many degrees (--seed + 1); a copy leaves the training sets with its "
+                "original, and the final choice is made on both: 0 = none")
+      ->capture_default_str();
   c->add_option("--heading-smoothing", f->heading_smoothing,
                 "comma-separated heading smoothing windows (frames) searched in the o-space grid "
                 "(1 = none)")

@@ -94,6 +94,20 @@ TEST_F(Groups, EvalLeavesOneSetOutOnResampledNoisyCopies) {
   r = Hsm({"eval", "groups", P("evs"), "--resample", "0", "--out", P("ev2")});
   EXPECT_EQ(r.exit_code, 2) << r;
   EXPECT_NE(r.err.find("--resample"), std::string::npos) << r;
+  // Noisy copies are extra sets, held out with their recordings.
+  r = Hsm({"eval", "groups", P("evs"), "--noisy-copies-deg", "20", "--heading-smoothing", "1",
+           "--threads", "2", "--out", P("ev3"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json j3 = ReadJson(P("ev3/groups-eval.json"));
+  EXPECT_EQ(j3["sets"], Json({"x", "y", "x+noise20deg", "y+noise20deg"}));
+  EXPECT_EQ(j3["noisy_copies_deg"], 20.0);
+  ASSERT_EQ(j3["methods"][0]["folds"].size(), 4u);
+  EXPECT_EQ(j3["methods"][0]["folds"][2]["held_out"], "x+noise20deg");
+  EXPECT_NE(ReadFile(P("ev3/groups-eval.md")).find("held out together with its original"),
+            std::string::npos);
+  r = Hsm({"eval", "groups", P("evs"), "--noisy-copies-deg", "-5", "--out", P("ev4")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("--noisy-copies-deg"), std::string::npos) << r;
 }
 
 TEST_F(Groups, FitLogisticOnPeopleCsvThenReplayWithTheModel) {

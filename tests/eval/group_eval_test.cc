@@ -306,6 +306,38 @@ TEST(GroupEval, CrossValidationChoosesOnTheOtherSets) {
       << md;
 }
 
+// A modified copy of a set (GroupSet::recording names the original) leaves the training sets
+// together with it, and is scored like any set.
+TEST(GroupEval, CopiesOfASetAreHeldOutWithTheirRecording) {
+  auto sets = GroupSetsOf({PairSequence("a/1"), PairSequence("b/1"), PairSequence("c/1")});
+  GroupSet copy = sets[0];
+  copy.name = "a+far";
+  copy.recording = "a";
+  for (auto& f : copy.sequences[0].frames)
+    for (auto& p : f.people) p.x_m *= 100;  // everyone far apart: nothing can be found
+  sets.push_back(copy);
+  GroupDetectionOptions good;
+  good.method = GroupMethod::kProximity;
+  good.proximity_threshold = 0.3;
+  GroupCvOptions opt;
+  opt.grids = {{"p", {good}}};
+  const GroupCvResult r = RunGroupCrossValidation(sets, opt);
+  ASSERT_EQ(r.sets, (std::vector<std::string>{"a", "b", "c", "a+far"}));
+  const double pair_objective = (1.0 + 2.0 / 3.0) / 2;
+  const auto& folds = r.methods[0].folds;
+  ASSERT_EQ(folds.size(), 4u);
+  // Holding out a (or its copy) leaves b and c; holding out b leaves a, its copy and c.
+  EXPECT_NEAR(folds[0].train_objective, pair_objective, 1e-12);
+  EXPECT_NEAR(folds[3].train_objective, pair_objective, 1e-12);
+  EXPECT_NEAR(folds[1].train_objective, 2 * pair_objective / 3, 1e-12);
+  EXPECT_EQ(folds[3].held_out_score.loose.tp, 0);
+  EXPECT_EQ(folds[3].held_out_score.loose.fn, 3);
+  // A set and its copies are one recording: nothing left to train on.
+  const std::vector<GroupSet> one = {sets[0], sets[3]};
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { RunGroupCrossValidation(one, opt); }, {"at least 2 recordings"}));
+}
+
 TEST(GroupEval, CrossValidationRejectsBadInput) {
   const auto one = GroupSetsOf({PairSequence("a/1")});
   EXPECT_TRUE(ThrowsWith<DataError>([&] { RunGroupCrossValidation(one); }, {"at least 2"}));

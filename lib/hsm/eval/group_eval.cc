@@ -140,7 +140,7 @@ std::vector<GroupSet> GroupSetsOf(std::vector<io::GroupSequence> sequences) {
     auto it =
         std::find_if(sets.begin(), sets.end(), [&](const GroupSet& g) { return g.name == set; });
     if (it == sets.end()) {
-      sets.push_back(GroupSet{set, {}});
+      sets.emplace_back().name = set;
       it = sets.end() - 1;
     }
     it->sequences.push_back(std::move(s));
@@ -200,8 +200,11 @@ std::vector<GroupGrid> DefaultGroupGrids(const std::vector<int>& heading_smoothi
 GroupCvResult RunGroupCrossValidation(const std::vector<GroupSet>& sets,
                                       const GroupCvOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  HSM_CHECK(sets.size() >= 2, DataError, "group cross-validation needs at least 2 data sets, got ",
-            sets.size());
+  std::set<std::string> recordings;
+  for (const auto& s : sets) recordings.insert(s.Recording());
+  HSM_CHECK(recordings.size() >= 2, DataError,
+            "group cross-validation needs data sets of at least 2 recordings, got ",
+            recordings.size());
   std::vector<const io::GroupSequence*> seqs;
   std::vector<int> set_of;  // per sequence
   for (size_t s = 0; s < sets.size(); ++s) {
@@ -237,12 +240,12 @@ GroupCvResult RunGroupCrossValidation(const std::vector<GroupSet>& sets,
   for (int c = 0; c < nc; ++c)
     for (size_t q = 0; q < seqs.size(); ++q) by_set[c][set_of[q]] += by_seq[c][q];
 
-  // Mean objective over the sets except `held_out` (-1: all sets).
+  // Mean objective over the sets not of `held_out`'s recording (-1: all sets).
   auto objective = [&](int c, int held_out) {
     double sum = 0;
     int n = 0;
     for (size_t s = 0; s < sets.size(); ++s) {
-      if (static_cast<int>(s) == held_out) continue;
+      if (held_out >= 0 && sets[s].Recording() == sets[held_out].Recording()) continue;
       sum += SetObjective(by_set[c][s]);
       ++n;
     }

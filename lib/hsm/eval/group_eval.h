@@ -73,6 +73,10 @@ GroupScore EvaluateGroupSequence(const io::GroupSequence& seq,
 struct GroupSet {
   std::string name;  // first folder of the sequence names, e.g. "coffeebreak"
   std::vector<io::GroupSequence> sequences;
+  // The recording the set comes from (empty = its own name): a modified copy of a set (e.g. its
+  // headings perturbed) names the original, and leaves the training sets with it.
+  std::string recording;
+  const std::string& Recording() const { return recording.empty() ? name : recording; }
 };
 // Groups sequences by the first component of their names, sets in order of first appearance.
 std::vector<GroupSet> GroupSetsOf(std::vector<io::GroupSequence> sequences);
@@ -143,7 +147,9 @@ struct GroupCvResult {
   double seconds = 0;                  // wall time (not in the JSON: reports stay deterministic)
 };
 
-// Runs the protocol above. DataError when fewer than two sets are given (nothing to hold out)
+// Runs the protocol above; a set is scored with the parameters chosen on the sets of the other
+// recordings (GroupSet::Recording). DataError when fewer than two recordings are given (nothing
+// to hold out)
 // or a set has no annotated frame; ConfigError for a bad or empty grid.
 GroupCvResult RunGroupCrossValidation(const std::vector<GroupSet>& sets,
                                       const GroupCvOptions& options = {});

@@ -19,9 +19,22 @@ void RunEvalGroups(const EvalGroupsOptions& f) {
       UsageError, "--heading-noise-deg must be in [0, 180], got ", f.heading_noise_deg);
   HSM_CHECK(f.resample >= 1 && f.resample <= 100, UsageError, "--resample must be in 1..100, got ",
             f.resample);
+  HSM_CHECK(
+      std::isfinite(f.noisy_copies_deg) && f.noisy_copies_deg >= 0 && f.noisy_copies_deg <= 180,
+      UsageError, "--noisy-copies-deg must be in [0, 180], got ", f.noisy_copies_deg);
   std::vector<eval::GroupSet> sets = eval::LoadGroupSets(f.dir, read);
   eval::ResampleSequences(&sets, f.resample);  // first: a faster tracker's every frame is noisy
+  std::vector<eval::GroupSet> copies;
+  if (f.noisy_copies_deg > 0) {
+    copies = sets;
+    for (eval::GroupSet& c : copies) {
+      c.recording = c.name;
+      c.name += internal::Concat("+noise", f.noisy_copies_deg, "deg");
+    }
+    eval::PerturbHeadings(&copies, f.noisy_copies_deg * M_PI / 180, f.run.seed + 1);
+  }
   eval::PerturbHeadings(&sets, f.heading_noise_deg * M_PI / 180, f.run.seed);
+  for (eval::GroupSet& c : copies) sets.push_back(std::move(c));
   eval::GroupCvOptions o;
   o.threads = f.run.threads;
   o.heading_smoothing_frames = f.heading_smoothing;
@@ -40,6 +53,14 @@ void RunEvalGroups(const EvalGroupsOptions& f) {
               internal::Concat("Every heading perturbed by von Mises noise of about ",
                                f.heading_noise_deg, " deg (seed ", f.run.seed, ").\n\n"));
   }
+  if (f.noisy_copies_deg > 0) {
+    j["noisy_copies_deg"] = f.noisy_copies_deg;
+    md.insert(title_end, internal::Concat(
+                             "Every set also as a copy with von Mises heading noise of about ",
+                             f.noisy_copies_deg, " deg (seed ", f.run.seed + 1,
+                             "), named +noise; a copy is held out together with its original "
+                             "and scored with the parameters chosen on the other recordings.\n\n"));
+  }
   if (f.resample > 1) {
     j["resample"] = f.resample;
     md.insert(title_end, internal::Concat("Every sequence resampled ", f.resample,
@@ -54,6 +75,7 @@ void RunEvalGroups(const EvalGroupsOptions& f) {
                               {"heading_noise_deg", f.heading_noise_deg},
                               {"heading_smoothing", f.heading_smoothing},
                               {"resample", f.resample},
+                              {"noisy_copies_deg", f.noisy_copies_deg},
                               {"seed", f.run.seed}});
   for (const auto& m : r.methods)
     LogInfo(internal::Concat(m.method, ": held-out F1 ", m.pooled_held_out.loose.F1(), " (T=2/3), ",

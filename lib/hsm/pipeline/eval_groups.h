@@ -14,6 +14,9 @@ struct EvalGroupsOptions {
   double unit_m = 0.01;          // --unit-m: metres per position unit of the data sets
   double heading_noise_deg = 0;  // --heading-noise-deg: von Mises heading noise (run.seed)
   int resample = 1;              // --resample: frames per original frame (1 = as recorded)
+  // --noisy-copies-deg: also a copy of every set with von Mises heading noise of about this many
+  // degrees (seed run.seed + 1), left out with its recording (0 = none)
+  double noisy_copies_deg = 0;
   std::vector<int> heading_smoothing = {1, 5};  // --heading-smoothing: the o-space grid's windows
 };
 
