@@ -1,75 +1,30 @@
 #include "hsm/perception/hog_descriptor.h"
 
-#include <dlfcn.h>
-#include <unistd.h>
-
-#include <climits>
-#include <cstdlib>
 #include <memory>
 #include <mutex>
 
 #include "hsm/core/error.h"
+#include "hsm/perception/plugin_loader.h"
 
 namespace hsm::perception {
 namespace {
 
-constexpr const char* kLibrary = "libhsm_hog.so";
-
 struct Plugin {
   std::string path;
-  int (*version)() = nullptr;
   void* (*create)(int, int, int, int, long*, char*, size_t) = nullptr;
   void (*destroy)(void*) = nullptr;
   int (*compute)(const void*, const unsigned char*, int, int, size_t, float*, long, char*,
                  size_t) = nullptr;
 };
 
-std::string ExecutableDir() {
-  char buf[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) return "";
-  const std::string exe(buf, static_cast<size_t>(n));
-  const size_t slash = exe.rfind('/');
-  return slash == std::string::npos ? "" : exe.substr(0, slash);
-}
-
-template <typename F>
-F Symbol(void* lib, const char* name, const std::string& path) {
-  void* s = ::dlsym(lib, name);
-  HSM_CHECK(s != nullptr, IoError, path, ": no symbol ", name, " (not an hsm HOG library?)");
-  return reinterpret_cast<F>(s);
-}
-
 Plugin Load() {
-  std::vector<std::string> candidates;
-  if (const char* dir = std::getenv("HSM_PLUGIN_DIR"); dir && *dir)
-    candidates.push_back(std::string(dir) + "/" + kLibrary);
-  const std::string exe_dir = ExecutableDir();
-  if (!exe_dir.empty()) {
-    candidates.push_back(exe_dir + "/" + kLibrary);
-    candidates.push_back(exe_dir + "/../lib/hsm/" + kLibrary);
-  }
-  candidates.push_back(kLibrary);  // the dynamic loader's own search path
-  std::string tried;
-  for (const std::string& c : candidates) {
-    void* lib = ::dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!lib) {
-      const char* e = ::dlerror();
-      tried += "\n  " + c + ": " + (e ? e : "not found");
-      continue;
-    }
-    Plugin p;
-    p.path = c;
-    p.version = Symbol<int (*)()>(lib, "hsm_hog_version", c);
-    HSM_CHECK(p.version() == 1, IoError, c, ": HOG library interface ", p.version(),
-              ", this hsm needs 1 (rebuild hsm)");
-    p.create = Symbol<decltype(p.create)>(lib, "hsm_hog_create", c);
-    p.destroy = Symbol<decltype(p.destroy)>(lib, "hsm_hog_destroy", c);
-    p.compute = Symbol<decltype(p.compute)>(lib, "hsm_hog_compute", c);
-    return p;  // never unloaded: descriptors may live until exit
-  }
-  throw IoError(std::string("HOG features need ") + kLibrary +
-                " (built beside the hsm binary; set HSM_PLUGIN_DIR to its folder), tried:" + tried);
+  const PluginLibrary lib = OpenPlugin("libhsm_hog.so", "hsm_hog_version", 1, "HOG features");
+  Plugin p;
+  p.path = lib.path;
+  p.create = PluginFunction<decltype(p.create)>(lib, "hsm_hog_create");
+  p.destroy = PluginFunction<decltype(p.destroy)>(lib, "hsm_hog_destroy");
+  p.compute = PluginFunction<decltype(p.compute)>(lib, "hsm_hog_compute");
+  return p;
 }
 
 const Plugin& GetPlugin() {

@@ -1,0 +1,293 @@
+#include "hsm/io/pcd.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+#include "hsm/core/error.h"
+#include "hsm/core/file.h"
+
+namespace hsm::io {
+namespace {
+
+struct Field {
+  std::string name;
+  int size = 4;       // bytes per value
+  char type = 'F';    // F float, U unsigned, I signed
+  int count = 1;      // values per point
+  size_t offset = 0;  // bytes from the start of a point (binary layout)
+};
+
+std::vector<std::string> Tokens(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> out;
+  for (std::string t; in >> t;) out.push_back(t);
+  return out;
+}
+
+long ParseLong(const std::string& s, const std::string& what, const std::string& name) {
+  long v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  HSM_CHECK(ec == std::errc() && end == s.data() + s.size(), DataError, name, ": ", what,
+            " must be an integer, got '", s, "'");
+  return v;
+}
+
+// One value of field `f` at `p` (its bytes), as a double (integers exactly up to 2^53).
+double Value(const Field& f, const char* p) {
+  switch (f.type) {
+    case 'F':
+      if (f.size == 4) {
+        float v;
+        std::memcpy(&v, p, 4);
+        return v;
+      } else {
+        double v;
+        std::memcpy(&v, p, 8);
+        return v;
+      }
+    case 'U': {
+      uint64_t v = 0;
+      std::memcpy(&v, p, static_cast<size_t>(f.size));  // little-endian, as PCL writes
+      return static_cast<double>(v);
+    }
+    default: {
+      int64_t v = 0;
+      std::memcpy(&v, p, static_cast<size_t>(f.size));
+      const int shift = 64 - 8 * f.size;  // sign-extend
+      return static_cast<double>((v << shift) >> shift);
+    }
+  }
+}
+
+uint32_t Bits32(const char* p) {
+  uint32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
+}  // namespace
+
+bool PointCloud::Valid(size_t i) const {
+  return std::isfinite(xyz[3 * i]) && std::isfinite(xyz[3 * i + 1]) &&
+         std::isfinite(xyz[3 * i + 2]);
+}
+
+std::string LzfDecompress(const std::string& in, size_t raw_size, const std::string& name) {
+  std::string out(raw_size, '\0');
+  const auto* ip = reinterpret_cast<const uint8_t*>(in.data());
+  const uint8_t* const in_end = ip + in.size();
+  size_t op = 0;
+  while (ip < in_end) {
+    unsigned ctrl = *ip++;
+    if (ctrl < 32) {  // a literal run of ctrl + 1 bytes
+      const size_t len = ctrl + 1;
+      HSM_CHECK(op + len <= raw_size && ip + len <= in_end, DataError, name,
+                ": compressed data overruns its stated size");
+      std::memcpy(out.data() + op, ip, len);
+      op += len, ip += len;
+      continue;
+    }
+    // A back reference: length (ctrl >> 5) + 2, distance ((ctrl & 31) << 8) + next byte + 1.
+    size_t len = ctrl >> 5;
+    if (len == 7) {
+      HSM_CHECK(ip < in_end, DataError, name, ": compressed data ends inside a back reference");
+      len += *ip++;
+    }
+    HSM_CHECK(ip < in_end, DataError, name, ": compressed data ends inside a back reference");
+    const size_t dist = ((ctrl & 31u) << 8) + *ip++ + 1;
+    len += 2;
+    HSM_CHECK(dist <= op && op + len <= raw_size, DataError, name,
+              ": compressed data refers outside its output");
+    for (size_t k = 0; k < len; ++k, ++op) out[op] = out[op - dist];  // may overlap
+  }
+  HSM_CHECK(op == raw_size, DataError, name, ": compressed data holds ", op,
+            " bytes, the header says ", raw_size);
+  return out;
+}
+
+PointCloud ReadPcd(const std::string& path) { return ParsePcd(ReadTextFile(path), path); }
+
+PointCloud ParsePcd(const std::string& bytes, const std::string& name) {
+  std::vector<Field> fields;
+  long width = -1, height = -1, points = -1;
+  std::string data;
+  size_t pos = 0;
+  int line_no = 0;
+  std::vector<int> sizes, counts;
+  std::vector<char> types;
+  while (data.empty()) {
+    HSM_CHECK(pos < bytes.size(), DataError, name, ": the header ends before its DATA line");
+    size_t end = bytes.find('\n', pos);
+    if (end == std::string::npos) end = bytes.size();
+    std::string line = bytes.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::vector<std::string> t = Tokens(line);
+    if (t.empty() || t[0][0] == '#') continue;
+    const std::string& key = t[0];
+    const std::string at = internal::Concat(name, ":", line_no);
+    if (key == "VERSION" || key == "VIEWPOINT") continue;
+    HSM_CHECK(t.size() >= 2, DataError, at, ": ", key, " without a value");
+    if (key == "FIELDS") {
+      for (size_t k = 1; k < t.size(); ++k) fields.push_back({t[k]});
+    } else if (key == "SIZE") {
+      for (size_t k = 1; k < t.size(); ++k)
+        sizes.push_back(static_cast<int>(ParseLong(t[k], "SIZE", at)));
+    } else if (key == "TYPE") {
+      for (size_t k = 1; k < t.size(); ++k) {
+        HSM_CHECK(t[k] == "F" || t[k] == "U" || t[k] == "I", DataError, at,
+                  ": TYPE must be F, U or I, got '", t[k], "'");
+        types.push_back(t[k][0]);
+      }
+    } else if (key == "COUNT") {
+      for (size_t k = 1; k < t.size(); ++k)
+        counts.push_back(static_cast<int>(ParseLong(t[k], "COUNT", at)));
+    } else if (key == "WIDTH") {
+      width = ParseLong(t[1], "WIDTH", at);
+    } else if (key == "HEIGHT") {
+      height = ParseLong(t[1], "HEIGHT", at);
+    } else if (key == "POINTS") {
+      points = ParseLong(t[1], "POINTS", at);
+    } else if (key == "DATA") {
+      data = t[1];
+      HSM_CHECK(data == "ascii" || data == "binary" || data == "binary_compressed", DataError, at,
+                ": DATA must be ascii, binary or binary_compressed, got '", data, "'");
+    } else {
+      throw DataError(internal::Concat(at, ": unknown header line '", key, "'"));
+    }
+  }
+  HSM_CHECK(!fields.empty(), DataError, name, ": no FIELDS line");
+  HSM_CHECK(sizes.size() == fields.size() && types.size() == fields.size(), DataError, name,
+            ": FIELDS, SIZE and TYPE must list the same number of fields (", fields.size(), ", ",
+            sizes.size(), ", ", types.size(), ")");
+  HSM_CHECK(counts.empty() || counts.size() == fields.size(), DataError, name,
+            ": COUNT must list one count per field");
+  HSM_CHECK(width >= 0 && height >= 1, DataError, name, ": WIDTH and HEIGHT must be given (", width,
+            " x ", height, ")");
+  if (points < 0) points = width * height;
+  HSM_CHECK(points == width * height, DataError, name, ": POINTS ", points,
+            " is not WIDTH x HEIGHT (", width, " x ", height, ")");
+  size_t point_bytes = 0;
+  int ix = -1, iy = -1, iz = -1, irgb = -1, ilabel = -1;
+  for (size_t k = 0; k < fields.size(); ++k) {
+    Field& f = fields[k];
+    f.size = sizes[k];
+    f.type = types[k];
+    f.count = counts.empty() ? 1 : counts[k];
+    const bool ok = f.type == 'F' ? (f.size == 4 || f.size == 8)
+                                  : (f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8);
+    HSM_CHECK(ok && f.count >= 1, DataError, name, ": field '", f.name, "' has SIZE ", f.size,
+              " TYPE ", f.type, " COUNT ", f.count);
+    f.offset = point_bytes;
+    point_bytes += static_cast<size_t>(f.size) * f.count;
+    const int i = static_cast<int>(k);
+    if (f.name == "x") ix = i;
+    if (f.name == "y") iy = i;
+    if (f.name == "z") iz = i;
+    if ((f.name == "rgb" || f.name == "rgba") && f.size == 4) irgb = i;
+    if (f.name == "label" && f.type != 'F') ilabel = i;
+  }
+  HSM_CHECK(ix >= 0 && iy >= 0 && iz >= 0, DataError, name, ": no x, y and z fields");
+  const size_t n = static_cast<size_t>(points);
+  PointCloud c;
+  c.width = static_cast<int>(width);
+  c.height = static_cast<int>(height);
+  c.xyz.resize(3 * n);
+  if (irgb >= 0) c.rgb.resize(n);
+  if (ilabel >= 0) c.label.resize(n);
+
+  if (data == "ascii") {
+    size_t values_per_point = 0;
+    for (const Field& f : fields) values_per_point += static_cast<size_t>(f.count);
+    size_t p = pos;
+    for (size_t i = 0; i < n; ++i) {
+      size_t end = bytes.find('\n', p);
+      if (end == std::string::npos) end = bytes.size();
+      HSM_CHECK(p < bytes.size(), DataError, name, ": ", i, " points of ", n,
+                " (the data ends early)");
+      const std::vector<std::string> t = Tokens(bytes.substr(p, end - p));
+      p = end + 1;
+      if (t.empty()) {
+        --i;  // blank line
+        continue;
+      }
+      HSM_CHECK(t.size() == values_per_point, DataError, name, ": point ", i, " has ", t.size(),
+                " values, the fields need ", values_per_point);
+      size_t k = 0;
+      for (size_t fi = 0; fi < fields.size(); ++fi) {
+        const Field& f = fields[fi];
+        for (int c0 = 0; c0 < f.count; ++c0, ++k) {
+          const std::string& s = t[k];
+          double x;
+          if (s == "nan" || s == "NaN" || s == "-nan") {
+            x = std::numeric_limits<double>::quiet_NaN();
+          } else {
+            char* endp = nullptr;
+            x = std::strtod(s.c_str(), &endp);
+            HSM_CHECK(endp && *endp == '\0', DataError, name, ": point ", i, " field ", f.name,
+                      ": '", s, "' is not a number");
+          }
+          if (c0 != 0) continue;
+          const int fi_i = static_cast<int>(fi);
+          if (fi_i == ix) c.xyz[3 * i] = static_cast<float>(x);
+          if (fi_i == iy) c.xyz[3 * i + 1] = static_cast<float>(x);
+          if (fi_i == iz) c.xyz[3 * i + 2] = static_cast<float>(x);
+          if (fi_i == irgb) {
+            if (f.type == 'F') {
+              const float fv = static_cast<float>(x);
+              uint32_t b;
+              std::memcpy(&b, &fv, 4);
+              c.rgb[i] = b & 0xffffffu;
+            } else {
+              c.rgb[i] = static_cast<uint32_t>(x) & 0xffffffu;
+            }
+          }
+          if (fi_i == ilabel) c.label[i] = static_cast<uint32_t>(x);
+        }
+      }
+    }
+    return c;
+  }
+
+  // Binary data: the points one after another (binary) or the fields one after another
+  // (binary_compressed, after decompression).
+  std::string raw;
+  const char* base = nullptr;
+  bool by_field = false;
+  if (data == "binary") {
+    HSM_CHECK(bytes.size() - std::min(pos, bytes.size()) >= n * point_bytes, DataError, name,
+              ": the binary data holds ",
+              (bytes.size() - std::min(pos, bytes.size())) / std::max<size_t>(1, point_bytes),
+              " points, the header says ", n);
+    base = bytes.data() + pos;
+  } else {
+    HSM_CHECK(bytes.size() >= pos + 8, DataError, name, ": no compressed data sizes");
+    const uint32_t packed = Bits32(bytes.data() + pos), unpacked = Bits32(bytes.data() + pos + 4);
+    HSM_CHECK(unpacked == n * point_bytes, DataError, name, ": the compressed data unpacks to ",
+              unpacked, " bytes, ", n, " points need ", n * point_bytes);
+    HSM_CHECK(bytes.size() >= pos + 8 + packed, DataError, name, ": the compressed data holds ",
+              bytes.size() - pos - 8, " bytes, the header says ", packed);
+    raw = LzfDecompress(bytes.substr(pos + 8, packed), unpacked, name);
+    base = raw.data();
+    by_field = true;
+  }
+  auto at = [&](int f, size_t i) {
+    const Field& fd = fields[f];
+    return by_field ? base + fd.offset * n + i * static_cast<size_t>(fd.size) * fd.count
+                    : base + i * point_bytes + fd.offset;
+  };
+  for (size_t i = 0; i < n; ++i) {
+    c.xyz[3 * i] = static_cast<float>(Value(fields[ix], at(ix, i)));
+    c.xyz[3 * i + 1] = static_cast<float>(Value(fields[iy], at(iy, i)));
+    c.xyz[3 * i + 2] = static_cast<float>(Value(fields[iz], at(iz, i)));
+    if (irgb >= 0) c.rgb[i] = Bits32(at(irgb, i)) & 0xffffffu;
+    if (ilabel >= 0) c.label[i] = static_cast<uint32_t>(Value(fields[ilabel], at(ilabel, i)));
+  }
+  return c;
+}
+
+}  // namespace hsm::io

@@ -1,0 +1,41 @@
+#pragma once
+// Reader of PCL's point cloud files (PCD v0.7, pointclouds.org "The PCD file format"), without
+// PCL: the header, then DATA ascii (one point per line), binary (the points one after another,
+// each its fields in order) or binary_compressed (a uint32 compressed size, a uint32 raw size,
+// then LZF-compressed bytes holding each field's values for every point, one field after
+// another).
+//
+// What is kept: x y z (float32, metres, the file's frame; invalid points are NaN), the colour
+// from `rgb` (float32 whose 32 bits are 0x00RRGGBB: reinterpreted, not converted) or `rgba`
+// (uint32), and `label` (an unsigned or signed integer). Other fields are read past. A cloud
+// with HEIGHT > 1 is organised: point index = row * width + column.
+//
+// Errors (DataError naming the file and what was expected): a missing or malformed header line,
+// no x, y or z field, a field of a size its TYPE does not allow, POINTS not WIDTH x HEIGHT, data
+// shorter than POINTS (or, compressed, a payload that does not decompress to the stated size),
+// an ascii value that does not parse. A file that cannot be read: IoError.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hsm::io {
+
+struct PointCloud {
+  int width = 0, height = 1;    // height > 1: organised (row-major), else a list of width points
+  std::vector<float> xyz;       // 3 per point
+  std::vector<uint32_t> rgb;    // 0x00RRGGBB per point; empty when the file has no colour
+  std::vector<uint32_t> label;  // per point; empty when the file has no label field
+  bool organised() const { return height > 1; }
+  size_t size() const { return xyz.size() / 3; }
+  bool Valid(size_t i) const;  // x, y and z finite
+};
+
+PointCloud ReadPcd(const std::string& path);
+// The same from a file's bytes; `name` names it in errors.
+PointCloud ParsePcd(const std::string& bytes, const std::string& name);
+
+// LZF decompression (liblzf's format, as PCL writes it): DataError naming `name` when the input
+// is malformed or does not decompress to exactly `raw_size` bytes.
+std::string LzfDecompress(const std::string& in, size_t raw_size, const std::string& name);
+
+}  // namespace hsm::io

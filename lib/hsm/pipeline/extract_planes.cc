@@ -1,0 +1,209 @@
+#include "hsm/pipeline/extract_planes.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+
+#include "hsm/core/error.h"
+#include "hsm/core/file.h"
+#include "hsm/core/log.h"
+#include "hsm/core/progress.h"
+#include "hsm/eval/report.h"
+#include "hsm/io/pcd.h"
+#include "hsm/perception/planes.h"
+#include "hsm/viz/planes.h"
+
+namespace hsm::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Input {
+  std::string path;   // the file
+  std::string name;   // its name in the outputs: relative to a folder input, without .pcd
+  bool named = true;  // given by name (not found in a folder)
+};
+
+std::vector<Input> FindClouds(const std::vector<std::string>& inputs) {
+  std::vector<Input> out;
+  for (const std::string& in : inputs) {
+    if (fs::is_directory(in)) {
+      std::vector<Input> found;
+      for (const auto& e :
+           fs::recursive_directory_iterator(in, fs::directory_options::follow_directory_symlink))
+        if (e.is_regular_file() && e.path().extension() == ".pcd")
+          found.push_back({e.path().string(),
+                           fs::relative(e.path(), in).replace_extension().generic_string(), false});
+      HSM_CHECK(!found.empty(), DataError, in, ": no .pcd file in this folder");
+      std::sort(found.begin(), found.end(),
+                [](const Input& a, const Input& b) { return a.name < b.name; });
+      out.insert(out.end(), found.begin(), found.end());
+    } else {
+      out.push_back({in, fs::path(in).stem().string()});
+    }
+  }
+  std::vector<std::string> names;
+  for (const Input& i : out) names.push_back(i.name);
+  std::sort(names.begin(), names.end());
+  const auto dup = std::adjacent_find(names.begin(), names.end());
+  HSM_CHECK(dup == names.end(), UsageError, "two inputs are both named '",
+            dup == names.end() ? "" : *dup, "' in the outputs: give them from different folders");
+  return out;
+}
+
+// "LO-HI" (or one label): the inclusive range.
+std::pair<uint32_t, uint32_t> ParseLabelRange(const std::string& s) {
+  const size_t dash = s.find('-');
+  const std::string a = s.substr(0, dash), b = dash == std::string::npos ? a : s.substr(dash + 1);
+  uint32_t lo = 0, hi = 0;
+  const auto ra = std::from_chars(a.data(), a.data() + a.size(), lo);
+  const auto rb = std::from_chars(b.data(), b.data() + b.size(), hi);
+  HSM_CHECK(!a.empty() && !b.empty() && ra.ec == std::errc() && rb.ec == std::errc() &&
+                ra.ptr == a.data() + a.size() && rb.ptr == b.data() + b.size() && lo <= hi,
+            UsageError, "--table-labels must be LO-HI (e.g. 1-9) or one label, got '", s, "'");
+  return {lo, hi};
+}
+
+Json PlaneJson(const perception::Plane& p) {
+  return {{"kind", std::string(perception::PlaneKindName(p.kind))},
+          {"points", p.inliers.size()},
+          {"normal", {p.normal.x(), p.normal.y(), p.normal.z()}},
+          {"offset_m", p.offset},
+          {"centroid", {p.centroid.x(), p.centroid.y(), p.centroid.z()}},
+          {"height_m", p.height_m},
+          {"area_m2", p.area_m2},
+          {"extent_m", {p.extent_m.x(), p.extent_m.y()}}};
+}
+
+}  // namespace
+
+void RunExtractPlanes(const ExtractPlanesOptions& f) {
+  SetQuiet(f.run.quiet);
+  Config cfg = LoadConfig(f.run);
+  perception::PlaneOptions po;
+  perception::ReadPlaneOptions(cfg.Child("planes"), &po);
+  cfg.Finish();
+  HSM_CHECK(std::isfinite(f.focal_px) && f.focal_px > 0, UsageError,
+            "--focal-px must be > 0 pixels, got ", f.focal_px);
+  const bool score = !f.table_labels.empty();
+  const auto [lo, hi] =
+      score ? ParseLabelRange(f.table_labels) : std::pair<uint32_t, uint32_t>{0, 0};
+  const std::vector<Input> clouds = FindClouds(f.inputs);
+  MakeDirs(f.run.out);
+
+  std::string lines;
+  Json per_cloud = Json::array();
+  std::string md = "# Planes\n\n| cloud | planes | floor | walls | tables | up (camera frame) |" +
+                   std::string(score ? " table IoU |" : "") +
+                   "\n| --- | ---: | ---: | ---: | ---: | --- |" + (score ? " ---: |" : "") + "\n";
+  double iou_sum = 0, iou_min = 1;
+  long scored = 0;
+  double seconds = 0;
+  std::vector<std::string> skipped;  // unorganised clouds found in folders
+  Progress bar("extract planes", f.run.quiet ? 0 : static_cast<long long>(clouds.size()));
+  for (size_t k = 0; k < clouds.size(); ++k) {
+    const Input& in = clouds[k];
+    const io::PointCloud cloud = io::ReadPcd(in.path);
+    if (!cloud.organised()) {
+      // A list of points has lost the camera's pixel grid that the segmentation works on.
+      const std::string why = internal::Concat(
+          in.path, ": the cloud is not organised (", cloud.width, " x ", cloud.height,
+          "): plane segmentation needs the camera's pixel grid (re-gridding is not supported)");
+      HSM_CHECK(!in.named, DataError, why);
+      LogWarning("skipped: " + why);
+      skipped.push_back(in.path);
+      bar.Update(static_cast<long long>(k + 1));
+      continue;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    perception::PlaneSegmentation s;
+    try {
+      s = perception::SegmentPlanes(cloud, po, f.focal_px);
+    } catch (const DataError& e) {
+      throw DataError(in.path + ": " + e.what());
+    }
+    seconds += SecondsSince(t0);
+    Json rec = {{"cloud", in.name},
+                {"file", in.path},
+                {"width", cloud.width},
+                {"height", cloud.height},
+                {"up", {s.up.x(), s.up.y(), s.up.z()}},
+                {"up_from_plane", s.up_from_plane},
+                {"floor", s.floor}};
+    Json planes = Json::array();
+    int walls = 0, tables = 0;
+    for (const auto& p : s.planes) {
+      planes.push_back(PlaneJson(p));
+      walls += p.kind == perception::PlaneKind::kWall;
+      tables += p.kind == perception::PlaneKind::kTable;
+    }
+    rec["planes"] = planes;
+    rec["table"] = s.table;
+    std::string iou_cell;
+    if (score && cloud.label.empty()) iou_cell = " - |";  // nothing to score it against
+    if (score && !cloud.label.empty()) {
+      std::vector<char> mine(cloud.size(), 0);
+      if (s.table >= 0)
+        for (int i : s.planes[s.table].inliers) mine[i] = 1;
+      long inter = 0, uni = 0, truth = 0;
+      for (size_t i = 0; i < cloud.size(); ++i) {
+        const bool t = cloud.label[i] >= lo && cloud.label[i] <= hi;
+        truth += t;
+        inter += t && mine[i];
+        uni += t || mine[i];
+      }
+      HSM_CHECK(truth > 0, DataError, in.path, ": no point has a label in ", lo, "-", hi);
+      const double iou = static_cast<double>(inter) / static_cast<double>(uni);
+      rec["table_iou"] = iou;
+      iou_sum += iou;
+      iou_min = std::min(iou_min, iou);
+      ++scored;
+      iou_cell = internal::Concat(" ", eval::Fixed(iou, 4), " |");
+    }
+    lines += rec.dump() + "\n";
+    per_cloud.push_back(rec);
+    const std::string png = JoinPath(f.run.out, in.name + ".png");
+    MakeDirs(DirName(png));
+    viz::RenderPlanes(cloud, s, in.name, png);
+    md += internal::Concat("| ", in.name, " | ", s.planes.size(), " | ", s.floor ? "yes" : "no",
+                           " | ", walls, " | ", tables, " | ", eval::Fixed(s.up.x(), 2), ", ",
+                           eval::Fixed(s.up.y(), 2), ", ", eval::Fixed(s.up.z(), 2), " |", iou_cell,
+                           "\n");
+    bar.Update(static_cast<long long>(k + 1));
+  }
+  bar.Finish();
+  AtomicWriteFile(JoinPath(f.run.out, "planes.jsonl"), lines);
+  Json summary = JsonHeader("planes-extract", 1);
+  summary["clouds"] = per_cloud.size();
+  summary["skipped_unorganised"] = skipped;
+  summary["options"] = po.ToJson();
+  summary["focal_px"] = f.focal_px;
+  HSM_CHECK(!per_cloud.empty(), DataError, "no organised cloud among the inputs (", skipped.size(),
+            " skipped)");
+  summary["ms_per_cloud"] = 1000 * seconds / static_cast<double>(per_cloud.size());
+  if (!skipped.empty())
+    md += internal::Concat("\nSkipped (not organised): ", Joined(skipped), ".\n");
+  HSM_CHECK(!score || scored > 0, DataError,
+            "--table-labels: none of the clouds has a label field to score against");
+  if (score) {
+    summary["table_labels"] = f.table_labels;
+    summary["table_scored_clouds"] = scored;
+    summary["table_iou"] = {{"mean", iou_sum / static_cast<double>(scored)}, {"min", iou_min}};
+    md += internal::Concat("\nTable plane against the points labelled ", f.table_labels, " (",
+                           scored, " labelled clouds): mean IoU ",
+                           eval::Fixed(iou_sum / static_cast<double>(scored), 4), ", lowest ",
+                           eval::Fixed(iou_min, 4), ".\n");
+  }
+  WriteJsonFile(JoinPath(f.run.out, "summary.json"), summary);
+  AtomicWriteFile(JoinPath(f.run.out, "summary.md"), md);
+  WriteProvenance(f.run.out, {{"planes", po.ToJson()},
+                              {"focal_px", f.focal_px},
+                              {"table_labels", f.table_labels},
+                              {"inputs", f.inputs}});
+  LogInfo(internal::Concat(per_cloud.size(), " clouds, ",
+                           eval::Fixed(1000 * seconds / static_cast<double>(per_cloud.size()), 0),
+                           " ms per cloud; report: ", JoinPath(f.run.out, "summary.md")));
+}
+
+}  // namespace hsm::pipeline
