@@ -90,6 +90,13 @@ TEST(RgbdPipeline, RenderTrainHogAndExtractEvidence) {
   EXPECT_GE(summary["score"]["precision"].get<double>(), 0.95) << summary["score"];
   EXPECT_GE(summary["score"]["recall_in_range"].get<double>(), 0.95) << summary["score"];
   EXPECT_GT(summary["evidence"]["scored"].get<int>(), 40);
+  // Each detection carries its body's shape: a person's width across the line of sight and reach.
+  const Json first = Json::parse(ReadLines(x + "/detections.jsonl").at(0));
+  bool shaped = false;
+  for (const Json& p : first["people"])
+    shaped |= p["width_m"].get<double>() > 0.2 && p["width_m"].get<double>() < 1.2 &&
+              p["reach_m"].get<double>() > 0.1 && p["reach_m"].get<double>() < 1.0;
+  EXPECT_TRUE(shaped) << first.dump();
   const std::vector<std::string> csv = ReadLines(x + "/features.csv");
   ASSERT_GE(csv.size(), 49u);
   EXPECT_TRUE(StartsWith(csv[0], "sequence,t,track,truth,head_height_m,speed_m_s,hog_0,"));

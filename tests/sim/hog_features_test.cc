@@ -116,6 +116,19 @@ TEST(HogFeatures, PostureChangesTheFeaturesMoreThanSensorNoise) {
   EXPECT_LT(Distance(a, b), 0.5 * Distance(a, c));
 }
 
+TEST(HogFeatures, TheDetectorMeasuresTheBodysShape) {
+  const Frame down = Render(false), up = Render(true);
+  // The seed slice is the body's top: the head (about 1.65 m up, the top of its sphere) or the
+  // raised hands above it; about a shoulder's width across the line of sight (the camera looks
+  // along x), and the reach of the arms from the body's centre.
+  EXPECT_NEAR(down.det.head_height_m, 1.7, 0.1);
+  EXPECT_GT(up.det.head_height_m, down.det.head_height_m + 0.15);
+  EXPECT_GT(down.det.width_m, 0.35);
+  EXPECT_LT(down.det.width_m, 0.8);
+  EXPECT_GT(down.det.reach_m, 0.15);
+  EXPECT_LT(down.det.reach_m, 0.6);
+}
+
 TEST(HogFeatures, ViewSegmentsAndOptions) {
   EXPECT_EQ(ViewSegment(0), 0);
   EXPECT_EQ(ViewSegment(22.4), 0);

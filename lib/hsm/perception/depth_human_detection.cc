@@ -521,6 +521,7 @@ std::vector<HumanDetection> HumanDetector::Detect(const cv::Mat& depth_m, const 
                 floor_cut,
                 gate2,
                 inv_ref};
+  BodyShapes(&out);
   for (size_t e = 0; e < out.size(); ++e) {
     HumanDetection& d = out[e];
     const Body& b = bodies_[e];
@@ -542,6 +543,38 @@ std::vector<HumanDetection> HumanDetector::Detect(const cv::Mat& depth_m, const 
     }
   }
   return out;
+}
+
+void HumanDetector::BodyShapes(std::vector<HumanDetection>* out) const {
+  if (out->empty()) return;
+  // Per body: the unit vector across its line of sight, and the running extremes.
+  struct Shape {
+    float ax = 0, ay = 1, lo = std::numeric_limits<float>::infinity(), hi = -lo, reach2 = 0;
+  };
+  std::vector<Shape> shapes(out->size());
+  for (size_t e = 0; e < out->size(); ++e) {
+    const Eigen::Vector2d& c = (*out)[e].floor_xy;
+    const double n = c.norm();
+    if (n > 0)
+      shapes[e].ax = static_cast<float>(-c.y() / n), shapes[e].ay = static_cast<float>(c.x() / n);
+  }
+  for (size_t i = 0; i < owner_.size(); ++i) {
+    if (owner_[i] == 0) continue;
+    const size_t e = owner_[i] - 1;
+    Shape& s = shapes[e];
+    const Point& p = pts_[i];
+    const float proj = s.ax * p.x + s.ay * p.y;
+    s.lo = std::min(s.lo, proj), s.hi = std::max(s.hi, proj);
+    const float dx = p.x - static_cast<float>((*out)[e].floor_xy.x());
+    const float dy = p.y - static_cast<float>((*out)[e].floor_xy.y());
+    s.reach2 = std::max(s.reach2, dx * dx + dy * dy);
+  }
+  for (size_t e = 0; e < out->size(); ++e) {
+    HumanDetection& d = (*out)[e];
+    const Shape& s = shapes[e];
+    d.reach_m = std::sqrt(s.reach2);
+    d.width_m = s.hi >= s.lo ? s.hi - s.lo : 0.0;
+  }
 }
 
 std::vector<HumanDetection> DetectHumans(const cv::Mat& depth_m, const cv::Mat& bgr,

@@ -98,6 +98,9 @@ struct HumanDetection {
   Eigen::Vector2d floor_xy = Eigen::Vector2d::Zero();  // floor frame: the body's centroid
   double head_height_m = 0;                            // h of the slice that started it
   double skin_ratio = -1;  // skin share of its upper fifth; -1: no colour image
+  // The body's shape in the floor frame, metres, over every sample it owns (limbs merged in):
+  double reach_m = 0;  // the largest horizontal distance of a point from floor_xy (arm extent)
+  double width_m = 0;  // its extent across the line of sight (min_body_width_m's measure)
 };
 
 // The detector with its work buffers, reused from frame to frame (one per thread).
@@ -117,6 +120,8 @@ class HumanDetector {
   };
 
  private:
+  // Fills each detection's reach_m and width_m from the samples it owns.
+  void BodyShapes(std::vector<HumanDetection>* out) const;
   HumanDetectionOptions o_;
   // The sample grid, padded by the neighbourhood radius on every side (padding never free).
   int grid_w_ = 0, grid_h_ = 0, pad_ = 0;

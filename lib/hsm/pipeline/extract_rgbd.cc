@@ -88,6 +88,8 @@ RgbdSequenceResult ExtractRgbdSequence(const io::RgbdSequence& seq, const RgbdSe
                 {"head", {x.head.x(), x.head.y(), x.head.z()}},
                 {"head_height_m", x.head_height_m},
                 {"floor", {x.floor_xy.x(), x.floor_xy.y()}},
+                {"reach_m", x.reach_m},
+                {"width_m", x.width_m},
                 {"speed_m_s", tr[d].speed_m_s}};
       if (x.skin_ratio >= 0) p["skin_ratio"] = x.skin_ratio;
       const RgbdDetectionFeatures& f = r.features[r.features.size() - det.size() + d];
