@@ -7,9 +7,9 @@ namespace hsm::app {
 void RegisterExtract(CLI::App& app) {
   CLI::App* extract =
       AddCommand(&app, "extract",
-                 "Extract per-frame features from recordings (skeleton, groups, rgbd, planes).\n"
+                 "Extract per-frame features from recordings (skeleton, groups, rgbd, objects).\n"
                  "Run 'hsm extract skeleton --help', 'hsm extract groups --help', 'hsm extract "
-                 "rgbd --help' or 'hsm extract planes --help'.");
+                 "rgbd --help' or 'hsm extract objects --help'.");
   extract->require_subcommand(1);
 
   static pipeline::ExtractSkeletonOptions flags;
@@ -43,7 +43,7 @@ void RegisterExtract(CLI::App& app) {
   c->callback([f] { pipeline::RunExtractSkeleton(*f); });
   RegisterExtractGroups(extract);
   RegisterExtractRgbd(extract);
-  RegisterExtractPlanes(extract);
+  RegisterExtractObjects(extract);
 }
 
 }  // namespace hsm::app

@@ -36,8 +36,8 @@ void RegisterPlan(CLI::App& app);
 void RegisterRender(CLI::App& app);
 // The `extract groups` subcommand (cmd_extract_groups.cc), added by RegisterExtract.
 void RegisterExtractGroups(CLI::App* extract);
-// The `extract planes` subcommand (cmd_extract_planes.cc), added by RegisterExtract.
-void RegisterExtractPlanes(CLI::App* extract);
+// The `extract objects` subcommand (cmd_extract_objects.cc), added by RegisterExtract.
+void RegisterExtractObjects(CLI::App* extract);
 // The `extract rgbd` subcommand (cmd_extract_rgbd.cc), added by RegisterExtract.
 void RegisterExtractRgbd(CLI::App* extract);
 // The `train hog` subcommand (cmd_train_hog.cc), added by RegisterTrain.

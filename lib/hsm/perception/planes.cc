@@ -123,6 +123,13 @@ PlaneSegmentation SegmentPlanes(const io::PointCloud& in, const PlaneOptions& o,
   o.Check();
   HSM_CHECK(in.organised(), DataError, "plane segmentation needs an organised cloud (got ",
             in.width, " x ", in.height, ")");
+  // PCL's integral-image normals read a window of normal_smoothing_px around each pixel and
+  // crash on a smaller image.
+  const int min_side = 2 * static_cast<int>(std::ceil(o.normal_smoothing_px)) + 2;
+  HSM_CHECK(in.width >= min_side && in.height >= min_side, DataError,
+            "plane segmentation: the cloud is ", in.width, " x ", in.height,
+            " points, smaller than the normal window needs (", min_side, " x ", min_side,
+            " for planes.normal_smoothing_px ", o.normal_smoothing_px, ")");
   HSM_CHECK(std::isfinite(focal_px) && focal_px > 0, DataError,
             "plane segmentation: the focal length must be > 0 pixels, got ", focal_px);
   size_t valid = 0;

@@ -28,7 +28,8 @@ cv::Vec3b KindColour(perception::PlaneKind k, size_t index) {  // BGR
 }  // namespace
 
 void RenderPlanes(const io::PointCloud& c, const perception::PlaneSegmentation& s,
-                  const std::string& title, const std::string& path) {
+                  const std::vector<perception::ObjectProposal>& objects, const std::string& title,
+                  const std::string& path) {
   HSM_CHECK(c.organised(), DataError, "RenderPlanes: the cloud is not organised (", c.width, " x ",
             c.height, ")");
   cv::Mat img(c.height, c.width, CV_8UC3, cv::Scalar(0, 0, 0));
@@ -59,6 +60,21 @@ void RenderPlanes(const io::PointCloud& c, const perception::PlaneSegmentation& 
                   std::string(perception::PlaneKindName(p.kind)).c_str(), p.height_m);
     const cv::Point at(std::clamp(static_cast<int>(u) - 30, 0, c.width - 60),
                        std::clamp(static_cast<int>(v), 12, c.height - 4));
+    cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+    cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 1,
+                cv::LINE_AA);
+  }
+  for (size_t k = 0; k < objects.size(); ++k) {
+    int u0 = c.width, v0 = c.height, u1 = -1, v1 = -1;
+    for (int i : objects[k].points) {
+      const int u = i % c.width, v = i / c.width;
+      img.at<cv::Vec3b>(v, u) = cv::Vec3b(60, 60, 230);
+      u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
+    }
+    if (u1 < 0) continue;
+    cv::rectangle(img, cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1), cv::Scalar(255, 255, 255), 1);
+    const std::string text = "object " + std::to_string(k);
+    const cv::Point at(u0, std::max(12, v0 - 3));
     cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
     cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 1,
                 cv::LINE_AA);

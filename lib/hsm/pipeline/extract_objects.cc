@@ -1,4 +1,4 @@
-#include "hsm/pipeline/extract_planes.h"
+#include "hsm/pipeline/extract_objects.h"
 
 #include <algorithm>
 #include <charconv>
@@ -9,8 +9,10 @@
 #include "hsm/core/file.h"
 #include "hsm/core/log.h"
 #include "hsm/core/progress.h"
+#include "hsm/eval/object_eval.h"
 #include "hsm/eval/report.h"
 #include "hsm/io/pcd.h"
+#include "hsm/perception/object_proposals.h"
 #include "hsm/perception/planes.h"
 #include "hsm/viz/planes.h"
 
@@ -52,19 +54,6 @@ std::vector<Input> FindClouds(const std::vector<std::string>& inputs) {
   return out;
 }
 
-// "LO-HI" (or one label): the inclusive range.
-std::pair<uint32_t, uint32_t> ParseLabelRange(const std::string& s) {
-  const size_t dash = s.find('-');
-  const std::string a = s.substr(0, dash), b = dash == std::string::npos ? a : s.substr(dash + 1);
-  uint32_t lo = 0, hi = 0;
-  const auto ra = std::from_chars(a.data(), a.data() + a.size(), lo);
-  const auto rb = std::from_chars(b.data(), b.data() + b.size(), hi);
-  HSM_CHECK(!a.empty() && !b.empty() && ra.ec == std::errc() && rb.ec == std::errc() &&
-                ra.ptr == a.data() + a.size() && rb.ptr == b.data() + b.size() && lo <= hi,
-            UsageError, "--table-labels must be LO-HI (e.g. 1-9) or one label, got '", s, "'");
-  return {lo, hi};
-}
-
 Json PlaneJson(const perception::Plane& p) {
   return {{"kind", std::string(perception::PlaneKindName(p.kind))},
           {"points", p.inliers.size()},
@@ -76,32 +65,47 @@ Json PlaneJson(const perception::Plane& p) {
           {"extent_m", {p.extent_m.x(), p.extent_m.y()}}};
 }
 
+Json ProposalJson(const perception::ObjectProposal& p) {
+  return {
+      {"class", nullptr},  // no recognition yet: a proposal of an object
+      {"points", p.points.size()}, {"centroid", {p.centroid.x(), p.centroid.y(), p.centroid.z()}},
+      {"height_m", p.height_m},    {"footprint_m", {p.footprint_m.x(), p.footprint_m.y()}},
+      {"support", p.support}};
+}
+
 }  // namespace
 
-void RunExtractPlanes(const ExtractPlanesOptions& f) {
+void RunExtractObjects(const ExtractObjectsOptions& f) {
   SetQuiet(f.run.quiet);
   Config cfg = LoadConfig(f.run);
   perception::PlaneOptions po;
   perception::ReadPlaneOptions(cfg.Child("planes"), &po);
+  perception::ObjectProposalOptions oo;
+  perception::ReadObjectProposalOptions(cfg.Child("objects"), &oo);
   cfg.Finish();
   HSM_CHECK(std::isfinite(f.focal_px) && f.focal_px > 0, UsageError,
             "--focal-px must be > 0 pixels, got ", f.focal_px);
-  const bool score = !f.table_labels.empty();
-  const auto [lo, hi] =
-      score ? ParseLabelRange(f.table_labels) : std::pair<uint32_t, uint32_t>{0, 0};
+  HSM_CHECK(f.labels.empty() || f.labels == "mosd", UsageError,
+            "--labels must be mosd (or absent), got '", f.labels, "'");
+  const bool score = !f.labels.empty();
+  const uint32_t lo = 1, hi = 9;  // mOSD's table parts
   const std::vector<Input> clouds = FindClouds(f.inputs);
   MakeDirs(f.run.out);
 
-  std::string lines;
+  std::string lines, object_lines;
   Json per_cloud = Json::array();
-  std::string md = "# Planes\n\n| cloud | planes | floor | walls | tables | up (camera frame) |" +
-                   std::string(score ? " table IoU |" : "") +
-                   "\n| --- | ---: | ---: | ---: | ---: | --- |" + (score ? " ---: |" : "") + "\n";
+  std::string md = internal::Concat(
+      "# Planes and objects\n\n| cloud | planes | floor | walls | tables | up (camera frame) | "
+      "objects |",
+      score ? " table IoU | objects matched / labelled |" : "",
+      "\n| --- | ---: | ---: | ---: | ---: | --- | ---: |", score ? " ---: | ---: |" : "", "\n");
+  eval::ObjectScore objects_score;
+  long objects_found = 0;
   double iou_sum = 0, iou_min = 1;
   long scored = 0;
   double seconds = 0;
   std::vector<std::string> skipped;  // unorganised clouds found in folders
-  Progress bar("extract planes", f.run.quiet ? 0 : static_cast<long long>(clouds.size()));
+  Progress bar("extract objects", f.run.quiet ? 0 : static_cast<long long>(clouds.size()));
   for (size_t k = 0; k < clouds.size(); ++k) {
     const Input& in = clouds[k];
     const io::PointCloud cloud = io::ReadPcd(in.path);
@@ -123,7 +127,16 @@ void RunExtractPlanes(const ExtractPlanesOptions& f) {
     } catch (const DataError& e) {
       throw DataError(in.path + ": " + e.what());
     }
+    std::vector<perception::ObjectProposal> proposals;
+    if (s.table >= 0) proposals = perception::ProposeObjects(cloud, s, s.table, oo, f.focal_px);
     seconds += SecondsSince(t0);
+    objects_found += static_cast<long>(proposals.size());
+    for (size_t j = 0; j < proposals.size(); ++j) {
+      Json o = ProposalJson(proposals[j]);
+      o["cloud"] = in.name;
+      o["object"] = j;
+      object_lines += o.dump() + "\n";
+    }
     Json rec = {{"cloud", in.name},
                 {"file", in.path},
                 {"width", cloud.width},
@@ -140,8 +153,9 @@ void RunExtractPlanes(const ExtractPlanesOptions& f) {
     }
     rec["planes"] = planes;
     rec["table"] = s.table;
+    rec["objects"] = proposals.size();
     std::string iou_cell;
-    if (score && cloud.label.empty()) iou_cell = " - |";  // nothing to score it against
+    if (score && cloud.label.empty()) iou_cell = " - | - |";  // nothing to score it against
     if (score && !cloud.label.empty()) {
       std::vector<char> mine(cloud.size(), 0);
       if (s.table >= 0)
@@ -153,31 +167,37 @@ void RunExtractPlanes(const ExtractPlanesOptions& f) {
         inter += t && mine[i];
         uni += t || mine[i];
       }
-      HSM_CHECK(truth > 0, DataError, in.path, ": no point has a label in ", lo, "-", hi);
+      HSM_CHECK(truth > 0, DataError, in.path, ": no point has a table label (", lo, "-", hi, ")");
       const double iou = static_cast<double>(inter) / static_cast<double>(uni);
       rec["table_iou"] = iou;
       iou_sum += iou;
       iou_min = std::min(iou_min, iou);
       ++scored;
-      iou_cell = internal::Concat(" ", eval::Fixed(iou, 4), " |");
+      const eval::ObjectScore os = eval::ScoreProposals(proposals, eval::MosdObjects(cloud.label));
+      rec["object_score"] = os.ToJson();
+      objects_score += os;
+      iou_cell =
+          internal::Concat(" ", eval::Fixed(iou, 4), " | ", os.matched, " / ", os.objects, " |");
     }
     lines += rec.dump() + "\n";
     per_cloud.push_back(rec);
     const std::string png = JoinPath(f.run.out, in.name + ".png");
     MakeDirs(DirName(png));
-    viz::RenderPlanes(cloud, s, in.name, png);
+    viz::RenderPlanes(cloud, s, proposals, in.name, png);
     md += internal::Concat("| ", in.name, " | ", s.planes.size(), " | ", s.floor ? "yes" : "no",
                            " | ", walls, " | ", tables, " | ", eval::Fixed(s.up.x(), 2), ", ",
-                           eval::Fixed(s.up.y(), 2), ", ", eval::Fixed(s.up.z(), 2), " |", iou_cell,
-                           "\n");
+                           eval::Fixed(s.up.y(), 2), ", ", eval::Fixed(s.up.z(), 2), " | ",
+                           proposals.size(), " |", iou_cell, "\n");
     bar.Update(static_cast<long long>(k + 1));
   }
   bar.Finish();
   AtomicWriteFile(JoinPath(f.run.out, "planes.jsonl"), lines);
-  Json summary = JsonHeader("planes-extract", 1);
+  AtomicWriteFile(JoinPath(f.run.out, "objects.jsonl"), object_lines);
+  Json summary = JsonHeader("objects-extract", 1);
   summary["clouds"] = per_cloud.size();
   summary["skipped_unorganised"] = skipped;
-  summary["options"] = po.ToJson();
+  summary["options"] = {{"planes", po.ToJson()}, {"objects", oo.ToJson()}};
+  summary["objects"] = objects_found;
   summary["focal_px"] = f.focal_px;
   HSM_CHECK(!per_cloud.empty(), DataError, "no organised cloud among the inputs (", skipped.size(),
             " skipped)");
@@ -185,21 +205,29 @@ void RunExtractPlanes(const ExtractPlanesOptions& f) {
   if (!skipped.empty())
     md += internal::Concat("\nSkipped (not organised): ", Joined(skipped), ".\n");
   HSM_CHECK(!score || scored > 0, DataError,
-            "--table-labels: none of the clouds has a label field to score against");
+            "--labels: none of the clouds has a label field to score against");
   if (score) {
-    summary["table_labels"] = f.table_labels;
-    summary["table_scored_clouds"] = scored;
+    summary["labels"] = f.labels;
+    summary["scored_clouds"] = scored;
     summary["table_iou"] = {{"mean", iou_sum / static_cast<double>(scored)}, {"min", iou_min}};
-    md += internal::Concat("\nTable plane against the points labelled ", f.table_labels, " (",
-                           scored, " labelled clouds): mean IoU ",
-                           eval::Fixed(iou_sum / static_cast<double>(scored), 4), ", lowest ",
-                           eval::Fixed(iou_min, 4), ".\n");
+    summary["object_score"] = objects_score.ToJson();
+    md += internal::Concat(
+        "\nTable plane against the labelled table (", scored, " labelled clouds): mean IoU ",
+        eval::Fixed(iou_sum / static_cast<double>(scored), 4), ", lowest ", eval::Fixed(iou_min, 4),
+        ".\nObject proposals against the labelled objects (one-to-one at "
+        "point IoU >= 0.5): precision ",
+        eval::Fixed(objects_score.Precision(), 3), ", recall ",
+        eval::Fixed(objects_score.Recall(), 3), ", F1 ", eval::Fixed(objects_score.F1(), 3), " (",
+        objects_score.matched, " of ", objects_score.objects, " objects, ", objects_score.proposals,
+        " proposals; over-segmented ", objects_score.over, ", under-segmented ",
+        objects_score.under, ").\n");
   }
   WriteJsonFile(JoinPath(f.run.out, "summary.json"), summary);
   AtomicWriteFile(JoinPath(f.run.out, "summary.md"), md);
   WriteProvenance(f.run.out, {{"planes", po.ToJson()},
+                              {"objects", oo.ToJson()},
                               {"focal_px", f.focal_px},
-                              {"table_labels", f.table_labels},
+                              {"labels", f.labels},
                               {"inputs", f.inputs}});
   LogInfo(internal::Concat(per_cloud.size(), " clouds, ",
                            eval::Fixed(1000 * seconds / static_cast<double>(per_cloud.size()), 0),

@@ -1,5 +1,5 @@
-// End-to-end tests of hsm extract planes: a small ascii cloud of a floor and a table written
-// here, the real mOSD and office clouds when present, and bad input.
+// End-to-end tests of hsm extract objects: a small ascii cloud of a floor, a table and a box on
+// it written here, the real mOSD and office clouds when present, and bad input.
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -7,12 +7,13 @@
 #include "e2e/e2e_util.h"
 
 namespace hsm::e2e {
-namespace planes_e2e {
+namespace objects_e2e {
 
-class Planes : public HsmTest {
+class Objects : public HsmTest {
  protected:
   // An organised 160 x 120 ascii PCD (f = 131.25 px) of a camera 1.3 m above a floor, looking
-  // 30 degrees down at a table top 0.75 m high; the table's points labelled 5, the floor's 1.
+  // 30 degrees down at a table top 0.75 m high with the top of a 0.4 x 0.4 x 0.15 m box on it,
+  // labelled as mOSD's are: the table 1, the box 20, the floor 0.
   void WriteRoom(const std::string& name) const {
     const double th = M_PI / 6, f = 131.25, cx = 79.5, cy = 59.5;
     const double ux = 0, uy = -std::cos(th), uz = -std::sin(th);  // up in the camera frame
@@ -31,9 +32,11 @@ class Planes : public HsmTest {
           continue;
         }
         double t = -1.3 / du;
-        int label = 1;
+        int label = 0;
         const double tt = -0.55 / du, ahead = tt * (fy * dy + fz * dz);
-        if (ahead > 1.0 && ahead < 1.8 && std::abs(tt * dx) < 0.5) t = tt, label = 5;
+        if (ahead > 1.0 && ahead < 1.8 && std::abs(tt * dx) < 0.5) t = tt, label = 1;
+        const double tb = -0.40 / du, box_ahead = tb * (fy * dy + fz * dz);  // the box's top
+        if (box_ahead > 1.2 && box_ahead < 1.6 && std::abs(tb * dx) < 0.2) t = tb, label = 20;
         char line[96];
         std::snprintf(line, sizeof line, "%.5f %.5f %.5f %d\n", t * dx, t * dy, t * dz, label);
         pcd += line;
@@ -42,11 +45,11 @@ class Planes : public HsmTest {
   }
 };
 
-TEST_F(Planes, NamesTheFloorAndTheTableAndScoresTheTable) {
+TEST_F(Objects, NamesTheFloorAndTheTableAndScoresTheTable) {
   std::filesystem::create_directories(P("in/sub"));
   WriteRoom("in/sub/room.pcd");
-  const RunResult r = Hsm({"extract", "planes", P("in"), "--focal-px", "131.25", "--table-labels",
-                           "5", "--out", P("out"), "--quiet"});
+  const RunResult r = Hsm({"extract", "objects", P("in"), "--focal-px", "131.25", "--labels",
+                           "mosd", "--out", P("out"), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r;
   const std::vector<std::string> lines = ReadLines(P("out/planes.jsonl"));
   ASSERT_EQ(lines.size(), 1u);
@@ -56,61 +59,84 @@ TEST_F(Planes, NamesTheFloorAndTheTableAndScoresTheTable) {
   const Json& table = rec["planes"][rec["table"].get<int>()];
   EXPECT_EQ(table["kind"], "table");
   EXPECT_NEAR(table["height_m"].get<double>(), 0.75, 0.02);
-  EXPECT_NEAR(table["area_m2"].get<double>(), 0.8, 0.1);  // 1.0 x 0.8 m
-  EXPECT_GT(rec["table_iou"].get<double>(), 0.95);
+  EXPECT_NEAR(table["area_m2"].get<double>(), 0.8 - 0.16, 0.1);  // 1.0 x 0.8 m, less the box
+  EXPECT_GT(rec["table_iou"].get<double>(), 0.9);
+  EXPECT_EQ(rec["objects"], 1);
+  EXPECT_EQ(rec["object_score"]["matched"], 1);
+  const std::vector<std::string> objects = ReadLines(P("out/objects.jsonl"));
+  ASSERT_EQ(objects.size(), 1u);
+  const Json box = Json::parse(objects[0]);
+  EXPECT_EQ(box["cloud"], "sub/room");
+  EXPECT_TRUE(box["class"].is_null());
+  EXPECT_NEAR(box["height_m"].get<double>(), 0.15, 0.02);
   const Json s = ReadJson(P("out/summary.json"));
-  EXPECT_EQ(s["format"], "hsm.planes-extract");
+  EXPECT_EQ(s["format"], "hsm.objects-extract");
+  EXPECT_EQ(s["object_score"]["f1"], 1.0);
   EXPECT_EQ(s["clouds"], 1);
   EXPECT_EQ(ReadFile(P("out/sub/room.png")).substr(0, 8), kPngSignature);
   EXPECT_NE(ReadFile(P("out/summary.md")).find("| sub/room | "), std::string::npos);
 }
 
-TEST_F(Planes, BadInputGivesOneClearError) {
+TEST_F(Objects, BadInputGivesOneClearError) {
   WriteRoom("room.pcd");
   std::filesystem::create_directories(P("list"));
   // A list of points named on the command line: exit 1 naming it; in a folder: skipped.
   WriteFile(P("list/list.pcd"),
             "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\nDATA ascii\n0 0 1\n1 0 1\n");
-  RunResult r = Hsm({"extract", "planes", P("list/list.pcd"), "--out", P("o1")});
+  RunResult r = Hsm({"extract", "objects", P("list/list.pcd"), "--out", P("o1")});
   EXPECT_EQ(r.exit_code, 1) << r;
   EXPECT_NE(r.err.find("list.pcd: the cloud is not organised"), std::string::npos) << r;
   std::filesystem::copy_file(P("room.pcd"), P("list/room.pcd"));
-  r = Hsm({"extract", "planes", P("list"), "--focal-px", "131.25", "--out", P("o2"), "--quiet"});
+  r = Hsm({"extract", "objects", P("list"), "--focal-px", "131.25", "--out", P("o2"), "--quiet"});
   EXPECT_EQ(r.exit_code, 0) << r;
   EXPECT_EQ(ReadJson(P("o2/summary.json"))["skipped_unorganised"].size(), 1u);
   // A broken file, an empty folder, bad flags.
   WriteFile(P("bad.pcd"), "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 2\nDATA binary\n");
-  r = Hsm({"extract", "planes", P("bad.pcd"), "--out", P("o3")});
+  r = Hsm({"extract", "objects", P("bad.pcd"), "--out", P("o3")});
   EXPECT_EQ(r.exit_code, 1) << r;
   EXPECT_NE(r.err.find("bad.pcd"), std::string::npos) << r;
   std::filesystem::create_directories(P("empty"));
-  r = Hsm({"extract", "planes", P("empty"), "--out", P("o4")});
+  r = Hsm({"extract", "objects", P("empty"), "--out", P("o4")});
   EXPECT_EQ(r.exit_code, 1) << r;
   EXPECT_NE(r.err.find("no .pcd file"), std::string::npos) << r;
-  r = Hsm({"extract", "planes", P("room.pcd"), "--table-labels", "9-1", "--out", P("o5")});
+  r = Hsm({"extract", "objects", P("room.pcd"), "--labels", "osd", "--out", P("o5")});
   EXPECT_EQ(r.exit_code, 2) << r;
-  EXPECT_NE(r.err.find("--table-labels"), std::string::npos) << r;
-  r = Hsm({"extract", "planes", P("room.pcd"), "--table-labels", "7", "--out", P("o6")});
-  EXPECT_EQ(r.exit_code, 1) << r;  // no point has label 7
-  EXPECT_NE(r.err.find("no point has a label in 7-7"), std::string::npos) << r;
-  r = Hsm({"extract", "planes", P("nothing.pcd"), "--out", P("o7")});
+  EXPECT_NE(r.err.find("--labels must be mosd"), std::string::npos) << r;
+  // A flat 30 x 30 cloud without labels: nothing to score; 2 x 2: smaller than the normal window.
+  std::string flat = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 30\nHEIGHT 30\nDATA ascii\n";
+  for (int v = 0; v < 30; ++v)
+    for (int u = 0; u < 30; ++u)
+      flat += std::to_string(0.01 * u) + " " + std::to_string(0.01 * v) + " 1\n";
+  WriteFile(P("nolabel.pcd"), flat);
+  WriteFile(P("tiny.pcd"),
+            "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 2\nDATA ascii\n"
+            "0 0 1\n0.01 0 1\n0 0.01 1\n0.01 0.01 1\n");
+  r = Hsm({"extract", "objects", P("tiny.pcd"), "--out", P("o9")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("smaller than the normal window"), std::string::npos) << r;
+  r = Hsm({"extract", "objects", P("nolabel.pcd"), "--labels", "mosd", "--out", P("o8")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("none of the clouds has a label field"), std::string::npos) << r;
+  r = Hsm({"extract", "objects", P("nothing.pcd"), "--out", P("o7")});
   EXPECT_EQ(r.exit_code, 2) << r;
 }
 
-TEST_F(Planes, RealTabletopAndOfficeClouds) {
+TEST_F(Objects, RealTabletopAndOfficeClouds) {
   const std::string root = DataDir() + "/objects";
   if (!std::filesystem::exists(root + "/mosd/learn/learn33.pcd")) GTEST_SKIP() << "no objects data";
   const RunResult r =
-      Hsm({"extract", "planes", root + "/mosd/learn/learn33.pcd", root + "/scenes/office1.pcd",
-           "--table-labels", "1-9", "--out", P("real"), "--quiet"});
+      Hsm({"extract", "objects", root + "/mosd/learn/learn33.pcd", root + "/scenes/office1.pcd",
+           "--labels", "mosd", "--out", P("real"), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r;
   const Json s = ReadJson(P("real/summary.json"));
   EXPECT_GE(s["table_iou"]["min"].get<double>(), 0.95);
-  EXPECT_EQ(s["table_scored_clouds"], 1);
+  EXPECT_EQ(s["scored_clouds"], 1);
+  EXPECT_EQ(s["object_score"]["objects"], 5);  // learn33: a bowl, mugs, a tin, a box
+  EXPECT_EQ(s["object_score"]["matched"], 5);
   const std::vector<std::string> lines = ReadLines(P("real/planes.jsonl"));
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_TRUE(Json::parse(lines[1])["floor"].get<bool>());  // office1
 }
 
-}  // namespace planes_e2e
+}  // namespace objects_e2e
 }  // namespace hsm::e2e

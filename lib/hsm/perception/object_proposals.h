@@ -1,0 +1,52 @@
+#pragma once
+// Object proposals on support planes (thesis §2.3.2: detection by proposals that recognition
+// then verifies): the points above a table plane (perception/planes.h) whose projection onto it
+// falls inside the plane's hull, grouped into connected pieces on the camera's pixel grid.
+//
+// A point of an organised cloud is a candidate when it is valid, not one of the plane's own
+// points, lies between min_height(z) and max_height_m above the plane along its normal
+// (min_height(z) = min_height_m max(1, z^2): the plane's noise grows with the square of range),
+// and its foot on the plane lies inside the convex hull of the plane's points. Candidates that are
+// 8-neighbours on the pixel grid and closer than gap(z) = max(gap_m max(1, z^2), 4 z / focal_px)
+// in 3-D (the depth noise, or four pixels' footprint at that range: a coarse camera's
+// neighbouring pixels lie far apart on a surface seen at a grazing angle) are one piece; pieces
+// of at least min_points points are proposals. Touching or stacked objects stay one proposal
+// (no concave-edge split yet).
+#include <Eigen/Core>
+#include <vector>
+
+#include "hsm/core/config.h"
+#include "hsm/core/json.h"
+#include "hsm/io/pcd.h"
+#include "hsm/perception/planes.h"
+
+namespace hsm::perception {
+
+struct ObjectProposalOptions {
+  // Defaults chosen on mOSD's boxes and stacked boxes (learn0-7, 17-20), scored on its occluded
+  // and cylindric scenes (docs/results.md).
+  double min_height_m = 0.01;  // above the plane at 1 m range (> 0)
+  double max_height_m = 0.6;   // objects on a desk are lower (> min_height_m)
+  double gap_m = 0.01;         // neighbouring points of one object, at 1 m range (> 0)
+  int min_points = 300;        // smaller pieces are noise (> 0)
+  void Check() const;          // ConfigError naming objects.<key>
+  Json ToJson() const;
+};
+// Reads a config's objects section (absent keys keep their defaults).
+void ReadObjectProposalOptions(const Config& c, ObjectProposalOptions* o);
+
+struct ObjectProposal {
+  std::vector<int> points;                             // point indices, increasing
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // camera frame, metres
+  double height_m = 0;                                 // the highest point above the support plane
+  Eigen::Vector2d footprint_m = Eigen::Vector2d::Zero();  // extents along the plane's axes
+  int support = -1;  // index of the support plane in the segmentation
+};
+
+// Proposals above plane `support` of `planes` (an index into planes.planes; DataError when out of
+// range or the cloud is not organised), largest first; focal_px: the camera's focal length.
+std::vector<ObjectProposal> ProposeObjects(const io::PointCloud& cloud,
+                                           const PlaneSegmentation& planes, int support,
+                                           const ObjectProposalOptions& o, double focal_px = 525.0);
+
+}  // namespace hsm::perception

@@ -1,0 +1,27 @@
+#pragma once
+// hsm extract objects: the planes of organised point clouds (PCD files) and the large structures
+// they are (thesis §2.3.2: floor, walls, table and desk surfaces; perception/planes.h), and the
+// object proposals standing on the table plane (perception/object_proposals.h), with a picture
+// per cloud; scored against labelled clouds (mOSD's labels) when asked.
+#include <string>
+#include <vector>
+
+#include "hsm/pipeline/common.h"
+
+namespace hsm::pipeline {
+
+struct ExtractObjectsOptions {
+  RunOptions run;                   // the common flags the command takes
+  std::vector<std::string> inputs;  // <inputs>: PCD files, or folders searched for *.pcd
+  double focal_px = 525.0;          // --focal-px: the camera's focal length, pixels (areas)
+  // --labels: how a labelled cloud's `label` field names the table and the objects, to score
+  // the table plane (point IoU) and the proposals (precision / recall at IoU >= 0.5): "mosd"
+  // (0 invalid, 1-9 the table, 10 k + j part j of object k), or "" (no scoring)
+  std::string labels;
+};
+
+// Runs `hsm extract objects` (docs/commands/objects.md): reads, computes and writes into
+// o.run.out; hsm::Error subclasses on bad input (their exit codes in apps/hsm/main.cc).
+void RunExtractObjects(const ExtractObjectsOptions& o);
+
+}  // namespace hsm::pipeline
