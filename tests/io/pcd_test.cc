@@ -146,8 +146,14 @@ TEST(Pcd, BadFilesNameTheProblem) {
                             {"f.pcd", "1 points", "says 4"}));
   EXPECT_TRUE(ThrowsWith<DataError>([&] { ParsePcd(h + "DATA ascii\n1 2 3 4 5\n", "f.pcd"); },
                                     {"f.pcd", "1 points of 4"}));
-  EXPECT_TRUE(ThrowsWith<DataError>([&] { ParsePcd(h + "DATA ascii\n1 2 3\n", "f.pcd"); },
-                                    {"point 0 has 3 values"}));
+  EXPECT_TRUE(ThrowsWith<DataError>(
+      [&] {
+        ParsePcd(
+            "FIELDS x y z label\nSIZE 4 4 4 4\nTYPE F F F U\nWIDTH 1\nHEIGHT 1\nDATA ascii\n"
+            "1 2 3\n",
+            "f.pcd");
+      },
+      {"point 0 has 3 values"}));
   EXPECT_TRUE(ThrowsWith<DataError>([&] { ParsePcd(h + "DATA ascii\n1 2 x 4 5\n", "f.pcd"); },
                                     {"'x' is not a number"}));
   EXPECT_TRUE(ThrowsWith<DataError>(
@@ -172,6 +178,17 @@ TEST(Pcd, BadFilesNameTheProblem) {
   EXPECT_TRUE(ThrowsWith<DataError>([] { ParsePcd("COLOUR red\n", "f.pcd"); },
                                     {"f.pcd:1", "unknown header line 'COLOUR'"}));
   EXPECT_TRUE(ThrowsWith<IoError>([] { ReadPcd("/nonexistent/x.pcd"); }, {"/nonexistent/x.pcd"}));
+  // A header promising far more points than the file holds fails before allocating them.
+  for (const char* data : {"ascii", "binary", "binary_compressed"})
+    EXPECT_TRUE(ThrowsWith<DataError>(
+        [&] {
+          ParsePcd(std::string("FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1000000000\n"
+                               "HEIGHT 1000\nDATA ") +
+                       data + "\n" + std::string(64, '\0'),
+                   "huge.pcd");
+        },
+        {"huge.pcd", "1000000000000"}))
+        << data;
 }
 
 // The mOSD learn scenes (counts in $HSM_DATA/objects/README.md): binary_compressed, organised

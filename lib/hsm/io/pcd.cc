@@ -193,6 +193,20 @@ PointCloud ParsePcd(const std::string& bytes, const std::string& name) {
   }
   HSM_CHECK(ix >= 0 && iy >= 0 && iz >= 0, DataError, name, ": no x, y and z fields");
   const size_t n = static_cast<size_t>(points);
+  // The header's size against the file's before anything is allocated: binary data holds
+  // point_bytes per point, an ascii point takes at least two characters ("0\n" a value), and LZF
+  // expands at most 264 bytes from 2 (a back reference), 132 times its size.
+  const size_t rest = bytes.size() - std::min(pos, bytes.size());
+  if (data == "binary")
+    HSM_CHECK(rest >= n * point_bytes, DataError, name, ": the binary data holds ",
+              rest / std::max<size_t>(1, point_bytes), " points, the header says ", n);
+  const double most =
+      data == "ascii" ? rest / 2.0 : 132.0 * static_cast<double>(rest) / point_bytes;
+  HSM_CHECK((data == "binary" || static_cast<double>(n) <= most) &&
+                width <= std::numeric_limits<int>::max() &&
+                height <= std::numeric_limits<int>::max(),
+            DataError, name, ": the header says ", n, " points (", width, " x ", height,
+            "), more than its ", rest, " bytes of ", data, " data can hold");
   PointCloud c;
   c.width = static_cast<int>(width);
   c.height = static_cast<int>(height);
@@ -259,10 +273,6 @@ PointCloud ParsePcd(const std::string& bytes, const std::string& name) {
   const char* base = nullptr;
   bool by_field = false;
   if (data == "binary") {
-    HSM_CHECK(bytes.size() - std::min(pos, bytes.size()) >= n * point_bytes, DataError, name,
-              ": the binary data holds ",
-              (bytes.size() - std::min(pos, bytes.size())) / std::max<size_t>(1, point_bytes),
-              " points, the header says ", n);
     base = bytes.data() + pos;
   } else {
     HSM_CHECK(bytes.size() >= pos + 8, DataError, name, ": no compressed data sizes");
