@@ -30,7 +30,7 @@ TEST_F(Startup, LoadsNeitherImageCodecsNorObjdetect) {
   ASSERT_GT(libs.size(), 3u) << r.out;
   for (const std::string& lib : libs)
     for (const char* heavy : {"libopencv_imgcodecs", "libopencv_objdetect", "libopencv_dnn",
-                              "libprotobuf", "libgdal", "libavcodec"})
+                              "libprotobuf", "libgdal", "libavcodec", "libpcl_", "libboost"})
       EXPECT_EQ(lib.find(heavy), std::string::npos) << lib << " is loaded at start:\n" << r.out;
   EXPECT_LT(libs.size(), 40u) << r.out;  // 149 when OpenCV's codecs were linked
 }
@@ -55,6 +55,29 @@ TEST_F(Startup, HogWithoutItsLibraryIsAClearError) {
       RunProgram(bin, {"extract", "rgbd", P("seq"), "--out", P("out2"), "--quiet"}, tmp_.path(),
                  {"HSM_PLUGIN_DIR=" + std::filesystem::path(HSM_BINARY).parent_path().string()});
   EXPECT_EQ(ok.err.find("libhsm_hog.so"), std::string::npos) << ok;
+}
+
+TEST_F(Startup, PlanesWithoutTheirLibraryIsAClearError) {
+  // A copy of the binary in a folder without libhsm_planes.so (PCL), and no HSM_PLUGIN_DIR.
+  const std::string bin = P("bin/hsm");
+  std::filesystem::create_directories(P("bin"));
+  std::filesystem::copy_file(HSM_BINARY, bin);
+  std::filesystem::permissions(bin, std::filesystem::perms::owner_all);
+  std::string pcd = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 30\nHEIGHT 30\nDATA ascii\n";
+  for (int v = 0; v < 30; ++v)
+    for (int u = 0; u < 30; ++u)
+      pcd += std::to_string(0.01 * u) + " " + std::to_string(0.01 * v) + " 1\n";
+  WriteFile(P("flat.pcd"), pcd);
+  const RunResult r =
+      RunProgram(bin, {"extract", "objects", P("flat.pcd"), "--out", P("out"), "--quiet"},
+                 tmp_.path(), {"HSM_PLUGIN_DIR=" + P("nowhere")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("Planes of point clouds need libhsm_planes.so"), std::string::npos) << r;
+  EXPECT_NE(r.err.find(P("bin") + "/libhsm_planes.so"), std::string::npos) << r;
+  const RunResult ok = RunProgram(
+      bin, {"extract", "objects", P("flat.pcd"), "--out", P("out2"), "--quiet"}, tmp_.path(),
+      {"HSM_PLUGIN_DIR=" + std::filesystem::path(HSM_BINARY).parent_path().string()});
+  EXPECT_EQ(ok.exit_code, 0) << ok;
 }
 
 }  // namespace

@@ -139,7 +139,7 @@ PlaneSegmentation SegmentPlanes(const io::PointCloud& in, const PlaneOptions& o,
   using Segment = int (*)(const float*, int, int, const double*, int*, double*, int, char*, size_t);
   static const Segment segment = [] {
     const PluginLibrary lib =
-        OpenPlugin("libhsm_planes.so", "hsm_planes_version", 1, "Plane segmentation");
+        OpenPlugin("libhsm_planes.so", "hsm_planes_version", 1, "Planes of point clouds");
     return PluginFunction<Segment>(lib, "hsm_planes_segment");
   }();
   const double params[6] = {static_cast<double>(o.min_inliers),
