@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 
+#include "hsm/core/error.h"
+
 namespace hsm::eval {
 
 double ObjectScore::F1() const {
@@ -27,6 +29,20 @@ std::vector<int> MosdObjects(const std::vector<uint32_t>& labels) {
   for (size_t i = 0; i < labels.size(); ++i)
     if (labels[i] >= 20) out[i] = static_cast<int>(labels[i] / 10) - 2;
   return out;
+}
+
+double MosdTableIoU(const std::vector<int>& inliers, const std::vector<uint32_t>& labels) {
+  std::vector<char> mine(labels.size(), 0);
+  for (int i : inliers) mine[static_cast<size_t>(i)] = 1;
+  long inter = 0, uni = 0, truth = 0;
+  for (size_t i = 0; i < labels.size(); ++i) {
+    const bool t = labels[i] >= 1 && labels[i] <= 9;
+    truth += t;
+    inter += t && mine[i];
+    uni += t || mine[i];
+  }
+  HSM_CHECK(truth > 0, DataError, "no point has a table label (1-9)");
+  return static_cast<double>(inter) / static_cast<double>(uni);
 }
 
 ObjectScore ScoreProposals(const std::vector<perception::ObjectProposal>& proposals,

@@ -30,4 +30,8 @@ ObjectScore ScoreProposals(const std::vector<perception::ObjectProposal>& propos
 // (k >= 2): the object of each point, label / 10 - 2 for labels >= 20, else -1.
 std::vector<int> MosdObjects(const std::vector<uint32_t>& labels);
 
+// Point IoU of a table plane's points (`inliers`, point indices; empty: no table found) against
+// the points mOSD labels as the table (1-9). DataError when no point has such a label.
+double MosdTableIoU(const std::vector<int>& inliers, const std::vector<uint32_t>& labels);
+
 }  // namespace hsm::eval

@@ -21,46 +21,9 @@ namespace fs = std::filesystem;
 
 constexpr double kThetaLimitRad = 2 * std::numbers::pi + 1e-6;
 
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-// Splits a line on spaces and tabs (a trailing '\r' is whitespace) into *out.
-void Tokens(std::string_view line, std::vector<std::string_view>* out) {
-  out->clear();
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && IsSpace(line[i])) ++i;
-    const size_t b = i;
-    while (i < line.size() && !IsSpace(line[i])) ++i;
-    if (i > b) out->push_back(line.substr(b, i - b));
-  }
-}
-
 std::string Quoted(std::string_view s) {
   if (s.size() > 40) return "'" + std::string(s.substr(0, 40)) + "...'";
   return "'" + std::string(s) + "'";
-}
-
-template <typename Int>
-bool ParseInt(std::string_view s, Int* out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty() || s.front() == '+') return false;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), *out);
-  return ec == std::errc() && ptr == s.data() + s.size();
-}
-
-// A whole token as a double. false: not a number. A number too large gives +-inf (so the caller
-// reports it as non-finite), "nan" / "inf" parse as such.
-bool ParseDouble(std::string_view s, double* out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty() || s.front() == '+') return false;
-  const char* e = s.data() + s.size();
-  const auto [ptr, ec] = std::from_chars(s.data(), e, *out);
-  if (ptr != e) return false;
-  if (ec == std::errc::result_out_of_range) {
-    *out = std::strtod(std::string(s).c_str(), nullptr);  // +-inf, or a denormal / 0
-    return true;
-  }
-  return ec == std::errc();
 }
 
 // Calls fn(where, tokens) for every non-blank line of `text`; where() is "path:line: ", built
@@ -69,7 +32,7 @@ template <typename Fn>
 void ForEachTokenLine(const std::string& path, const std::string& text, Fn&& fn) {
   std::vector<std::string_view> tokens;
   ForEachLine(text, [&](long line_no, std::string_view line) {
-    Tokens(line, &tokens);
+    SplitTokens(line, &tokens);
     if (!tokens.empty()) fn([&] { return Where(path, line_no); }, tokens);
   });
 }

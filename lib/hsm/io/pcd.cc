@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <sstream>
 
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
+#include "hsm/io/text_lines.h"
 
 namespace hsm::io {
 namespace {
@@ -20,18 +20,9 @@ struct Field {
   size_t offset = 0;  // bytes from the start of a point (binary layout)
 };
 
-std::vector<std::string> Tokens(const std::string& line) {
-  std::istringstream in(line);
-  std::vector<std::string> out;
-  for (std::string t; in >> t;) out.push_back(t);
-  return out;
-}
-
-long ParseLong(const std::string& s, const std::string& what, const std::string& name) {
+long HeaderInt(std::string_view s, const char* what, const std::string& at) {
   long v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  HSM_CHECK(ec == std::errc() && end == s.data() + s.size(), DataError, name, ": ", what,
-            " must be an integer, got '", s, "'");
+  HSM_CHECK(ParseInt(s, &v), DataError, at, ": ", what, " must be an integer, got '", s, "'");
   return v;
 }
 
@@ -118,25 +109,24 @@ PointCloud ParsePcd(const std::string& bytes, const std::string& name) {
   int line_no = 0;
   std::vector<int> sizes, counts;
   std::vector<char> types;
+  std::vector<std::string_view> t;  // a line's tokens
   while (data.empty()) {
     HSM_CHECK(pos < bytes.size(), DataError, name, ": the header ends before its DATA line");
     size_t end = bytes.find('\n', pos);
     if (end == std::string::npos) end = bytes.size();
-    std::string line = bytes.substr(pos, end - pos);
+    SplitTokens(std::string_view(bytes).substr(pos, end - pos), &t);
     pos = end + 1;
     ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::vector<std::string> t = Tokens(line);
     if (t.empty() || t[0][0] == '#') continue;
-    const std::string& key = t[0];
+    const std::string_view key = t[0];
     const std::string at = internal::Concat(name, ":", line_no);
     if (key == "VERSION" || key == "VIEWPOINT") continue;
     HSM_CHECK(t.size() >= 2, DataError, at, ": ", key, " without a value");
     if (key == "FIELDS") {
-      for (size_t k = 1; k < t.size(); ++k) fields.push_back({t[k]});
+      for (size_t k = 1; k < t.size(); ++k) fields.push_back({std::string(t[k])});
     } else if (key == "SIZE") {
       for (size_t k = 1; k < t.size(); ++k)
-        sizes.push_back(static_cast<int>(ParseLong(t[k], "SIZE", at)));
+        sizes.push_back(static_cast<int>(HeaderInt(t[k], "SIZE", at)));
     } else if (key == "TYPE") {
       for (size_t k = 1; k < t.size(); ++k) {
         HSM_CHECK(t[k] == "F" || t[k] == "U" || t[k] == "I", DataError, at,
@@ -145,15 +135,15 @@ PointCloud ParsePcd(const std::string& bytes, const std::string& name) {
       }
     } else if (key == "COUNT") {
       for (size_t k = 1; k < t.size(); ++k)
-        counts.push_back(static_cast<int>(ParseLong(t[k], "COUNT", at)));
+        counts.push_back(static_cast<int>(HeaderInt(t[k], "COUNT", at)));
     } else if (key == "WIDTH") {
-      width = ParseLong(t[1], "WIDTH", at);
+      width = HeaderInt(t[1], "WIDTH", at);
     } else if (key == "HEIGHT") {
-      height = ParseLong(t[1], "HEIGHT", at);
+      height = HeaderInt(t[1], "HEIGHT", at);
     } else if (key == "POINTS") {
-      points = ParseLong(t[1], "POINTS", at);
+      points = HeaderInt(t[1], "POINTS", at);
     } else if (key == "DATA") {
-      data = t[1];
+      data = std::string(t[1]);
       HSM_CHECK(data == "ascii" || data == "binary" || data == "binary_compressed", DataError, at,
                 ": DATA must be ascii, binary or binary_compressed, got '", data, "'");
     } else {
@@ -223,7 +213,7 @@ PointCloud ParsePcd(const std::string& bytes, const std::string& name) {
       if (end == std::string::npos) end = bytes.size();
       HSM_CHECK(p < bytes.size(), DataError, name, ": ", i, " points of ", n,
                 " (the data ends early)");
-      const std::vector<std::string> t = Tokens(bytes.substr(p, end - p));
+      SplitTokens(std::string_view(bytes).substr(p, end - p), &t);
       p = end + 1;
       if (t.empty()) {
         --i;  // blank line
@@ -235,16 +225,9 @@ PointCloud ParsePcd(const std::string& bytes, const std::string& name) {
       for (size_t fi = 0; fi < fields.size(); ++fi) {
         const Field& f = fields[fi];
         for (int c0 = 0; c0 < f.count; ++c0, ++k) {
-          const std::string& s = t[k];
           double x;
-          if (s == "nan" || s == "NaN" || s == "-nan") {
-            x = std::numeric_limits<double>::quiet_NaN();
-          } else {
-            char* endp = nullptr;
-            x = std::strtod(s.c_str(), &endp);
-            HSM_CHECK(endp && *endp == '\0', DataError, name, ": point ", i, " field ", f.name,
-                      ": '", s, "' is not a number");
-          }
+          HSM_CHECK(ParseDouble(t[k], &x), DataError, name, ": point ", i, " field ", f.name, ": '",
+                    t[k], "' is not a number");
           if (c0 != 0) continue;
           const int fi_i = static_cast<int>(fi);
           if (fi_i == ix) c.xyz[3 * i] = static_cast<float>(x);

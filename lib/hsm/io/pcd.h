@@ -14,6 +14,7 @@
 // no x, y or z field, a field of a size its TYPE does not allow, POINTS not WIDTH x HEIGHT, data
 // shorter than POINTS (or, compressed, a payload that does not decompress to the stated size),
 // an ascii value that does not parse. A file that cannot be read: IoError.
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,7 +28,10 @@ struct PointCloud {
   std::vector<uint32_t> label;  // per point; empty when the file has no label field
   bool organised() const { return height > 1; }
   size_t size() const { return xyz.size() / 3; }
-  bool Valid(size_t i) const;  // x, y and z finite
+  bool Valid(size_t i) const;              // x, y and z finite
+  Eigen::Vector3d Point(size_t i) const {  // point i, metres
+    return {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+  }
 };
 
 PointCloud ReadPcd(const std::string& path);

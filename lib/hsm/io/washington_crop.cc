@@ -9,16 +9,9 @@
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
 #include "hsm/io/image.h"
+#include "hsm/io/text_lines.h"
 
 namespace hsm::io {
-namespace {
-
-bool ParseInt(std::string_view s, int* v) {
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), *v);
-  return ec == std::errc() && end == s.data() + s.size();
-}
-
-}  // namespace
 
 WashingtonView ReadWashingtonView(const std::string& prefix, const WashingtonIntrinsics& k) {
   WashingtonView v;

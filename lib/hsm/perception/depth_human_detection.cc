@@ -7,6 +7,8 @@
 #include <cstring>
 #include <limits>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
+#include <utility>
 
 #include "hsm/core/error.h"
 
@@ -234,14 +236,19 @@ float WidestBandPart(const std::vector<int>& component,
   return widest;
 }
 
-// A component's extent across the line of sight: its floor points projected on the horizontal
-// axis perpendicular to the direction from the camera (the floor frame's origin) to `centroid`.
+// The horizontal unit axis perpendicular to the line of sight from the camera (the floor frame's
+// origin) to `centroid` (the y axis for a centroid at the origin).
+std::pair<float, float> AcrossSight(const Eigen::Vector2d& centroid) {
+  const double n = centroid.norm();
+  if (n == 0) return {0.0f, 1.0f};
+  return {static_cast<float>(-centroid.y() / n), static_cast<float>(centroid.x() / n)};
+}
+
+// A component's extent across the line of sight: its floor points projected on AcrossSight.
 float WidthAcrossSight(const std::vector<int>& component,
                        const std::vector<HumanDetector::Point>& pts,
                        const Eigen::Vector2d& centroid) {
-  const double n = centroid.norm();
-  const float ax = n > 0 ? static_cast<float>(-centroid.y() / n) : 0.0f;
-  const float ay = n > 0 ? static_cast<float>(centroid.x() / n) : 1.0f;
+  const auto [ax, ay] = AcrossSight(centroid);
   float lo = std::numeric_limits<float>::infinity(), hi = -lo;
   for (int i : component) {
     const float s = ax * pts[i].x + ay * pts[i].y;
@@ -552,12 +559,8 @@ void HumanDetector::BodyShapes(std::vector<HumanDetection>* out) const {
     float ax = 0, ay = 1, lo = std::numeric_limits<float>::infinity(), hi = -lo, reach2 = 0;
   };
   std::vector<Shape> shapes(out->size());
-  for (size_t e = 0; e < out->size(); ++e) {
-    const Eigen::Vector2d& c = (*out)[e].floor_xy;
-    const double n = c.norm();
-    if (n > 0)
-      shapes[e].ax = static_cast<float>(-c.y() / n), shapes[e].ay = static_cast<float>(c.x() / n);
-  }
+  for (size_t e = 0; e < out->size(); ++e)
+    std::tie(shapes[e].ax, shapes[e].ay) = AcrossSight((*out)[e].floor_xy);
   for (size_t i = 0; i < owner_.size(); ++i) {
     if (owner_[i] == 0) continue;
     const size_t e = owner_[i] - 1;

@@ -51,13 +51,10 @@ std::vector<ObjectProposal> ProposeObjects(const io::PointCloud& c, const PlaneS
   if (e1.norm() < 1e-6) e1 = Eigen::Vector3d::UnitZ() - n.z() * n;
   e1.normalize();
   const Eigen::Vector3d e2 = n.cross(e1);
-  auto point = [&](int i) {
-    return Eigen::Vector3d(c.xyz[3 * i], c.xyz[3 * i + 1], c.xyz[3 * i + 2]);
-  };
   std::vector<cv::Point2f> foot;
   foot.reserve(plane.inliers.size());
   for (int i : plane.inliers) {
-    const Eigen::Vector3d x = point(i);
+    const Eigen::Vector3d x = c.Point(i);
     foot.emplace_back(static_cast<float>(x.dot(e1)), static_cast<float>(x.dot(e2)));
   }
   std::vector<cv::Point2f> hull;
@@ -68,7 +65,7 @@ std::vector<ObjectProposal> ProposeObjects(const io::PointCloud& c, const PlaneS
   for (int i : plane.inliers) own[i] = 1;
   for (size_t i = 0; i < c.size(); ++i) {
     if (own[i] || !c.Valid(i)) continue;
-    const Eigen::Vector3d x = point(static_cast<int>(i));
+    const Eigen::Vector3d x = c.Point(i);
     const double above = n.dot(x) + plane.offset;  // the normal points to the camera's side
     const double z2 = std::max(1.0, x.z() * x.z());
     if (above < o.min_height_m * z2 || above > o.max_height_m) continue;
@@ -90,7 +87,7 @@ std::vector<ObjectProposal> ProposeObjects(const io::PointCloud& c, const PlaneS
       const int i = stack.back();
       stack.pop_back();
       p.points.push_back(i);
-      const Eigen::Vector3d x = point(i);
+      const Eigen::Vector3d x = c.Point(i);
       const double gap = std::max(o.gap_m * std::max(1.0, x.z() * x.z()), 4 * x.z() / focal_px);
       const int u = i % w, v = i / w;
       for (int dv = -1; dv <= 1; ++dv)
@@ -98,7 +95,7 @@ std::vector<ObjectProposal> ProposeObjects(const io::PointCloud& c, const PlaneS
           const int uu = u + du, vv = v + dv;
           if ((du == 0 && dv == 0) || uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
           const int j = vv * w + uu;
-          if (!cand[j] || piece[j] >= 0 || (point(j) - x).norm() > gap) continue;
+          if (!cand[j] || piece[j] >= 0 || (c.Point(j) - x).norm() > gap) continue;
           piece[j] = id;
           stack.push_back(j);
         }
@@ -111,7 +108,7 @@ std::vector<ObjectProposal> ProposeObjects(const io::PointCloud& c, const PlaneS
     double lo1 = std::numeric_limits<double>::infinity(), hi1 = -lo1, lo2 = lo1, hi2 = -lo1;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int i : p.points) {
-      const Eigen::Vector3d x = point(i);
+      const Eigen::Vector3d x = c.Point(i);
       sum += x;
       p.height_m = std::max(p.height_m, n.dot(x) + plane.offset);
       lo1 = std::min(lo1, x.dot(e1)), hi1 = std::max(hi1, x.dot(e1));

@@ -21,7 +21,7 @@ void Describe(const io::PointCloud& in, double focal_px, Plane* plane) {
   p.area_m2 = 0;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int i : p.inliers) {
-    const Eigen::Vector3d x(in.xyz[3 * i], in.xyz[3 * i + 1], in.xyz[3 * i + 2]);
+    const Eigen::Vector3d x = in.Point(i);
     sum += x;
     const double cos_inc = std::max(0.1, std::abs(n.dot(x.normalized())));
     p.area_m2 += (x.z() / focal_px) * (x.z() / focal_px) / cos_inc;
@@ -30,16 +30,14 @@ void Describe(const io::PointCloud& in, double focal_px, Plane* plane) {
   // Principal extents within the plane.
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (int i : p.inliers) {
-    const Eigen::Vector3d x =
-        Eigen::Vector3d(in.xyz[3 * i], in.xyz[3 * i + 1], in.xyz[3 * i + 2]) - p.centroid;
+    const Eigen::Vector3d x = in.Point(i) - p.centroid;
     cov += x * x.transpose();
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
   const Eigen::Vector3d a = es.eigenvectors().col(2), b = es.eigenvectors().col(1);
   double lo_a = std::numeric_limits<double>::infinity(), hi_a = -lo_a, lo_b = lo_a, hi_b = -lo_a;
   for (int i : p.inliers) {
-    const Eigen::Vector3d x =
-        Eigen::Vector3d(in.xyz[3 * i], in.xyz[3 * i + 1], in.xyz[3 * i + 2]) - p.centroid;
+    const Eigen::Vector3d x = in.Point(i) - p.centroid;
     lo_a = std::min(lo_a, x.dot(a)), hi_a = std::max(hi_a, x.dot(a));
     lo_b = std::min(lo_b, x.dot(b)), hi_b = std::max(hi_b, x.dot(b));
   }
@@ -240,11 +238,9 @@ PlaneSegmentation SegmentPlanes(const io::PointCloud& in, const PlaneOptions& o,
     if (out.floor) p.height_m -= floor_height;
     const double along_up = std::abs(p.normal.dot(out.up));
     if (along_up >= cos_h) {
-      const bool table = out.floor ? p.area_m2 >= o.min_table_area_m2 &&
-                                         p.height_m >= o.table_min_height_m &&
-                                         p.height_m <= o.table_max_height_m
-                                   : false;
-      if (table) p.kind = PlaneKind::kTable;
+      if (out.floor && p.area_m2 >= o.min_table_area_m2 && p.height_m >= o.table_min_height_m &&
+          p.height_m <= o.table_max_height_m)
+        p.kind = PlaneKind::kTable;
     } else if (along_up <= sin_v && p.area_m2 >= o.min_wall_area_m2) {
       p.kind = PlaneKind::kWall;
     }

@@ -88,7 +88,6 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
   HSM_CHECK(f.labels.empty() || f.labels == "mosd", UsageError,
             "--labels must be mosd (or absent), got '", f.labels, "'");
   const bool score = !f.labels.empty();
-  const uint32_t lo = 1, hi = 9;  // mOSD's table parts
   const std::vector<Input> clouds = FindClouds(f.inputs);
   MakeDirs(f.run.out);
 
@@ -157,18 +156,13 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
     std::string iou_cell;
     if (score && cloud.label.empty()) iou_cell = " - | - |";  // nothing to score it against
     if (score && !cloud.label.empty()) {
-      std::vector<char> mine(cloud.size(), 0);
-      if (s.table >= 0)
-        for (int i : s.planes[s.table].inliers) mine[i] = 1;
-      long inter = 0, uni = 0, truth = 0;
-      for (size_t i = 0; i < cloud.size(); ++i) {
-        const bool t = cloud.label[i] >= lo && cloud.label[i] <= hi;
-        truth += t;
-        inter += t && mine[i];
-        uni += t || mine[i];
+      double iou = 0;
+      try {
+        iou = eval::MosdTableIoU(s.table >= 0 ? s.planes[s.table].inliers : std::vector<int>{},
+                                 cloud.label);
+      } catch (const DataError& e) {
+        throw DataError(in.path + ": " + e.what());
       }
-      HSM_CHECK(truth > 0, DataError, in.path, ": no point has a table label (", lo, "-", hi, ")");
-      const double iou = static_cast<double>(inter) / static_cast<double>(uni);
       rec["table_iou"] = iou;
       iou_sum += iou;
       iou_min = std::min(iou_min, iou);
