@@ -34,8 +34,8 @@ find_package(PNG REQUIRED)
 find_package(LIBSVM REQUIRED)
 find_package(LIBLINEAR REQUIRED)
 find_package(Threads REQUIRED)
-# PCL for plane segmentation only (perception/plugin/planes_pcl.cc, the one file that includes
-# it, built into libhsm_planes.so below): its segmentation and features modules, which need
+# PCL for plane segmentation and VFH only (perception/plugin/pcl_plugin.cc, the one file that
+# includes it, built into libhsm_pcl.so below): its segmentation and features modules, which need
 # neither VTK nor PCL's own I/O (PCD files are read by io/pcd.cc), found without PCL's CMake
 # config (cmake/FindPCLPlanes.cmake says why).
 find_package(PCLPlanes REQUIRED)
@@ -109,13 +109,14 @@ target_link_libraries(hsm_hog PRIVATE opencv_objdetect)
 set_target_properties(hsm_hog PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                                          CXX_VISIBILITY_PRESET hidden)
 add_dependencies(hsm_perception hsm_hog)
-# libhsm_planes.so: PCL's plane segmentation, loaded by perception/planes.cc only when planes are
-# segmented (PCL's libraries cost some 50 ms and 35 MB at every start of a program linking them).
-add_library(hsm_planes MODULE ${L}/perception/plugin/planes_pcl.cc)
-target_link_libraries(hsm_planes PRIVATE PCL::planes Eigen3::Eigen)
-set_target_properties(hsm_planes PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                                            CXX_VISIBILITY_PRESET hidden)
-add_dependencies(hsm_perception hsm_planes)
+# libhsm_pcl.so: PCL's plane segmentation and VFH, loaded by perception/planes.cc and vfh.cc only
+# when planes are segmented or VFH computed (PCL's libraries cost some 50 ms and 35 MB at every
+# start of a program linking them).
+add_library(hsm_pcl MODULE ${L}/perception/plugin/pcl_plugin.cc)
+target_link_libraries(hsm_pcl PRIVATE PCL::planes Eigen3::Eigen)
+set_target_properties(hsm_pcl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                                         CXX_VISIBILITY_PRESET hidden)
+add_dependencies(hsm_perception hsm_pcl)
 
 file(GLOB HSM_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/hsm/*.cc)
 add_executable(hsm ${HSM_CMD_SOURCES})

@@ -18,25 +18,33 @@ void RegisterExtractObjects(CLI::App* extract) {
       "1 m or more below the camera), table (horizontal, 0.4-1.1 m above the floor; with no\n"
       "floor in view, the largest horizontal plane below the camera), wall (vertical, 0.5 m2\n"
       "or more) or other. Object proposals: the points above the table plane and inside its\n"
-      "hull, in connected pieces (no recognition yet: their class is null).\n"
+      "hull, in connected pieces. With --model (from 'hsm train objects') each proposal's\n"
+      "crop is classified (class and confidence); without, the class is null.\n"
       "--config may hold planes: (min_inliers, angular_threshold_deg, distance_threshold_m,\n"
       "max_depth_change_m, normal_smoothing_px, max_curvature, max_up_tilt_deg,\n"
       "horizontal_tol_deg, vertical_tol_deg, min_floor_drop_m, table_min_height_m,\n"
       "table_max_height_m, min_table_area_m2, min_wall_area_m2) and objects: (min_height_m,\n"
       "max_height_m, gap_m, min_points).\n\n"
       "Writes planes.jsonl (per cloud: up, floor found, every plane's kind, points, normal,\n"
-      "offset, centroid, height, area and extent), objects.jsonl (per proposal: cloud, points,\n"
-      "centroid, height above the table, footprint), <cloud>.png (planes and objects coloured\n"
+      "offset, centroid, height, area and extent), objects.jsonl (per proposal: cloud, class,\n"
+      "confidence, points, centroid, height above the table, footprint), <cloud>.png (planes and "
+      "objects coloured\n"
       "and named), summary.md / summary.json; with --labels mosd the table plane's point IoU\n"
       "and the proposals' precision / recall against the labelled table and objects.\n\n"
-      "Example:\n"
-      "  hsm extract objects $HSM_DATA/objects/mosd/learn --labels mosd --out out/objects");
+      "Examples:\n"
+      "  hsm extract objects $HSM_DATA/objects/mosd/learn --labels mosd --out out/objects\n"
+      "  hsm train objects --mosd $HSM_DATA/objects/mosd/learn --no-protocol --out out/shapes\n"
+      "  hsm extract objects $HSM_DATA/objects/mosd/learn --model out/shapes/model.json\n"
+      "      --out out/objects-classified");
   AddCommonFlags(c, &f->run, "out/extract-objects", kConfigFlag);
   c->add_option("inputs", f->inputs, "PCD files and/or folders of them")
       ->required()
       ->check(CLI::ExistingPath);
   c->add_option("--focal-px", f->focal_px, "the camera's focal length, pixels (for areas)")
       ->capture_default_str();
+  c->add_option("--model", f->model,
+                "an object model of 'hsm train objects' (model.json): classify every proposal")
+      ->check(CLI::ExistingFile);
   c->add_option("--labels", f->labels,
                 "mosd: score labelled clouds (label 1-9 the table, 10 k + j part j of object "
                 "k) against the table plane and the object proposals");

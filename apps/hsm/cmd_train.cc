@@ -73,6 +73,7 @@ void RegisterTrain(CLI::App& app) {
   c->add_option("--title", f->title, "data set name for the report and figures");
   c->callback([f] { pipeline::RunTrainSkeleton(*f); });
   RegisterTrainHog(train);
+  RegisterTrainObjects(train);
 }
 
 }  // namespace hsm::app

@@ -42,6 +42,7 @@ void RegisterExtractObjects(CLI::App* extract);
 void RegisterExtractRgbd(CLI::App* extract);
 // The `train hog` subcommand (cmd_train_hog.cc), added by RegisterTrain.
 void RegisterTrainHog(CLI::App* train);
+void RegisterTrainObjects(CLI::App* train);
 // The `eval groups` subcommand (cmd_eval_groups.cc), added by RegisterEval.
 void RegisterEvalGroups(CLI::App* eval);
 // The `eval posture` subcommand (cmd_eval_posture.cc), added by RegisterEval.

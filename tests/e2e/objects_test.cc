@@ -138,5 +138,107 @@ TEST_F(Objects, RealTabletopAndOfficeClouds) {
   EXPECT_TRUE(Json::parse(lines[1])["floor"].get<bool>());  // office1
 }
 
+// hsm train objects on a real subset: two apples and two balls, every 12th kept view, two trials.
+TEST_F(Objects, TrainObjectsOnRealWashingtonViews) {
+  const std::string root = DataDir() + "/objects/uw-rgbd";
+  if (!std::filesystem::exists(root + "/apple/apple_1")) GTEST_SKIP() << "no objects data";
+  int copied = 0;
+  for (const std::string inst : {"apple/apple_1", "apple/apple_2", "ball/ball_1", "ball/ball_2"}) {
+    std::vector<std::filesystem::path> depth;
+    for (const auto& e : std::filesystem::directory_iterator(root + "/" + inst)) {
+      const std::string f = e.path().filename().string();
+      if (f.size() > 14 && f.compare(f.size() - 14, 14, "_depthcrop.png") == 0)
+        depth.push_back(e.path());
+    }
+    std::sort(depth.begin(), depth.end());
+    std::filesystem::create_directories(P("uw/" + inst));
+    for (size_t i = 0; i < depth.size(); i += 12) {
+      const std::string prefix = depth[i].string().substr(0, depth[i].string().size() - 13);
+      for (const char* part : {"crop.png", "depthcrop.png", "maskcrop.png", "loc.txt"}) {
+        const std::filesystem::path src(prefix + part);
+        std::filesystem::copy_file(src, P("uw/" + inst + "/" + src.filename().string()));
+      }
+      ++copied;
+    }
+  }
+  ASSERT_GT(copied, 30);
+  RunResult r = Hsm({"train", "objects", "--washington", P("uw"), "--trials", "2", "--threads", "2",
+                     "--out", P("train"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json t = ReadJson(P("train/table-4-1.json"));
+  ASSERT_EQ(t["rows"].size(), 7u);
+  EXPECT_EQ(t["held_out"].size(), 2u);
+  for (const Json& row : t["rows"]) {
+    EXPECT_EQ(row["accuracy"].size(), 2u);
+    if (row["feature"] == "HSSD + Intensity + Depth HSSL") {
+      EXPECT_GE(row["mean"], 0.9);
+    }
+  }
+  EXPECT_TRUE(std::filesystem::exists(P("train/confusion-hssd+intensity+depth.png")));
+  EXPECT_TRUE(std::filesystem::exists(P("train/confusion-vfh.png")));
+  const Json m = ReadJson(P("train/model.json"));
+  EXPECT_EQ(m["format"], "hsm.object-model");
+  EXPECT_EQ(m["categories"], Json({"apple", "ball"}));
+  EXPECT_NE(ReadFile(P("train/report.md")).find("| VFH |"), std::string::npos);
+
+  // One instance of a category left: nothing to hold out, an error naming it; nothing written.
+  std::filesystem::remove_all(P("uw/ball/ball_2"));
+  r = Hsm({"train", "objects", "--washington", P("uw"), "--out", P("train2"), "--quiet"});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("'ball' has 1 groups"), std::string::npos) << r;
+  EXPECT_FALSE(std::filesystem::exists(P("train2/model.json")));
+}
+
+TEST_F(Objects, TrainObjectsNeedsExactlyOneDataSet) {
+  std::filesystem::create_directories(P("a"));
+  RunResult r = Hsm({"train", "objects", "--out", P("o")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("--washington DIR or --mosd DIR"), std::string::npos) << r;
+  r = Hsm({"train", "objects", "--washington", P("a"), "--mosd", P("a"), "--out", P("o")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  r = Hsm({"train", "objects", "--washington", P("a"), "--out", P("o")});
+  EXPECT_EQ(r.exit_code, 1) << r;  // a folder without views
+  EXPECT_NE(r.err.find("no *_depthcrop.png view"), std::string::npos) << r;
+  r = Hsm({"train", "objects", "--mosd", P("a"), "--descriptor", "hssd,colour", "--out", P("o")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+}
+
+// A box-vs-cylinder model from four real mOSD scenes, then every proposal of a fifth classified.
+TEST_F(Objects, ProposalsAreClassifiedByATrainedModel) {
+  const std::string root = DataDir() + "/objects/mosd/learn";
+  if (!std::filesystem::exists(root + "/learn33.pcd")) GTEST_SKIP() << "no objects data";
+  std::filesystem::create_directories(P("mosd"));
+  for (const char* scene : {"learn0", "learn1", "learn34", "learn35"})
+    std::filesystem::copy_file(root + "/" + scene + ".pcd",
+                               P(std::string("mosd/") + scene + ".pcd"));
+  RunResult r = Hsm(
+      {"train", "objects", "--mosd", P("mosd"), "--no-protocol", "--out", P("shapes"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_FALSE(std::filesystem::exists(P("shapes/table-4-1.json")));
+  r = Hsm({"extract", "objects", root + "/learn33.pcd", "--model", P("shapes/model.json"), "--out",
+           P("classified"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const std::vector<std::string> lines = ReadLines(P("classified/objects.jsonl"));
+  ASSERT_GE(lines.size(), 5u);  // its five objects, one of them in pieces
+  int cylinders = 0;
+  for (const std::string& line : lines) {
+    const Json o = Json::parse(line);
+    ASSERT_TRUE(o["class"].is_string()) << line;
+    cylinders += o["class"] == "cylinder";
+    EXPECT_GE(o["confidence"].get<double>(), 0.5);
+    EXPECT_LE(o["confidence"].get<double>(), 1.0);
+  }
+  EXPECT_GE(cylinders, 4);  // learn33: a bowl, mugs, a tin and a round box
+  const Json classes = ReadJson(P("classified/summary.json"))["classes"];
+  EXPECT_EQ(classes["cylinder"], cylinders);
+  // Not a model: an error naming the file, exit 1.
+  WriteFile(P("bad.json"), "{\"format\": \"hsm.object-model\", \"version\": 1}");
+  r = Hsm({"extract", "objects", root + "/learn33.pcd", "--model", P("bad.json"), "--out", P("o9"),
+           "--quiet"});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find(P("bad.json")), std::string::npos) << r;
+  EXPECT_FALSE(std::filesystem::exists(P("o9/objects.jsonl")));
+}
+
 }  // namespace objects_e2e
 }  // namespace hsm::e2e

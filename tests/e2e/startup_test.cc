@@ -58,7 +58,7 @@ TEST_F(Startup, HogWithoutItsLibraryIsAClearError) {
 }
 
 TEST_F(Startup, PlanesWithoutTheirLibraryIsAClearError) {
-  // A copy of the binary in a folder without libhsm_planes.so (PCL), and no HSM_PLUGIN_DIR.
+  // A copy of the binary in a folder without libhsm_pcl.so (PCL), and no HSM_PLUGIN_DIR.
   const std::string bin = P("bin/hsm");
   std::filesystem::create_directories(P("bin"));
   std::filesystem::copy_file(HSM_BINARY, bin);
@@ -72,8 +72,8 @@ TEST_F(Startup, PlanesWithoutTheirLibraryIsAClearError) {
       RunProgram(bin, {"extract", "objects", P("flat.pcd"), "--out", P("out"), "--quiet"},
                  tmp_.path(), {"HSM_PLUGIN_DIR=" + P("nowhere")});
   EXPECT_EQ(r.exit_code, 1) << r;
-  EXPECT_NE(r.err.find("Planes of point clouds need libhsm_planes.so"), std::string::npos) << r;
-  EXPECT_NE(r.err.find(P("bin") + "/libhsm_planes.so"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("Planes of point clouds need libhsm_pcl.so"), std::string::npos) << r;
+  EXPECT_NE(r.err.find(P("bin") + "/libhsm_pcl.so"), std::string::npos) << r;
   const RunResult ok = RunProgram(
       bin, {"extract", "objects", P("flat.pcd"), "--out", P("out2"), "--quiet"}, tmp_.path(),
       {"HSM_PLUGIN_DIR=" + std::filesystem::path(HSM_BINARY).parent_path().string()});

@@ -133,12 +133,12 @@ PlaneSegmentation SegmentPlanes(const io::PointCloud& in, const PlaneOptions& o,
   size_t valid = 0;
   for (size_t i = 0; i < in.size(); ++i) valid += in.Valid(i);
   HSM_CHECK(valid > 0, DataError, "plane segmentation: the cloud has no valid point");
-  // PCL's organised multi-plane segmentation, in libhsm_planes.so (plugin/planes_pcl.cc).
+  // PCL's organised multi-plane segmentation, in libhsm_pcl.so (plugin/pcl_plugin.cc).
   using Segment = int (*)(const float*, int, int, const double*, int*, double*, int, char*, size_t);
   static const Segment segment = [] {
     const PluginLibrary lib =
-        OpenPlugin("libhsm_planes.so", "hsm_planes_version", 1, "Planes of point clouds");
-    return PluginFunction<Segment>(lib, "hsm_planes_segment");
+        OpenPlugin(kPclPlugin, kPclPluginVersion, kPclPluginInterface, "Planes of point clouds");
+    return PluginFunction<Segment>(lib, "hsm_pcl_planes");
   }();
   const double params[6] = {static_cast<double>(o.min_inliers),
                             Deg(o.angular_threshold_deg),

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <optional>
 
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
@@ -12,6 +14,8 @@
 #include "hsm/eval/object_eval.h"
 #include "hsm/eval/report.h"
 #include "hsm/io/pcd.h"
+#include "hsm/learn/object_classifier.h"
+#include "hsm/perception/object_channels.h"
 #include "hsm/perception/object_proposals.h"
 #include "hsm/perception/planes.h"
 #include "hsm/viz/planes.h"
@@ -66,12 +70,17 @@ Json PlaneJson(const perception::Plane& p) {
 }
 
 Json ProposalJson(const perception::ObjectProposal& p) {
-  return {
-      {"class", nullptr},  // no recognition yet: a proposal of an object
-      {"points", p.points.size()}, {"centroid", {p.centroid.x(), p.centroid.y(), p.centroid.z()}},
-      {"height_m", p.height_m},    {"footprint_m", {p.footprint_m.x(), p.footprint_m.y()}},
-      {"support", p.support}};
+  return {{"class", nullptr},  // unclassified (no --model): a proposal of an object
+          {"confidence", nullptr},
+          {"points", p.points.size()},
+          {"centroid", {p.centroid.x(), p.centroid.y(), p.centroid.z()}},
+          {"height_m", p.height_m},
+          {"footprint_m", {p.footprint_m.x(), p.footprint_m.y()}},
+          {"support", p.support}};
 }
+
+// The crop margin around a proposal, as hsm train objects cuts mOSD's objects.
+constexpr int kCropMarginPx = 8;
 
 }  // namespace
 
@@ -88,6 +97,17 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
   HSM_CHECK(f.labels.empty() || f.labels == "mosd", UsageError,
             "--labels must be mosd (or absent), got '", f.labels, "'");
   const bool score = !f.labels.empty();
+  std::optional<learn::ObjectClassifier> model;
+  if (!f.model.empty()) {
+    const Json j = ReadJsonFile(f.model);
+    try {
+      model = learn::ObjectClassifier::FromJson(j);
+    } catch (const Json::exception& e) {
+      throw DataError(f.model + ": not an object model: " + e.what());
+    } catch (const Error& e) {
+      throw DataError(f.model + ": " + e.what());
+    }
+  }
   const std::vector<Input> clouds = FindClouds(f.inputs);
   MakeDirs(f.run.out);
 
@@ -104,6 +124,7 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
   long scored = 0;
   double seconds = 0;
   std::vector<std::string> skipped;  // unorganised clouds found in folders
+  std::map<std::string, long> class_counts;
   Progress bar("extract objects", f.run.quiet ? 0 : static_cast<long long>(clouds.size()));
   for (size_t k = 0; k < clouds.size(); ++k) {
     const Input& in = clouds[k];
@@ -128,10 +149,27 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
     }
     std::vector<perception::ObjectProposal> proposals;
     if (s.table >= 0) proposals = perception::ProposeObjects(cloud, s, s.table, oo, f.focal_px);
+    std::vector<std::string> classes(proposals.size());
+    std::vector<double> confidence(proposals.size(), 0);
+    if (model) {
+      for (size_t j = 0; j < proposals.size(); ++j) {
+        const std::string name = internal::Concat(in.path, ": object ", j);
+        std::vector<double> p;
+        const int c = model->Predict(
+            perception::ObjectCrop(cloud, proposals[j].points, kCropMarginPx, name), name, &p);
+        classes[j] = model->categories[static_cast<size_t>(c)];
+        confidence[j] = p[static_cast<size_t>(c)];
+        ++class_counts[classes[j]];
+      }
+    }
     seconds += SecondsSince(t0);
     objects_found += static_cast<long>(proposals.size());
     for (size_t j = 0; j < proposals.size(); ++j) {
       Json o = ProposalJson(proposals[j]);
+      if (model) {
+        o["class"] = classes[j];
+        o["confidence"] = confidence[j];
+      }
       o["cloud"] = in.name;
       o["object"] = j;
       object_lines += o.dump() + "\n";
@@ -177,7 +215,7 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
     per_cloud.push_back(rec);
     const std::string png = JoinPath(f.run.out, in.name + ".png");
     MakeDirs(DirName(png));
-    viz::RenderPlanes(cloud, s, proposals, in.name, png);
+    viz::RenderPlanes(cloud, s, proposals, in.name, png, classes);
     md += internal::Concat("| ", in.name, " | ", s.planes.size(), " | ", s.floor ? "yes" : "no",
                            " | ", walls, " | ", tables, " | ", eval::Fixed(s.up.x(), 2), ", ",
                            eval::Fixed(s.up.y(), 2), ", ", eval::Fixed(s.up.z(), 2), " | ",
@@ -193,6 +231,10 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
   summary["options"] = {{"planes", po.ToJson()}, {"objects", oo.ToJson()}};
   summary["objects"] = objects_found;
   summary["focal_px"] = f.focal_px;
+  if (model) {
+    summary["model"] = f.model;
+    summary["classes"] = class_counts;
+  }
   HSM_CHECK(!per_cloud.empty(), DataError, "no organised cloud among the inputs (", skipped.size(),
             " skipped)");
   summary["ms_per_cloud"] = 1000 * seconds / static_cast<double>(per_cloud.size());
@@ -222,6 +264,7 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
                               {"objects", oo.ToJson()},
                               {"focal_px", f.focal_px},
                               {"labels", f.labels},
+                              {"model", f.model},
                               {"inputs", f.inputs}});
   LogInfo(internal::Concat(per_cloud.size(), " clouds, ",
                            eval::Fixed(1000 * seconds / static_cast<double>(per_cloud.size()), 0),

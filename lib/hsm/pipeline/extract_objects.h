@@ -1,8 +1,9 @@
 #pragma once
 // hsm extract objects: the planes of organised point clouds (PCD files) and the large structures
 // they are (thesis §2.3.2: floor, walls, table and desk surfaces; perception/planes.h), and the
-// object proposals standing on the table plane (perception/object_proposals.h), with a picture
-// per cloud; scored against labelled clouds (mOSD's labels) when asked.
+// object proposals standing on the table plane (perception/object_proposals.h), classified by an
+// object model (learn/object_classifier.h) when one is given, with a picture per cloud; scored
+// against labelled clouds (mOSD's labels) when asked.
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct ExtractObjectsOptions {
   // the table plane (point IoU) and the proposals (precision / recall at IoU >= 0.5): "mosd"
   // (0 invalid, 1-9 the table, 10 k + j part j of object k), or "" (no scoring)
   std::string labels;
+  // --model: an object model of hsm train objects (hsm.object-model): every proposal's crop is
+  // classified, its class and confidence written; "" = proposals stay unclassified
+  std::string model;
 };
 
 // Runs `hsm extract objects` (docs/commands/objects.md): reads, computes and writes into

@@ -29,7 +29,7 @@ cv::Vec3b KindColour(perception::PlaneKind k, size_t index) {  // BGR
 
 void RenderPlanes(const io::PointCloud& c, const perception::PlaneSegmentation& s,
                   const std::vector<perception::ObjectProposal>& objects, const std::string& title,
-                  const std::string& path) {
+                  const std::string& path, const std::vector<std::string>& classes) {
   HSM_CHECK(c.organised(), DataError, "RenderPlanes: the cloud is not organised (", c.width, " x ",
             c.height, ")");
   cv::Mat img(c.height, c.width, CV_8UC3, cv::Scalar(0, 0, 0));
@@ -73,7 +73,8 @@ void RenderPlanes(const io::PointCloud& c, const perception::PlaneSegmentation& 
     }
     if (u1 < 0) continue;
     cv::rectangle(img, cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1), cv::Scalar(255, 255, 255), 1);
-    const std::string text = "object " + std::to_string(k);
+    std::string text = "object " + std::to_string(k);
+    if (k < classes.size() && !classes[k].empty()) text += ": " + classes[k];
     const cv::Point at(u0, std::max(12, v0 - 3));
     cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
     cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 1,

@@ -1,0 +1,99 @@
+#pragma once
+// Object recognition by category (thesis §4.1.1.1, Table 4-1): every descriptor of
+// learn/object_descriptor.h and its combinations, and VFH (perception/vfh.h), each with a linear
+// SVM (liblinear, one-vs-rest), accuracy mean +- std over trials that hold out whole groups.
+//
+// Protocol: a trial holds out `hold_out` groups of every category (a group: an object instance
+// in the Washington set, so one instance per category is the set's own protocol, "randomly leave
+// an object out from each category ... train on all views of the remaining objects"; a scene in
+// mOSD) and trains on the rest. The dictionaries are learned in every trial from its training
+// views only, so no test view shapes the code words. Trials draw their groups from one seeded
+// stream; a category with fewer than hold_out + 1 groups is an error.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hsm/core/json.h"
+#include "hsm/io/pcd.h"
+#include "hsm/learn/linear_svm.h"
+#include "hsm/learn/metrics.h"
+#include "hsm/learn/object_classifier.h"
+#include "hsm/perception/vfh.h"
+
+namespace hsm::eval {
+
+struct RecognitionView {
+  std::string name;      // file or scene/object, for errors and reports
+  std::string category;  // the class
+  std::string group;     // instance or scene: held out as a whole
+  io::PointCloud cloud;  // organised crop, label = the object's mask
+};
+
+struct RecognitionSet {
+  std::string title;
+  std::vector<std::string> categories;  // sorted
+  std::vector<RecognitionView> views;
+  std::vector<int> Labels() const;  // the category index of every view
+};
+
+// Every view under a Washington RGB-D Object Dataset folder (io/washington_crop.h): category and
+// instance from the names, group = instance. progress(done, total).
+RecognitionSet LoadWashingtonSet(const std::string& root,
+                                 const std::function<void(int, int)>& progress = {});
+
+// The objects of mOSD learn scenes (learn<N>.pcd) by shape, from the scene groups of the data's
+// README: learn0-16 (boxes) and learn17-24 (stacked boxes) "box", learn33-44 (cylindric objects:
+// bowls, mugs, tins, a round box) "cylinder"; the occluded scenes (learn25-32) hold both and no
+// per-object shape, so they are left out. Each object (its parts merged) becomes a crop: its
+// pixels' box, `margin_px` wider on each side, label 1 on its points; group = the scene.
+// DataError when no scene of either shape is found.
+RecognitionSet LoadMosdShapeSet(const std::string& dir, int margin_px = 8,
+                                const std::function<void(int, int)>& progress = {});
+
+// The rows of Table 4-1, in its order: each a name and the blocks it concatenates ("vfh" or a
+// learn::ObjectChannelName).
+struct FeatureSet {
+  std::string name;
+  std::vector<std::string> blocks;
+};
+// Table 4-1's seven rows; without colour, the rows using intensity are left out.
+std::vector<FeatureSet> Table41FeatureSets(bool with_intensity = true);
+
+struct RecognitionOptions {
+  learn::ObjectDescriptorOptions descriptor;
+  perception::VfhOptions vfh;
+  learn::LinearSvmOptions svm;
+  int trials = 10;
+  int hold_out = 1;  // groups of every category per trial
+  uint64_t seed = 1;
+  int threads = 1;
+  void Check() const;
+};
+
+struct FeatureResult {
+  FeatureSet features;
+  std::vector<double> accuracy;   // per trial
+  learn::ConfusionMatrix pooled;  // every trial's test views
+  Json ToJson(const std::vector<std::string>& categories) const;
+};
+
+struct RecognitionReport {
+  std::string title;
+  std::vector<std::string> categories;
+  int views = 0, groups = 0;
+  std::vector<std::vector<std::string>> held_out;  // per trial, the held-out groups
+  std::vector<FeatureResult> rows;
+  // Timing (seconds or milliseconds as named), medians over views / trials.
+  double dictionary_s = 0;                               // learning all dictionaries of one trial
+  double vfh_ms = 0;                                     // one view's VFH
+  std::vector<std::pair<std::string, double>> block_ms;  // one view's block, per channel
+  double svm_ms = 0;  // one prediction of the largest combination
+  Json ToJson() const;
+  std::string Markdown() const;  // Table 4-1's layout: feature, accuracy (%) mean +- std
+};
+
+// progress(done, total) over trials x (learning + views).
+RecognitionReport RunRecognitionProtocol(const RecognitionSet& set, const RecognitionOptions& o,
+                                         const std::function<void(int, int)>& progress = {});
+
+}  // namespace hsm::eval

@@ -1,0 +1,61 @@
+#pragma once
+// An object category classifier (thesis §2.3.1, §4.1.1.1): descriptor blocks (HSSD, depth and
+// intensity HSSL from learn/object_descriptor.h, VFH from perception/vfh.h), each scaled to unit
+// length and concatenated, then a linear SVM (liblinear, one-vs-rest; learn/linear_svm.h) whose
+// softmax temperature is fitted on the training views.
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hsm/core/json.h"
+#include "hsm/io/pcd.h"
+#include "hsm/learn/linear_svm.h"
+#include "hsm/learn/object_descriptor.h"
+#include "hsm/perception/vfh.h"
+
+namespace hsm::learn {
+
+// The learned channels a list of blocks ("hssd", "depth", "intensity", "vfh") needs, in
+// channel order; ConfigError on an unknown or repeated block or an empty list.
+std::vector<ObjectChannel> ChannelsOfBlocks(const std::vector<std::string>& blocks);
+
+// Scales v to unit length (a zero vector stays zero).
+void ScaleToUnitLength(std::vector<float>* v);
+
+// The blocks of a view in `blocks` order, each scaled to unit length.
+std::vector<float> CombinedFeatures(const io::PointCloud& view, const std::string& name,
+                                    const std::vector<std::string>& blocks,
+                                    const ObjectDescriptor& descriptor,
+                                    const perception::VfhOptions& vfh);
+
+struct ObjectClassifier {
+  std::vector<std::string> categories;
+  std::vector<std::string> blocks;
+  ObjectDescriptor descriptor;  // the learned channels' dictionaries (none for VFH alone)
+  perception::VfhOptions vfh;
+  LinearSvm svm;
+
+  // Learns the dictionaries and the SVM from views (labels[i]: index into categories; every
+  // category must have a view). progress(done, total) over learning and features.
+  static ObjectClassifier Train(std::span<const io::PointCloud* const> views,
+                                std::span<const std::string> names, std::span<const int> labels,
+                                const std::vector<std::string>& categories,
+                                const std::vector<std::string>& blocks,
+                                const ObjectDescriptorOptions& descriptor,
+                                const perception::VfhOptions& vfh, const LinearSvmOptions& svm,
+                                int threads = 1,
+                                const std::function<void(int, int)>& progress = {});
+
+  std::vector<float> Features(const io::PointCloud& view, const std::string& name) const;
+  // The category index; probabilities (one per category) when `p` is given.
+  int Predict(const io::PointCloud& view, const std::string& name,
+              std::vector<double>* p = nullptr) const;
+
+  // {"format": "hsm.object-model", "version": 1, "categories", "blocks", "descriptor", "vfh",
+  //  "svm"}
+  Json ToJson() const;
+  static ObjectClassifier FromJson(const Json& j);  // DataError on a bad layout
+};
+
+}  // namespace hsm::learn

@@ -1,0 +1,153 @@
+// libhsm_pcl.so: what hsm takes from PCL, behind a C interface: the organised multi-plane
+// segmentation that perception/planes.cc loads and the VFH descriptor that perception/vfh.cc
+// loads. Built as its own shared library so that only the programs that use them load PCL (its
+// libraries take some 50 ms and 35 MB to start).
+#include <pcl/features/integral_image_normal.h>
+#include <pcl/features/normal_3d.h>
+#include <pcl/features/vfh.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/organized_multi_plane_segmentation.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <vector>
+
+namespace {
+
+void Message(char* err, size_t len, const char* what) {
+  if (err && len > 0) std::snprintf(err, len, "%s", what);
+}
+
+}  // namespace
+
+extern "C" {
+
+// The interface version: planes.cc and vfh.cc refuse a library of another.
+__attribute__((visibility("default"))) int hsm_pcl_version() { return 2; }
+
+// Planar regions of an organised cloud: xyz holds width x height points (x, y, z; NaN =
+// invalid) in row-major order. params: min_inliers, angular threshold (radians), distance
+// threshold (metres at 1 m, times z^2), the normal estimation's maximum depth change factor and
+// smoothing size (pixels), the largest curvature of a plane. Writes labels[i] = the region of
+// point i (-1 = none) and 4 plane coefficients (a, b, c, d: a x + b y + c z + d = 0) per region
+// into coeffs (room for `capacity` regions). Returns the number of regions, or -1 (message in
+// err) on failure or when they exceed capacity.
+__attribute__((visibility("default"))) int hsm_pcl_planes(const float* xyz, int width, int height,
+                                                          const double* params, int* labels,
+                                                          double* coeffs, int capacity, char* err,
+                                                          size_t err_len) {
+  try {
+    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    cloud->width = static_cast<unsigned>(width);
+    cloud->height = static_cast<unsigned>(height);
+    cloud->is_dense = false;
+    const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
+    cloud->points.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      cloud->points[i].x = xyz[3 * i];
+      cloud->points[i].y = xyz[3 * i + 1];
+      cloud->points[i].z = xyz[3 * i + 2];
+    }
+    auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
+    pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
+    ne.setNormalEstimationMethod(ne.COVARIANCE_MATRIX);
+    ne.setMaxDepthChangeFactor(static_cast<float>(params[3]));
+    ne.setNormalSmoothingSize(static_cast<float>(params[4]));
+    ne.setInputCloud(cloud);
+    ne.compute(*normals);
+
+    pcl::OrganizedMultiPlaneSegmentation<pcl::PointXYZ, pcl::Normal, pcl::Label> mps;
+    mps.setMinInliers(static_cast<unsigned>(params[0]));
+    mps.setAngularThreshold(params[1]);
+    mps.setDistanceThreshold(params[2]);
+    mps.setMaximumCurvature(params[5]);
+    mps.setInputNormals(normals);
+    mps.setInputCloud(cloud);
+    std::vector<pcl::PlanarRegion<pcl::PointXYZ>,
+                Eigen::aligned_allocator<pcl::PlanarRegion<pcl::PointXYZ>>>
+        regions;
+    std::vector<pcl::ModelCoefficients> coefficients;
+    std::vector<pcl::PointIndices> inliers, label_indices, boundaries;
+    auto region_labels = std::make_shared<pcl::PointCloud<pcl::Label>>();
+    mps.segmentAndRefine(regions, coefficients, inliers, region_labels, label_indices, boundaries);
+    if (static_cast<int>(inliers.size()) > capacity) {
+      Message(err, err_len, "more planar regions than the caller has room for");
+      return -1;
+    }
+    std::fill(labels, labels + n, -1);
+    for (size_t r = 0; r < inliers.size(); ++r) {
+      for (int i : inliers[r].indices) labels[i] = static_cast<int>(r);
+      for (int k = 0; k < 4; ++k) coeffs[4 * r + k] = coefficients[r].values[k];
+    }
+    return static_cast<int>(inliers.size());
+  } catch (const std::exception& e) {
+    Message(err, err_len, e.what());
+    return -1;
+  }
+}
+
+// The Viewpoint Feature Histogram (Rusu, Bradski, Thibaux, Hsu, IROS 2010) of n points (x, y, z
+// each, all finite) seen from the camera at the origin: normals by PCL's NormalEstimation (all
+// neighbours within normal_radius metres, a k-d tree), then PCLs VFHEstimation with its
+// defaults (normalised bins; 45 bins each for the three angles and the distance, 128 for the
+// viewpoint component). Writes 308 values into out; returns 308, or -1 (message in err).
+__attribute__((visibility("default"))) int hsm_pcl_vfh(const float* xyz, int n,
+                                                       double normal_radius, float* out, char* err,
+                                                       size_t err_len) {
+  try {
+    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    cloud->width = static_cast<unsigned>(n);
+    cloud->height = 1;
+    cloud->points.resize(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      cloud->points[i].x = xyz[3 * i];
+      cloud->points[i].y = xyz[3 * i + 1];
+      cloud->points[i].z = xyz[3 * i + 2];
+    }
+    auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+    auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
+    pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
+    ne.setInputCloud(cloud);
+    ne.setSearchMethod(tree);
+    ne.setRadiusSearch(normal_radius);
+    ne.setViewPoint(0, 0, 0);
+    ne.compute(*normals);
+    // Points whose normal could not be estimated (too few neighbours) get the direction to the
+    // camera, as VFH needs a finite normal at every point.
+    for (int i = 0; i < n; ++i) {
+      auto& nm = normals->points[i];
+      if (!std::isfinite(nm.normal_x) || !std::isfinite(nm.normal_y) ||
+          !std::isfinite(nm.normal_z)) {
+        const float x = -xyz[3 * i], y = -xyz[3 * i + 1], z = -xyz[3 * i + 2];
+        const float len = std::sqrt(x * x + y * y + z * z);
+        nm.normal_x = x / len;
+        nm.normal_y = y / len;
+        nm.normal_z = z / len;
+        nm.curvature = 0;
+      }
+    }
+    pcl::VFHEstimation<pcl::PointXYZ, pcl::Normal, pcl::VFHSignature308> vfh;
+    vfh.setInputCloud(cloud);
+    vfh.setInputNormals(normals);
+    vfh.setSearchMethod(tree);
+    vfh.setViewPoint(0, 0, 0);
+    pcl::PointCloud<pcl::VFHSignature308> signature;
+    vfh.compute(signature);
+    if (signature.size() != 1) {
+      Message(err, err_len, "VFH produced no signature");
+      return -1;
+    }
+    for (int k = 0; k < 308; ++k) out[k] = signature.points[0].histogram[k];
+    return 308;
+  } catch (const std::exception& e) {
+    Message(err, err_len, e.what());
+    return -1;
+  }
+}
+
+}  // extern "C"
