@@ -17,6 +17,10 @@
 #  9. when $HSM_DATA has KARD, the RGB-D pipeline on sequences rendered from its real skeleton
 #     motion: hsm render (two people, furniture), hsm train hog (HOG beside the skeleton
 #     classifier), hsm extract rgbd (detections scored against the masks, HOG evidence)
+# 10. when $HSM_DATA has the object data, the object channel on real Kinect clouds: hsm train
+#     objects (Table 4-1 on mOSD's boxes vs cylindric objects, scenes held out), then hsm extract
+#     objects (planes, floor / walls / table, proposals classified by that model) on the mOSD
+#     tabletops and the PCL office room
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -122,6 +126,20 @@ else
   echo "== 9. skipped: no KARD skeletons under $DATA (set HSM_DATA to run it)"
 fi
 
+if [ -f "$DATA/objects/mosd/learn/learn33.pcd" ]; then
+  echo "== 10. objects in real Kinect clouds ($DATA/objects)"
+  $HSM train objects --mosd "$DATA/objects/mosd/learn" --hold-out 3 --threads "$threads" --quiet \
+    --title "mOSD shapes (demo)" --out "$OUT.tmp/objects-shapes"
+  sed -n '/^| Feature/,/^$/p' "$OUT.tmp/objects-shapes/report.md"
+  $HSM extract objects "$DATA/objects/mosd/learn" "$DATA/objects/scenes/office1.pcd" --labels mosd \
+    --model "$OUT.tmp/objects-shapes/model.json" --quiet --out "$OUT.tmp/objects"
+  tail -n 4 "$OUT.tmp/objects/summary.md"
+  echo "(the classes in objects.jsonl come from a model trained on these same scenes: the"
+  echo " held-out figures are the report's table above)"
+else
+  echo "== 10. skipped: no object data under $DATA (set HSM_DATA to run it)"
+fi
+
 rm -rf "$OUT" && mv "$OUT.tmp" "$OUT"
 echo
 echo "Outputs in $OUT/:"
@@ -137,4 +155,6 @@ echo "  simulate-week/     a simulated week: summary.md, days.csv, tasks.jsonl, 
                      truth.jsonl (a replay dataset), maps.json, snapshots/day*.png"
 [ -d "$OUT/rgbd-render" ] && echo "  rgbd-*/            rendered RGB-D views (TUM layout + masks), the HOG model + report.md
                      + confusion-*.png, detections.jsonl, features.csv, evidence.jsonl"
+[ -d "$OUT/objects" ] && echo "  objects-shapes/    object recognition: table-4-1.json, report.md, confusion-*.png, model.json
+  objects/           planes.jsonl, objects.jsonl (classified proposals), a PNG per cloud, summary.md"
 exit 0

@@ -258,6 +258,12 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
         " proposals; over-segmented ", objects_score.over, ", under-segmented ",
         objects_score.under, ").\n");
   }
+  if (model) {
+    std::vector<std::string> counts;
+    for (const auto& [c, n] : class_counts) counts.push_back(internal::Concat(c, " ", n));
+    md += internal::Concat("\nProposals classified by ", f.model, ": ",
+                           counts.empty() ? "none" : Joined(counts), ".\n");
+  }
   WriteJsonFile(JoinPath(f.run.out, "summary.json"), summary);
   AtomicWriteFile(JoinPath(f.run.out, "summary.md"), md);
   WriteProvenance(f.run.out, {{"planes", po.ToJson()},
