@@ -53,10 +53,10 @@ add_custom_target(hsm_version_gen
 # this order.
 set(HSM_LAYERS core geometry grid io perception learn mapping planning sim viz eval pipeline)
 # External libraries per module (PUBLIC: a module's headers may expose them).
-set(HSM_DEPS_core nlohmann_json::nlohmann_json yaml-cpp PNG::PNG)
+set(HSM_DEPS_core nlohmann_json::nlohmann_json yaml-cpp PNG::PNG ${CMAKE_DL_LIBS})
 set(HSM_DEPS_geometry Eigen3::Eigen)
 set(HSM_DEPS_io opencv_core opencv_imgproc)
-set(HSM_DEPS_perception opencv_imgproc ${CMAKE_DL_LIBS})
+set(HSM_DEPS_perception opencv_imgproc)
 set(HSM_DEPS_learn LIBSVM::LIBSVM LIBLINEAR::LIBLINEAR Threads::Threads)
 set(HSM_DEPS_sim opencv_imgproc)
 set(HSM_DEPS_viz opencv_imgproc)
@@ -117,6 +117,17 @@ target_link_libraries(hsm_pcl PRIVATE PCL::planes Eigen3::Eigen)
 set_target_properties(hsm_pcl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                                          CXX_VISIBILITY_PRESET hidden)
 add_dependencies(hsm_perception hsm_pcl)
+
+# libhsm_mesh.so: meshes read by assimp, loaded by io/mesh.cc only when a mesh is read (assimp
+# and its codecs would otherwise load at every start).
+find_library(ASSIMP_LIBRARY NAMES assimp REQUIRED)
+find_path(ASSIMP_INCLUDE_DIR NAMES assimp/Importer.hpp REQUIRED)
+add_library(hsm_mesh MODULE ${L}/io/plugin/mesh_assimp.cc)
+target_include_directories(hsm_mesh PRIVATE ${ASSIMP_INCLUDE_DIR})
+target_link_libraries(hsm_mesh PRIVATE ${ASSIMP_LIBRARY})
+set_target_properties(hsm_mesh PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                                          CXX_VISIBILITY_PRESET hidden)
+add_dependencies(hsm_io hsm_mesh)
 
 file(GLOB HSM_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/hsm/*.cc)
 add_executable(hsm ${HSM_CMD_SOURCES})

@@ -193,7 +193,7 @@ TEST_F(Objects, TrainObjectsNeedsExactlyOneDataSet) {
   std::filesystem::create_directories(P("a"));
   RunResult r = Hsm({"train", "objects", "--out", P("o")});
   EXPECT_EQ(r.exit_code, 2) << r;
-  EXPECT_NE(r.err.find("--washington DIR or --mosd DIR"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("--washington DIR, --mosd DIR or --meshes DIR"), std::string::npos) << r;
   r = Hsm({"train", "objects", "--washington", P("a"), "--mosd", P("a"), "--out", P("o")});
   EXPECT_EQ(r.exit_code, 2) << r;
   r = Hsm({"train", "objects", "--washington", P("a"), "--out", P("o")});
@@ -238,6 +238,36 @@ TEST_F(Objects, ProposalsAreClassifiedByATrainedModel) {
   EXPECT_EQ(r.exit_code, 1) << r;
   EXPECT_NE(r.err.find(P("bad.json")), std::string::npos) << r;
   EXPECT_FALSE(std::filesystem::exists(P("o9/objects.jsonl")));
+}
+
+// Views rendered from three real meshes (an OBJ of YCB, two COLLADA of Gazebo in other units),
+// four directions at each of three camera heights, heights held out.
+TEST_F(Objects, TrainObjectsOnRenderedMeshes) {
+  const std::string root = DataDir() + "/objects/meshes";
+  if (!std::filesystem::exists(root + "/ycb/YcbBanana")) GTEST_SKIP() << "no objects data";
+  for (const std::string m : {"ycb/YcbBanana", "gazebo/coke_can", "gazebo/bowl"}) {
+    std::filesystem::create_directories(P("meshes/" + m));
+    std::filesystem::copy(root + "/" + m, P("meshes/" + m),
+                          std::filesystem::copy_options::recursive);
+  }
+  WriteFile(P("render.yaml"), "recognition:\n  render_azimuths: 4\n");
+  RunResult r = Hsm({"train", "objects", "--meshes", P("meshes"), "--config", P("render.yaml"),
+                     "--trials", "2", "--threads", "2", "--out", P("rendered"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json t = ReadJson(P("rendered/table-4-1.json"));
+  EXPECT_EQ(t["categories"], Json({"YcbBanana", "bowl", "coke_can"}));
+  EXPECT_EQ(t["views"], 36);
+  EXPECT_EQ(t["groups"], 9);  // three camera heights of each
+  for (const Json& held : t["held_out"]) EXPECT_EQ(held.size(), 3u);
+  EXPECT_EQ(ReadJson(P("rendered/effective-config.json"))["config"]["render"]["azimuths"], 4);
+
+  // A mesh assimp cannot read: an error naming it, exit 1, nothing written.
+  std::filesystem::create_directories(P("meshes/broken"));
+  WriteFile(P("meshes/broken/broken.dae"), "<COLLADA");
+  r = Hsm({"train", "objects", "--meshes", P("meshes"), "--out", P("rendered2"), "--quiet"});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("broken.dae"), std::string::npos) << r;
+  EXPECT_FALSE(std::filesystem::exists(P("rendered2/model.json")));
 }
 
 }  // namespace objects_e2e

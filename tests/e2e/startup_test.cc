@@ -29,8 +29,9 @@ TEST_F(Startup, LoadsNeitherImageCodecsNorObjdetect) {
   const std::vector<std::string> libs = LoadedLibraries(r);
   ASSERT_GT(libs.size(), 3u) << r.out;
   for (const std::string& lib : libs)
-    for (const char* heavy : {"libopencv_imgcodecs", "libopencv_objdetect", "libopencv_dnn",
-                              "libprotobuf", "libgdal", "libavcodec", "libpcl_", "libboost"})
+    for (const char* heavy :
+         {"libopencv_imgcodecs", "libopencv_objdetect", "libopencv_dnn", "libprotobuf", "libgdal",
+          "libavcodec", "libpcl_", "libboost", "libassimp"})
       EXPECT_EQ(lib.find(heavy), std::string::npos) << lib << " is loaded at start:\n" << r.out;
   EXPECT_LT(libs.size(), 40u) << r.out;  // 149 when OpenCV's codecs were linked
 }

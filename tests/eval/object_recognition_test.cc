@@ -5,9 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <filesystem>
 #include <set>
 
+#include "common/mesh_files.h"
 #include "common/object_views.h"
+#include "common/test_util.h"
 #include "hsm/core/error.h"
 
 namespace hsm::eval {
@@ -104,6 +108,61 @@ TEST(ObjectRecognition, TooFewGroupsToHoldOutIsAnError) {
   }
   o.trials = 0;
   EXPECT_THROW(RunRecognitionProtocol(s, o), ConfigError);
+}
+
+TEST(ObjectRecognition, RenderedMeshViewsAreGroupedByCameraHeight) {
+  hsm::testing::TempDir tmp;
+  std::filesystem::create_directories(tmp.path() + "/cube");
+  std::filesystem::create_directories(tmp.path() + "/bar/meshes");  // Gazebo's layout
+  std::filesystem::create_directories(tmp.path() + "/building");
+  hsm::testing::WriteBoxObj(tmp.path() + "/cube/cube.obj", 0, 0, 0, 0.1, 0.1, 0.1);
+  hsm::testing::WriteBoxObj(tmp.path() + "/bar/meshes/bar.obj", 0, 0, 0, 0.25, 0.05, 0.05);
+  hsm::testing::WriteBoxObj(tmp.path() + "/building/b.obj", 0, 0, 0, 1, 1, 0.75);  // a desk
+  const auto meshes = FindMeshes(tmp.path());
+  ASSERT_EQ(meshes.size(), 3u);
+  EXPECT_EQ(meshes[0].category, "bar");
+  MeshSetOptions mo;
+  mo.azimuths = 4;
+  mo.elevations_deg = {30, 60};
+  std::vector<std::string> warnings;
+  const RecognitionSet s = RenderMeshSet(meshes, mo, &warnings);
+  ASSERT_EQ(s.categories, (std::vector<std::string>{"bar", "cube"}));
+  EXPECT_EQ(s.views.size(), 16u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("b.obj: left out"), std::string::npos) << warnings[0];
+  std::set<std::string> groups;
+  for (const auto& v : s.views) {
+    groups.insert(v.group);
+    int on = 0;
+    for (uint32_t l : v.cloud.label) on += l != 0;
+    EXPECT_GE(on, 50) << v.name;
+    EXPECT_EQ(v.cloud.rgb.size(), v.cloud.size());
+  }
+  EXPECT_EQ(groups, (std::set<std::string>{"bar/elevation-30", "bar/elevation-60",
+                                           "cube/elevation-30", "cube/elevation-60"}));
+  // Held-out camera heights: a bar is still told from a cube.
+  RecognitionOptions o = SmallOptions();
+  o.trials = 2;
+  const RecognitionReport r = RunRecognitionProtocol(s, o);
+  for (double a : r.rows[1].accuracy) EXPECT_EQ(a, 1.0);  // HSSD
+  // The same seed renders the same views.
+  std::vector<std::string> w2;
+  const RecognitionSet again = RenderMeshSet(meshes, mo, &w2);
+  const auto& x1 = again.views[5].cloud.xyz;
+  const auto& x0 = s.views[5].cloud.xyz;  // NaN where no depth: compare the bytes
+  ASSERT_EQ(x1.size(), x0.size());
+  EXPECT_EQ(std::memcmp(x1.data(), x0.data(), x0.size() * sizeof(float)), 0);
+  // A mesh in millimetres read as metres: an error naming it.
+  std::filesystem::create_directories(tmp.path() + "/mm");
+  hsm::testing::WriteBoxObj(tmp.path() + "/mm/mm.obj", 0, 0, 0, 100, 100, 100);
+  try {
+    RenderMeshSet(FindMeshes(tmp.path()), mo, &w2);
+    FAIL();
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("mm.obj: the mesh's largest extent is 100 m"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace object_recognition_test

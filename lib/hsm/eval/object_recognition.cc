@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <regex>
 #include <set>
@@ -12,9 +13,13 @@
 #include "hsm/core/error.h"
 #include "hsm/eval/object_eval.h"
 #include "hsm/eval/report.h"
+#include "hsm/io/mesh.h"
 #include "hsm/io/washington_crop.h"
 #include "hsm/learn/cross_validation.h"
 #include "hsm/learn/parallel.h"
+#include "hsm/perception/object_channels.h"
+#include "hsm/sim/rgbd_render.h"
+#include "hsm/sim/seeds.h"
 
 namespace hsm::eval {
 
@@ -115,6 +120,130 @@ RecognitionSet LoadMosdShapeSet(const std::string& dir, int margin_px,
   FinishSet(&s);
   HSM_CHECK(s.categories.size() == 2, DataError, dir,
             ": no mOSD learn scenes of both shapes (learn0-24 boxes, learn33-44 cylindric)");
+  return s;
+}
+
+void MeshSetOptions::Check() const {
+  HSM_CHECK(!elevations_deg.empty(), ConfigError, "meshes: give at least one elevation");
+  for (double e : elevations_deg) {
+    HSM_CHECK(e > 0 && e < 90, ConfigError, "meshes: elevations must be in (0, 90) degrees");
+  }
+  HSM_CHECK(azimuths >= 1, ConfigError, "meshes: azimuths must be >= 1");
+  HSM_CHECK(distance_m > 0.5, ConfigError, "meshes: distance_m must be > 0.5 (the sensor's range)");
+  HSM_CHECK(scale_jitter >= 0 && scale_jitter < 1, ConfigError,
+            "meshes: scale_jitter must be in [0, 1)");
+  HSM_CHECK(max_extent_m > 0, ConfigError, "meshes: max_extent_m must be > 0");
+  HSM_CHECK(margin_px >= 0, ConfigError, "meshes: margin_px must be >= 0");
+}
+
+std::vector<MeshModel> FindMeshes(const std::string& root) {
+  HSM_CHECK(std::filesystem::is_directory(root), DataError, root, ": not a folder");
+  std::vector<MeshModel> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(
+           root, std::filesystem::directory_options::follow_directory_symlink)) {
+    const std::string ext = e.path().extension().string();
+    if (!e.is_regular_file() || (ext != ".obj" && ext != ".dae")) continue;
+    std::filesystem::path dir = e.path().parent_path();
+    if (dir.filename() == "meshes") dir = dir.parent_path();
+    out.push_back({dir.filename().string(), e.path().string()});
+  }
+  HSM_CHECK(!out.empty(), DataError, root, ": no .obj or .dae mesh below this folder");
+  std::sort(out.begin(), out.end(),
+            [](const MeshModel& a, const MeshModel& b) { return a.path < b.path; });
+  return out;
+}
+
+RecognitionSet RenderMeshSet(const std::vector<MeshModel>& meshes, const MeshSetOptions& o,
+                             std::vector<std::string>* warnings,
+                             const std::function<void(int, int)>& progress) {
+  o.Check();
+  RecognitionSet s;
+  s.title = "rendered meshes";
+  const io::CameraConfig cam;
+  const sim::DepthSensor sensor;
+  const int per_mesh = static_cast<int>(o.elevations_deg.size()) * o.azimuths;
+  const int total = static_cast<int>(meshes.size()) * per_mesh;
+  int done = 0, skipped = 0;
+  for (size_t k = 0; k < meshes.size(); ++k) {
+    const io::Mesh mesh = io::ReadMesh(meshes[k].path);
+    for (const auto& w : mesh.warnings) warnings->push_back(w);
+    const float extent = (mesh.Max() - mesh.Min()).maxCoeff();
+    // No household object or piece of furniture is under 1 cm or over 5 m: such a mesh is in
+    // another unit than its file says (an OBJ has none and is read as metres).
+    HSM_CHECK(extent >= 0.01 && extent <= 5, DataError, meshes[k].path,
+              ": the mesh's largest extent is ", extent,
+              " m, not an object's: its vertices are not in metres (an OBJ file has no unit; "
+              "convert it, or use COLLADA with its <unit meter>)");
+    if (extent > o.max_extent_m) {
+      warnings->push_back(internal::Concat(meshes[k].path, ": left out: its largest extent is ",
+                                           extent, " m (views are of objects up to ",
+                                           o.max_extent_m, " m)"));
+      done += per_mesh;
+      continue;
+    }
+    for (size_t e = 0; e < o.elevations_deg.size(); ++e) {
+      for (int a = 0; a < o.azimuths; ++a) {
+        const uint64_t view_seed = sim::Mix(sim::Mix(o.seed, k), e * 1000 + a);
+        Rng rng(view_seed);
+        const double scale = 1 + o.scale_jitter * (2 * rng.Uniform01() - 1);
+        const double yaw = 2 * M_PI * rng.Uniform01();
+        sim::OfficeScene scene;
+        scene.meshes.push_back(
+            sim::PlaceMesh(mesh, Eigen::Vector3d::Zero(), yaw, scale, meshes[k].category));
+        Eigen::Vector3f lo = scene.meshes[0].vertices.front(), hi = lo;
+        for (const auto& v : scene.meshes[0].vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+        const Eigen::Vector3d centre = (0.5f * (lo + hi)).cast<double>();
+        const double el = o.elevations_deg[e] * M_PI / 180, az = 2 * M_PI * a / o.azimuths;
+        const Eigen::Vector3d eye =
+            centre + o.distance_m * Eigen::Vector3d(std::cos(el) * std::cos(az),
+                                                    std::cos(el) * std::sin(az), std::sin(el));
+        const sim::RenderedFrame f =
+            sim::RenderFrame(cam, sim::LookAt(eye, centre), {}, {}, scene, sensor, view_seed, 0);
+        std::vector<int> points;
+        io::PointCloud frame;
+        frame.width = cam.width;
+        frame.height = cam.height;
+        frame.xyz.assign(3 * static_cast<size_t>(cam.width) * cam.height,
+                         std::numeric_limits<float>::quiet_NaN());
+        frame.rgb.resize(static_cast<size_t>(cam.width) * cam.height);
+        for (int v = 0; v < cam.height; ++v) {
+          for (int u = 0; u < cam.width; ++u) {
+            const size_t i = static_cast<size_t>(v) * cam.width + u;
+            const cv::Vec3b bgr = f.bgr.at<cv::Vec3b>(v, u);
+            frame.rgb[i] = (uint32_t{bgr[2]} << 16) | (uint32_t{bgr[1]} << 8) | bgr[0];
+            const float z = f.depth_m.at<float>(v, u);
+            if (!(z > 0)) continue;
+            frame.xyz[3 * i] = static_cast<float>((u - cam.cx) * z / cam.fx);
+            frame.xyz[3 * i + 1] = static_cast<float>((v - cam.cy) * z / cam.fy);
+            frame.xyz[3 * i + 2] = z;
+            if (f.objects_mask.at<uint8_t>(v, u) == 1) points.push_back(static_cast<int>(i));
+          }
+        }
+        ++done;
+        if (progress) progress(done, total);
+        const std::string name = internal::Concat(meshes[k].category, "/elevation-",
+                                                  o.elevations_deg[e], "/azimuth-", a);
+        if (points.size() < 50) {
+          ++skipped;
+          continue;
+        }
+        RecognitionView view;
+        view.name = name;
+        view.category = meshes[k].category;
+        view.group = internal::Concat(meshes[k].category, "/elevation-", o.elevations_deg[e]);
+        view.cloud = perception::ObjectCrop(frame, points, o.margin_px, name);
+        s.views.push_back(std::move(view));
+      }
+    }
+  }
+  if (skipped > 0) {
+    warnings->push_back(internal::Concat(skipped,
+                                         " rendered views had fewer than 50 object "
+                                         "pixels with depth and were skipped"));
+  }
+  FinishSet(&s);
+  HSM_CHECK(s.categories.size() >= 2, DataError,
+            "rendered meshes: fewer than two categories with views");
   return s;
 }
 

@@ -50,6 +50,39 @@ RecognitionSet LoadWashingtonSet(const std::string& root,
 RecognitionSet LoadMosdShapeSet(const std::string& dir, int margin_px = 8,
                                 const std::function<void(int, int)>& progress = {});
 
+// A multi-class set rendered from meshes (io/mesh.h) with the Kinect-like renderer of hsm render
+// (sim/rgbd_render.h: disparity noise and quantisation, dropouts at depth edges): each mesh
+// stands on a floor plane, turned by a random yaw and scaled by a random factor in
+// [1 - scale_jitter, 1 + scale_jitter], seen by a 640 x 480 camera from distance_m at every
+// elevation (as the Washington turntable's three camera heights) and `azimuths` directions
+// around it, looking at its centre; a view is the crop of the object's pixels with depth
+// (margin_px wider), label 1 on them. Category = the mesh's model folder; group = category and
+// elevation, so holding out one group per category holds out a camera height (view-held-out).
+// One instance per category: a category test here is an instance test. Meshes whose largest
+// extent exceeds max_extent_m (furniture) are left out with a warning; one under 1 cm or over
+// 5 m is not in metres and is a DataError naming the file; a view whose object has fewer than 50
+// pixels with depth is skipped and counted.
+struct MeshSetOptions {
+  std::vector<double> elevations_deg = {30, 45, 60};
+  int azimuths = 12;
+  double distance_m = 0.8;
+  double scale_jitter = 0.1;
+  double max_extent_m = 0.6;
+  int margin_px = 8;
+  uint64_t seed = 1;
+  void Check() const;
+};
+struct MeshModel {
+  std::string category, path;
+};
+// Every *.obj and *.dae below root (sorted); category = the folder holding the file, or its
+// parent when that folder is named "meshes" (Gazebo's layout). DataError when there is none.
+std::vector<MeshModel> FindMeshes(const std::string& root);
+// warnings: meshes left out, textures missing, views skipped.
+RecognitionSet RenderMeshSet(const std::vector<MeshModel>& meshes, const MeshSetOptions& o,
+                             std::vector<std::string>* warnings,
+                             const std::function<void(int, int)>& progress = {});
+
 // The rows of Table 4-1, in its order: each a name and the blocks it concatenates ("vfh" or a
 // learn::ObjectChannelName).
 struct FeatureSet {

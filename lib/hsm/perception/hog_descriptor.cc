@@ -4,7 +4,7 @@
 #include <mutex>
 
 #include "hsm/core/error.h"
-#include "hsm/perception/plugin_loader.h"
+#include "hsm/core/plugin.h"
 
 namespace hsm::perception {
 namespace {

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "hsm/core/error.h"
-#include "hsm/perception/plugin_loader.h"
+#include "hsm/core/plugin.h"
 
 namespace hsm::perception {
 namespace {

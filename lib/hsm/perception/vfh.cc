@@ -1,7 +1,7 @@
 #include "hsm/perception/vfh.h"
 
 #include "hsm/core/error.h"
-#include "hsm/perception/plugin_loader.h"
+#include "hsm/core/plugin.h"
 
 namespace hsm::perception {
 

@@ -14,7 +14,13 @@ namespace hsm::pipeline {
 namespace {
 
 // The recognition: section of a config (absent keys keep their defaults).
-void ReadRecognitionOptions(const Config& c, eval::RecognitionOptions* o) {
+void ReadRecognitionOptions(const Config& c, eval::RecognitionOptions* o,
+                            eval::MeshSetOptions* mo) {
+  c.Get("render_elevations_deg", &mo->elevations_deg);
+  c.Get("render_azimuths", &mo->azimuths);
+  c.Get("render_distance_m", &mo->distance_m);
+  c.Get("render_scale_jitter", &mo->scale_jitter);
+  c.Get("render_max_extent_m", &mo->max_extent_m);
   auto& m = o->descriptor.maps;
   c.Get("image_px", &m.image_px);
   c.Get("whiten_px", &m.whiten_px);
@@ -55,16 +61,21 @@ void RunTrainObjects(const TrainObjectsOptions& f) {
   const auto start = std::chrono::steady_clock::now();
   Config cfg = LoadConfig(f.run);
   eval::RecognitionOptions o;
-  ReadRecognitionOptions(cfg.Child("recognition"), &o);
+  eval::MeshSetOptions mo;
+  ReadRecognitionOptions(cfg.Child("recognition"), &o, &mo);
   cfg.Finish();
   o.trials = f.trials;
   o.hold_out = f.hold_out;
   o.seed = f.run.seed;
   o.threads = f.run.threads;
   o.descriptor.coding.seed = f.run.seed;
-  CheckAsUsage([&] { o.Check(); });
-  HSM_CHECK(f.washington.empty() != f.mosd.empty(), UsageError,
-            "give one data set: --washington DIR or --mosd DIR");
+  mo.seed = f.run.seed;
+  CheckAsUsage([&] {
+    o.Check();
+    mo.Check();
+  });
+  HSM_CHECK(!f.washington.empty() + !f.mosd.empty() + !f.meshes.empty() == 1, UsageError,
+            "give one data set: --washington DIR, --mosd DIR or --meshes DIR");
 
   std::vector<std::string> blocks = SplitList(f.model_blocks);
   if (!blocks.empty()) CheckAsUsage([&] { learn::ChannelsOfBlocks(blocks); });
@@ -75,9 +86,16 @@ void RunTrainObjects(const TrainObjectsOptions& f) {
     if (!bar) bar.emplace("reading views", f.run.quiet ? 0 : total);
     bar->Update(done);
   };
-  eval::RecognitionSet set = f.washington.empty()
-                                 ? eval::LoadMosdShapeSet(f.mosd, 8, load_progress)
-                                 : eval::LoadWashingtonSet(f.washington, load_progress);
+  std::vector<std::string> warnings;
+  eval::RecognitionSet set;
+  if (!f.washington.empty()) {
+    set = eval::LoadWashingtonSet(f.washington, load_progress);
+  } else if (!f.mosd.empty()) {
+    set = eval::LoadMosdShapeSet(f.mosd, 8, load_progress);
+  } else {
+    set = eval::RenderMeshSet(eval::FindMeshes(f.meshes), mo, &warnings, load_progress);
+  }
+  for (const auto& w : warnings) LogWarning(w);
   if (bar) bar->Finish();
   bar.reset();
   if (!f.title.empty()) set.title = f.title;
@@ -145,9 +163,17 @@ void RunTrainObjects(const TrainObjectsOptions& f) {
   md += "\n## Final model\n\n`model.json`: " + model_name + " on all " +
         std::to_string(set.views.size()) + " views (" + Joined(set.categories) + ").\n";
   report["title"] = set.title;
+  report["warnings"] = warnings;
   report["model"] = {{"blocks", blocks}, {"views", set.views.size()}};
   const Json effective = {{"washington", f.washington},
                           {"mosd", f.mosd},
+                          {"meshes", f.meshes},
+                          {"render",
+                           {{"elevations_deg", mo.elevations_deg},
+                            {"azimuths", mo.azimuths},
+                            {"distance_m", mo.distance_m},
+                            {"scale_jitter", mo.scale_jitter},
+                            {"max_extent_m", mo.max_extent_m}}},
                           {"trials", o.trials},
                           {"hold_out", o.hold_out},
                           {"descriptor", o.descriptor.ToJson()},

@@ -12,6 +12,7 @@ struct TrainObjectsOptions {
   RunOptions run;
   std::string washington;    // --washington: a Washington RGB-D Object Dataset folder
   std::string mosd;          // --mosd: a folder of mOSD learn scenes (box vs cylinder)
+  std::string meshes;        // --meshes: a folder of meshes (*.obj, *.dae) to render views of
   int trials = 10;           // --trials
   int hold_out = 1;          // --hold-out: groups (instances / scenes) per category and trial
   std::string model_blocks;  // --descriptor: the final model's blocks, e.g. hssd,intensity,depth

@@ -333,6 +333,100 @@ Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& targ
   return t;
 }
 
+SceneMesh PlaceMesh(const io::Mesh& m, const Eigen::Vector3d& base, double yaw_rad, double scale,
+                    std::string name) {
+  HSM_CHECK(scale > 0 && std::isfinite(scale), ConfigError, "mesh scale must be > 0");
+  const Eigen::Vector3f lo = m.Min(), hi = m.Max();
+  const Eigen::Vector3f foot(0.5f * (lo.x() + hi.x()), 0.5f * (lo.y() + hi.y()), lo.z());
+  const Eigen::Matrix3f rot =
+      Eigen::AngleAxisf(static_cast<float>(yaw_rad), Eigen::Vector3f::UnitZ()).toRotationMatrix();
+  SceneMesh out;
+  out.name = std::move(name);
+  out.vertices.reserve(m.vertices.size());
+  for (const Eigen::Vector3f& v : m.vertices) {
+    out.vertices.push_back(rot * ((v - foot) * static_cast<float>(scale)) + base.cast<float>());
+  }
+  out.colours = m.colours;
+  out.triangles = m.triangles;
+  return out;
+}
+
+namespace {
+
+// The meshes drawn into per-pixel buffers: camera-frame z (0 = none), colour, world normal and
+// the mesh's index, nearest first.
+struct MeshBuffers {
+  cv::Mat z;  // CV_32FC1
+  std::vector<Eigen::Vector3f> colour, normal;
+  std::vector<int> id;
+};
+
+MeshBuffers RasteriseMeshes(const std::vector<SceneMesh>& meshes, const io::CameraConfig& cam,
+                            const Eigen::Isometry3d& camera_from_world) {
+  const int w = cam.width, h = cam.height;
+  MeshBuffers b;
+  b.z = cv::Mat(h, w, CV_32FC1, cv::Scalar(0));
+  const size_t n = static_cast<size_t>(w) * h;
+  b.colour.assign(n, Eigen::Vector3f::Zero());
+  b.normal.assign(n, Eigen::Vector3f::UnitZ());
+  b.id.assign(n, -1);
+  const Eigen::Matrix3f rot = camera_from_world.linear().cast<float>();
+  const Eigen::Vector3f trans = camera_from_world.translation().cast<float>();
+  for (size_t k = 0; k < meshes.size(); ++k) {
+    const SceneMesh& m = meshes[k];
+    std::vector<Eigen::Vector3f> pc(m.vertices.size());
+    for (size_t i = 0; i < pc.size(); ++i) pc[i] = rot * m.vertices[i] + trans;
+    for (const auto& t : m.triangles) {
+      const Eigen::Vector3f &a = pc[t[0]], &bb = pc[t[1]], &c = pc[t[2]];
+      if (a.z() < 0.05f || bb.z() < 0.05f || c.z() < 0.05f) continue;  // at or behind the camera
+      const auto project = [&](const Eigen::Vector3f& p) {
+        return Eigen::Vector2f(
+            static_cast<float>(cam.fx) * p.x() / p.z() + static_cast<float>(cam.cx),
+            static_cast<float>(cam.fy) * p.y() / p.z() + static_cast<float>(cam.cy));
+      };
+      const Eigen::Vector2f p0 = project(a), p1 = project(bb), p2 = project(c);
+      const float area = (p1 - p0).x() * (p2 - p0).y() - (p1 - p0).y() * (p2 - p0).x();
+      if (std::abs(area) < 1e-9f) continue;
+      const int u0 = std::max(0, static_cast<int>(std::floor(std::min({p0.x(), p1.x(), p2.x()}))));
+      const int u1 =
+          std::min(w - 1, static_cast<int>(std::ceil(std::max({p0.x(), p1.x(), p2.x()}))));
+      const int v0 = std::max(0, static_cast<int>(std::floor(std::min({p0.y(), p1.y(), p2.y()}))));
+      const int v1 =
+          std::min(h - 1, static_cast<int>(std::ceil(std::max({p0.y(), p1.y(), p2.y()}))));
+      if (u0 > u1 || v0 > v1) continue;
+      // The face's normal in the world (for shading: only its angle to the ray counts).
+      const Eigen::Vector3f nw = (m.vertices[t[1]] - m.vertices[t[0]])
+                                     .cross(m.vertices[t[2]] - m.vertices[t[0]])
+                                     .normalized();
+      for (int v = v0; v <= v1; ++v) {
+        for (int u = u0; u <= u1; ++u) {
+          // Barycentric weights of the pixel centre (screen space).
+          const Eigen::Vector2f q(static_cast<float>(u), static_cast<float>(v));
+          const float w0 = ((p1 - q).x() * (p2 - q).y() - (p1 - q).y() * (p2 - q).x()) / area;
+          const float w1 = ((p2 - q).x() * (p0 - q).y() - (p2 - q).y() * (p0 - q).x()) / area;
+          const float w2 = 1 - w0 - w1;
+          if (w0 < 0 || w1 < 0 || w2 < 0) continue;
+          // Perspective-correct: 1/z is linear in screen space.
+          const float iz = w0 / a.z() + w1 / bb.z() + w2 / c.z();
+          const float z = 1 / iz;
+          float& zb = b.z.at<float>(v, u);
+          if (zb > 0 && zb <= z) continue;
+          zb = z;
+          const size_t i = static_cast<size_t>(v) * w + u;
+          b.colour[i] = (w0 / a.z() * m.colours[t[0]] + w1 / bb.z() * m.colours[t[1]] +
+                         w2 / c.z() * m.colours[t[2]]) *
+                        z;
+          b.normal[i] = nw;
+          b.id[i] = static_cast<int>(k);
+        }
+      }
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
 RenderedFrame RenderFrame(const io::CameraConfig& cam, const Eigen::Isometry3d& world_from_camera,
                           const std::vector<JointsWorld>& people, const BodyShape& shape,
                           const OfficeScene& scene, const DepthSensor& sensor, uint64_t seed,
@@ -398,6 +492,9 @@ RenderedFrame RenderFrame(const io::CameraConfig& cam, const Eigen::Isometry3d& 
     }
   }
 
+  const MeshBuffers meshes =
+      scene.meshes.empty() ? MeshBuffers{} : RasteriseMeshes(scene.meshes, cam, camera_from_world);
+  out.objects_mask = cv::Mat(h, w, CV_8UC1, cv::Scalar(0));
   cv::Mat truth(h, w, CV_32FC1, cv::Scalar(0));
   out.intensity = cv::Mat(h, w, CV_8UC1, cv::Scalar(0));
   out.bgr = cv::Mat(h, w, CV_8UC3, cv::Scalar(0, 0, 0));
@@ -421,6 +518,18 @@ RenderedFrame RenderFrame(const io::CameraConfig& cam, const Eigen::Isometry3d& 
         const double t = HitBox(eye, d, b, &n);
         if (t < best) best = t, albedo = b.albedo, normal = n, colour = b.rgb, who = -1;
       }
+      int object = -1;
+      if (!meshes.id.empty()) {
+        const size_t i = static_cast<size_t>(v) * w + u;
+        const float z = meshes.z.at<float>(v, u);
+        if (z > 0 && z * dc_norm < best) {
+          best = z * dc_norm;
+          colour = meshes.colour[i].cast<double>();
+          albedo = colour.mean();
+          normal = meshes.normal[i].cast<double>();
+          object = meshes.id[i];
+        }
+      }
       for (size_t p = 0; p < bodies.size(); ++p) {
         if (!rect[p].contains(cv::Point(u, v))) continue;
         for (const Capsule& c : bodies[p]) {
@@ -431,6 +540,7 @@ RenderedFrame RenderFrame(const io::CameraConfig& cam, const Eigen::Isometry3d& 
             normal = CapsuleNormal(eye + t * d, c);
             albedo = sensor.person_albedo;
             hit = &c;
+            object = -1;
           }
         }
       }
@@ -470,6 +580,8 @@ RenderedFrame RenderFrame(const io::CameraConfig& cam, const Eigen::Isometry3d& 
         out.mask.at<uint8_t>(v, u) = static_cast<uint8_t>(std::min(255, who + 1));
         ++out.person_pixels[who];
       }
+      if (object >= 0)
+        out.objects_mask.at<uint8_t>(v, u) = static_cast<uint8_t>(std::min(255, object + 1));
     }
 
   // The sensor: range, edges, then disparity noise and quantisation.

@@ -20,6 +20,7 @@
 
 #include "hsm/core/config.h"
 #include "hsm/geometry/skeleton.h"
+#include "hsm/io/mesh.h"
 #include "hsm/io/rgbd_sequence.h"
 
 namespace hsm::sim {
@@ -95,10 +96,25 @@ struct Box {
   double albedo = 0.5;     // intensity factor in (0, 1]
   Rgb rgb{-1, -1, -1};     // colour reflectances; negative: grey of the albedo
 };
+// A triangle mesh in the world (io/mesh.h placed by PlaceMesh), drawn by rasterisation (a depth
+// buffer, perspective-correct colour) rather than ray casting; objects_mask names it.
+struct SceneMesh {
+  std::string name;
+  std::vector<Eigen::Vector3f> vertices;  // world metres
+  std::vector<Eigen::Vector3f> colours;   // per vertex, RGB reflectances in [0, 1]
+  std::vector<std::array<int, 3>> triangles;
+};
+// A mesh's vertices scaled about its base centre (the middle of its bounding box's footprint,
+// at its lowest z), that point then put at `base` (world metres) and the mesh turned by yaw_rad
+// about the vertical through it: an object standing on a surface.
+SceneMesh PlaceMesh(const io::Mesh& m, const Eigen::Vector3d& base, double yaw_rad, double scale,
+                    std::string name);
+
 struct OfficeScene {
   bool floor = true;  // the plane z = 0
   double floor_albedo = 0.45;
   std::vector<Box> boxes;
+  std::vector<SceneMesh> meshes;
 };
 // Walls 4 m from the origin on three sides, a desk, a chair and a sofa near the person's place
 // at the origin, leaving a circle of radius 1.2 m free for the camera's orbit at 1.5 m.
@@ -119,10 +135,11 @@ struct DepthSensor {
 };
 
 struct RenderedFrame {
-  cv::Mat depth_m;    // CV_32FC1 metres, 0 = no depth
-  cv::Mat intensity;  // CV_8UC1 (Lambertian shading of the albedo, light at the camera)
-  cv::Mat bgr;        // CV_8UC3 colour (the same shading of the colours), OpenCV's BGR order
-  cv::Mat mask;       // CV_8UC1: 0 background, 1 + index of the person visible at the pixel
+  cv::Mat depth_m;       // CV_32FC1 metres, 0 = no depth
+  cv::Mat intensity;     // CV_8UC1 (Lambertian shading of the albedo, light at the camera)
+  cv::Mat bgr;           // CV_8UC3 colour (the same shading of the colours), OpenCV's BGR order
+  cv::Mat mask;          // CV_8UC1: 0 background, 1 + index of the person visible at the pixel
+  cv::Mat objects_mask;  // CV_8UC1: 0 none, 1 + index of the scene's mesh visible at the pixel
   std::vector<int> person_pixels;  // per person: mask pixels
   // Per person, per joint: camera-frame metres and pixel coordinates (may be outside the image).
   std::vector<std::array<Eigen::Vector3d, geometry::kJointCount>> joints_camera_m;

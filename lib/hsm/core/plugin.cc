@@ -1,4 +1,4 @@
-#include "hsm/perception/plugin_loader.h"
+#include "hsm/core/plugin.h"
 
 #include <dlfcn.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 
 #include "hsm/core/error.h"
 
-namespace hsm::perception {
+namespace hsm {
 namespace {
 
 std::string ExecutableDir() {
@@ -58,4 +58,4 @@ PluginLibrary OpenPlugin(const char* library, const char* version_symbol, int ve
                 " (built beside the hsm binary; set HSM_PLUGIN_DIR to its folder), tried:" + tried);
 }
 
-}  // namespace hsm::perception
+}  // namespace hsm

@@ -7,7 +7,7 @@
 // <executable's folder>/../lib/hsm, then on the dynamic loader's path.
 #include <string>
 
-namespace hsm::perception {
+namespace hsm {
 
 struct PluginLibrary {
   void* handle = nullptr;
@@ -33,4 +33,4 @@ F PluginFunction(const PluginLibrary& lib, const char* name) {
   return reinterpret_cast<F>(PluginSymbol(lib, name));
 }
 
-}  // namespace hsm::perception
+}  // namespace hsm

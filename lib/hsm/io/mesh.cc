@@ -1,0 +1,146 @@
+#include "hsm/io/mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "hsm/core/error.h"
+#include "hsm/core/plugin.h"
+#include "hsm/io/image.h"
+
+namespace hsm::io {
+
+namespace fs = std::filesystem;
+
+Eigen::Vector3f Mesh::Min() const {
+  if (vertices.empty()) return Eigen::Vector3f::Zero();
+  Eigen::Vector3f m = vertices.front();
+  for (const auto& v : vertices) m = m.cwiseMin(v);
+  return m;
+}
+
+Eigen::Vector3f Mesh::Max() const {
+  if (vertices.empty()) return Eigen::Vector3f::Zero();
+  Eigen::Vector3f m = vertices.front();
+  for (const auto& v : vertices) m = m.cwiseMax(v);
+  return m;
+}
+
+namespace {
+
+struct MeshPlugin {
+  using Open = void* (*)(const char*, int, char*, size_t);
+  using Counts = void (*)(void*, long*, long*, long*);
+  using Copy = void (*)(void*, float*, float*, float*, int*, int*);
+  using Texture = long (*)(void*, long, char*, size_t);
+  using Close = void (*)(void*);
+  Open open;
+  Counts counts;
+  Copy copy;
+  Texture texture;
+  Close close;
+};
+
+const MeshPlugin& Plugin() {
+  static const MeshPlugin p = [] {
+    const PluginLibrary lib = OpenPlugin("libhsm_mesh.so", "hsm_mesh_version", 1, "Meshes");
+    return MeshPlugin{PluginFunction<MeshPlugin::Open>(lib, "hsm_mesh_open"),
+                      PluginFunction<MeshPlugin::Counts>(lib, "hsm_mesh_counts"),
+                      PluginFunction<MeshPlugin::Copy>(lib, "hsm_mesh_copy"),
+                      PluginFunction<MeshPlugin::Texture>(lib, "hsm_mesh_texture"),
+                      PluginFunction<MeshPlugin::Close>(lib, "hsm_mesh_close")};
+  }();
+  return p;
+}
+
+// The texture file a material names: relative to the mesh, then by its bare name in
+// ../materials/textures/ (Gazebo's layout); "" when neither exists.
+std::string FindTexture(const fs::path& mesh, const std::string& name) {
+  if (name.empty()) return "";
+  const fs::path dir = mesh.parent_path();
+  const fs::path named(name);
+  for (const fs::path& p :
+       {dir / named, dir / ".." / "materials" / "textures" / named.filename()}) {
+    std::error_code ec;
+    if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+  }
+  return "";
+}
+
+}  // namespace
+
+Mesh ReadMesh(const std::string& path, const MeshReadOptions& o) {
+  HSM_CHECK(fs::is_regular_file(path), IoError, path, ": no such mesh file");
+  const MeshPlugin& p = Plugin();
+  char err[512] = {};
+  void* h = p.open(path.c_str(), o.ignore_up_axis ? 1 : 0, err, sizeof err);
+  HSM_CHECK(h, DataError, path, ": not a mesh assimp can read: ", err);
+  long nv = 0, nt = 0, nm = 0;
+  p.counts(h, &nv, &nt, &nm);
+  std::vector<float> xyz(3 * static_cast<size_t>(nv)), uv(2 * static_cast<size_t>(nv)),
+      rgb(3 * static_cast<size_t>(nv));
+  std::vector<int> material(static_cast<size_t>(nv)), tri(3 * static_cast<size_t>(nt));
+  p.copy(h, xyz.data(), uv.data(), rgb.data(), material.data(), tri.data());
+  std::vector<std::string> textures;
+  for (long k = 0; k < nm; ++k) {
+    std::string name(static_cast<size_t>(p.texture(h, k, nullptr, 0)), '\0');
+    std::vector<char> buf(name.size() + 1);
+    p.texture(h, k, buf.data(), buf.size());
+    textures.emplace_back(buf.data());
+  }
+  p.close(h);
+  HSM_CHECK(nt > 0, DataError, path, ": the mesh has no triangle");
+
+  Mesh m;
+  m.path = path;
+  m.vertices.resize(static_cast<size_t>(nv));
+  m.colours.resize(static_cast<size_t>(nv));
+  for (long i = 0; i < nv; ++i) {
+    m.vertices[i] = Eigen::Vector3f(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+    m.colours[i] =
+        Eigen::Vector3f(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]).cwiseMax(0).cwiseMin(1);
+    HSM_CHECK(m.vertices[i].allFinite(), DataError, path, ": vertex ", i, " is not finite");
+  }
+  for (long t = 0; t < nt; ++t) {
+    const std::array<int, 3> f = {tri[3 * t], tri[3 * t + 1], tri[3 * t + 2]};
+    for (int v : f) HSM_CHECK(v >= 0 && v < nv, DataError, path, ": triangle ", t, " out of range");
+    m.triangles.push_back(f);
+  }
+  // Textures: sampled at each vertex of the materials that have one.
+  std::map<int, cv::Mat> images;
+  for (size_t k = 0; k < textures.size(); ++k) {
+    if (textures[k].empty()) continue;
+    const std::string file = FindTexture(path, textures[k]);
+    if (file.empty()) {
+      m.warnings.push_back(path + ": texture '" + textures[k] +
+                           "' not found; the material's colour is used");
+      continue;
+    }
+    try {
+      images[static_cast<int>(k)] = ReadPng(file);
+    } catch (const Error& e) {
+      m.warnings.push_back(file + ": texture not decoded (" + e.what() +
+                           "); the material's colour is used");
+    }
+  }
+  for (long i = 0; i < nv; ++i) {
+    const auto it = images.find(material[i]);
+    if (it == images.end() || !std::isfinite(uv[2 * i])) continue;
+    const cv::Mat& img = it->second;
+    const float u = uv[2 * i] - std::floor(uv[2 * i]),
+                v = uv[2 * i + 1] - std::floor(uv[2 * i + 1]);
+    const int c = std::clamp(static_cast<int>(u * img.cols), 0, img.cols - 1);
+    const int r = std::clamp(static_cast<int>((1 - v) * img.rows), 0, img.rows - 1);
+    if (img.depth() != CV_8U) continue;
+    const uint8_t* px = img.ptr<uint8_t>(r) + static_cast<size_t>(c) * img.channels();
+    if (img.channels() >= 3) {
+      m.colours[i] = Eigen::Vector3f(px[2], px[1], px[0]) / 255.0f;  // BGR
+    } else {
+      m.colours[i].setConstant(px[0] / 255.0f);
+    }
+  }
+  return m;
+}
+
+}  // namespace hsm::io

@@ -1,0 +1,68 @@
+// Meshes (io/mesh.h, through libhsm_mesh.so): OBJ in metres, COLLADA's unit applied and its
+// up_axis ignored, a missing texture a warning, and bad files errors naming them.
+#include "hsm/io/mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/mesh_files.h"
+#include "common/test_util.h"
+#include "hsm/core/error.h"
+
+namespace hsm::io {
+namespace mesh_test {
+
+TEST(Mesh, ObjBoxWithAMissingTexture) {
+  hsm::testing::TempDir tmp;
+  const std::string p = tmp.path() + "/box.obj";
+  hsm::testing::WriteBoxObj(p, -0.05, -0.1, 0, 0.05, 0.1, 0.3, "box.mtl");
+  const Mesh m = ReadMesh(p);
+  EXPECT_EQ(m.triangles.size(), 12u);
+  EXPECT_TRUE(m.Min().isApprox(Eigen::Vector3f(-0.05f, -0.1f, 0), 1e-5f));
+  EXPECT_TRUE(m.Max().isApprox(Eigen::Vector3f(0.05f, 0.1f, 0.3f), 1e-5f));
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("missing_texture.png"), std::string::npos) << m.warnings[0];
+  for (const auto& c : m.colours) EXPECT_TRUE(c.isApprox(Eigen::Vector3f(0.2f, 0.4f, 0.8f)));
+}
+
+TEST(Mesh, ColladaUnitIsAppliedAndItsUpAxisIgnored) {
+  hsm::testing::TempDir tmp;
+  const std::string p = tmp.path() + "/tri.dae";
+  hsm::testing::WriteTriangleDae(p);
+  const Mesh m = ReadMesh(p);
+  ASSERT_EQ(m.triangles.size(), 1u);
+  const Eigen::Vector3f ext = m.Max() - m.Min();
+  EXPECT_NEAR(ext.x(), 0.1, 1e-6);   // 100 mm
+  EXPECT_NEAR(ext.y(), 0.05, 1e-6);  // y stays y
+  EXPECT_NEAR(ext.z(), 0.2, 1e-6);   // and z stays up
+  // The same data saying Z_UP: assimp's default would turn it to its y-up frame; ignored, it
+  // stays as it is.
+  const std::string pz = tmp.path() + "/tri-z.dae";
+  hsm::testing::WriteTriangleDae(pz, "Z_UP");
+  const Eigen::Vector3f ez = ReadMesh(pz).Max() - ReadMesh(pz).Min();
+  EXPECT_NEAR(ez.z(), 0.2, 1e-6);
+  MeshReadOptions turned;
+  turned.ignore_up_axis = false;
+  const Mesh t = ReadMesh(pz, turned);
+  EXPECT_NEAR((t.Max() - t.Min()).y(), 0.2, 1e-6);
+}
+
+TEST(Mesh, BadFilesAreErrorsNamingThem) {
+  hsm::testing::TempDir tmp;
+  EXPECT_THROW(ReadMesh(tmp.path() + "/none.obj"), IoError);
+  const std::string bad = tmp.path() + "/bad.dae";
+  hsm::testing::WriteText(bad, "<COLLADA><not closed");
+  try {
+    ReadMesh(bad);
+    FAIL();
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+  }
+  const std::string empty = tmp.path() + "/empty.obj";
+  hsm::testing::WriteText(empty, "v 0 0 0\nv 1 0 0\n");
+  EXPECT_THROW(ReadMesh(empty), DataError);
+}
+
+}  // namespace mesh_test
+}  // namespace hsm::io
