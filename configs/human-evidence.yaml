@@ -3,6 +3,7 @@
 human_evidence:
   nearby_radius_m: 1.5         # R of eq. 2.1: people and objects within R (and in sight) count
   unknown_blocks: false        # unknown map cells block the line of sight too
+  object_support_m: 0.8        # obstacle cells this near an object (its desk) do not hide it
   proximity:                   # eq. 2.3 / 2.4 (sigma = the Gaussians' standard deviation)
     sigma_d_m: 1.0             # distance scale, metres
     sigma_a_rad: 0.7853981633974483  # angular scale, radians (pi / 4)
@@ -19,12 +20,14 @@ human_evidence:
 # turns it into a default eq. 2.5 model per class (logistic.json beside the evidence): slope w on
 # the related contexts, 0 on the others, threshold b; `hsm fit-logistic` replaces it with one
 # fitted on labelled data. oriented: the object has a facing side (eq. 2.3), else eq. 2.4.
+# detected_as: what detectors call the class (hsm extract objects: the plane rules' "table",
+# the categories of a recognition model), so their objects.jsonl is read with no conversion.
 object_contexts:
   slope: 4.0
   threshold: 0.5
   classes:
     meeting_table: {contexts: [concentrating, tired]}
-    desk: {contexts: [concentrating, tired]}
+    desk: {contexts: [concentrating, tired], detected_as: [table]}
     projector_screen: {contexts: [concentrating, tired], oriented: true}
     cubicle: {contexts: [concentrating, tired]}
     monitor: {contexts: [concentrating, tired], oriented: true}
@@ -34,8 +37,8 @@ object_contexts:
     notebook: {contexts: [concentrating, tired]}
     binder: {contexts: [concentrating, tired]}
     sofa: {contexts: [relaxed, social]}
-    fruit: {contexts: [relaxed]}              # apple, banana
-    drink: {contexts: [relaxed, social]}      # soda, beer
+    fruit: {contexts: [relaxed], detected_as: [apple, banana]}
+    drink: {contexts: [relaxed, social], detected_as: [can, cup, mug, bottle]}  # soda, beer
 # Conversational-group (F-formation) detection (perception/group_detection.h): the parameters
 # chosen by leave-one-set-out cross-validation (hsm eval groups) on Coffee Break, GDet, Synthetic.
 group_detection:

@@ -45,6 +45,9 @@ void RegisterExtractObjects(CLI::App* extract) {
   c->add_option("--model", f->model,
                 "an object model of 'hsm train objects' (model.json): classify every proposal")
       ->check(CLI::ExistingFile);
+  c->add_option("--camera-pose", f->camera_pose,
+                "x,y,z,yaw,pitch[,roll]: the camera in the map (metres; degrees: yaw from +x "
+                "counter-clockwise, pitch down, roll right side down): map-frame objects");
   c->add_option("--labels", f->labels,
                 "mosd: score labelled clouds (label 1-9 the table, 10 k + j part j of object "
                 "k) against the table plane and the object proposals");

@@ -2,6 +2,7 @@
 // Small mesh files for the mesh tests: an axis-aligned box as a Wavefront OBJ (metres, with a
 // material whose texture file is missing), and one triangle as COLLADA in millimetres whose
 // up_axis says what it is told (its data is z-up).
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -31,6 +32,27 @@ inline void WriteBoxObj(const std::string& path, double x0, double y0, double z0
   // Faces (1-based), counter-clockwise seen from outside.
   s += "f 1 3 2\nf 2 3 4\nf 5 6 7\nf 6 8 7\nf 1 2 5\nf 2 6 5\nf 3 7 4\nf 4 7 8\nf 1 5 3\nf 3 5 7\n"
        "f 2 4 6\nf 4 8 6\n";
+  WriteText(path, s);
+}
+
+// A closed cylinder of radius r and height h standing on z = 0, n sides.
+inline void WriteCylinderObj(const std::string& path, double r, double h, int n = 32) {
+  std::string s;
+  char line[160];
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * 3.14159265358979 * i / n, x = r * std::cos(a), y = r * std::sin(a);
+    std::snprintf(line, sizeof line, "v %.6f %.6f 0\nv %.6f %.6f %.6f\n", x, y, x, y, h);
+    s += line;
+  }
+  std::snprintf(line, sizeof line, "v 0 0 0\nv 0 0 %.6f\n", h);
+  s += line;
+  const int c0 = 2 * n + 1, c1 = 2 * n + 2;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n, a = 2 * i + 1, b = 2 * i + 2, c = 2 * j + 1, d = 2 * j + 2;
+    std::snprintf(line, sizeof line, "f %d %d %d\nf %d %d %d\nf %d %d %d\nf %d %d %d\n", a, c, b, b,
+                  c, d, c0, c, a, c1, b, d);
+    s += line;
+  }
   WriteText(path, s);
 }
 

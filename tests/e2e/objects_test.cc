@@ -2,9 +2,15 @@
 // it written here, the real mOSD and office clouds when present, and bad input.
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
 
+#include "common/mesh_files.h"
 #include "e2e/e2e_util.h"
+#include "hsm/geometry/pose.h"
+#include "hsm/io/mesh.h"
+#include "hsm/io/pcd.h"
+#include "hsm/sim/rgbd_render.h"
 
 namespace hsm::e2e {
 namespace objects_e2e {
@@ -63,11 +69,19 @@ TEST_F(Objects, NamesTheFloorAndTheTableAndScoresTheTable) {
   EXPECT_GT(rec["table_iou"].get<double>(), 0.9);
   EXPECT_EQ(rec["objects"], 1);
   EXPECT_EQ(rec["object_score"]["matched"], 1);
+  // The box's proposal, then the table as an object of the scene.
   const std::vector<std::string> objects = ReadLines(P("out/objects.jsonl"));
-  ASSERT_EQ(objects.size(), 1u);
+  ASSERT_EQ(objects.size(), 2u);
   const Json box = Json::parse(objects[0]);
   EXPECT_EQ(box["cloud"], "sub/room");
+  EXPECT_EQ(box["source"], "proposal");
   EXPECT_TRUE(box["class"].is_null());
+  EXPECT_FALSE(box.contains("map"));  // no --camera-pose
+  ASSERT_TRUE(box["extent_m"].is_array());
+  const Json desk = Json::parse(objects[1]);
+  EXPECT_EQ(desk["source"], "plane");
+  EXPECT_EQ(desk["class"], "table");
+  EXPECT_EQ(desk["support"], rec["table"]);
   EXPECT_NEAR(box["height_m"].get<double>(), 0.15, 0.02);
   const Json s = ReadJson(P("out/summary.json"));
   EXPECT_EQ(s["format"], "hsm.objects-extract");
@@ -219,10 +233,11 @@ TEST_F(Objects, ProposalsAreClassifiedByATrainedModel) {
            P("classified"), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r;
   const std::vector<std::string> lines = ReadLines(P("classified/objects.jsonl"));
-  ASSERT_GE(lines.size(), 5u);  // its five objects, one of them in pieces
+  ASSERT_GE(lines.size(), 6u);  // its five objects, one of them in pieces, and the table
   int cylinders = 0;
   for (const std::string& line : lines) {
     const Json o = Json::parse(line);
+    if (o["source"] == "plane") continue;
     ASSERT_TRUE(o["class"].is_string()) << line;
     cylinders += o["class"] == "cylinder";
     EXPECT_GE(o["confidence"].get<double>(), 0.5);
@@ -268,6 +283,117 @@ TEST_F(Objects, TrainObjectsOnRenderedMeshes) {
   EXPECT_EQ(r.exit_code, 1) << r;
   EXPECT_NE(r.err.find("broken.dae"), std::string::npos) << r;
   EXPECT_FALSE(std::filesystem::exists(P("rendered2/model.json")));
+}
+
+// The object channel end to end: meshes of a monitor and a cup -> hsm train objects; an office
+// frame rendered with them on desk_0 of a generated office and a person beside it -> hsm extract
+// objects (the desk from the plane rules, the monitor and the cup recognised, map frame) -> hsm
+// extract groups --objects objects.jsonl (L_i of eq. 2.12, classes through Table 2-1's
+// detected_as) -> hsm map-replay: desk_0's work contexts gain, as Table 2-1 says of desks and
+// monitors.
+TEST_F(Objects, DetectedObjectsMoveTheDeskTowardsWork) {
+  std::filesystem::create_directories(P("meshes/monitor"));
+  std::filesystem::create_directories(P("meshes/cup"));
+  testing::WriteBoxObj(P("meshes/monitor/monitor.obj"), -0.26, -0.03, 0, 0.26, 0.03, 0.36);
+  testing::WriteCylinderObj(P("meshes/cup/cup.obj"), 0.04, 0.10);
+  WriteFile(P("r.yaml"), "recognition:\n  render_azimuths: 8\n");
+  RunResult r = Hsm({"train", "objects", "--meshes", P("meshes"), "--config", P("r.yaml"),
+                     "--no-protocol", "--out", P("model"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+
+  // desk_0 of the generated office: its user sits at (3.0, 11.6) facing +y.
+  ASSERT_NO_FATAL_FAILURE(Generate("office", 3, 1, 2));
+  sim::OfficeScene scene;
+  scene.boxes.push_back({"desk", {2.5, 11.85, 0}, {3.5, 12.45, 0.74}, 0.6, {0.55, 0.4, 0.25}});
+  scene.meshes.push_back(sim::PlaceMesh(io::ReadMesh(P("meshes/monitor/monitor.obj")),
+                                        {3.0, 12.3, 0.74}, 0, 1, "monitor"));
+  scene.meshes.push_back(
+      sim::PlaceMesh(io::ReadMesh(P("meshes/cup/cup.obj")), {3.25, 12.0, 0.74}, 0, 1, "cup"));
+  const io::CameraConfig cam;
+  const double deg = M_PI / 180;
+  const sim::RenderedFrame f =
+      sim::RenderFrame(cam, geometry::CameraInMap({3.0, 10.5, 1.6}, 90 * deg, 30 * deg),
+                       {sim::Turned(sim::StandingPose(2.35, 11.7), M_PI / 2)}, {}, scene, {}, 1, 0);
+  io::PointCloud c;
+  c.width = cam.width;
+  c.height = cam.height;
+  for (int v = 0; v < cam.height; ++v)
+    for (int u = 0; u < cam.width; ++u) {
+      const float z = f.depth_m.at<float>(v, u), nan = std::nanf("");
+      if (z > 0)
+        c.xyz.insert(c.xyz.end(), {static_cast<float>((u - cam.cx) * z / cam.fx),
+                                   static_cast<float>((v - cam.cy) * z / cam.fy), z});
+      else
+        c.xyz.insert(c.xyz.end(), {nan, nan, nan});
+      const cv::Vec3b b = f.bgr.at<cv::Vec3b>(v, u);
+      c.rgb.push_back((uint32_t{b[2]} << 16) | (uint32_t{b[1]} << 8) | b[0]);
+    }
+  io::WritePcd(P("frame.pcd"), c);
+  r = Hsm({"extract", "objects", P("frame.pcd"), "--model", P("model/model.json"), "--camera-pose",
+           "3.0,10.5,1.6,90,30", "--out", P("objects"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  std::map<std::string, Json> found;
+  for (const std::string& line : ReadLines(P("objects/objects.jsonl"))) {
+    const Json o = Json::parse(line);
+    found[o["class"].get<std::string>()] = o;
+  }
+  ASSERT_EQ(found.size(), 3u) << ReadFile(P("objects/objects.jsonl"));
+  const auto near = [](const Json& o, double x, double y) {
+    return std::hypot(o["map"]["centroid"][0].get<double>() - x,
+                      o["map"]["centroid"][1].get<double>() - y) < 0.1;
+  };
+  EXPECT_TRUE(near(found.at("monitor"), 3.0, 12.3)) << found.at("monitor");
+  EXPECT_TRUE(near(found.at("cup"), 3.25, 12.0)) << found.at("cup");
+  EXPECT_TRUE(near(found.at("table"), 3.0, 12.15)) << found.at("table");
+  EXPECT_NEAR(found.at("table")["map"]["centroid"][2].get<double>(), 0.74, 0.03);
+
+  // L_i for every person of the robot's log, from the detected objects.
+  r = Hsm({"extract", "groups", P("office/observations.jsonl"), "--map", P("office/office.yaml"),
+           "--objects", P("objects/objects.jsonl"), "--out", P("ev"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json prior = ReadJson(P("ev/objects-logistic.json"));
+  for (const char* s : {"L.desk", "L.monitor", "L.drink"})
+    EXPECT_TRUE(prior["sources"].contains(s)) << s << prior.dump();
+  r = Hsm({"extract", "groups", P("office/observations.jsonl"), "--map", P("office/office.yaml"),
+           "--out", P("ev-none"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const std::string flat_h =
+      "  logistic:\n"
+      "    H.mprox: {w: [0, 0, 0, 0, 0, 0], b: [0, 0, 0, 0, 0, 0]}\n"
+      "    H.ord: {w: [0, 0, 0, 0, 0, 0], b: [0, 0, 0, 0, 0, 0]}\n"
+      "    H.maxprox: {w: [0, 0, 0, 0, 0, 0], b: [0, 0, 0, 0, 0, 0]}\n";
+  WriteFile(P("with.yaml"),
+            "mapping:\n  logistic_model: " + P("ev/objects-logistic.json") + "\n" + flat_h);
+  WriteFile(P("without.yaml"), "mapping:\n" + flat_h);
+  std::map<std::string, double> work;
+  for (const std::string run : {"with", "without"}) {
+    const std::string log = run == "with" ? P("ev/observations.evidence.jsonl")
+                                          : P("ev-none/observations.evidence.jsonl");
+    r = Hsm({"map-replay", "--log", log, "--map", P("office/office.yaml"), "--places",
+             P("office/places.yaml"), "--config", P(run + ".yaml"), "--out", P("map-" + run),
+             "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r;
+    r = Hsm({"map-query", P("map-" + run + "/maps.json"), "--place", "desk_0", "--time",
+             "day 0 10:30", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r;
+    const Json d = Json::parse(r.out)["results"][0]["distribution"];
+    work[run] = d["concentrating"].get<double>() + d["tired"].get<double>();
+  }
+  EXPECT_GT(work["with"], work["without"] + 0.02) << work["with"] << " vs " << work["without"];
+
+  // Objects without a map frame (no --camera-pose) cannot be placed: an error naming the line.
+  r = Hsm({"extract", "objects", P("frame.pcd"), "--model", P("model/model.json"), "--out",
+           P("objects-camera"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  r = Hsm({"extract", "groups", P("office/observations.jsonl"), "--objects",
+           P("objects-camera/objects.jsonl"), "--out", P("ev-bad"), "--quiet"});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("objects.jsonl:1: the object has no map-frame position"), std::string::npos)
+      << r;
+  r = Hsm({"extract", "objects", P("frame.pcd"), "--camera-pose", "3,10.5,1.6,90", "--out",
+           P("o-bad"), "--quiet"});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("x,y,z,yaw,pitch[,roll]"), std::string::npos) << r;
 }
 
 }  // namespace objects_e2e

@@ -264,5 +264,21 @@ TEST(VisibleCells, WillowSmoke) {
   EXPECT_TRUE(std::includes(nearby.begin(), nearby.end(), visible.begin(), visible.end()));
 }
 
+TEST(LineOfSightToObject, TheFurnitureUnderAnObjectDoesNotHideIt) {
+  // 0.1 m cells: a desk 0.6 m deep (x 0.4 - 1.0 m) on the row of the viewer and the object, and a
+  // wall at x 0.2 m on the row above.
+  const OccupancyGrid g = Draw({"..#.........", "....######..", "............"}, 0.1);
+  const Eigen::Vector2d viewer(0.05, 0.15), monitor(0.85, 0.15);  // at the desk's back edge
+  EXPECT_FALSE(LineOfSight(g, viewer, monitor));
+  EXPECT_TRUE(LineOfSightToObject(g, viewer, monitor, 0.8));
+  EXPECT_FALSE(LineOfSightToObject(g, viewer, monitor, 0.3));  // more desk than the support
+  EXPECT_FALSE(LineOfSightToObject(g, viewer, monitor, 0));
+  // The wall still hides an object on the desk beyond it.
+  EXPECT_FALSE(LineOfSightToObject(g, {0.05, 0.25}, {0.85, 0.15}, 0.8));
+  // A free path needs no support, and an object in the open is seen as with LineOfSight.
+  EXPECT_TRUE(LineOfSightToObject(g, {0.05, 0.05}, {1.15, 0.05}, 0));
+  EXPECT_THROW(LineOfSightToObject(g, viewer, monitor, -1), DataError);
+}
+
 }  // namespace
 }  // namespace hsm::grid

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -193,6 +194,28 @@ TEST(Pcd, BadFilesNameTheProblem) {
 
 // The mOSD learn scenes (counts in $HSM_DATA/objects/README.md): binary_compressed, organised
 // 640 x 480, label 0 exactly on the NaN points, the table one part (label 1).
+TEST(Pcd, WrittenCloudsReadBackBitForBit) {
+  hsm::testing::TempDir tmp;
+  PointCloud c;
+  c.width = 3;
+  c.height = 2;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  c.xyz = {0.1f, 0.2f, 0.3f, nan, nan, nan, -1, 2, 3.5f, 4, 5, 6, 7, 8, 9, 1e-7f, 0, 2};
+  c.rgb = {0x102030, 0, 0xffffff, 1, 2, 3};
+  c.label = {0, 1, 2, 20, 31, 7};
+  WritePcd(tmp.path() + "/c.pcd", c);
+  const PointCloud back = ReadPcd(tmp.path() + "/c.pcd");
+  EXPECT_EQ(back.width, 3);
+  EXPECT_EQ(back.height, 2);
+  ASSERT_EQ(back.xyz.size(), c.xyz.size());
+  EXPECT_EQ(std::memcmp(back.xyz.data(), c.xyz.data(), c.xyz.size() * 4), 0);
+  EXPECT_EQ(back.rgb, c.rgb);
+  EXPECT_EQ(back.label, c.label);
+  c.label.pop_back();
+  EXPECT_THROW(WritePcd(tmp.path() + "/bad.pcd", c), DataError);
+  EXPECT_FALSE(std::filesystem::exists(tmp.path() + "/bad.pcd"));
+}
+
 TEST(PcdRealData, MosdLearnScenesDecodeAsDocumented) {
   const std::string dir = testing::DataDir() + "/objects/mosd/learn";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no objects data at " << dir;

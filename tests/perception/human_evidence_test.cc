@@ -137,5 +137,19 @@ TEST(ObjectContextTable, DefaultModelFavoursTheRelatedContexts) {
                                       {"object_contexts.classes.x", "'flying'"}));
 }
 
+TEST(ObjectContextTable, DetectedCategoriesMapToTheirClasses) {
+  const ObjectContextTable t = ObjectContextTable::Thesis();
+  EXPECT_EQ(t.ClassOf("table"), "desk");  // the plane rules' table surface
+  EXPECT_EQ(t.ClassOf("cup"), "drink");
+  EXPECT_EQ(t.ClassOf("apple"), "fruit");
+  EXPECT_EQ(t.ClassOf("monitor"), "monitor");  // a class of its own name
+  EXPECT_EQ(t.ClassOf("spaceship"), std::nullopt);
+  const Config c = Config::Parse(
+      "classes:\n  drink: {contexts: [relaxed], detected_as: [cup]}\n"
+      "  desk: {contexts: [tired], detected_as: [table, cup]}\n",
+      "t.yaml");
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { ReadObjectContextTable(c); }, {"'cup'", "'desk'"}));
+}
+
 }  // namespace
 }  // namespace hsm::perception

@@ -104,6 +104,7 @@ TEST(RepoConfigFiles, HumanEvidenceYamlHoldsExactlyTheDefaultsAndTable2_1) {
     ASSERT_TRUE(table.classes.count(name)) << name;
     EXPECT_EQ(table.classes.at(name).contexts, e.contexts) << name;
     EXPECT_EQ(table.classes.at(name).oriented, e.oriented) << name;
+    EXPECT_EQ(table.classes.at(name).detected_as, e.detected_as) << name;
   }
 }
 

@@ -57,6 +57,31 @@ bool LineOfSight(const OccupancyGrid& grid, const Eigen::Vector2d& a, const Eige
                                    grid.WorldToGrid(b.x(), b.y()), unknown_blocks);
 }
 
+bool LineOfSightToObject(const OccupancyGrid& grid, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b, double support_m, bool unknown_blocks) {
+  HSM_CHECK(a.allFinite() && b.allFinite(), DataError, "line of sight: point (", a.x(), ", ", a.y(),
+            ") or (", b.x(), ", ", b.y(), ") is not finite");
+  HSM_CHECK(std::isfinite(support_m) && support_m >= 0, DataError,
+            "line of sight: the support distance must be >= 0 metres, got ", support_m);
+  const Eigen::Vector2d ga = grid.WorldToGrid(a.x(), a.y()), gb = grid.WorldToGrid(b.x(), b.y());
+  const double w = grid.width(), h = grid.height();
+  if (!(ga.x() >= 0 && ga.y() >= 0 && ga.x() < w && ga.y() < h)) return false;
+  if (!(gb.x() >= 0 && gb.y() >= 0 && gb.x() < w && gb.y() < h)) return false;
+  const double support_cells = support_m / grid.resolution();
+  bool under = true;  // still in the run of blocking cells under the object
+  return TraverseGridCoords(gb, ga, [&](int ix, int iy) {
+    if (!grid.InBounds(ix, iy)) return false;
+    const int8_t v = grid.AtUnchecked(ix, iy);
+    const bool blocks =
+        v == OccupancyGrid::kOccupied || (unknown_blocks && v != OccupancyGrid::kFree);
+    if (!blocks) {
+      under = false;
+      return true;
+    }
+    return under && (Eigen::Vector2d(ix + 0.5, iy + 0.5) - gb).norm() <= support_cells;
+  });
+}
+
 std::vector<Eigen::Vector2i> NearbyCells(const OccupancyGrid& grid, const Eigen::Vector2d& center,
                                          double radius_m, bool unknown_blocks) {
   std::vector<Eigen::Vector2i> out;

@@ -41,6 +41,14 @@ std::vector<Eigen::Vector2i> TraversedCells(const OccupancyGrid& grid, const Eig
 bool LineOfSight(const OccupancyGrid& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                  bool unknown_blocks = false);
 
+// Line of sight from a viewer at a to an object at b that stands on or in furniture the grid
+// marks as an obstacle (a monitor on a desk, a book on a shelf): the cells from b towards a are
+// walked, the run of blocking cells that starts at b's own cell is skipped while it lies within
+// support_m of b (the furniture under the object), and every later cell must be free as for
+// LineOfSight. support_m = 0 is LineOfSight itself.
+bool LineOfSightToObject(const OccupancyGrid& grid, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b, double support_m, bool unknown_blocks = false);
+
 // NR(x, y, R) over occupancy cells (thesis eq. 2.1): calls visit(ix, iy) for every cell whose
 // centre lies within radius_m (Euclidean, <=) of `center` and has line of sight to it. Cells come
 // row by row, bottom first. Work is bounded by the circle's bounding box; nothing is allocated.

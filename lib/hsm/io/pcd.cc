@@ -283,4 +283,36 @@ PointCloud ParsePcd(const std::string& bytes, const std::string& name) {
   return c;
 }
 
+void WritePcd(const std::string& path, const PointCloud& c) {
+  const size_t n = c.size();
+  HSM_CHECK(c.xyz.size() == 3 * n && static_cast<size_t>(c.width) * c.height == n, DataError, path,
+            ": the cloud's size is not width x height");
+  HSM_CHECK(c.rgb.empty() || c.rgb.size() == n, DataError, path, ": rgb has another size");
+  HSM_CHECK(c.label.empty() || c.label.size() == n, DataError, path, ": label has another size");
+  std::string fields = "x y z", size = "4 4 4", type = "F F F", count = "1 1 1";
+  if (!c.rgb.empty()) fields += " rgba", size += " 4", type += " U", count += " 1";
+  if (!c.label.empty()) fields += " label", size += " 4", type += " U", count += " 1";
+  std::string out = internal::Concat(
+      "# .PCD v0.7 - Point Cloud Data file format (hsm)\nVERSION 0.7\nFIELDS ", fields, "\nSIZE ",
+      size, "\nTYPE ", type, "\nCOUNT ", count, "\nWIDTH ", c.width, "\nHEIGHT ", c.height,
+      "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS ", n, "\nDATA binary\n");
+  const size_t stride = 12 + (c.rgb.empty() ? 0 : 4) + (c.label.empty() ? 0 : 4);
+  const size_t head = out.size();
+  out.resize(head + stride * n);
+  char* p = out.data() + head;
+  for (size_t i = 0; i < n; ++i) {
+    std::memcpy(p, &c.xyz[3 * i], 12);
+    p += 12;
+    if (!c.rgb.empty()) {
+      std::memcpy(p, &c.rgb[i], 4);
+      p += 4;
+    }
+    if (!c.label.empty()) {
+      std::memcpy(p, &c.label[i], 4);
+      p += 4;
+    }
+  }
+  AtomicWriteFile(path, out);
+}
+
 }  // namespace hsm::io

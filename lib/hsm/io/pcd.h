@@ -38,6 +38,11 @@ PointCloud ReadPcd(const std::string& path);
 // The same from a file's bytes; `name` names it in errors.
 PointCloud ParsePcd(const std::string& bytes, const std::string& name);
 
+// Writes a cloud as a PCD v0.7 file, DATA binary: fields x y z (F), then rgb (U, 0x00RRGGBB)
+// and label (U) when the cloud has them; WIDTH and HEIGHT as the cloud's (organised clouds stay
+// organised). Written atomically; DataError when rgb or label has another size than the points.
+void WritePcd(const std::string& path, const PointCloud& cloud);
+
 // LZF decompression (liblzf's format, as PCL writes it): DataError naming `name` when the input
 // is malformed or does not decompress to exactly `raw_size` bytes.
 std::string LzfDecompress(const std::string& in, size_t raw_size, const std::string& name);

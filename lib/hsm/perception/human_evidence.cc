@@ -24,6 +24,8 @@ void HumanEvidenceOptions::Check() const {
   line_cover.Check();
   HSM_CHECK(nearby_radius_m > 0 && !std::isnan(nearby_radius_m), ConfigError,
             "human_evidence.nearby_radius_m must be > 0 metres (got ", nearby_radius_m, ")");
+  HSM_CHECK(std::isfinite(object_support_m) && object_support_m >= 0, ConfigError,
+            "human_evidence.object_support_m must be >= 0 metres (got ", object_support_m, ")");
   HSM_CHECK(!mprox_source.empty() && !ord_source.empty() && mprox_source != ord_source, ConfigError,
             "human_evidence.sources: mprox and ord need two different names");
 }
@@ -32,6 +34,7 @@ Json HumanEvidenceOptions::ToJson() const {
   return {
       {"nearby_radius_m", std::isfinite(nearby_radius_m) ? Json(nearby_radius_m) : Json("inf")},
       {"unknown_blocks", unknown_blocks},
+      {"object_support_m", object_support_m},
       {"proximity", {{"sigma_d_m", proximity.sigma_d_m}, {"sigma_a_rad", proximity.sigma_a_rad}}},
       {"line_cover",
        {{"tolerance_m", line_cover.tolerance_m},
@@ -102,7 +105,10 @@ std::vector<PersonEvidence> ComputeHumanEvidence(const std::vector<ScenePerson>&
     for (const auto& cls : classes) e.objects[cls] = 0.0;
     for (const auto& b : objects) {  // eq. 2.12
       const Eigen::Vector2d q(b.x, b.y);
-      if ((q - c).squaredNorm() > r2 || !InSight(occupancy, c, q, o.unknown_blocks)) continue;
+      if ((q - c).squaredNorm() > r2 ||
+          (occupancy &&
+           !grid::LineOfSightToObject(*occupancy, c, q, o.object_support_m, o.unknown_blocks)))
+        continue;
       double best = 0;
       for (const auto& p : nr)
         best =
@@ -138,10 +144,21 @@ ObjectContextTable ObjectContextTable::Thesis() {
     t.classes[c] = {work, false};
   for (const char* c : {"projector_screen", "monitor", "laptop", "keyboard"})
     t.classes[c] = {work, true};
+  t.classes["desk"].detected_as = {"table"};
   t.classes["sofa"] = {{"relaxed", "social"}, false};
-  t.classes["fruit"] = {{"relaxed"}, false};
-  t.classes["drink"] = {{"relaxed", "social"}, false};
+  t.classes["fruit"] = {{"relaxed"}, false, {"apple", "banana"}};
+  t.classes["drink"] = {{"relaxed", "social"}, false, {"can", "cup", "mug", "bottle"}};
   return t;
+}
+
+std::optional<std::string> ObjectContextTable::ClassOf(const std::string& detected) const {
+  if (classes.count(detected)) return detected;
+  for (const auto& [name, e] : classes) {
+    if (std::find(e.detected_as.begin(), e.detected_as.end(), detected) != e.detected_as.end()) {
+      return name;
+    }
+  }
+  return std::nullopt;
 }
 
 ObjectContextTable ReadObjectContextTable(const Config& c) {
@@ -157,7 +174,16 @@ ObjectContextTable ReadObjectContextTable(const Config& c) {
     ObjectContextTable::Entry entry;
     e.Get("contexts", &entry.contexts);
     e.Get("oriented", &entry.oriented);
+    e.Get("detected_as", &entry.detected_as);
     t.classes[name] = std::move(entry);
+  }
+  std::map<std::string, std::string> seen;
+  for (const auto& [name, e] : t.classes) {
+    for (const std::string& d : e.detected_as) {
+      const auto [it, fresh] = seen.emplace(d, name);
+      HSM_CHECK(fresh, ConfigError, classes.Where(name), "detected category '", d,
+                "' is listed under both '", it->second, "' and '", name, "'");
+    }
   }
   return t;
 }
@@ -166,6 +192,7 @@ HumanEvidenceOptions ReadHumanEvidenceOptions(const Config& c) {
   HumanEvidenceOptions o;
   c.Get("nearby_radius_m", &o.nearby_radius_m);  // YAML .inf: everyone in the frame
   c.Get("unknown_blocks", &o.unknown_blocks);
+  c.Get("object_support_m", &o.object_support_m);
   const Config p = c.Child("proximity");
   p.Get("sigma_d_m", &o.proximity.sigma_d_m);
   p.Get("sigma_a_rad", &o.proximity.sigma_a_rad);

@@ -35,6 +35,10 @@ struct HumanEvidenceOptions {
   // everyone near a conversation shares it, it does not.
   double nearby_radius_m = 1.5;
   bool unknown_blocks = false;           // unknown map cells block line of sight
+  // An object stands on furniture the map marks as an obstacle: the obstacle cells under it, up
+  // to this far from it, do not hide it (grid::LineOfSightToObject). 0.8 m: the deepest desk of
+  // EN 527, so an object anywhere on a desk is seen from the desk's front.
+  double object_support_m = 0.8;
   std::string mprox_source = "H.mprox";  // evidence source names written to the log
   std::string ord_source = "H.ord";
   std::string maxprox_source = "H.maxprox";
@@ -78,6 +82,9 @@ struct ObjectContextTable {
   struct Entry {
     std::vector<std::string> contexts;  // related contexts (may be empty: N/A)
     bool oriented = false;              // the object has a facing direction (eq. 2.3 vs 2.4)
+    // What detectors call it: categories of a recognition model (hsm train objects) or the
+    // plane rules ("table") that mean this class.
+    std::vector<std::string> detected_as = {};
   };
   std::map<std::string, Entry> classes;  // empty: any class is accepted, none has a model
   double slope = 4.0;                    // w_e of related contexts
@@ -85,12 +92,17 @@ struct ObjectContextTable {
   // The eq. 2.5 model of every class, sources named prefix + class. ConfigError on a context
   // outside `labels`.
   LogisticModel ToLogistic(const LabelSet& labels, const std::string& prefix) const;
+  // The class a detected category means: the category itself when the table has it, else the
+  // class whose detected_as lists it; nullopt when none does.
+  std::optional<std::string> ClassOf(const std::string& detected) const;
   // Table 2-1 itself (configs/human-evidence.yaml holds the same): desks, monitors, ... ->
-  // concentrating, tired; sofa, drink -> relaxed, social; fruit -> relaxed.
+  // concentrating, tired; sofa, drink -> relaxed, social; fruit -> relaxed. Detected as: a desk
+  // is the plane rules' "table"; fruit an apple or a banana; a drink a can, cup, mug or bottle.
   static ObjectContextTable Thesis();
 };
 
-// Reads `object_contexts:` {slope, threshold, classes: {name: {contexts: [...], oriented}}}.
+// Reads `object_contexts:` {slope, threshold, classes: {name: {contexts: [...], oriented,
+// detected_as: [...]}}}; ConfigError when a detected category is listed under two classes.
 ObjectContextTable ReadObjectContextTable(const Config& c);
 
 // Options from a config's `human_evidence:` section (every key optional; unknown keys are

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <optional>
+#include <sstream>
 
 #include "hsm/core/config.h"
 #include "hsm/core/error.h"
@@ -266,8 +268,73 @@ long AddEvidenceToLog(const std::string& in_path, const std::string& out_path,
   return given;
 }
 
+namespace {
+
+// objects.jsonl of hsm extract objects: every record with a class and a map frame.
+std::vector<perception::SceneObject> LoadDetectedObjects(
+    const std::string& path, const perception::ObjectContextTable& table) {
+  std::vector<perception::SceneObject> out;
+  std::map<std::string, long> unknown;
+  long unclassified = 0, line_no = 0;
+  std::istringstream in(ReadTextFile(path));
+  std::string line;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    const std::string where = internal::Concat(path, ":", line_no, ": ");
+    const Json r = ParseJsonLine(line, where);
+    HSM_CHECK(r.is_object() && r.contains("class"), DataError, where,
+              "not a record of hsm extract objects (no \"class\")");
+    if (r["class"].is_null()) {
+      ++unclassified;
+      continue;
+    }
+    HSM_CHECK(r.contains("map") && r["map"].contains("centroid"), DataError, where,
+              "the object has no map-frame position: run hsm extract objects with "
+              "--camera-pose");
+    const std::string detected = r["class"].get<std::string>();
+    const std::optional<std::string> cls =
+        table.classes.empty() ? std::optional<std::string>(detected) : table.ClassOf(detected);
+    if (!cls) {
+      ++unknown[detected];
+      continue;
+    }
+    perception::SceneObject b;
+    b.cls = *cls;
+    const Json& c = r["map"]["centroid"];
+    HSM_CHECK(c.is_array() && c.size() == 3 && c[0].is_number() && c[1].is_number(), DataError,
+              where, "map.centroid must be three numbers");
+    b.x = c[0].get<double>();
+    b.y = c[1].get<double>();
+    const auto it = table.classes.find(*cls);
+    if (it != table.classes.end() && it->second.oriented) {
+      // The side the camera saw faces it (objects.jsonl's map.theta).
+      HSM_CHECK(r["map"].contains("theta") && r["map"]["theta"].is_number(), DataError, where,
+                "a '", *cls, "' has a facing side: map.theta is needed");
+      b.theta = r["map"]["theta"].get<double>();
+    }
+    HSM_CHECK(std::isfinite(b.x) && std::isfinite(b.y) && (!b.theta || std::isfinite(*b.theta)),
+              DataError, where, "non-finite position or heading");
+    out.push_back(std::move(b));
+  }
+  for (const auto& [d, n] : unknown) {
+    LogWarning(internal::Concat(path, ": ", n, " object(s) of class '", d,
+                                "' left out: no class of the object-context table is detected "
+                                "as it (object_contexts.classes.<class>.detected_as)"));
+  }
+  if (unclassified > 0) {
+    LogInfo(internal::Concat(path, ": ", unclassified,
+                             " unclassified proposal(s) left out (hsm extract objects without "
+                             "--model)"));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<perception::SceneObject> LoadSceneObjects(const std::string& path,
                                                       const perception::ObjectContextTable& table) {
+  if (std::filesystem::path(path).extension() == ".jsonl") return LoadDetectedObjects(path, table);
   const Config c = Config::LoadFile(path);
   std::vector<perception::SceneObject> out;
   int i = 0;

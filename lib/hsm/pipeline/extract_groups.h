@@ -67,7 +67,12 @@ long AddEvidenceToLog(const std::string& in_path, const std::string& out_path,
                       const perception::HumanEvidenceOptions& o);
 
 // Static objects of a scene: YAML `objects: [{class: monitor, x: 1.0, y: 2.0, theta: 0.5}]`
-// (theta optional). ConfigError on a class missing from `table` (when it has classes).
+// (theta optional), ConfigError on a class missing from `table` (when it has classes); or the
+// objects.jsonl of hsm extract objects (a path ending in .jsonl): every classified object with
+// a map frame (--camera-pose), its class read through the table's detected_as (objects of
+// classes the table does not know are left out with a warning), its position the map-frame
+// centroid, an oriented class facing the camera that saw it (map.theta). DataError naming the
+// line on a record without a map frame.
 std::vector<perception::SceneObject> LoadSceneObjects(const std::string& path,
                                                       const perception::ObjectContextTable& table);
 
@@ -76,7 +81,8 @@ struct ExtractGroupsOptions {
   // <inputs>: group data set folder(s) and/or observation logs (.jsonl)
   std::vector<std::string> inputs;
   std::string map_yaml;  // --map: occupancy map for line of sight (logs)
-  // --objects: YAML objects: [{class, x, y, theta?}] of the scene (logs): adds L.<class>
+  // --objects: YAML objects: [{class, x, y, theta?}] of the scene, or objects.jsonl of hsm
+  // extract objects (logs): adds L.<class>
   std::string objects;
   // --alone-label: truth of people of an annotated frame in no group (default: none)
   std::string alone_label;

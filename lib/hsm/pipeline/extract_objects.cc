@@ -13,6 +13,7 @@
 #include "hsm/core/progress.h"
 #include "hsm/eval/object_eval.h"
 #include "hsm/eval/report.h"
+#include "hsm/geometry/pose.h"
 #include "hsm/io/pcd.h"
 #include "hsm/learn/object_classifier.h"
 #include "hsm/perception/object_channels.h"
@@ -79,8 +80,60 @@ Json ProposalJson(const perception::ObjectProposal& p) {
           {"support", p.support}};
 }
 
+// "extent_m": the points' bounding box in the camera frame; with a camera pose, "map": their
+// centroid and bounding box in the map and "theta", the heading from the object to the camera
+// (the side the camera saw).
+void AddExtents(const io::PointCloud& cloud, const std::vector<int>& points,
+                const std::optional<Eigen::Isometry3d>& pose, Json* o) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo, mlo = lo, mhi = hi;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  long n = 0;
+  for (int i : points) {
+    if (!cloud.Valid(static_cast<size_t>(i))) continue;
+    const Eigen::Vector3d p = cloud.Point(static_cast<size_t>(i));
+    lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    if (pose) {
+      const Eigen::Vector3d m = *pose * p;
+      mlo = mlo.cwiseMin(m), mhi = mhi.cwiseMax(m);
+      sum += m;
+    }
+    ++n;
+  }
+  if (n == 0) return;
+  const Eigen::Vector3d e = hi - lo;
+  (*o)["extent_m"] = {e.x(), e.y(), e.z()};
+  if (!pose) return;
+  const Eigen::Vector3d c = sum / static_cast<double>(n), me = mhi - mlo;
+  const Eigen::Vector3d cam = pose->translation();
+  (*o)["map"] = {{"centroid", {c.x(), c.y(), c.z()}},
+                 {"extent_m", {me.x(), me.y(), me.z()}},
+                 {"theta", std::atan2(cam.y() - c.y(), cam.x() - c.x())}};
+}
+
 // The crop margin around a proposal, as hsm train objects cuts mOSD's objects.
 constexpr int kCropMarginPx = 8;
+
+Eigen::Isometry3d ParseCameraPose(const std::string& text) {
+  std::vector<double> v;
+  size_t a = 0;
+  while (a <= text.size()) {
+    const size_t b = std::min(text.find(',', a), text.size());
+    const std::string item = text.substr(a, b - a);
+    double x = 0;
+    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), x);
+    HSM_CHECK(ec == std::errc() && end == item.data() + item.size() && std::isfinite(x),
+              UsageError, "--camera-pose: '", item, "' is not a number (expected x,y,z,yaw,pitch",
+              "[,roll]: metres and degrees)");
+    v.push_back(x);
+    a = b + 1;
+  }
+  HSM_CHECK(v.size() == 5 || v.size() == 6, UsageError,
+            "--camera-pose needs x,y,z,yaw,pitch[,roll] (metres, degrees), got ", v.size(),
+            " values");
+  HSM_CHECK(std::abs(v[4]) < 90, UsageError, "--camera-pose: pitch must be in (-90, 90) degrees");
+  const double d = M_PI / 180;
+  return geometry::CameraInMap({v[0], v[1], v[2]}, v[3] * d, v[4] * d, v.size() > 5 ? v[5] * d : 0);
+}
 
 }  // namespace
 
@@ -97,6 +150,8 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
   HSM_CHECK(f.labels.empty() || f.labels == "mosd", UsageError,
             "--labels must be mosd (or absent), got '", f.labels, "'");
   const bool score = !f.labels.empty();
+  std::optional<Eigen::Isometry3d> camera_pose;
+  if (!f.camera_pose.empty()) camera_pose = ParseCameraPose(f.camera_pose);
   std::optional<learn::ObjectClassifier> model;
   if (!f.model.empty()) {
     const Json j = ReadJsonFile(f.model);
@@ -172,6 +227,26 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
       }
       o["cloud"] = in.name;
       o["object"] = j;
+      o["source"] = "proposal";
+      AddExtents(cloud, proposals[j].points, camera_pose, &o);
+      object_lines += o.dump() + "\n";
+    }
+    // The table and desk surfaces are objects of the scene too (thesis §2.3.2: large structures
+    // are named by rules, not recognition): one record per table plane.
+    for (size_t k = 0, n = proposals.size(); k < s.planes.size(); ++k) {
+      const perception::Plane& pl = s.planes[k];
+      if (pl.kind != perception::PlaneKind::kTable) continue;
+      Json o = {{"cloud", in.name},
+                {"object", n++},
+                {"source", "plane"},
+                {"class", "table"},
+                {"confidence", nullptr},
+                {"points", pl.inliers.size()},
+                {"centroid", {pl.centroid.x(), pl.centroid.y(), pl.centroid.z()}},
+                {"height_m", pl.height_m},
+                {"footprint_m", {pl.extent_m.x(), pl.extent_m.y()}},
+                {"support", k}};
+      AddExtents(cloud, pl.inliers, camera_pose, &o);
       object_lines += o.dump() + "\n";
     }
     Json rec = {{"cloud", in.name},
@@ -271,6 +346,7 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
                               {"focal_px", f.focal_px},
                               {"labels", f.labels},
                               {"model", f.model},
+                              {"camera_pose", f.camera_pose},
                               {"inputs", f.inputs}});
   LogInfo(internal::Concat(per_cloud.size(), " clouds, ",
                            eval::Fixed(1000 * seconds / static_cast<double>(per_cloud.size()), 0),

@@ -22,6 +22,9 @@ struct ExtractObjectsOptions {
   // --model: an object model of hsm train objects (hsm.object-model): every proposal's crop is
   // classified, its class and confidence written; "" = proposals stay unclassified
   std::string model;
+  // --camera-pose: "x,y,z,yaw,pitch[,roll]" (metres, degrees; geometry::CameraInMap) of the
+  // camera in the map: objects.jsonl gains map-frame centroids, extents and headings
+  std::string camera_pose;
 };
 
 // Runs `hsm extract objects` (docs/commands/objects.md): reads, computes and writes into
