@@ -34,7 +34,7 @@ struct HumanEvidenceOptions {
   // proximity over 1.5 m tells social from not-social (held-out log-likelihood); over 3 m, where
   // everyone near a conversation shares it, it does not.
   double nearby_radius_m = 1.5;
-  bool unknown_blocks = false;           // unknown map cells block line of sight
+  bool unknown_blocks = false;  // unknown map cells block line of sight
   // An object stands on furniture the map marks as an obstacle: the obstacle cells under it, up
   // to this far from it, do not hide it (grid::LineOfSightToObject). 0.8 m: the deepest desk of
   // EN 527, so an object anywhere on a desk is seen from the desk's front.

@@ -121,8 +121,8 @@ Eigen::Isometry3d ParseCameraPose(const std::string& text) {
     const std::string item = text.substr(a, b - a);
     double x = 0;
     const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), x);
-    HSM_CHECK(ec == std::errc() && end == item.data() + item.size() && std::isfinite(x),
-              UsageError, "--camera-pose: '", item, "' is not a number (expected x,y,z,yaw,pitch",
+    HSM_CHECK(ec == std::errc() && end == item.data() + item.size() && std::isfinite(x), UsageError,
+              "--camera-pose: '", item, "' is not a number (expected x,y,z,yaw,pitch",
               "[,roll]: metres and degrees)");
     v.push_back(x);
     a = b + 1;
