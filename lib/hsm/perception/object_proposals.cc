@@ -4,9 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <opencv2/imgproc.hpp>
+#include <unordered_map>
 
 #include "hsm/core/error.h"
+#include "hsm/core/plugin.h"
 
 namespace hsm::perception {
 
@@ -18,13 +21,24 @@ void ObjectProposalOptions::Check() const {
   HSM_CHECK(std::isfinite(gap_m) && gap_m > 0, ConfigError, "objects.gap_m must be > 0, got ",
             gap_m);
   HSM_CHECK(min_points > 0, ConfigError, "objects.min_points must be > 0, got ", min_points);
+  HSM_CHECK(min_part_fraction >= 0 && min_part_fraction < 1, ConfigError,
+            "objects.min_part_fraction must be in [0, 1), got ", min_part_fraction);
+  HSM_CHECK(std::isfinite(concavity_deg) && concavity_deg > 0, ConfigError,
+            "objects.concavity_deg must be > 0, got ", concavity_deg);
+  HSM_CHECK(std::isfinite(voxel_m) && voxel_m > 0 && std::isfinite(seed_m) && seed_m > voxel_m,
+            ConfigError, "objects.voxel_m must be > 0 and objects.seed_m above it");
 }
 
 Json ObjectProposalOptions::ToJson() const {
   return {{"min_height_m", min_height_m},
           {"max_height_m", max_height_m},
           {"gap_m", gap_m},
-          {"min_points", min_points}};
+          {"min_points", min_points},
+          {"split_concave", split_concave},
+          {"concavity_deg", concavity_deg},
+          {"min_part_fraction", min_part_fraction},
+          {"voxel_m", voxel_m},
+          {"seed_m", seed_m}};
 }
 
 void ReadObjectProposalOptions(const Config& c, ObjectProposalOptions* o) {
@@ -32,8 +46,76 @@ void ReadObjectProposalOptions(const Config& c, ObjectProposalOptions* o) {
   c.Get("max_height_m", &o->max_height_m);
   c.Get("gap_m", &o->gap_m);
   c.Get("min_points", &o->min_points);
+  c.Get("split_concave", &o->split_concave);
+  c.Get("concavity_deg", &o->concavity_deg);
+  c.Get("min_part_fraction", &o->min_part_fraction);
+  c.Get("voxel_m", &o->voxel_m);
+  c.Get("seed_m", &o->seed_m);
   o->Check();
 }
+
+namespace {
+
+// LCCP (libhsm_pcl.so) on one piece: its parts, each a list of point indices.
+std::vector<std::vector<int>> SplitConcave(const io::PointCloud& c, const std::vector<int>& points,
+                                           const ObjectProposalOptions& o) {
+  using Lccp = int (*)(const float*, int, const double*, int*, char*, size_t);
+  static const Lccp lccp = [] {
+    const PluginLibrary lib =
+        OpenPlugin(kPclPlugin, kPclPluginVersion, kPclPluginInterface, "Concave-edge splits");
+    return PluginFunction<Lccp>(lib, "hsm_pcl_lccp");
+  }();
+  std::vector<float> xyz;
+  xyz.reserve(3 * points.size());
+  for (int i : points)
+    xyz.insert(xyz.end(), &c.xyz[3 * static_cast<size_t>(i)],
+               &c.xyz[3 * static_cast<size_t>(i)] + 3);
+  // PCL's example: spatial importance 1, normal importance 4, smoothness 0.1, no minimum size.
+  const double params[7] = {o.voxel_m, o.seed_m, 1.0, 4.0, o.concavity_deg, 0.1, 0};
+  std::vector<int> label(points.size(), 0);
+  char err[512] = {};
+  const int segments =
+      lccp(xyz.data(), static_cast<int>(points.size()), params, label.data(), err, sizeof err);
+  HSM_CHECK(segments >= 0, DataError, "concave-edge split (PCL LCCP): ", err);
+  // A split stands when two parts or more each hold min_part_fraction of the piece (and
+  // min_points): small parts are shards of one curved object (a bowl's inside), not objects;
+  // their points, and those no supervoxel took, join the neighbouring large part.
+  std::map<int, size_t> size;
+  for (int l : label) ++size[l];
+  const size_t big = std::max<size_t>(static_cast<size_t>(o.min_points),
+                                      static_cast<size_t>(o.min_part_fraction * points.size()));
+  int large = 0;
+  for (const auto& [l, k] : size) large += l != 0 && k >= big;
+  if (large < 2) return {points};
+  for (int& l : label) {
+    if (l != 0 && size[l] < big) l = 0;
+  }
+  std::unordered_map<int, size_t> at;
+  for (size_t k = 0; k < points.size(); ++k) at[points[k]] = k;
+  for (int pass = 0; pass < 64; ++pass) {
+    bool changed = false;
+    for (size_t k = 0; k < points.size(); ++k) {
+      if (label[k] != 0) continue;
+      const int u = points[k] % c.width, v = points[k] / c.width;
+      for (int dv = -1; dv <= 1 && label[k] == 0; ++dv)
+        for (int du = -1; du <= 1 && label[k] == 0; ++du) {
+          const auto it = at.find((v + dv) * c.width + u + du);
+          if (it != at.end() && label[it->second] != 0)
+            label[k] = label[it->second], changed = true;
+        }
+    }
+    if (!changed) break;
+  }
+  std::map<int, std::vector<int>> parts;
+  for (size_t k = 0; k < points.size(); ++k) {
+    if (label[k] != 0) parts[label[k]].push_back(points[k]);
+  }
+  std::vector<std::vector<int>> out;
+  for (auto& [l, p] : parts) out.push_back(std::move(p));
+  return out;
+}
+
+}  // namespace
 
 std::vector<ObjectProposal> ProposeObjects(const io::PointCloud& c, const PlaneSegmentation& s,
                                            int support, const ObjectProposalOptions& o,
@@ -75,18 +157,17 @@ std::vector<ObjectProposal> ProposeObjects(const io::PointCloud& c, const PlaneS
   }
   // Connected pieces (8-neighbours closer than the gap), by flood fill.
   std::vector<int> piece(c.size(), -1), stack;
-  std::vector<ObjectProposal> out;
+  std::vector<std::vector<int>> pieces;
   for (size_t start = 0; start < c.size(); ++start) {
     if (!cand[start] || piece[start] >= 0) continue;
-    ObjectProposal p;
-    p.support = support;
-    const int id = static_cast<int>(out.size());
+    std::vector<int> points;
+    const int id = static_cast<int>(pieces.size());
     stack.assign(1, static_cast<int>(start));
     piece[start] = id;
     while (!stack.empty()) {
       const int i = stack.back();
       stack.pop_back();
-      p.points.push_back(i);
+      points.push_back(i);
       const Eigen::Vector3d x = c.Point(i);
       const double gap = std::max(o.gap_m * std::max(1.0, x.z() * x.z()), 4 * x.z() / focal_px);
       const int u = i % w, v = i / w;
@@ -100,23 +181,36 @@ std::vector<ObjectProposal> ProposeObjects(const io::PointCloud& c, const PlaneS
           stack.push_back(j);
         }
     }
-    if (static_cast<int>(p.points.size()) < o.min_points) {
-      for (int i : p.points) piece[i] = std::numeric_limits<int>::max();  // done, not kept
-      continue;
+    pieces.push_back(std::move(points));
+  }
+  std::vector<ObjectProposal> out;
+  for (std::vector<int>& points : pieces) {
+    if (static_cast<int>(points.size()) < o.min_points) continue;
+    std::vector<std::vector<int>> parts;
+    if (o.split_concave) {
+      parts = SplitConcave(c, points, o);
+    } else {
+      parts.push_back(std::move(points));
     }
-    std::sort(p.points.begin(), p.points.end());
-    double lo1 = std::numeric_limits<double>::infinity(), hi1 = -lo1, lo2 = lo1, hi2 = -lo1;
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int i : p.points) {
-      const Eigen::Vector3d x = c.Point(i);
-      sum += x;
-      p.height_m = std::max(p.height_m, n.dot(x) + plane.offset);
-      lo1 = std::min(lo1, x.dot(e1)), hi1 = std::max(hi1, x.dot(e1));
-      lo2 = std::min(lo2, x.dot(e2)), hi2 = std::max(hi2, x.dot(e2));
+    for (std::vector<int>& part : parts) {
+      if (static_cast<int>(part.size()) < o.min_points) continue;
+      ObjectProposal p;
+      p.support = support;
+      p.points = std::move(part);
+      std::sort(p.points.begin(), p.points.end());
+      double lo1 = std::numeric_limits<double>::infinity(), hi1 = -lo1, lo2 = lo1, hi2 = -lo1;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int i : p.points) {
+        const Eigen::Vector3d x = c.Point(i);
+        sum += x;
+        p.height_m = std::max(p.height_m, n.dot(x) + plane.offset);
+        lo1 = std::min(lo1, x.dot(e1)), hi1 = std::max(hi1, x.dot(e1));
+        lo2 = std::min(lo2, x.dot(e2)), hi2 = std::max(hi2, x.dot(e2));
+      }
+      p.centroid = sum / static_cast<double>(p.points.size());
+      p.footprint_m = Eigen::Vector2d(hi1 - lo1, hi2 - lo2);
+      out.push_back(std::move(p));
     }
-    p.centroid = sum / static_cast<double>(p.points.size());
-    p.footprint_m = Eigen::Vector2d(hi1 - lo1, hi2 - lo2);
-    out.push_back(std::move(p));
   }
   std::stable_sort(out.begin(), out.end(), [](const ObjectProposal& a, const ObjectProposal& b) {
     return a.points.size() > b.points.size();

@@ -10,8 +10,15 @@
 // 8-neighbours on the pixel grid and closer than gap(z) = max(gap_m max(1, z^2), 4 z / focal_px)
 // in 3-D (the depth noise, or four pixels' footprint at that range: a coarse camera's
 // neighbouring pixels lie far apart on a surface seen at a grazing angle) are one piece; pieces
-// of at least min_points points are proposals. Touching or stacked objects stay one proposal
-// (no concave-edge split yet).
+// of at least min_points points are proposals.
+//
+// With split_concave, each piece is then cut where its surfaces meet at concave edges, so that
+// touching and stacked objects separate: PCL's locally convex connected patches (LCCP: voxel and
+// seed resolutions, supervoxels joined across convex or flat boundaries, split across concave
+// ones steeper than concavity_deg), the parameters of PCL's own LCCP example for Kinect data.
+// The split stands when two parts or more each hold min_part_fraction of the piece's points
+// (and min_points): smaller parts are shards of one curved object, and their points (and those
+// no supervoxel took) join the neighbouring large part.
 #include <Eigen/Core>
 #include <vector>
 
@@ -25,11 +32,16 @@ namespace hsm::perception {
 struct ObjectProposalOptions {
   // Defaults chosen on mOSD's boxes and stacked boxes (learn0-7, 17-20), scored on its occluded
   // and cylindric scenes (docs/results.md).
-  double min_height_m = 0.01;  // above the plane at 1 m range (> 0)
-  double max_height_m = 0.6;   // objects on a desk are lower (> min_height_m)
-  double gap_m = 0.01;         // neighbouring points of one object, at 1 m range (> 0)
-  int min_points = 300;        // smaller pieces are noise (> 0)
-  void Check() const;          // ConfigError naming objects.<key>
+  double min_height_m = 0.01;    // above the plane at 1 m range (> 0)
+  double max_height_m = 0.6;     // objects on a desk are lower (> min_height_m)
+  double gap_m = 0.01;           // neighbouring points of one object, at 1 m range (> 0)
+  int min_points = 300;          // smaller pieces are noise (> 0)
+  bool split_concave = false;    // cut pieces at concave edges (LCCP)
+  double concavity_deg = 10;     // LCCP's concavity tolerance (> 0)
+  double min_part_fraction = 0;  // a split's parts each hold this share of the piece, [0, 1)
+  double voxel_m = 0.0075;       // LCCP's voxel resolution (> 0)
+  double seed_m = 0.03;          // LCCP's supervoxel seed resolution (> voxel_m)
+  void Check() const;            // ConfigError naming objects.<key>
   Json ToJson() const;
 };
 // Reads a config's objects section (absent keys keep their defaults).

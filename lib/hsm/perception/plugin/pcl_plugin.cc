@@ -1,20 +1,25 @@
 // libhsm_pcl.so: what hsm takes from PCL, behind a C interface: the organised multi-plane
-// segmentation that perception/planes.cc loads and the VFH descriptor that perception/vfh.cc
-// loads. Built as its own shared library so that only the programs that use them load PCL (its
-// libraries take some 50 ms and 35 MB to start).
+// segmentation that perception/planes.cc loads, the concave-edge split (LCCP) that
+// perception/object_proposals.cc loads and the VFH descriptor that perception/vfh.cc loads. Built
+// as its own shared library so that only the programs that use them load PCL (its libraries take
+// some 50 ms and 35 MB to start).
 #include <pcl/features/integral_image_normal.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/features/vfh.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
+#include <pcl/segmentation/lccp_segmentation.h>
 #include <pcl/segmentation/organized_multi_plane_segmentation.h>
+#include <pcl/segmentation/supervoxel_clustering.h>
 
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <exception>
+#include <map>
 #include <memory>
+#include <set>
 #include <vector>
 
 namespace {
@@ -144,6 +149,58 @@ __attribute__((visibility("default"))) int hsm_pcl_vfh(const float* xyz, int n,
     }
     for (int k = 0; k < 308; ++k) out[k] = signature.points[0].histogram[k];
     return 308;
+  } catch (const std::exception& e) {
+    Message(err, err_len, e.what());
+    return -1;
+  }
+}
+
+// Locally convex connected patches (LCCP; Stein, Schoeler, Papon, Woergoetter, CVPR 2014) of n
+// points (x, y, z, finite): supervoxels (params: voxel and seed resolution, metres; the spatial
+// and normal importance), then adjacent supervoxels joined unless their surfaces meet at a
+// concave edge (params: concavity tolerance, degrees; smoothness threshold; the smallest
+// segment, supervoxels, merged into a neighbour). Writes labels[i] = the segment of point i (0
+// = none); returns the number of distinct segments, or -1 (message in err).
+__attribute__((visibility("default"))) int hsm_pcl_lccp(const float* xyz, int n,
+                                                        const double* params, int* labels,
+                                                        char* err, size_t err_len) {
+  try {
+    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>();
+    cloud->width = static_cast<unsigned>(n);
+    cloud->height = 1;
+    cloud->points.resize(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      cloud->points[i].x = xyz[3 * i];
+      cloud->points[i].y = xyz[3 * i + 1];
+      cloud->points[i].z = xyz[3 * i + 2];
+    }
+    pcl::SupervoxelClustering<pcl::PointXYZRGBA> sv(static_cast<float>(params[0]),
+                                                    static_cast<float>(params[1]));
+    sv.setUseSingleCameraTransform(false);
+    sv.setInputCloud(cloud);
+    sv.setColorImportance(0);
+    sv.setSpatialImportance(static_cast<float>(params[2]));
+    sv.setNormalImportance(static_cast<float>(params[3]));
+    std::map<std::uint32_t, pcl::Supervoxel<pcl::PointXYZRGBA>::Ptr> clusters;
+    sv.extract(clusters);
+    std::multimap<std::uint32_t, std::uint32_t> adjacency;
+    sv.getSupervoxelAdjacency(adjacency);
+    pcl::LCCPSegmentation<pcl::PointXYZRGBA> lccp;
+    lccp.setConcavityToleranceThreshold(static_cast<float>(params[4]));
+    lccp.setSmoothnessCheck(true, static_cast<float>(params[0]), static_cast<float>(params[1]),
+                            static_cast<float>(params[5]));
+    lccp.setKFactor(0);
+    lccp.setInputSupervoxels(clusters, adjacency);
+    lccp.setMinSegmentSize(static_cast<unsigned>(params[6]));
+    lccp.segment();
+    pcl::PointCloud<pcl::PointXYZL>::Ptr labelled = sv.getLabeledCloud();
+    lccp.relabelCloud(*labelled);
+    std::set<std::uint32_t> distinct;
+    for (int i = 0; i < n; ++i) {
+      labels[i] = static_cast<int>(labelled->points[i].label);
+      if (labels[i] != 0) distinct.insert(labelled->points[i].label);
+    }
+    return static_cast<int>(distinct.size());
   } catch (const std::exception& e) {
     Message(err, err_len, e.what());
     return -1;

@@ -1,0 +1,96 @@
+// Object proposals (perception/object_proposals.h) on a ray-cast tabletop: a box and a box
+// stacked on it are one proposal, which the concave-edge split (LCCP) cuts in two; a lone box
+// is never cut; the proposals' points lie above the table.
+#include "hsm/perception/object_proposals.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "hsm/core/error.h"
+#include "hsm/geometry/pose.h"
+
+namespace hsm::perception {
+namespace object_proposals_test {
+
+struct Aabb {
+  Eigen::Vector3d lo, hi;
+};
+
+// Ray parameter of the first hit of o + t d with b, infinity for none.
+double Hit(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Aabb& b) {
+  double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-12) {
+      if (o[k] < b.lo[k] || o[k] > b.hi[k]) return std::numeric_limits<double>::infinity();
+      continue;
+    }
+    double a = (b.lo[k] - o[k]) / d[k], c = (b.hi[k] - o[k]) / d[k];
+    if (a > c) std::swap(a, c);
+    t0 = std::max(t0, a), t1 = std::min(t1, c);
+  }
+  return t0 <= t1 ? t0 : std::numeric_limits<double>::infinity();
+}
+
+// A Kinect's organised view (640 x 480, f = 525) from 0.7 m behind and 0.6 m above the centre of
+// a 1.2 x 1.0 m table top (z = 0), looking down 40 degrees, of the given boxes on it.
+io::PointCloud Tabletop(const std::vector<Aabb>& boxes) {
+  const Eigen::Isometry3d pose = geometry::CameraInMap({-0.7, 0, 0.6}, 0, 40 * M_PI / 180);
+  const Eigen::Isometry3d camera_from_map = pose.inverse();
+  const Aabb table{{-0.6, -0.5, -0.05}, {0.6, 0.5, 0}};
+  io::PointCloud c;
+  c.width = 640;
+  c.height = 480;
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 640; ++u) {
+      const Eigen::Vector3d d =
+          pose.linear() * Eigen::Vector3d((u - 319.5) / 525, (v - 239.5) / 525, 1);
+      double t = Hit(pose.translation(), d, table);
+      for (const Aabb& b : boxes) t = std::min(t, Hit(pose.translation(), d, b));
+      Eigen::Vector3d x = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+      if (std::isfinite(t)) x = camera_from_map * (pose.translation() + t * d);
+      c.xyz.insert(c.xyz.end(), {static_cast<float>(x.x()), static_cast<float>(x.y()),
+                                 static_cast<float>(x.z())});
+    }
+  return c;
+}
+
+std::vector<ObjectProposal> Propose(const io::PointCloud& c, bool split) {
+  const PlaneSegmentation s = SegmentPlanes(c, {});
+  EXPECT_GE(s.table, 0);
+  if (s.table < 0) return {};
+  ObjectProposalOptions o;
+  o.split_concave = split;
+  o.concavity_deg = 20;
+  return ProposeObjects(c, s, s.table, o);
+}
+
+TEST(ObjectProposals, StackedBoxesSplitAtTheirConcaveEdge) {
+  const io::PointCloud stack =
+      Tabletop({{{-0.1, -0.12, 0}, {0.1, 0.12, 0.15}}, {{-0.06, -0.08, 0.15}, {0.06, 0.08, 0.27}}});
+  EXPECT_EQ(Propose(stack, false).size(), 1u);
+  const auto parts = Propose(stack, true);
+  ASSERT_EQ(parts.size(), 2u);
+  // The upper box is the higher part.
+  const double top = std::max(parts[0].height_m, parts[1].height_m);
+  const double low = std::min(parts[0].height_m, parts[1].height_m);
+  EXPECT_NEAR(top, 0.27, 0.02);
+  EXPECT_NEAR(low, 0.15, 0.02);
+}
+
+TEST(ObjectProposals, ALoneBoxStaysWholeAndBadOptionsAreErrors) {
+  const io::PointCloud one = Tabletop({{{-0.1, -0.12, 0}, {0.1, 0.12, 0.15}}});
+  const auto p = Propose(one, true);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NEAR(p[0].height_m, 0.15, 0.02);
+  ObjectProposalOptions o;
+  o.min_part_fraction = 1;
+  EXPECT_THROW(o.Check(), ConfigError);
+  o = {};
+  o.seed_m = o.voxel_m;
+  EXPECT_THROW(o.Check(), ConfigError);
+}
+
+}  // namespace object_proposals_test
+}  // namespace hsm::perception
