@@ -11,8 +11,10 @@ void RegisterExtractObjects(CLI::App* extract) {
   CLI::App* c = AddCommand(
       extract, "objects",
       "Planes of point clouds, what they are, and the objects on the table (thesis §2.3.2).\n"
-      "Each input is a PCD file (ascii, binary or binary_compressed; organised, in the\n"
-      "camera's optical frame: x right, y down, z forward) or a folder searched for *.pcd.\n"
+      "Each input is a PCD file (ascii, binary or binary_compressed; in the camera's optical\n"
+      "frame: x right, y down, z forward) or a folder searched for *.pcd. A cloud that is not\n"
+      "organised is put back on the camera's pixel grid (--intrinsics, or the lattice its\n"
+      "points lie on).\n"
       "PCL's organised multi-plane segmentation finds the planes; up comes from the largest\n"
       "plane facing the camera's -y; rules name each plane floor (the lowest horizontal plane,\n"
       "1 m or more below the camera), table (horizontal, 0.4-1.1 m above the floor; with no\n"
@@ -27,7 +29,7 @@ void RegisterExtractObjects(CLI::App* extract) {
       "max_height_m, gap_m, min_points, split_concave, concavity_deg, min_part_fraction, voxel_m,\n"
       "seed_m).\n\n"
       "Writes planes.jsonl (per cloud: up, floor found, every plane's kind, points, normal,\n"
-      "offset, centroid, height, area and extent), objects.jsonl (per proposal: cloud, class,\n"
+      "offset, centroid, height, area and extent), objects.jsonl (per proposal and table: class,\n"
       "confidence, points, centroid, height above the table, footprint), <cloud>.png (planes and "
       "objects coloured\n"
       "and named), summary.md / summary.json; with --labels mosd the table plane's point IoU\n"
@@ -49,6 +51,9 @@ void RegisterExtractObjects(CLI::App* extract) {
   c->add_option("--camera-pose", f->camera_pose,
                 "x,y,z,yaw,pitch[,roll]: the camera in the map (metres; degrees: yaw from +x "
                 "counter-clockwise, pitch down, roll right side down): map-frame objects");
+  c->add_option("--intrinsics", f->intrinsics,
+                "fx,fy,cx,cy,width,height: re-grid unorganised clouds onto this camera's pixels "
+                "(default: the pixel lattice their points lie on, when they do)");
   c->add_option("--labels", f->labels,
                 "mosd: score labelled clouds (label 1-9 the table, 10 k + j part j of object "
                 "k) against the table plane and the object proposals");

@@ -192,3 +192,17 @@ TEST(LabelSet, Equality) {
 
 }  // namespace
 }  // namespace hsm
+
+namespace hsm {
+namespace path_below_test {
+
+TEST(PathBelow, NamesFollowThePathsAsWritten) {
+  EXPECT_EQ(PathBelow("data/a/b.pcd", "data"), "a/b.pcd");
+  EXPECT_EQ(PathBelow("data/./a//b.pcd", "data/"), "a/b.pcd");
+  EXPECT_THROW(PathBelow("other/b.pcd", "data"), DataError);
+  EXPECT_THROW(PathBelow("data/../b.pcd", "data"), DataError);
+  EXPECT_THROW(PathBelow("data", "data"), DataError);
+}
+
+}  // namespace path_below_test
+}  // namespace hsm

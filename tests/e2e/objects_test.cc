@@ -91,6 +91,65 @@ TEST_F(Objects, NamesTheFloorAndTheTableAndScoresTheTable) {
   EXPECT_NE(ReadFile(P("out/summary.md")).find("| sub/room | "), std::string::npos);
 }
 
+// The room as a list of its valid points (the organisation lost): put back on its pixel
+// lattice, fitted from the points or given, and segmented as the organised cloud is.
+TEST_F(Objects, AListOfPointsIsReGridded) {
+  WriteRoom("room.pcd");
+  const io::PointCloud room = io::ReadPcd(P("room.pcd"));
+  io::PointCloud list;
+  for (size_t i = 0; i < room.size(); ++i) {
+    if (!room.Valid(i)) continue;
+    list.xyz.insert(list.xyz.end(), &room.xyz[3 * i], &room.xyz[3 * i] + 3);
+    list.label.push_back(room.label[i]);
+  }
+  list.width = static_cast<int>(list.label.size());
+  list.height = 1;
+  io::WritePcd(P("list.pcd"), list);
+  RunResult r = Hsm({"extract", "objects", P("room.pcd"), "--focal-px", "131.25", "--labels",
+                     "mosd", "--out", P("organised"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  r = Hsm(
+      {"extract", "objects", P("list.pcd"), "--labels", "mosd", "--out", P("fitted"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json a = Json::parse(ReadLines(P("organised/planes.jsonl"))[0]);
+  const Json b = Json::parse(ReadLines(P("fitted/planes.jsonl"))[0]);
+  ASSERT_TRUE(b.contains("regridded")) << b;
+  EXPECT_NEAR(b["regridded"]["fx"].get<double>(), 131.25, 0.01);
+  EXPECT_TRUE(b["regridded"]["fitted"].get<bool>());
+  EXPECT_EQ(b["regridded"]["dropped_points"], 0);
+  EXPECT_EQ(b["floor"], a["floor"]);
+  EXPECT_EQ(b["planes"].size(), a["planes"].size());
+  EXPECT_GT(b["table_iou"].get<double>(), 0.9);
+  EXPECT_EQ(b["object_score"]["matched"], 1);
+  r = Hsm({"extract", "objects", P("list.pcd"), "--intrinsics", "131.25,131.25,79.5,59.5,160,120",
+           "--out", P("given"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json c = Json::parse(ReadLines(P("given/planes.jsonl"))[0]);
+  EXPECT_FALSE(c["regridded"]["fitted"].get<bool>());
+  EXPECT_EQ(c["width"], 160);
+  EXPECT_EQ(c["planes"].size(), a["planes"].size());
+  r = Hsm(
+      {"extract", "objects", P("list.pcd"), "--intrinsics", "131,131,80,60", "--out", P("bad")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("fx,fy,cx,cy,width,height"), std::string::npos) << r;
+}
+
+// A folder of links to clouds kept elsewhere (as a user gathers scenes): the outputs are named
+// after the links, inside --out, and nothing is written beside the clouds themselves.
+TEST_F(Objects, LinkedCloudsWriteOnlyIntoTheOutputFolder) {
+  std::filesystem::create_directories(P("store/deep"));
+  std::filesystem::create_directories(P("links"));
+  WriteRoom("store/deep/room.pcd");
+  std::filesystem::create_symlink(P("store/deep/room.pcd"), P("links/scene.pcd"));
+  const RunResult r =
+      Hsm({"extract", "objects", P("links"), "--focal-px", "131.25", "--out", P("out"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(std::filesystem::exists(P("out/scene.png")));
+  EXPECT_EQ(Json::parse(ReadLines(P("out/planes.jsonl"))[0])["cloud"], "scene");
+  for (const auto& e : std::filesystem::directory_iterator(P("store/deep")))
+    EXPECT_EQ(e.path().filename(), "room.pcd") << e.path();
+}
+
 TEST_F(Objects, BadInputGivesOneClearError) {
   WriteRoom("room.pcd");
   std::filesystem::create_directories(P("list"));
@@ -104,6 +163,7 @@ TEST_F(Objects, BadInputGivesOneClearError) {
   r = Hsm({"extract", "objects", P("list"), "--focal-px", "131.25", "--out", P("o2"), "--quiet"});
   EXPECT_EQ(r.exit_code, 0) << r;
   EXPECT_EQ(ReadJson(P("o2/summary.json"))["skipped_unorganised"].size(), 1u);
+  EXPECT_NE(r.err.find("give --intrinsics"), std::string::npos) << r;
   // A broken file, an empty folder, bad flags.
   WriteFile(P("bad.pcd"), "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 2\nDATA binary\n");
   r = Hsm({"extract", "objects", P("bad.pcd"), "--out", P("o3")});

@@ -216,6 +216,47 @@ TEST(Pcd, WrittenCloudsReadBackBitForBit) {
   EXPECT_FALSE(std::filesystem::exists(tmp.path() + "/bad.pcd"));
 }
 
+TEST(Pcd, ListsAreReGriddedOnTheirLattice) {
+  // Every third pixel of a 60 x 40 patch of a 525 px camera (its corner at column 200, row 100),
+  // points on a slanted plane, as a list; and one point hidden behind another.
+  PointCloud list;
+  for (int v = 100; v < 140; ++v)
+    for (int u = 200; u < 260; ++u) {
+      if ((u * 7 + v) % 3 == 0) continue;
+      const float z = 1.0f + 0.002f * (u - 200);
+      list.xyz.insert(list.xyz.end(), {static_cast<float>((u - 319.5) * z / 525),
+                                       static_cast<float>((v - 239.5) * z / 525), z});
+    }
+  list.width = static_cast<int>(list.size());
+  const auto k = FitLattice(list);
+  ASSERT_TRUE(k.has_value());
+  EXPECT_NEAR(k->fx, 525, 0.01);
+  EXPECT_NEAR(k->fy, 525, 0.01);
+  EXPECT_EQ(k->width, 60);
+  EXPECT_EQ(k->height, 40);
+  EXPECT_NEAR(k->cx, 319.5 - 200, 0.01);
+  EXPECT_NEAR(k->cy, 239.5 - 100, 0.01);
+  list.xyz.insert(list.xyz.end(), {list.xyz[0] * 2, list.xyz[1] * 2, list.xyz[2] * 2});
+  list.width += 1;
+  long dropped = 0;
+  const PointCloud g = Regrid(list, *k, "list", &dropped);
+  EXPECT_EQ(dropped, 1);  // the farther point of the shared pixel
+  size_t valid = 0;
+  for (size_t i = 0; i < g.size(); ++i) valid += g.Valid(i);
+  EXPECT_EQ(valid, list.size() - 1);
+  // Points that lie on no lattice.
+  PointCloud scatter;
+  for (int i = 0; i < 200; ++i)
+    scatter.xyz.insert(scatter.xyz.end(),
+                       {std::sin(i * 1.7f), std::cos(i * 2.3f), 2.0f + std::sin(i * 0.37f)});
+  scatter.width = 200;
+  EXPECT_FALSE(FitLattice(scatter).has_value());
+  Intrinsics tiny;
+  tiny.width = tiny.height = 1;
+  tiny.cx = tiny.cy = -1000;  // every point outside the image
+  EXPECT_THROW(Regrid(scatter, tiny, "scatter"), DataError);
+}
+
 TEST(PcdRealData, MosdLearnScenesDecodeAsDocumented) {
   const std::string dir = testing::DataDir() + "/objects/mosd/learn";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no objects data at " << dir;

@@ -125,4 +125,14 @@ void AtomicFileWriter::Close() {
   }
 }
 
+std::string PathBelow(const std::string& path, const std::string& root) {
+  const std::filesystem::path rel =
+      std::filesystem::path(path).lexically_normal().lexically_relative(
+          std::filesystem::path(root).lexically_normal());
+  const std::string s = rel.generic_string();
+  HSM_CHECK(!s.empty() && !rel.is_absolute() && s != "." && s.rfind("..", 0) != 0, DataError, path,
+            ": not below the folder ", root);
+  return s;
+}
+
 }  // namespace hsm

@@ -40,5 +40,10 @@ class AtomicFileWriter {
 std::string DirName(const std::string& path);
 // a/b joined with a separator.
 std::string JoinPath(const std::string& a, const std::string& b);
+// The path of `path` below the folder `root` it was found in ("sub/name.pcd"), taken from the
+// paths as written: symbolic links are not followed (a link's target elsewhere would otherwise
+// give "../../elsewhere" and outputs named after it would land outside the output folder).
+// DataError when the path does not lie below root.
+std::string PathBelow(const std::string& path, const std::string& root);
 
 }  // namespace hsm

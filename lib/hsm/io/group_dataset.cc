@@ -235,7 +235,7 @@ std::vector<GroupSequence> LoadGroupSequences(const std::string& root_or_dir,
   HSM_CHECK(!dirs.empty(), DataError, root_or_dir,
             ": no group sequence (no folder below it holds features.txt)");
   std::vector<std::pair<std::string, fs::path>> named;
-  for (const auto& d : dirs) named.emplace_back(fs::relative(d, root).generic_string(), d);
+  for (const auto& d : dirs) named.emplace_back(PathBelow(d.string(), root_or_dir), d);
   std::sort(named.begin(), named.end());
   std::vector<GroupSequence> out;
   for (const auto& [name, d] : named) {

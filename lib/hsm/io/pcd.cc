@@ -1,5 +1,6 @@
 #include "hsm/io/pcd.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -313,6 +314,129 @@ void WritePcd(const std::string& path, const PointCloud& c) {
     }
   }
   AtomicWriteFile(path, out);
+}
+
+PointCloud Regrid(const PointCloud& c, const Intrinsics& k, const std::string& name,
+                  long* dropped) {
+  HSM_CHECK(k.fx > 0 && k.fy > 0 && k.width > 0 && k.height > 0 && std::isfinite(k.cx) &&
+                std::isfinite(k.cy),
+            DataError, name, ": re-gridding needs positive focal lengths and image size");
+  PointCloud out;
+  out.width = k.width;
+  out.height = k.height;
+  const size_t n = static_cast<size_t>(k.width) * k.height;
+  out.xyz.assign(3 * n, std::numeric_limits<float>::quiet_NaN());
+  if (!c.rgb.empty()) out.rgb.assign(n, 0);
+  if (!c.label.empty()) out.label.assign(n, 0);
+  long lost = 0, kept = 0;
+  for (size_t i = 0; i < c.size(); ++i) {
+    if (!c.Valid(i) || !(c.xyz[3 * i + 2] > 0)) {
+      lost += c.Valid(i);
+      continue;
+    }
+    const double z = c.xyz[3 * i + 2];
+    const long u = std::lround(k.fx * c.xyz[3 * i] / z + k.cx);
+    const long v = std::lround(k.fy * c.xyz[3 * i + 1] / z + k.cy);
+    if (u < 0 || v < 0 || u >= k.width || v >= k.height) {
+      ++lost;
+      continue;
+    }
+    const size_t j = static_cast<size_t>(v) * k.width + static_cast<size_t>(u);
+    const bool empty = !std::isfinite(out.xyz[3 * j + 2]);
+    if (!empty) ++lost;
+    if (!empty && out.xyz[3 * j + 2] <= z) continue;
+    kept += empty;
+    std::copy(&c.xyz[3 * i], &c.xyz[3 * i] + 3, &out.xyz[3 * j]);
+    if (!c.rgb.empty()) out.rgb[j] = c.rgb[i];
+    if (!c.label.empty()) out.label[j] = c.label[i];
+  }
+  HSM_CHECK(kept > 0, DataError, name, ": no point lands in the ", k.width, " x ", k.height,
+            " image of the given intrinsics");
+  if (dropped) *dropped = lost;
+  return out;
+}
+
+namespace {
+
+// The lattice spacing of values that sit on a grid of step s (plus the rounding of the file's
+// numbers): sorted values within 1e-4 of each other are one lattice line (a pixel column or row:
+// 0.05 px at f = 525, so any camera below 2,500 px), and the step is the median of the gaps
+// between neighbouring lines that are no more than 1.5 times the small gaps (neighbouring
+// columns; larger gaps skip empty ones).
+std::optional<double> LatticeStep(std::vector<double> a) {
+  std::sort(a.begin(), a.end());
+  std::vector<double> lines;
+  double sum = 0;
+  long count = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (i > 0 && a[i] - a[i - 1] > 1e-4) {
+      lines.push_back(sum / static_cast<double>(count));
+      sum = 0, count = 0;
+    }
+    sum += a[i];
+    ++count;
+  }
+  lines.push_back(sum / static_cast<double>(count));
+  std::vector<double> gaps;
+  for (size_t i = 1; i < lines.size(); ++i) gaps.push_back(lines[i] - lines[i - 1]);
+  if (gaps.size() < 3) return std::nullopt;
+  std::sort(gaps.begin(), gaps.end());
+  const double g0 = gaps[gaps.size() / 20];
+  std::vector<double> near;
+  for (double g : gaps) {
+    if (g < 1.5 * g0) near.push_back(g);
+  }
+  return near[near.size() / 2];
+}
+
+// The offset c in [0, 1) with f a + c nearest integers (circular mean), and the RMS distance.
+std::pair<double, double> LatticeOffset(const std::vector<double>& a, double f) {
+  double sc = 0, ss = 0;
+  for (double x : a) {
+    const double ph = 2 * M_PI * (f * x);
+    sc += std::cos(ph), ss += std::sin(ph);
+  }
+  double c = -std::atan2(ss, sc) / (2 * M_PI);
+  c -= std::floor(c);
+  double e2 = 0;
+  for (double x : a) {
+    const double r = f * x + c;
+    e2 += (r - std::round(r)) * (r - std::round(r));
+  }
+  return {c, std::sqrt(e2 / static_cast<double>(a.size()))};
+}
+
+}  // namespace
+
+std::optional<Intrinsics> FitLattice(const PointCloud& c) {
+  std::vector<double> ax, ay;
+  for (size_t i = 0; i < c.size(); ++i) {
+    if (!c.Valid(i) || !(c.xyz[3 * i + 2] > 0)) continue;
+    ax.push_back(c.xyz[3 * i] / static_cast<double>(c.xyz[3 * i + 2]));
+    ay.push_back(c.xyz[3 * i + 1] / static_cast<double>(c.xyz[3 * i + 2]));
+  }
+  if (ax.size() < 10) return std::nullopt;
+  const auto sx = LatticeStep(ax), sy = LatticeStep(ay);
+  if (!sx || !sy) return std::nullopt;
+  Intrinsics k;
+  k.fx = 1 / *sx;
+  k.fy = 1 / *sy;
+  const auto [ox, ex] = LatticeOffset(ax, k.fx);
+  const auto [oy, ey] = LatticeOffset(ay, k.fy);
+  if (ex > 0.05 || ey > 0.05) return std::nullopt;
+  // The image: the points' pixel bounding box, cx and cy relative to its corner.
+  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+  for (size_t i = 0; i < ax.size(); ++i) {
+    u0 = std::min(u0, std::round(k.fx * ax[i] + ox)),
+    u1 = std::max(u1, std::round(k.fx * ax[i] + ox));
+    v0 = std::min(v0, std::round(k.fy * ay[i] + oy)),
+    v1 = std::max(v1, std::round(k.fy * ay[i] + oy));
+  }
+  k.cx = ox - u0;
+  k.cy = oy - v0;
+  k.width = static_cast<int>(u1 - u0) + 1;
+  k.height = static_cast<int>(v1 - v0) + 1;
+  return k;
 }
 
 }  // namespace hsm::io

@@ -16,6 +16,7 @@
 // an ascii value that does not parse. A file that cannot be read: IoError.
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,29 @@ struct PointCloud {
 PointCloud ReadPcd(const std::string& path);
 // The same from a file's bytes; `name` names it in errors.
 PointCloud ParsePcd(const std::string& bytes, const std::string& name);
+
+// A pinhole camera's intrinsics (pixels) and image size.
+struct Intrinsics {
+  double fx = 525, fy = 525, cx = 319.5, cy = 239.5;
+  int width = 640, height = 480;
+};
+
+// An unorganised cloud (a list of points in a camera's optical frame) back on the camera's pixel
+// grid: every point projected, u = fx x / z + cx, v = fy y / z + cy, rounded; the nearest point
+// of a pixel kept, the others dropped; pixels without a point invalid (NaN). Colour and label
+// follow their points. Points behind the camera or outside the image are dropped; returns the
+// number dropped in *dropped when given. DataError naming `name` when no point lands in the
+// image.
+PointCloud Regrid(const PointCloud& cloud, const Intrinsics& k, const std::string& name,
+                  long* dropped = nullptr);
+
+// The intrinsics a list of points was projected with, when it came from an organised cloud
+// (points at pixel centres, as a cut-out of a Kinect cloud is): fx and fy from the lattice
+// x / z and y / z lie on (spacing 1 / f), the sub-pixel offsets of cx and cy from where the
+// lattice sits; the image is the points' own bounding box of pixels, so cx and cy are relative
+// to its corner. nullopt when the points do not lie on one lattice (RMS more than 0.05 pixels off
+// it, or fewer than 10 points).
+std::optional<Intrinsics> FitLattice(const PointCloud& cloud);
 
 // Writes a cloud as a PCD v0.7 file, DATA binary: fields x y z (F), then rgb (U, 0x00RRGGBB)
 // and label (U) when the cloud has them; WIDTH and HEIGHT as the cloud's (organised clouds stay

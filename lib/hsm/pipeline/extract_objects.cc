@@ -40,8 +40,10 @@ std::vector<Input> FindClouds(const std::vector<std::string>& inputs) {
       for (const auto& e :
            fs::recursive_directory_iterator(in, fs::directory_options::follow_directory_symlink))
         if (e.is_regular_file() && e.path().extension() == ".pcd")
-          found.push_back({e.path().string(),
-                           fs::relative(e.path(), in).replace_extension().generic_string(), false});
+          found.push_back(
+              {e.path().string(),
+               fs::path(PathBelow(e.path().string(), in)).replace_extension().generic_string(),
+               false});
       HSM_CHECK(!found.empty(), DataError, in, ": no .pcd file in this folder");
       std::sort(found.begin(), found.end(),
                 [](const Input& a, const Input& b) { return a.name < b.name; });
@@ -113,7 +115,9 @@ void AddExtents(const io::PointCloud& cloud, const std::vector<int>& points,
 // The crop margin around a proposal, as hsm train objects cuts mOSD's objects.
 constexpr int kCropMarginPx = 8;
 
-Eigen::Isometry3d ParseCameraPose(const std::string& text) {
+// The numbers of a comma-separated flag value; UsageError naming the flag and what it expects.
+std::vector<double> ParseNumbers(const std::string& text, const std::string& flag,
+                                 const std::string& expected) {
   std::vector<double> v;
   size_t a = 0;
   while (a <= text.size()) {
@@ -122,11 +126,27 @@ Eigen::Isometry3d ParseCameraPose(const std::string& text) {
     double x = 0;
     const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), x);
     HSM_CHECK(ec == std::errc() && end == item.data() + item.size() && std::isfinite(x), UsageError,
-              "--camera-pose: '", item, "' is not a number (expected x,y,z,yaw,pitch",
-              "[,roll]: metres and degrees)");
+              flag, ": '", item, "' is not a number (expected ", expected, ")");
     v.push_back(x);
     a = b + 1;
   }
+  return v;
+}
+
+io::Intrinsics ParseIntrinsics(const std::string& text) {
+  const std::vector<double> v =
+      ParseNumbers(text, "--intrinsics", "fx,fy,cx,cy,width,height in pixels");
+  HSM_CHECK(v.size() == 6 && v[0] > 0 && v[1] > 0 && v[4] >= 1 && v[5] >= 1 &&
+                v[4] == std::floor(v[4]) && v[5] == std::floor(v[5]),
+            UsageError,
+            "--intrinsics needs fx,fy,cx,cy,width,height (pixels; focal lengths > 0, a whole "
+            "image size)");
+  return {v[0], v[1], v[2], v[3], static_cast<int>(v[4]), static_cast<int>(v[5])};
+}
+
+Eigen::Isometry3d ParseCameraPose(const std::string& text) {
+  const std::vector<double> v =
+      ParseNumbers(text, "--camera-pose", "x,y,z,yaw,pitch[,roll]: metres and degrees");
   HSM_CHECK(v.size() == 5 || v.size() == 6, UsageError,
             "--camera-pose needs x,y,z,yaw,pitch[,roll] (metres, degrees), got ", v.size(),
             " values");
@@ -150,6 +170,8 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
   HSM_CHECK(f.labels.empty() || f.labels == "mosd", UsageError,
             "--labels must be mosd (or absent), got '", f.labels, "'");
   const bool score = !f.labels.empty();
+  std::optional<io::Intrinsics> intrinsics;
+  if (!f.intrinsics.empty()) intrinsics = ParseIntrinsics(f.intrinsics);
   std::optional<Eigen::Isometry3d> camera_pose;
   if (!f.camera_pose.empty()) camera_pose = ParseCameraPose(f.camera_pose);
   std::optional<learn::ObjectClassifier> model;
@@ -183,27 +205,42 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
   Progress bar("extract objects", f.run.quiet ? 0 : static_cast<long long>(clouds.size()));
   for (size_t k = 0; k < clouds.size(); ++k) {
     const Input& in = clouds[k];
-    const io::PointCloud cloud = io::ReadPcd(in.path);
+    io::PointCloud cloud = io::ReadPcd(in.path);
+    double focal = f.focal_px;
+    Json regridded;
     if (!cloud.organised()) {
-      // A list of points has lost the camera's pixel grid that the segmentation works on.
-      const std::string why = internal::Concat(
-          in.path, ": the cloud is not organised (", cloud.width, " x ", cloud.height,
-          "): plane segmentation needs the camera's pixel grid (re-gridding is not supported)");
-      HSM_CHECK(!in.named, DataError, why);
-      LogWarning("skipped: " + why);
-      skipped.push_back(in.path);
-      bar.Update(static_cast<long long>(k + 1));
-      continue;
+      // A list of points has lost the camera's pixel grid that the segmentation works on: put
+      // it back with the given intrinsics, or with those its points' lattice shows.
+      std::optional<io::Intrinsics> kin = intrinsics;
+      if (!kin) kin = io::FitLattice(cloud);
+      if (!kin) {
+        const std::string why = internal::Concat(
+            in.path, ": the cloud is not organised (", cloud.width, " x ", cloud.height,
+            ") and its points do not lie on a camera's pixel lattice: give --intrinsics "
+            "fx,fy,cx,cy,width,height to re-grid it");
+        HSM_CHECK(!in.named, DataError, why);
+        LogWarning("skipped: " + why);
+        skipped.push_back(in.path);
+        bar.Update(static_cast<long long>(k + 1));
+        continue;
+      }
+      long dropped = 0;
+      cloud = io::Regrid(cloud, *kin, in.path, &dropped);
+      focal = kin->fx;
+      regridded = {{"fx", kin->fx},         {"fy", kin->fy},
+                   {"cx", kin->cx},         {"cy", kin->cy},
+                   {"width", kin->width},   {"height", kin->height},
+                   {"fitted", !intrinsics}, {"dropped_points", dropped}};
     }
     const auto t0 = std::chrono::steady_clock::now();
     perception::PlaneSegmentation s;
     try {
-      s = perception::SegmentPlanes(cloud, po, f.focal_px);
+      s = perception::SegmentPlanes(cloud, po, focal);
     } catch (const DataError& e) {
       throw DataError(in.path + ": " + e.what());
     }
     std::vector<perception::ObjectProposal> proposals;
-    if (s.table >= 0) proposals = perception::ProposeObjects(cloud, s, s.table, oo, f.focal_px);
+    if (s.table >= 0) proposals = perception::ProposeObjects(cloud, s, s.table, oo, focal);
     std::vector<std::string> classes(proposals.size());
     std::vector<double> confidence(proposals.size(), 0);
     if (model) {
@@ -256,6 +293,7 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
                 {"up", {s.up.x(), s.up.y(), s.up.z()}},
                 {"up_from_plane", s.up_from_plane},
                 {"floor", s.floor}};
+    if (!regridded.is_null()) rec["regridded"] = regridded;
     Json planes = Json::array();
     int walls = 0, tables = 0;
     for (const auto& p : s.planes) {

@@ -25,6 +25,9 @@ struct ExtractObjectsOptions {
   // --camera-pose: "x,y,z,yaw,pitch[,roll]" (metres, degrees; geometry::CameraInMap) of the
   // camera in the map: objects.jsonl gains map-frame centroids, extents and headings
   std::string camera_pose;
+  // --intrinsics: "fx,fy,cx,cy,width,height" to re-grid unorganised clouds (without it, a
+  // cloud's own pixel lattice when its points have one)
+  std::string intrinsics;
 };
 
 // Runs `hsm extract objects` (docs/commands/objects.md): reads, computes and writes into
