@@ -12,9 +12,10 @@ void RegisterExtractObjects(CLI::App* extract) {
       extract, "objects",
       "Planes of point clouds, what they are, and the objects on the table (thesis §2.3.2).\n"
       "Each input is a PCD file (ascii, binary or binary_compressed; in the camera's optical\n"
-      "frame: x right, y down, z forward) or a folder searched for *.pcd. A cloud that is not\n"
-      "organised is put back on the camera's pixel grid (--intrinsics, or the lattice its\n"
-      "points lie on).\n"
+      "frame: x right, y down, z forward), a TUM RGB-D sequence folder (rgb.txt, depth.txt;\n"
+      "every --frame-stride-th frame, with the sequence's camera.yaml or TUM's intrinsics) or a\n"
+      "folder searched for both. A cloud that is not organised is put back on the camera's\n"
+      "pixel grid (--intrinsics, or the lattice its points lie on).\n"
       "PCL's organised multi-plane segmentation finds the planes; up comes from the largest\n"
       "plane facing the camera's -y; rules name each plane floor (the lowest horizontal plane,\n"
       "1 m or more below the camera), table (horizontal, 0.4-1.1 m above the floor; with no\n"
@@ -40,7 +41,7 @@ void RegisterExtractObjects(CLI::App* extract) {
       "  hsm extract objects $HSM_DATA/objects/mosd/learn --model out/shapes/model.json\n"
       "      --out out/objects-classified");
   AddCommonFlags(c, &f->run, "out/extract-objects", kConfigFlag);
-  c->add_option("inputs", f->inputs, "PCD files and/or folders of them")
+  c->add_option("inputs", f->inputs, "PCD files, TUM RGB-D sequences and/or folders of them")
       ->required()
       ->check(CLI::ExistingPath);
   c->add_option("--focal-px", f->focal_px, "the camera's focal length, pixels (for areas)")
@@ -54,6 +55,9 @@ void RegisterExtractObjects(CLI::App* extract) {
   c->add_option("--intrinsics", f->intrinsics,
                 "fx,fy,cx,cy,width,height: re-grid unorganised clouds onto this camera's pixels "
                 "(default: the pixel lattice their points lie on, when they do)");
+  c->add_option("--frame-stride", f->frame_stride, "every n-th frame of a TUM RGB-D sequence")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   c->add_option("--labels", f->labels,
                 "mosd: score labelled clouds (label 1-9 the table, 10 k + j part j of object "
                 "k) against the table plane and the object proposals");

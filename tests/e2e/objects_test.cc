@@ -10,6 +10,7 @@
 #include "hsm/geometry/pose.h"
 #include "hsm/io/mesh.h"
 #include "hsm/io/pcd.h"
+#include "hsm/io/rgbd_sequence.h"
 #include "hsm/sim/rgbd_render.h"
 
 namespace hsm::e2e {
@@ -50,6 +51,20 @@ class Objects : public HsmTest {
     WriteFile(P(name), pcd);
   }
 };
+
+// desk_0 of a generated office (its user sits at (3.0, 11.6) facing +y) with a monitor and a cup
+// on it, a person standing beside it, seen by a Kinect at (3.0, 10.5), 1.6 m up, facing +y and
+// looking 30 degrees down (--camera-pose 3.0,10.5,1.6,90,30).
+sim::RenderedFrame DeskFrame(const io::Mesh& monitor, const io::Mesh& cup, uint64_t frame = 0) {
+  sim::OfficeScene scene;
+  scene.boxes.push_back({"desk", {2.5, 11.85, 0}, {3.5, 12.45, 0.74}, 0.6, {0.55, 0.4, 0.25}});
+  scene.meshes.push_back(sim::PlaceMesh(monitor, {3.0, 12.3, 0.74}, 0, 1, "monitor"));
+  scene.meshes.push_back(sim::PlaceMesh(cup, {3.25, 12.0, 0.74}, 0, 1, "cup"));
+  const double deg = M_PI / 180;
+  return sim::RenderFrame(
+      io::CameraConfig{}, geometry::CameraInMap({3.0, 10.5, 1.6}, 90 * deg, 30 * deg),
+      {sim::Turned(sim::StandingPose(2.35, 11.7), M_PI / 2)}, {}, scene, {}, 1, frame);
+}
 
 TEST_F(Objects, NamesTheFloorAndTheTableAndScoresTheTable) {
   std::filesystem::create_directories(P("in/sub"));
@@ -148,6 +163,37 @@ TEST_F(Objects, LinkedCloudsWriteOnlyIntoTheOutputFolder) {
   EXPECT_EQ(Json::parse(ReadLines(P("out/planes.jsonl"))[0])["cloud"], "scene");
   for (const auto& e : std::filesystem::directory_iterator(P("store/deep")))
     EXPECT_EQ(e.path().filename(), "room.pcd") << e.path();
+}
+
+// A TUM RGB-D sequence of the desk: every second frame becomes an organised cloud (the
+// sequence's own intrinsics), named after its rgb timestamp, and the desk is found in each.
+TEST_F(Objects, TumSequencesAreReadFrameByFrame) {
+  std::filesystem::create_directories(P("m"));
+  testing::WriteBoxObj(P("m/monitor.obj"), -0.26, -0.03, 0, 0.26, 0.03, 0.36);
+  testing::WriteCylinderObj(P("m/cup.obj"), 0.04, 0.10);
+  const io::Mesh monitor = io::ReadMesh(P("m/monitor.obj")), cup = io::ReadMesh(P("m/cup.obj"));
+  {
+    io::RgbdSequenceWriter w(P("seqs/desk"), io::CameraConfig{});
+    for (int i = 0; i < 3; ++i) {
+      const sim::RenderedFrame f = DeskFrame(monitor, cup, static_cast<uint64_t>(i));
+      w.Write(10.0 + 0.5 * i, f.bgr, f.depth_m);
+    }
+    w.Close();
+  }
+  const RunResult r = Hsm({"extract", "objects", P("seqs"), "--frame-stride", "2", "--camera-pose",
+                           "3.0,10.5,1.6,90,30", "--out", P("out"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const std::vector<std::string> planes = ReadLines(P("out/planes.jsonl"));
+  ASSERT_EQ(planes.size(), 2u);
+  EXPECT_EQ(Json::parse(planes[0])["cloud"], "desk/10.000000");
+  EXPECT_EQ(Json::parse(planes[1])["cloud"], "desk/11.000000");
+  for (const std::string& line : planes) {
+    const Json rec = Json::parse(line);
+    EXPECT_TRUE(rec["floor"].get<bool>()) << line;
+    ASSERT_GE(rec["table"].get<int>(), 0) << line;
+    EXPECT_NEAR(rec["planes"][rec["table"].get<int>()]["height_m"].get<double>(), 0.74, 0.03);
+  }
+  EXPECT_TRUE(std::filesystem::exists(P("out/desk/10.000000.png")));
 }
 
 TEST_F(Objects, BadInputGivesOneClearError) {
@@ -363,31 +409,12 @@ TEST_F(Objects, DetectedObjectsMoveTheDeskTowardsWork) {
 
   // desk_0 of the generated office: its user sits at (3.0, 11.6) facing +y.
   ASSERT_NO_FATAL_FAILURE(Generate("office", 3, 1, 2));
-  sim::OfficeScene scene;
-  scene.boxes.push_back({"desk", {2.5, 11.85, 0}, {3.5, 12.45, 0.74}, 0.6, {0.55, 0.4, 0.25}});
-  scene.meshes.push_back(sim::PlaceMesh(io::ReadMesh(P("meshes/monitor/monitor.obj")),
-                                        {3.0, 12.3, 0.74}, 0, 1, "monitor"));
-  scene.meshes.push_back(
-      sim::PlaceMesh(io::ReadMesh(P("meshes/cup/cup.obj")), {3.25, 12.0, 0.74}, 0, 1, "cup"));
-  const io::CameraConfig cam;
-  const double deg = M_PI / 180;
-  const sim::RenderedFrame f =
-      sim::RenderFrame(cam, geometry::CameraInMap({3.0, 10.5, 1.6}, 90 * deg, 30 * deg),
-                       {sim::Turned(sim::StandingPose(2.35, 11.7), M_PI / 2)}, {}, scene, {}, 1, 0);
-  io::PointCloud c;
-  c.width = cam.width;
-  c.height = cam.height;
-  for (int v = 0; v < cam.height; ++v)
-    for (int u = 0; u < cam.width; ++u) {
-      const float z = f.depth_m.at<float>(v, u), nan = std::nanf("");
-      if (z > 0)
-        c.xyz.insert(c.xyz.end(), {static_cast<float>((u - cam.cx) * z / cam.fx),
-                                   static_cast<float>((v - cam.cy) * z / cam.fy), z});
-      else
-        c.xyz.insert(c.xyz.end(), {nan, nan, nan});
-      const cv::Vec3b b = f.bgr.at<cv::Vec3b>(v, u);
-      c.rgb.push_back((uint32_t{b[2]} << 16) | (uint32_t{b[1]} << 8) | b[0]);
-    }
+  const sim::RenderedFrame f = DeskFrame(io::ReadMesh(P("meshes/monitor/monitor.obj")),
+                                         io::ReadMesh(P("meshes/cup/cup.obj")));
+  io::RgbdImages images;
+  images.rgb = f.bgr;
+  images.depth_m = f.depth_m;
+  const io::PointCloud c = io::RgbdToCloud(images, io::CameraConfig{});
   io::WritePcd(P("frame.pcd"), c);
   r = Hsm({"extract", "objects", P("frame.pcd"), "--model", P("model/model.json"), "--camera-pose",
            "3.0,10.5,1.6,90,30", "--out", P("objects"), "--quiet"});

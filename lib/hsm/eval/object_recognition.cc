@@ -14,6 +14,7 @@
 #include "hsm/eval/object_eval.h"
 #include "hsm/eval/report.h"
 #include "hsm/io/mesh.h"
+#include "hsm/io/rgbd_sequence.h"
 #include "hsm/io/washington_crop.h"
 #include "hsm/learn/cross_validation.h"
 #include "hsm/learn/parallel.h"
@@ -199,25 +200,13 @@ RecognitionSet RenderMeshSet(const std::vector<MeshModel>& meshes, const MeshSet
                                                     std::cos(el) * std::sin(az), std::sin(el));
         const sim::RenderedFrame f =
             sim::RenderFrame(cam, sim::LookAt(eye, centre), {}, {}, scene, sensor, view_seed, 0);
+        io::RgbdImages images;
+        images.rgb = f.bgr;
+        images.depth_m = f.depth_m;
+        const io::PointCloud frame = io::RgbdToCloud(images, cam);
         std::vector<int> points;
-        io::PointCloud frame;
-        frame.width = cam.width;
-        frame.height = cam.height;
-        frame.xyz.assign(3 * static_cast<size_t>(cam.width) * cam.height,
-                         std::numeric_limits<float>::quiet_NaN());
-        frame.rgb.resize(static_cast<size_t>(cam.width) * cam.height);
-        for (int v = 0; v < cam.height; ++v) {
-          for (int u = 0; u < cam.width; ++u) {
-            const size_t i = static_cast<size_t>(v) * cam.width + u;
-            const cv::Vec3b bgr = f.bgr.at<cv::Vec3b>(v, u);
-            frame.rgb[i] = (uint32_t{bgr[2]} << 16) | (uint32_t{bgr[1]} << 8) | bgr[0];
-            const float z = f.depth_m.at<float>(v, u);
-            if (!(z > 0)) continue;
-            frame.xyz[3 * i] = static_cast<float>((u - cam.cx) * z / cam.fx);
-            frame.xyz[3 * i + 1] = static_cast<float>((v - cam.cy) * z / cam.fy);
-            frame.xyz[3 * i + 2] = z;
-            if (f.objects_mask.at<uint8_t>(v, u) == 1) points.push_back(static_cast<int>(i));
-          }
+        for (size_t i = 0; i < frame.size(); ++i) {
+          if (frame.Valid(i) && f.objects_mask.data[i] == 1) points.push_back(static_cast<int>(i));
         }
         ++done;
         if (progress) progress(done, total);

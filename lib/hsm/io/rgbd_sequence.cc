@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -321,6 +322,31 @@ void RgbdSequenceWriter::Close() {
                 c.fx, c.fy, c.cx, c.cy, c.width, c.height, c.depth_scale, c.height_m, c.pitch_deg,
                 c.roll_deg, c.max_difference_s);
   AtomicWriteFile(JoinPath(dir_, "camera.yaml"), buf);
+}
+
+PointCloud RgbdToCloud(const RgbdImages& im, const CameraConfig& k) {
+  HSM_CHECK(im.depth_m.type() == CV_32FC1 && im.rgb.type() == CV_8UC3 &&
+                im.depth_m.size() == im.rgb.size(),
+            DataError, "an RGB-D frame needs CV_32FC1 depth and CV_8UC3 colour of one size");
+  PointCloud c;
+  c.width = im.depth_m.cols;
+  c.height = im.depth_m.rows;
+  const size_t n = static_cast<size_t>(c.width) * c.height;
+  c.xyz.assign(3 * n, std::numeric_limits<float>::quiet_NaN());
+  c.rgb.resize(n);
+  for (int v = 0; v < c.height; ++v) {
+    for (int u = 0; u < c.width; ++u) {
+      const size_t i = static_cast<size_t>(v) * c.width + u;
+      const cv::Vec3b b = im.rgb.at<cv::Vec3b>(v, u);
+      c.rgb[i] = (uint32_t{b[2]} << 16) | (uint32_t{b[1]} << 8) | b[0];
+      const float z = im.depth_m.at<float>(v, u);
+      if (!(z > 0) || !std::isfinite(z)) continue;
+      c.xyz[3 * i] = static_cast<float>((u - k.cx) * z / k.fx);
+      c.xyz[3 * i + 1] = static_cast<float>((v - k.cy) * z / k.fy);
+      c.xyz[3 * i + 2] = z;
+    }
+  }
+  return c;
 }
 
 }  // namespace hsm::io

@@ -22,6 +22,7 @@
 
 #include "hsm/core/config.h"
 #include "hsm/core/json.h"
+#include "hsm/io/pcd.h"
 
 namespace hsm::io {
 
@@ -76,6 +77,11 @@ struct RgbdImages {
 // PNG that is not 16-bit single channel (e.g. 8-bit), rgb and depth of different sizes or not the
 // camera's size, a frame with no valid depth pixel.
 RgbdImages LoadRgbdFrame(const RgbdSequence& seq, size_t i);
+
+// A frame as an organised cloud in the camera's optical frame (x right, y down, z forward,
+// metres): pixel (u, v) with depth z becomes ((u - cx) z / fx, (v - cy) z / fy, z), its colour
+// the rgb pixel's; pixels without depth are NaN points.
+PointCloud RgbdToCloud(const RgbdImages& images, const CameraConfig& camera);
 
 // Calls fn(i, images) for every frame in order. With skip_bad a frame whose loading throws a
 // DataError is skipped and counted (its message kept), otherwise the error propagates.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 
 #include "hsm/core/error.h"
@@ -15,6 +16,7 @@
 #include "hsm/eval/report.h"
 #include "hsm/geometry/pose.h"
 #include "hsm/io/pcd.h"
+#include "hsm/io/rgbd_sequence.h"
 #include "hsm/learn/object_classifier.h"
 #include "hsm/perception/object_channels.h"
 #include "hsm/perception/object_proposals.h"
@@ -27,24 +29,61 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Input {
-  std::string path;   // the file
+  std::string path;   // the file (a TUM frame: the sequence folder and the frame)
   std::string name;   // its name in the outputs: relative to a folder input, without .pcd
   bool named = true;  // given by name (not found in a folder)
+  std::shared_ptr<const io::RgbdSequence> sequence;  // a TUM RGB-D frame's sequence, else null
+  size_t frame = 0;
 };
 
-std::vector<Input> FindClouds(const std::vector<std::string>& inputs) {
+bool IsTumSequence(const fs::path& dir) {
+  return fs::is_regular_file(dir / "rgb.txt") && fs::is_regular_file(dir / "depth.txt");
+}
+
+// Every frame_stride-th frame of a TUM RGB-D sequence, named <name>/<rgb timestamp>.
+void AddSequence(const std::string& dir, const std::string& name, int frame_stride,
+                 std::vector<Input>* out) {
+  const io::CameraConfig camera = io::CameraConfigOfSequence(dir);
+  auto seq = std::make_shared<const io::RgbdSequence>(io::OpenRgbdSequence(dir, camera));
+  for (size_t i = 0; i < seq->frames.size(); i += static_cast<size_t>(frame_stride)) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%.6f", seq->frames[i].t_rgb);
+    out->push_back(
+        {internal::Concat(dir, " ", seq->frames[i].Name(i)), name + "/" + t, false, seq, i});
+  }
+}
+
+// PCD files and TUM RGB-D sequences (folders holding rgb.txt and depth.txt) below a folder.
+void FindBelow(const fs::path& dir, const std::string& root, int frame_stride,
+               std::vector<Input>* out) {
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(dir)) entries.push_back(e.path());
+  std::sort(entries.begin(), entries.end());
+  for (const fs::path& p : entries) {
+    if (fs::is_directory(p)) {
+      if (IsTumSequence(p)) {
+        AddSequence(p.string(), PathBelow(p.string(), root), frame_stride, out);
+      } else {
+        FindBelow(p, root, frame_stride, out);
+      }
+    } else if (fs::is_regular_file(p) && p.extension() == ".pcd") {
+      out->push_back({p.string(),
+                      fs::path(PathBelow(p.string(), root)).replace_extension().generic_string(),
+                      false});
+    }
+  }
+}
+
+std::vector<Input> FindClouds(const std::vector<std::string>& inputs, int frame_stride) {
   std::vector<Input> out;
   for (const std::string& in : inputs) {
-    if (fs::is_directory(in)) {
+    if (fs::is_directory(in) && IsTumSequence(in)) {
+      AddSequence(in, fs::path(in).lexically_normal().filename().string(), frame_stride, &out);
+    } else if (fs::is_directory(in)) {
       std::vector<Input> found;
-      for (const auto& e :
-           fs::recursive_directory_iterator(in, fs::directory_options::follow_directory_symlink))
-        if (e.is_regular_file() && e.path().extension() == ".pcd")
-          found.push_back(
-              {e.path().string(),
-               fs::path(PathBelow(e.path().string(), in)).replace_extension().generic_string(),
-               false});
-      HSM_CHECK(!found.empty(), DataError, in, ": no .pcd file in this folder");
+      FindBelow(in, in, frame_stride, &found);
+      HSM_CHECK(!found.empty(), DataError, in,
+                ": no .pcd file or TUM RGB-D sequence (rgb.txt, depth.txt) in this folder");
       std::sort(found.begin(), found.end(),
                 [](const Input& a, const Input& b) { return a.name < b.name; });
       out.insert(out.end(), found.begin(), found.end());
@@ -185,7 +224,8 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
       throw DataError(f.model + ": " + e.what());
     }
   }
-  const std::vector<Input> clouds = FindClouds(f.inputs);
+  HSM_CHECK(f.frame_stride >= 1, UsageError, "--frame-stride must be >= 1");
+  const std::vector<Input> clouds = FindClouds(f.inputs, f.frame_stride);
   MakeDirs(f.run.out);
 
   std::string lines, object_lines;
@@ -205,8 +245,14 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
   Progress bar("extract objects", f.run.quiet ? 0 : static_cast<long long>(clouds.size()));
   for (size_t k = 0; k < clouds.size(); ++k) {
     const Input& in = clouds[k];
-    io::PointCloud cloud = io::ReadPcd(in.path);
+    io::PointCloud cloud;
     double focal = f.focal_px;
+    if (in.sequence) {
+      cloud = io::RgbdToCloud(io::LoadRgbdFrame(*in.sequence, in.frame), in.sequence->camera);
+      focal = in.sequence->camera.fx;
+    } else {
+      cloud = io::ReadPcd(in.path);
+    }
     Json regridded;
     if (!cloud.organised()) {
       // A list of points has lost the camera's pixel grid that the segmentation works on: put

@@ -12,9 +12,10 @@
 namespace hsm::pipeline {
 
 struct ExtractObjectsOptions {
-  RunOptions run;                   // the common flags the command takes
-  std::vector<std::string> inputs;  // <inputs>: PCD files, or folders searched for *.pcd
-  double focal_px = 525.0;          // --focal-px: the camera's focal length, pixels (areas)
+  RunOptions run;  // the common flags the command takes
+  // <inputs>: PCD files, TUM RGB-D sequence folders, or folders searched for both
+  std::vector<std::string> inputs;
+  double focal_px = 525.0;  // --focal-px: the camera's focal length, pixels (areas)
   // --labels: how a labelled cloud's `label` field names the table and the objects, to score
   // the table plane (point IoU) and the proposals (precision / recall at IoU >= 0.5): "mosd"
   // (0 invalid, 1-9 the table, 10 k + j part j of object k), or "" (no scoring)
@@ -28,6 +29,7 @@ struct ExtractObjectsOptions {
   // --intrinsics: "fx,fy,cx,cy,width,height" to re-grid unorganised clouds (without it, a
   // cloud's own pixel lattice when its points have one)
   std::string intrinsics;
+  int frame_stride = 30;  // --frame-stride: every n-th frame of a TUM RGB-D sequence
 };
 
 // Runs `hsm extract objects` (docs/commands/objects.md): reads, computes and writes into
