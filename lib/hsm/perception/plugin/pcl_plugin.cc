@@ -28,6 +28,23 @@ void Message(char* err, size_t len, const char* what) {
   if (err && len > 0) std::snprintf(err, len, "%s", what);
 }
 
+// A PCL cloud of width x height points from x, y, z triples (NaN = invalid).
+template <typename Point>
+std::shared_ptr<pcl::PointCloud<Point>> ToCloud(const float* xyz, int width, int height) {
+  auto cloud = std::make_shared<pcl::PointCloud<Point>>();
+  cloud->width = static_cast<unsigned>(width);
+  cloud->height = static_cast<unsigned>(height);
+  cloud->is_dense = false;
+  const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
+  cloud->points.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    cloud->points[i].x = xyz[3 * i];
+    cloud->points[i].y = xyz[3 * i + 1];
+    cloud->points[i].z = xyz[3 * i + 2];
+  }
+  return cloud;
+}
+
 }  // namespace
 
 extern "C" {
@@ -47,17 +64,8 @@ __attribute__((visibility("default"))) int hsm_pcl_planes(const float* xyz, int 
                                                           double* coeffs, int capacity, char* err,
                                                           size_t err_len) {
   try {
-    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    cloud->width = static_cast<unsigned>(width);
-    cloud->height = static_cast<unsigned>(height);
-    cloud->is_dense = false;
-    const size_t n = static_cast<size_t>(width) * static_cast<size_t>(height);
-    cloud->points.resize(n);
-    for (size_t i = 0; i < n; ++i) {
-      cloud->points[i].x = xyz[3 * i];
-      cloud->points[i].y = xyz[3 * i + 1];
-      cloud->points[i].z = xyz[3 * i + 2];
-    }
+    auto cloud = ToCloud<pcl::PointXYZ>(xyz, width, height);
+    const size_t n = cloud->points.size();
     auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
     pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
     ne.setNormalEstimationMethod(ne.COVARIANCE_MATRIX);
@@ -105,15 +113,7 @@ __attribute__((visibility("default"))) int hsm_pcl_vfh(const float* xyz, int n,
                                                        double normal_radius, float* out, char* err,
                                                        size_t err_len) {
   try {
-    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    cloud->width = static_cast<unsigned>(n);
-    cloud->height = 1;
-    cloud->points.resize(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      cloud->points[i].x = xyz[3 * i];
-      cloud->points[i].y = xyz[3 * i + 1];
-      cloud->points[i].z = xyz[3 * i + 2];
-    }
+    auto cloud = ToCloud<pcl::PointXYZ>(xyz, n, 1);
     auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
     auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
     pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
@@ -165,15 +165,7 @@ __attribute__((visibility("default"))) int hsm_pcl_lccp(const float* xyz, int n,
                                                         const double* params, int* labels,
                                                         char* err, size_t err_len) {
   try {
-    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>();
-    cloud->width = static_cast<unsigned>(n);
-    cloud->height = 1;
-    cloud->points.resize(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      cloud->points[i].x = xyz[3 * i];
-      cloud->points[i].y = xyz[3 * i + 1];
-      cloud->points[i].z = xyz[3 * i + 2];
-    }
+    auto cloud = ToCloud<pcl::PointXYZRGBA>(xyz, n, 1);
     pcl::SupervoxelClustering<pcl::PointXYZRGBA> sv(static_cast<float>(params[0]),
                                                     static_cast<float>(params[1]));
     sv.setUseSingleCameraTransform(false);
