@@ -13,8 +13,9 @@ void RegisterExtractObjects(CLI::App* extract) {
       "Planes of point clouds, what they are, and the objects on the table (thesis §2.3.2).\n"
       "Each input is a PCD file (ascii, binary or binary_compressed; in the camera's optical\n"
       "frame: x right, y down, z forward), a TUM RGB-D sequence folder (rgb.txt, depth.txt;\n"
-      "every --frame-stride-th frame, with the sequence's camera.yaml or TUM's intrinsics) or a\n"
-      "folder searched for both. A cloud that is not organised is put back on the camera's\n"
+      "every --frame-stride-th frame, with the sequence's camera.yaml or TUM's intrinsics), a\n"
+      "Washington object crop (*_depthcrop.png: the mask is the object) or a folder searched for\n"
+      "all three. A cloud that is not organised is put back on the camera's\n"
       "pixel grid (--intrinsics, or the lattice its points lie on).\n"
       "PCL's organised multi-plane segmentation finds the planes; up comes from the largest\n"
       "plane facing the camera's -y; rules name each plane floor (the lowest horizontal plane,\n"
@@ -41,7 +42,8 @@ void RegisterExtractObjects(CLI::App* extract) {
       "  hsm extract objects $HSM_DATA/objects/mosd/learn --model out/shapes/model.json\n"
       "      --out out/objects-classified");
   AddCommonFlags(c, &f->run, "out/extract-objects", kConfigFlag);
-  c->add_option("inputs", f->inputs, "PCD files, TUM RGB-D sequences and/or folders of them")
+  c->add_option("inputs", f->inputs,
+                "PCD files, TUM RGB-D sequences, object crops and/or folders of them")
       ->required()
       ->check(CLI::ExistingPath);
   c->add_option("--focal-px", f->focal_px, "the camera's focal length, pixels (for areas)")

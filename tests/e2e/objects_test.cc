@@ -300,6 +300,20 @@ TEST_F(Objects, TrainObjectsOnRealWashingtonViews) {
   EXPECT_EQ(m["format"], "hsm.object-model");
   EXPECT_EQ(m["categories"], Json({"apple", "ball"}));
   EXPECT_NE(ReadFile(P("train/report.md")).find("| VFH |"), std::string::npos);
+  // The crops themselves into hsm extract objects with the model: one object per view, its mask.
+  r = Hsm({"extract", "objects", P("uw/ball/ball_1"), "--model", P("train/model.json"), "--out",
+           P("crops"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const std::vector<std::string> crops = ReadLines(P("crops/objects.jsonl"));
+  EXPECT_EQ(crops.size(), ReadLines(P("crops/planes.jsonl")).size());
+  ASSERT_GT(crops.size(), 3u);
+  int balls = 0;
+  for (const std::string& line : crops) {
+    const Json o = Json::parse(line);
+    EXPECT_EQ(o["source"], "crop");
+    balls += o["class"] == "ball";  // seen in training: the model's own views
+  }
+  EXPECT_EQ(balls, static_cast<int>(crops.size()));
 
   // One instance of a category left: nothing to hold out, an error naming it; nothing written.
   std::filesystem::remove_all(P("uw/ball/ball_2"));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "hsm/geometry/pose.h"
 #include "hsm/io/pcd.h"
 #include "hsm/io/rgbd_sequence.h"
+#include "hsm/io/washington_crop.h"
 #include "hsm/learn/object_classifier.h"
 #include "hsm/perception/object_channels.h"
 #include "hsm/perception/object_proposals.h"
@@ -34,7 +36,10 @@ struct Input {
   bool named = true;  // given by name (not found in a folder)
   std::shared_ptr<const io::RgbdSequence> sequence;  // a TUM RGB-D frame's sequence, else null
   size_t frame = 0;
+  std::string crop;  // a Washington crop view's prefix (".../apple_1_1_1_"), else ""
 };
+
+constexpr const char* kCropSuffix = "_depthcrop.png";
 
 bool IsTumSequence(const fs::path& dir) {
   return fs::is_regular_file(dir / "rgb.txt") && fs::is_regular_file(dir / "depth.txt");
@@ -66,6 +71,16 @@ void FindBelow(const fs::path& dir, const std::string& root, int frame_stride,
       } else {
         FindBelow(p, root, frame_stride, out);
       }
+    } else if (const std::string f = p.filename().string();
+               fs::is_regular_file(p) && f.size() > std::strlen(kCropSuffix) &&
+               f.compare(f.size() - std::strlen(kCropSuffix), std::string::npos, kCropSuffix) ==
+                   0) {
+      // A Washington RGB-D Object crop view: the object is the view's mask.
+      const std::string prefix =
+          p.string().substr(0, p.string().size() - std::strlen(kCropSuffix) + 1);
+      const std::string name = PathBelow(p.string(), root);
+      out->push_back({p.string(), name.substr(0, name.size() - std::strlen(kCropSuffix)), false,
+                      nullptr, 0, prefix});
     } else if (fs::is_regular_file(p) && p.extension() == ".pcd") {
       out->push_back({p.string(),
                       fs::path(PathBelow(p.string(), root)).replace_extension().generic_string(),
@@ -83,10 +98,17 @@ std::vector<Input> FindClouds(const std::vector<std::string>& inputs, int frame_
       std::vector<Input> found;
       FindBelow(in, in, frame_stride, &found);
       HSM_CHECK(!found.empty(), DataError, in,
-                ": no .pcd file or TUM RGB-D sequence (rgb.txt, depth.txt) in this folder");
+                ": no .pcd file, TUM RGB-D sequence (rgb.txt, depth.txt) or object crop "
+                "(*_depthcrop.png) in this folder");
       std::sort(found.begin(), found.end(),
                 [](const Input& a, const Input& b) { return a.name < b.name; });
       out.insert(out.end(), found.begin(), found.end());
+    } else if (in.size() > std::strlen(kCropSuffix) &&
+               in.compare(in.size() - std::strlen(kCropSuffix), std::string::npos, kCropSuffix) ==
+                   0) {
+      const std::string file = fs::path(in).filename().string();
+      out.push_back({in, file.substr(0, file.size() - std::strlen(kCropSuffix)), true, nullptr, 0,
+                     in.substr(0, in.size() - std::strlen(kCropSuffix) + 1)});
     } else {
       out.push_back({in, fs::path(in).stem().string()});
     }
@@ -250,6 +272,10 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
     if (in.sequence) {
       cloud = io::RgbdToCloud(io::LoadRgbdFrame(*in.sequence, in.frame), in.sequence->camera);
       focal = in.sequence->camera.fx;
+    } else if (!in.crop.empty()) {
+      const io::WashingtonIntrinsics k;
+      cloud = io::ReadWashingtonView(in.crop, k).cloud;
+      focal = k.f_px;
     } else {
       cloud = io::ReadPcd(in.path);
     }
@@ -280,13 +306,27 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     perception::PlaneSegmentation s;
-    try {
-      s = perception::SegmentPlanes(cloud, po, focal);
-    } catch (const DataError& e) {
-      throw DataError(in.path + ": " + e.what());
-    }
     std::vector<perception::ObjectProposal> proposals;
-    if (s.table >= 0) proposals = perception::ProposeObjects(cloud, s, s.table, oo, focal);
+    if (!in.crop.empty()) {
+      // A crop is one object's view: its mask is the object, there are no planes to find.
+      perception::ObjectProposal p;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (size_t i = 0; i < cloud.size(); ++i) {
+        if (!cloud.Valid(i) || cloud.label[i] == 0) continue;
+        p.points.push_back(static_cast<int>(i));
+        sum += cloud.Point(i);
+      }
+      HSM_CHECK(!p.points.empty(), DataError, in.path, ": the crop's mask has no point with depth");
+      p.centroid = sum / static_cast<double>(p.points.size());
+      proposals.push_back(std::move(p));
+    } else {
+      try {
+        s = perception::SegmentPlanes(cloud, po, focal);
+      } catch (const DataError& e) {
+        throw DataError(in.path + ": " + e.what());
+      }
+      if (s.table >= 0) proposals = perception::ProposeObjects(cloud, s, s.table, oo, focal);
+    }
     std::vector<std::string> classes(proposals.size());
     std::vector<double> confidence(proposals.size(), 0);
     if (model) {
@@ -310,7 +350,7 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
       }
       o["cloud"] = in.name;
       o["object"] = j;
-      o["source"] = "proposal";
+      o["source"] = in.crop.empty() ? "proposal" : "crop";
       AddExtents(cloud, proposals[j].points, camera_pose, &o);
       object_lines += o.dump() + "\n";
     }
@@ -351,8 +391,10 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
     rec["table"] = s.table;
     rec["objects"] = proposals.size();
     std::string iou_cell;
-    if (score && cloud.label.empty()) iou_cell = " - | - |";  // nothing to score it against
-    if (score && !cloud.label.empty()) {
+    // Nothing to score against: no labels, or a crop's (its mask, not mOSD's scheme).
+    const bool scorable = !cloud.label.empty() && in.crop.empty();
+    if (score && !scorable) iou_cell = " - | - |";
+    if (score && scorable) {
       double iou = 0;
       try {
         iou = eval::MosdTableIoU(s.table >= 0 ? s.planes[s.table].inliers : std::vector<int>{},
