@@ -194,6 +194,13 @@ TEST_F(Objects, TumSequencesAreReadFrameByFrame) {
     EXPECT_NEAR(rec["planes"][rec["table"].get<int>()]["height_m"].get<double>(), 0.74, 0.03);
   }
   EXPECT_TRUE(std::filesystem::exists(P("out/desk/10.000000.png")));
+  // The sequence named directly, with a trailing slash: still named after its folder, its
+  // outputs inside --out.
+  const RunResult r2 = Hsm({"extract", "objects", P("seqs/desk/"), "--frame-stride", "3", "--out",
+                            P("out2"), "--quiet"});
+  ASSERT_EQ(r2.exit_code, 0) << r2;
+  EXPECT_EQ(Json::parse(ReadLines(P("out2/planes.jsonl"))[0])["cloud"], "desk/10.000000");
+  EXPECT_TRUE(std::filesystem::exists(P("out2/desk/10.000000.png")));
 }
 
 TEST_F(Objects, BadInputGivesOneClearError) {
@@ -455,6 +462,18 @@ TEST_F(Objects, DetectedObjectsMoveTheDeskTowardsWork) {
   const Json prior = ReadJson(P("ev/objects-logistic.json"));
   for (const char* s : {"L.desk", "L.monitor", "L.drink"})
     EXPECT_TRUE(prior["sources"].contains(s)) << s << prior.dump();
+  // The same objects seen twice (two frames) count once.
+  WriteFile(P("objects/twice.jsonl"),
+            ReadFile(P("objects/objects.jsonl")) + ReadFile(P("objects/objects.jsonl")));
+  r = Hsm({"extract", "groups", P("office/observations.jsonl"), "--map", P("office/office.yaml"),
+           "--objects", P("objects/twice.jsonl"), "--out", P("ev-twice"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  {
+    const auto once = ReadLines(P("ev/observations.evidence.jsonl"));
+    const auto twice = ReadLines(P("ev-twice/observations.evidence.jsonl"));
+    ASSERT_EQ(once.size(), twice.size());
+    for (size_t i = 1; i < once.size(); ++i) EXPECT_EQ(once[i], twice[i]) << i;
+  }
   r = Hsm({"extract", "groups", P("office/observations.jsonl"), "--map", P("office/office.yaml"),
            "--out", P("ev-none"), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r;

@@ -236,6 +236,14 @@ TEST(Pcd, ListsAreReGriddedOnTheirLattice) {
   EXPECT_EQ(k->height, 40);
   EXPECT_NEAR(k->cx, 319.5 - 200, 0.01);
   EXPECT_NEAR(k->cy, 239.5 - 100, 0.01);
+  // One stray point far off the lattice (and off the patch) changes neither the fit nor the box.
+  PointCloud stray = list;
+  stray.xyz.insert(stray.xyz.end(), {0.5f, 0.0f, 0.0004f});
+  stray.width += 1;
+  const auto ks = FitLattice(stray);
+  ASSERT_TRUE(ks.has_value());
+  EXPECT_EQ(ks->width, 60);
+  EXPECT_EQ(ks->height, 40);
   list.xyz.insert(list.xyz.end(), {list.xyz[0] * 2, list.xyz[1] * 2, list.xyz[2] * 2});
   list.width += 1;
   long dropped = 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 #include "hsm/core/error.h"
 #include "hsm/core/plugin.h"
@@ -74,22 +75,23 @@ Mesh ReadMesh(const std::string& path, const MeshReadOptions& o) {
   HSM_CHECK(fs::is_regular_file(path), IoError, path, ": no such mesh file");
   const MeshPlugin& p = Plugin();
   char err[512] = {};
-  void* h = p.open(path.c_str(), o.ignore_up_axis ? 1 : 0, err, sizeof err);
-  HSM_CHECK(h, DataError, path, ": not a mesh assimp can read: ", err);
+  void* raw = p.open(path.c_str(), o.ignore_up_axis ? 1 : 0, err, sizeof err);
+  HSM_CHECK(raw, DataError, path, ": not a mesh assimp can read: ", err);
+  // Closed however this function leaves (an allocation below may throw).
+  const std::unique_ptr<void, MeshPlugin::Close> h(raw, p.close);
   long nv = 0, nt = 0, nm = 0;
-  p.counts(h, &nv, &nt, &nm);
+  p.counts(h.get(), &nv, &nt, &nm);
   std::vector<float> xyz(3 * static_cast<size_t>(nv)), uv(2 * static_cast<size_t>(nv)),
       rgb(3 * static_cast<size_t>(nv));
   std::vector<int> material(static_cast<size_t>(nv)), tri(3 * static_cast<size_t>(nt));
-  p.copy(h, xyz.data(), uv.data(), rgb.data(), material.data(), tri.data());
+  p.copy(h.get(), xyz.data(), uv.data(), rgb.data(), material.data(), tri.data());
   std::vector<std::string> textures;
   for (long k = 0; k < nm; ++k) {
-    std::string name(static_cast<size_t>(p.texture(h, k, nullptr, 0)), '\0');
-    std::vector<char> buf(name.size() + 1);
-    p.texture(h, k, buf.data(), buf.size());
+    const long len = p.texture(h.get(), k, nullptr, 0);
+    std::vector<char> buf(static_cast<size_t>(std::max(0L, len)) + 1, '\0');
+    p.texture(h.get(), k, buf.data(), buf.size());
     textures.emplace_back(buf.data());
   }
-  p.close(h);
   HSM_CHECK(nt > 0, DataError, path, ": the mesh has no triangle");
 
   Mesh m;
@@ -124,6 +126,15 @@ Mesh ReadMesh(const std::string& path, const MeshReadOptions& o) {
                            "); the material's colour is used");
     }
   }
+  for (auto it = images.begin(); it != images.end();) {
+    if (it->second.depth() == CV_8U) {
+      ++it;
+      continue;
+    }
+    m.warnings.push_back(internal::Concat(path, ": texture of material ", it->first,
+                                          " is not 8-bit; the material's colour is used"));
+    it = images.erase(it);
+  }
   for (long i = 0; i < nv; ++i) {
     const auto it = images.find(material[i]);
     if (it == images.end() || !std::isfinite(uv[2 * i])) continue;
@@ -132,7 +143,6 @@ Mesh ReadMesh(const std::string& path, const MeshReadOptions& o) {
                 v = uv[2 * i + 1] - std::floor(uv[2 * i + 1]);
     const int c = std::clamp(static_cast<int>(u * img.cols), 0, img.cols - 1);
     const int r = std::clamp(static_cast<int>((1 - v) * img.rows), 0, img.rows - 1);
-    if (img.depth() != CV_8U) continue;
     const uint8_t* px = img.ptr<uint8_t>(r) + static_cast<size_t>(c) * img.channels();
     if (img.channels() >= 3) {
       m.colours[i] = Eigen::Vector3f(px[2], px[1], px[0]) / 255.0f;  // BGR

@@ -305,7 +305,8 @@ void WritePcd(const std::string& path, const PointCloud& c) {
     std::memcpy(p, &c.xyz[3 * i], 12);
     p += 12;
     if (!c.rgb.empty()) {
-      std::memcpy(p, &c.rgb[i], 4);
+      const uint32_t rgba = 0xff000000u | (c.rgb[i] & 0xffffffu);  // opaque, as PCL expects
+      std::memcpy(p, &rgba, 4);
       p += 4;
     }
     if (!c.label.empty()) {
@@ -318,9 +319,10 @@ void WritePcd(const std::string& path, const PointCloud& c) {
 
 PointCloud Regrid(const PointCloud& c, const Intrinsics& k, const std::string& name,
                   long* dropped) {
-  HSM_CHECK(k.fx > 0 && k.fy > 0 && k.width > 0 && k.height > 0 && std::isfinite(k.cx) &&
-                std::isfinite(k.cy),
-            DataError, name, ": re-gridding needs positive focal lengths and image size");
+  HSM_CHECK(k.fx > 0 && k.fy > 0 && k.width > 0 && k.height > 0 && k.width <= kMaxGridSide &&
+                k.height <= kMaxGridSide && std::isfinite(k.cx) && std::isfinite(k.cy),
+            DataError, name, ": re-gridding needs positive focal lengths and an image of 1 to ",
+            kMaxGridSide, " pixels a side");
   PointCloud out;
   out.width = k.width;
   out.height = k.height;
@@ -424,14 +426,19 @@ std::optional<Intrinsics> FitLattice(const PointCloud& c) {
   const auto [ox, ex] = LatticeOffset(ax, k.fx);
   const auto [oy, ey] = LatticeOffset(ay, k.fy);
   if (ex > 0.05 || ey > 0.05) return std::nullopt;
-  // The image: the points' pixel bounding box, cx and cy relative to its corner.
+  // The image: the pixel box of the points on the lattice (within 0.1 px); a stray point off it
+  // neither counts nor stretches the image. Nearly every point must be on it.
   double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+  size_t on = 0;
   for (size_t i = 0; i < ax.size(); ++i) {
-    u0 = std::min(u0, std::round(k.fx * ax[i] + ox)),
-    u1 = std::max(u1, std::round(k.fx * ax[i] + ox));
-    v0 = std::min(v0, std::round(k.fy * ay[i] + oy)),
-    v1 = std::max(v1, std::round(k.fy * ay[i] + oy));
+    const double u = k.fx * ax[i] + ox, v = k.fy * ay[i] + oy;
+    if (std::abs(u - std::round(u)) > 0.1 || std::abs(v - std::round(v)) > 0.1) continue;
+    ++on;
+    u0 = std::min(u0, std::round(u)), u1 = std::max(u1, std::round(u));
+    v0 = std::min(v0, std::round(v)), v1 = std::max(v1, std::round(v));
   }
+  if (on < 0.99 * static_cast<double>(ax.size())) return std::nullopt;
+  if (u1 - u0 + 1 > kMaxGridSide || v1 - v0 + 1 > kMaxGridSide) return std::nullopt;
   k.cx = ox - u0;
   k.cy = oy - v0;
   k.width = static_cast<int>(u1 - u0) + 1;

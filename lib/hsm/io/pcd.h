@@ -39,6 +39,9 @@ PointCloud ReadPcd(const std::string& path);
 // The same from a file's bytes; `name` names it in errors.
 PointCloud ParsePcd(const std::string& bytes, const std::string& name);
 
+// The largest image side re-gridding makes (a 16k camera; anything larger is a wrong fit).
+inline constexpr int kMaxGridSide = 16384;
+
 // A pinhole camera's intrinsics (pixels) and image size.
 struct Intrinsics {
   double fx = 525, fy = 525, cx = 319.5, cy = 239.5;
@@ -57,14 +60,16 @@ PointCloud Regrid(const PointCloud& cloud, const Intrinsics& k, const std::strin
 // The intrinsics a list of points was projected with, when it came from an organised cloud
 // (points at pixel centres, as a cut-out of a Kinect cloud is): fx and fy from the lattice
 // x / z and y / z lie on (spacing 1 / f), the sub-pixel offsets of cx and cy from where the
-// lattice sits; the image is the points' own bounding box of pixels, so cx and cy are relative
-// to its corner. nullopt when the points do not lie on one lattice (RMS more than 0.05 pixels off
-// it, or fewer than 10 points).
+// lattice sits; the image is the pixel box of the points on the lattice, so cx and cy are
+// relative to its corner. nullopt when the points do not lie on one lattice (RMS more than 0.05
+// pixels off it, fewer than 99 % within 0.1 pixel of it, fewer than 10 points, or a box over
+// kMaxGridSide).
 std::optional<Intrinsics> FitLattice(const PointCloud& cloud);
 
-// Writes a cloud as a PCD v0.7 file, DATA binary: fields x y z (F), then rgb (U, 0x00RRGGBB)
-// and label (U) when the cloud has them; WIDTH and HEIGHT as the cloud's (organised clouds stay
-// organised). Written atomically; DataError when rgb or label has another size than the points.
+// Writes a cloud as a PCD v0.7 file, DATA binary: fields x y z (F), then rgba (U, 0xFFRRGGBB:
+// opaque) and label (U) when the cloud has them; WIDTH and HEIGHT as the cloud's (organised clouds
+// stay organised). Written atomically; DataError when rgb or label has another size than the
+// points.
 void WritePcd(const std::string& path, const PointCloud& cloud);
 
 // LZF decompression (liblzf's format, as PCL writes it): DataError naming `name` when the input

@@ -62,7 +62,10 @@ ObjectClassifier ObjectClassifier::Train(
   const int n = static_cast<int>(views.size());
   const int total = (channels.empty() ? 0 : n + static_cast<int>(channels.size())) + n;
   if (!channels.empty()) {
-    m.descriptor = ObjectDescriptor::Learn(views, names, channels, descriptor, progress);
+    // Learning reports against its own total; scaled onto this one's.
+    m.descriptor = ObjectDescriptor::Learn(views, names, channels, descriptor, [&](int done, int) {
+      if (progress) progress(done, total);
+    });
   }
   std::vector<std::vector<float>> x(static_cast<size_t>(n));
   const int base = total - n;

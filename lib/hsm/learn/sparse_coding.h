@@ -35,7 +35,7 @@ struct SparseCodingOptions {
   static SparseCodingOptions FromJson(const Json& j);
 };
 
-// Scratch space of one coder (per thread): Encode allocates nothing once it has grown.
+// Scratch space of one coder (per thread), reused from code to code.
 struct OmpWorkspace {
   Eigen::VectorXf alpha0, alpha, gamma, w;
   Eigen::MatrixXf l;  // Cholesky factor of G restricted to the chosen atoms
@@ -59,7 +59,8 @@ class Dictionary {
 
   // The OMP code of x (dim() values) with at most `nonzeros` atoms, into s (atoms() values,
   // zero except the chosen atoms). Stops early when the residual's correlation with every atom
-  // falls below 1e-6 of x's norm (an exact fit).
+  // falls below 1e-6 of x's largest correlation (an exact fit), or when the next atom is a
+  // combination of those chosen (the code then has fewer atoms).
   void Encode(std::span<const float> x, int nonzeros, std::span<float> s, OmpWorkspace* ws) const;
   // The same from the product B^T x (atoms() values), for callers that code many signals at once
   // (one matrix product B^T X for all of them).

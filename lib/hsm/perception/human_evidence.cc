@@ -180,6 +180,8 @@ ObjectContextTable ReadObjectContextTable(const Config& c) {
   std::map<std::string, std::string> seen;
   for (const auto& [name, e] : t.classes) {
     for (const std::string& d : e.detected_as) {
+      HSM_CHECK(!t.classes.count(d), ConfigError, classes.Where(name), "detected category '", d,
+                "' of '", name, "' is a class of its own");
       const auto [it, fresh] = seen.emplace(d, name);
       HSM_CHECK(fresh, ConfigError, classes.Where(name), "detected category '", d,
                 "' is listed under both '", it->second, "' and '", name, "'");

@@ -99,6 +99,7 @@ ChannelMap Whitened(const cv::Mat& m, int window) {
 io::PointCloud ObjectCrop(const io::PointCloud& c, const std::vector<int>& points, int margin_px,
                           const std::string& name) {
   if (!c.organised()) throw DataError(name + ": cropping an object needs an organised cloud");
+  if (margin_px < 0) throw ConfigError(name + ": the crop margin must be >= 0 pixels");
   int x0 = c.width, y0 = c.height, x1 = -1, y1 = -1;
   for (int i : points) {
     if (i < 0 || static_cast<size_t>(i) >= c.size() || !c.Valid(static_cast<size_t>(i))) continue;
@@ -243,23 +244,25 @@ ChannelMap SpinMap(const io::PointCloud& c, const ObjectChannelOptions& o,
       if (best < 0) continue;
       const float* p = &c.xyz[3 * static_cast<size_t>(best)];
       // The normal: the smallest principal direction of the points near p.
-      Eigen::Vector3f mean = Eigen::Vector3f::Zero();
-      Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
+      // Sums centred on p, in double: raw camera coordinates (z^2 ~ 9 at 3 m) against a disc's
+      // variance (~1e-5) would cancel in float.
+      const Eigen::Vector3d pd(p[0], p[1], p[2]);
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
       int m = 0;
       for (size_t i = 0; i + 2 < pts.size(); i += 3) {
-        const Eigen::Vector3f q(pts[i], pts[i + 1], pts[i + 2]);
-        const Eigen::Vector3f d = q - Eigen::Vector3f(p[0], p[1], p[2]);
+        const Eigen::Vector3d d = Eigen::Vector3d(pts[i], pts[i + 1], pts[i + 2]) - pd;
         if (d.squaredNorm() > r2) continue;
-        mean += q;
-        cov += q * q.transpose();
+        mean += d;
+        cov += d * d.transpose();
         ++m;
       }
       Eigen::Vector3f nv(-p[0], -p[1], -p[2]);  // fallback: towards the camera
       if (m >= 3) {
-        mean /= static_cast<float>(m);
-        cov = cov / static_cast<float>(m) - mean * mean.transpose();
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> es(cov);
-        nv = es.eigenvectors().col(0);
+        mean /= m;
+        cov = cov / m - mean * mean.transpose();
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+        nv = es.eigenvectors().col(0).cast<float>();
         if (nv.dot(Eigen::Vector3f(p[0], p[1], p[2])) > 0) nv = -nv;
       }
       nv.normalize();

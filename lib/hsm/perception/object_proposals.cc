@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <opencv2/imgproc.hpp>
+#include <set>
 #include <unordered_map>
 
 #include "hsm/core/error.h"
@@ -21,6 +22,9 @@ void ObjectProposalOptions::Check() const {
   HSM_CHECK(std::isfinite(gap_m) && gap_m > 0, ConfigError, "objects.gap_m must be > 0, got ",
             gap_m);
   HSM_CHECK(min_points > 0, ConfigError, "objects.min_points must be > 0, got ", min_points);
+  HSM_CHECK(merge_top_m >= 0, ConfigError, "objects.merge_top_m must be >= 0, got ", merge_top_m);
+  HSM_CHECK(std::isfinite(merge_growth) && merge_growth >= 0, ConfigError,
+            "objects.merge_growth must be >= 0, got ", merge_growth);
   HSM_CHECK(min_part_fraction >= 0 && min_part_fraction < 1, ConfigError,
             "objects.min_part_fraction must be in [0, 1), got ", min_part_fraction);
   HSM_CHECK(std::isfinite(concavity_deg) && concavity_deg > 0, ConfigError,
@@ -34,6 +38,8 @@ Json ObjectProposalOptions::ToJson() const {
           {"max_height_m", max_height_m},
           {"gap_m", gap_m},
           {"min_points", min_points},
+          {"merge_growth", merge_growth},
+          {"merge_top_m", merge_top_m},
           {"split_concave", split_concave},
           {"concavity_deg", concavity_deg},
           {"min_part_fraction", min_part_fraction},
@@ -46,6 +52,8 @@ void ReadObjectProposalOptions(const Config& c, ObjectProposalOptions* o) {
   c.Get("max_height_m", &o->max_height_m);
   c.Get("gap_m", &o->gap_m);
   c.Get("min_points", &o->min_points);
+  c.Get("merge_growth", &o->merge_growth);
+  c.Get("merge_top_m", &o->merge_top_m);
   c.Get("split_concave", &o->split_concave);
   c.Get("concavity_deg", &o->concavity_deg);
   c.Get("min_part_fraction", &o->min_part_fraction);
@@ -90,21 +98,25 @@ std::vector<std::vector<int>> SplitConcave(const io::PointCloud& c, const std::v
   for (int& l : label) {
     if (l != 0 && size[l] < big) l = 0;
   }
+  // Breadth-first from the labelled points over pixel neighbours within the piece, so every
+  // point gets the label of the nearest large part (the piece is connected).
   std::unordered_map<int, size_t> at;
   for (size_t k = 0; k < points.size(); ++k) at[points[k]] = k;
-  for (int pass = 0; pass < 64; ++pass) {
-    bool changed = false;
-    for (size_t k = 0; k < points.size(); ++k) {
-      if (label[k] != 0) continue;
-      const int u = points[k] % c.width, v = points[k] / c.width;
-      for (int dv = -1; dv <= 1 && label[k] == 0; ++dv)
-        for (int du = -1; du <= 1 && label[k] == 0; ++du) {
-          const auto it = at.find((v + dv) * c.width + u + du);
-          if (it != at.end() && label[it->second] != 0)
-            label[k] = label[it->second], changed = true;
-        }
-    }
-    if (!changed) break;
+  std::vector<size_t> queue;
+  for (size_t k = 0; k < points.size(); ++k) {
+    if (label[k] != 0) queue.push_back(k);
+  }
+  for (size_t q = 0; q < queue.size(); ++q) {
+    const size_t k = queue[q];
+    const int u = points[k] % c.width, v = points[k] / c.width;
+    for (int dv = -1; dv <= 1; ++dv)
+      for (int du = -1; du <= 1; ++du) {
+        if (u + du < 0 || u + du >= c.width) continue;
+        const auto it = at.find((v + dv) * c.width + u + du);
+        if (it == at.end() || label[it->second] != 0) continue;
+        label[it->second] = label[k];
+        queue.push_back(it->second);
+      }
   }
   std::map<int, std::vector<int>> parts;
   for (size_t k = 0; k < points.size(); ++k) {
@@ -113,6 +125,83 @@ std::vector<std::vector<int>> SplitConcave(const io::PointCloud& c, const std::v
   std::vector<std::vector<int>> out;
   for (auto& [l, p] : parts) out.push_back(std::move(p));
   return out;
+}
+
+// The longest side of the smallest rectangle around points' feet on the plane (axes e1, e2).
+double FootprintLength(const io::PointCloud& c, const Eigen::Vector3d& e1,
+                       const Eigen::Vector3d& e2, const std::vector<int>& points) {
+  std::vector<cv::Point2f> f;
+  f.reserve(points.size());
+  for (int i : points) {
+    const Eigen::Vector3d x = c.Point(static_cast<size_t>(i));
+    f.emplace_back(static_cast<float>(x.dot(e1)), static_cast<float>(x.dot(e2)));
+  }
+  if (f.size() < 3) return 0;
+  const cv::RotatedRect r = cv::minAreaRect(f);
+  return std::max(r.size.width, r.size.height);
+}
+
+// Pieces that touch on the pixel grid become one when together they reach at most
+// (1 + growth) times as far across the plane as the larger alone and their tops lie within
+// top_m max(1, z^2) of each other: the parts of one object seen apart (a mug's near wall and
+// the inside of its far wall, which share the rim), not two objects side by side.
+void MergeCompact(const io::PointCloud& c, const Plane& plane, const Eigen::Vector3d& e1,
+                  const Eigen::Vector3d& e2, const std::vector<int>& piece, double growth,
+                  double top_m, std::vector<std::vector<int>>* pieces) {
+  const int w = c.width, h = c.height;
+  std::set<std::pair<int, int>> touch;
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const int a = piece[static_cast<size_t>(v) * w + u];
+      if (a < 0) continue;
+      for (const auto& [du, dv] :
+           {std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}, std::pair{-1, 1}}) {
+        const int uu = u + du, vv = v + dv;
+        if (uu < 0 || uu >= w || vv >= h) continue;
+        const int b = piece[static_cast<size_t>(vv) * w + uu];
+        if (b >= 0 && b != a) touch.insert({std::min(a, b), std::max(a, b)});
+      }
+    }
+  std::vector<int> root(pieces->size());
+  for (size_t i = 0; i < root.size(); ++i) root[i] = static_cast<int>(i);
+  const auto find = [&](int x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
+  };
+  std::vector<double> length(pieces->size()), top(pieces->size(), 0), z2(pieces->size(), 1);
+  for (size_t i = 0; i < pieces->size(); ++i) {
+    length[i] = FootprintLength(c, e1, e2, (*pieces)[i]);
+    double z = 0;
+    for (int k : (*pieces)[i]) {
+      const Eigen::Vector3d x = c.Point(static_cast<size_t>(k));
+      top[i] = std::max(top[i], plane.normal.dot(x) + plane.offset);
+      z += x.z();
+    }
+    z /= std::max<size_t>(1, (*pieces)[i].size());
+    z2[i] = std::max(1.0, z * z);  // the depth noise grows with the square of range
+  }
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (const auto& [pa, pb] : touch) {
+      const int a = find(pa), b = find(pb);
+      if (a == b || std::abs(top[a] - top[b]) > top_m * std::max(z2[a], z2[b])) continue;
+      std::vector<int> both = (*pieces)[a];
+      both.insert(both.end(), (*pieces)[b].begin(), (*pieces)[b].end());
+      const double l = FootprintLength(c, e1, e2, both);
+      if (l > (1 + growth) * std::max(length[a], length[b])) continue;
+      const int keep = std::min(a, b), gone = std::max(a, b);
+      (*pieces)[keep] = std::move(both);
+      (*pieces)[gone].clear();
+      length[keep] = l;
+      top[keep] = std::max(top[a], top[b]);
+      z2[keep] = std::max(z2[a], z2[b]);
+      root[gone] = keep;
+      merged = true;
+    }
+  }
+  pieces->erase(std::remove_if(pieces->begin(), pieces->end(),
+                               [](const std::vector<int>& p) { return p.empty(); }),
+                pieces->end());
 }
 
 }  // namespace
@@ -183,6 +272,8 @@ std::vector<ObjectProposal> ProposeObjects(const io::PointCloud& c, const PlaneS
     }
     pieces.push_back(std::move(points));
   }
+  if (o.merge_growth > 0)
+    MergeCompact(c, plane, e1, e2, piece, o.merge_growth, o.merge_top_m, &pieces);
   std::vector<ObjectProposal> out;
   for (std::vector<int>& points : pieces) {
     if (static_cast<int>(points.size()) < o.min_points) continue;

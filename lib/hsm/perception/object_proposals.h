@@ -10,16 +10,22 @@
 // 8-neighbours on the pixel grid and closer than gap(z) = max(gap_m max(1, z^2), 4 z / focal_px)
 // in 3-D (the depth noise, or four pixels' footprint at that range: a coarse camera's
 // neighbouring pixels lie far apart on a surface seen at a grazing angle) are one piece; pieces
-// of at least min_points points are proposals.
+// of at least min_points points are proposals, once pieces that touch on the pixel grid and are
+// one object seen in parts are merged: together they reach at most 1 + merge_growth times as far
+// across the plane as the larger alone (the longer side of the smallest rectangle around their
+// feet), and their tops lie within merge_top_m max(1, z^2) of each other (a mug's near wall
+// and the inside of its far wall share the rim; two boxes side by side rarely share a height).
 //
 // With split_concave, each piece is then cut where its surfaces meet at concave edges, so that
 // touching and stacked objects separate: PCL's locally convex connected patches (LCCP: voxel and
 // seed resolutions, supervoxels joined across convex or flat boundaries, split across concave
-// ones steeper than concavity_deg), the parameters of PCL's own LCCP example for Kinect data.
+// ones steeper than concavity_deg), the parameters of PCL's own LCCP example for Kinect data
+// (with its smoothness check on).
 // The split stands when two parts or more each hold min_part_fraction of the piece's points
 // (and min_points): smaller parts are shards of one curved object, and their points (and those
 // no supervoxel took) join the neighbouring large part.
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "hsm/core/config.h"
@@ -32,10 +38,16 @@ namespace hsm::perception {
 struct ObjectProposalOptions {
   // Defaults chosen on mOSD's boxes and stacked boxes (learn0-7, 17-20), scored on its occluded
   // and cylindric scenes (docs/results.md).
-  double min_height_m = 0.01;    // above the plane at 1 m range (> 0)
-  double max_height_m = 0.6;     // objects on a desk are lower (> min_height_m)
-  double gap_m = 0.01;           // neighbouring points of one object, at 1 m range (> 0)
-  int min_points = 300;          // smaller pieces are noise (> 0)
+  double min_height_m = 0.01;  // above the plane at 1 m range (> 0)
+  double max_height_m = 0.6;   // objects on a desk are lower (> min_height_m)
+  double gap_m = 0.01;         // neighbouring points of one object, at 1 m range (> 0)
+  int min_points = 300;        // smaller pieces are noise (> 0)
+  // Touching pieces merge when together they reach at most 1 + merge_growth times as far
+  // across the plane as the larger alone and their tops above the plane differ by at most
+  // merge_top_m max(1, z^2): one object seen in parts (chosen on a split of mOSD that mixes
+  // every scene group, scored on the other half; docs/results.md). merge_growth 0: never.
+  double merge_growth = 0.1;
+  double merge_top_m = 0.02;
   bool split_concave = false;    // cut pieces at concave edges (LCCP)
   double concavity_deg = 10;     // LCCP's concavity tolerance (> 0)
   double min_part_fraction = 0;  // a split's parts each hold this share of the piece, [0, 1)

@@ -270,10 +270,15 @@ long AddEvidenceToLog(const std::string& in_path, const std::string& out_path,
 
 namespace {
 
+// Two sightings of one class closer than this are one object (two monitors side by side stand
+// 0.5 m apart or more).
+constexpr double kSameObjectM = 0.25;
+
 // objects.jsonl of hsm extract objects: every record with a class and a map frame.
 std::vector<perception::SceneObject> LoadDetectedObjects(
     const std::string& path, const perception::ObjectContextTable& table) {
   std::vector<perception::SceneObject> out;
+  std::vector<long> sightings;  // per object of out
   std::map<std::string, long> unknown;
   long unclassified = 0, line_no = 0;
   std::istringstream in(ReadTextFile(path));
@@ -315,7 +320,21 @@ std::vector<perception::SceneObject> LoadDetectedObjects(
     }
     HSM_CHECK(std::isfinite(b.x) && std::isfinite(b.y) && (!b.theta || std::isfinite(*b.theta)),
               DataError, where, "non-finite position or heading");
+    // One object seen in several clouds (the frames of a sequence) counts once (eq. 2.12 sums
+    // over objects): a record within kSameObjectM of an object of its class is that object,
+    // placed at the mean of its sightings.
+    bool seen = false;
+    for (size_t k = 0; k < out.size() && !seen; ++k) {
+      perception::SceneObject& o = out[k];
+      if (o.cls != b.cls || std::hypot(o.x - b.x, o.y - b.y) > kSameObjectM) continue;
+      const double n = static_cast<double>(++sightings[k]);
+      o.x += (b.x - o.x) / n;
+      o.y += (b.y - o.y) / n;
+      seen = true;
+    }
+    if (seen) continue;
     out.push_back(std::move(b));
+    sightings.push_back(1);
   }
   for (const auto& [d, n] : unknown) {
     LogWarning(internal::Concat(path, ": ", n, " object(s) of class '", d,

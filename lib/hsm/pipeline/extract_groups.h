@@ -71,8 +71,9 @@ long AddEvidenceToLog(const std::string& in_path, const std::string& out_path,
 // objects.jsonl of hsm extract objects (a path ending in .jsonl): every classified object with
 // a map frame (--camera-pose), its class read through the table's detected_as (objects of
 // classes the table does not know are left out with a warning), its position the map-frame
-// centroid, an oriented class facing the camera that saw it (map.theta). DataError naming the
-// line on a record without a map frame.
+// centroid, an oriented class facing the camera that saw it (map.theta); records of one class
+// within 0.25 m of each other (one object in several frames) are one object at their mean
+// position. DataError naming the line on a record without a map frame.
 std::vector<perception::SceneObject> LoadSceneObjects(const std::string& path,
                                                       const perception::ObjectContextTable& table);
 

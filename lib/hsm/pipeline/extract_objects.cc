@@ -39,61 +39,92 @@ struct Input {
   std::string crop;  // a Washington crop view's prefix (".../apple_1_1_1_"), else ""
 };
 
-constexpr const char* kCropSuffix = "_depthcrop.png";
+constexpr std::string_view kCropSuffix = "_depthcrop.png";
+
+bool IsCrop(const std::string& path) {
+  return path.size() > kCropSuffix.size() &&
+         path.compare(path.size() - kCropSuffix.size(), kCropSuffix.size(), kCropSuffix) == 0;
+}
+
+Input PcdInput(const std::string& path, std::string name, bool named) {
+  Input in;
+  in.path = path;
+  in.name = std::move(name);
+  in.named = named;
+  return in;
+}
+
+// A crop view from its depth crop's path; name without the suffix.
+Input CropInput(const std::string& path, const std::string& name, bool named) {
+  Input in = PcdInput(path, name.substr(0, name.size() - kCropSuffix.size()), named);
+  in.crop = path.substr(0, path.size() - kCropSuffix.size() + 1);  // keeps the '_'
+  return in;
+}
 
 bool IsTumSequence(const fs::path& dir) {
   return fs::is_regular_file(dir / "rgb.txt") && fs::is_regular_file(dir / "depth.txt");
 }
 
+// The last component of a folder as given ("seq/", "../seq", "." all name the folder itself).
+std::string FolderName(const std::string& dir) {
+  fs::path p = fs::absolute(dir).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p.filename().string();
+}
+
 // Every frame_stride-th frame of a TUM RGB-D sequence, named <name>/<rgb timestamp>.
-void AddSequence(const std::string& dir, const std::string& name, int frame_stride,
+void AddSequence(const std::string& dir, const std::string& name, bool named, int frame_stride,
                  std::vector<Input>* out) {
   const io::CameraConfig camera = io::CameraConfigOfSequence(dir);
   auto seq = std::make_shared<const io::RgbdSequence>(io::OpenRgbdSequence(dir, camera));
   for (size_t i = 0; i < seq->frames.size(); i += static_cast<size_t>(frame_stride)) {
     char t[32];
     std::snprintf(t, sizeof t, "%.6f", seq->frames[i].t_rgb);
-    out->push_back(
-        {internal::Concat(dir, " ", seq->frames[i].Name(i)), name + "/" + t, false, seq, i});
+    Input in = PcdInput(internal::Concat(dir, " ", seq->frames[i].Name(i)), name + "/" + t, named);
+    in.sequence = seq;
+    in.frame = i;
+    out->push_back(std::move(in));
   }
 }
 
-// PCD files and TUM RGB-D sequences (folders holding rgb.txt and depth.txt) below a folder.
+// PCD files, TUM RGB-D sequences (folders holding rgb.txt and depth.txt) and crop views below a
+// folder, named by their path below `root`.
 void FindBelow(const fs::path& dir, const std::string& root, int frame_stride,
                std::vector<Input>* out) {
   std::vector<fs::path> entries;
   for (const auto& e : fs::directory_iterator(dir)) entries.push_back(e.path());
   std::sort(entries.begin(), entries.end());
   for (const fs::path& p : entries) {
+    const std::string path = p.string();
     if (fs::is_directory(p)) {
       if (IsTumSequence(p)) {
-        AddSequence(p.string(), PathBelow(p.string(), root), frame_stride, out);
+        AddSequence(path, PathBelow(path, root), false, frame_stride, out);
       } else {
         FindBelow(p, root, frame_stride, out);
       }
-    } else if (const std::string f = p.filename().string();
-               fs::is_regular_file(p) && f.size() > std::strlen(kCropSuffix) &&
-               f.compare(f.size() - std::strlen(kCropSuffix), std::string::npos, kCropSuffix) ==
-                   0) {
-      // A Washington RGB-D Object crop view: the object is the view's mask.
-      const std::string prefix =
-          p.string().substr(0, p.string().size() - std::strlen(kCropSuffix) + 1);
-      const std::string name = PathBelow(p.string(), root);
-      out->push_back({p.string(), name.substr(0, name.size() - std::strlen(kCropSuffix)), false,
-                      nullptr, 0, prefix});
+    } else if (fs::is_regular_file(p) && IsCrop(path)) {
+      out->push_back(CropInput(path, PathBelow(path, root), false));
     } else if (fs::is_regular_file(p) && p.extension() == ".pcd") {
-      out->push_back({p.string(),
-                      fs::path(PathBelow(p.string(), root)).replace_extension().generic_string(),
-                      false});
+      out->push_back(PcdInput(
+          path, fs::path(PathBelow(path, root)).replace_extension().generic_string(), false));
     }
   }
+}
+
+// An output name must stay below the output folder: relative, without "." or ".." parts.
+void CheckOutputName(const Input& in) {
+  const fs::path n(in.name);
+  bool ok = !in.name.empty() && n.is_relative();
+  for (const auto& part : n) ok = ok && part != "." && part != ".." && !part.empty();
+  HSM_CHECK(ok, UsageError, in.path, ": its outputs would be named '", in.name,
+            "', which is not a path below the output folder");
 }
 
 std::vector<Input> FindClouds(const std::vector<std::string>& inputs, int frame_stride) {
   std::vector<Input> out;
   for (const std::string& in : inputs) {
     if (fs::is_directory(in) && IsTumSequence(in)) {
-      AddSequence(in, fs::path(in).lexically_normal().filename().string(), frame_stride, &out);
+      AddSequence(in, FolderName(in), true, frame_stride, &out);
     } else if (fs::is_directory(in)) {
       std::vector<Input> found;
       FindBelow(in, in, frame_stride, &found);
@@ -103,16 +134,13 @@ std::vector<Input> FindClouds(const std::vector<std::string>& inputs, int frame_
       std::sort(found.begin(), found.end(),
                 [](const Input& a, const Input& b) { return a.name < b.name; });
       out.insert(out.end(), found.begin(), found.end());
-    } else if (in.size() > std::strlen(kCropSuffix) &&
-               in.compare(in.size() - std::strlen(kCropSuffix), std::string::npos, kCropSuffix) ==
-                   0) {
-      const std::string file = fs::path(in).filename().string();
-      out.push_back({in, file.substr(0, file.size() - std::strlen(kCropSuffix)), true, nullptr, 0,
-                     in.substr(0, in.size() - std::strlen(kCropSuffix) + 1)});
+    } else if (IsCrop(in)) {
+      out.push_back(CropInput(in, fs::path(in).filename().string(), true));
     } else {
-      out.push_back({in, fs::path(in).stem().string()});
+      out.push_back(PcdInput(in, fs::path(in).stem().string(), true));
     }
   }
+  for (const Input& i : out) CheckOutputName(i);
   std::vector<std::string> names;
   for (const Input& i : out) names.push_back(i.name);
   std::sort(names.begin(), names.end());
@@ -198,10 +226,12 @@ io::Intrinsics ParseIntrinsics(const std::string& text) {
   const std::vector<double> v =
       ParseNumbers(text, "--intrinsics", "fx,fy,cx,cy,width,height in pixels");
   HSM_CHECK(v.size() == 6 && v[0] > 0 && v[1] > 0 && v[4] >= 1 && v[5] >= 1 &&
-                v[4] == std::floor(v[4]) && v[5] == std::floor(v[5]),
+                v[4] <= io::kMaxGridSide && v[5] <= io::kMaxGridSide && v[4] == std::floor(v[4]) &&
+                v[5] == std::floor(v[5]),
             UsageError,
             "--intrinsics needs fx,fy,cx,cy,width,height (pixels; focal lengths > 0, a whole "
-            "image size)");
+            "image size of 1 to ",
+            io::kMaxGridSide, " pixels a side)");
   return {v[0], v[1], v[2], v[3], static_cast<int>(v[4]), static_cast<int>(v[5])};
 }
 
@@ -264,13 +294,26 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
   double seconds = 0;
   std::vector<std::string> skipped;  // unorganised clouds found in folders
   std::map<std::string, long> class_counts;
+  std::vector<std::string> skipped_frames;  // bad frames of sequences found in folders
   Progress bar("extract objects", f.run.quiet ? 0 : static_cast<long long>(clouds.size()));
   for (size_t k = 0; k < clouds.size(); ++k) {
     const Input& in = clouds[k];
     io::PointCloud cloud;
     double focal = f.focal_px;
     if (in.sequence) {
-      cloud = io::RgbdToCloud(io::LoadRgbdFrame(*in.sequence, in.frame), in.sequence->camera);
+      // A bad frame of a sequence found in a folder is skipped and listed; of a sequence given
+      // by name, it stops the run.
+      io::RgbdImages images;
+      try {
+        images = io::LoadRgbdFrame(*in.sequence, in.frame);
+      } catch (const DataError& e) {
+        if (in.named) throw;
+        LogWarning(internal::Concat("skipped: ", e.what()));
+        skipped_frames.push_back(e.what());
+        bar.Update(static_cast<long long>(k + 1));
+        continue;
+      }
+      cloud = io::RgbdToCloud(images, in.sequence->camera);
       focal = in.sequence->camera.fx;
     } else if (!in.crop.empty()) {
       const io::WashingtonIntrinsics k;
@@ -429,6 +472,7 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
   Json summary = JsonHeader("objects-extract", 1);
   summary["clouds"] = per_cloud.size();
   summary["skipped_unorganised"] = skipped;
+  summary["skipped_frames"] = skipped_frames;
   summary["options"] = {{"planes", po.ToJson()}, {"objects", oo.ToJson()}};
   summary["objects"] = objects_found;
   summary["focal_px"] = f.focal_px;

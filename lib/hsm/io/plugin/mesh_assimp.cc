@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <exception>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,7 @@ __attribute__((visibility("default"))) void* hsm_mesh_open(const char* path, int
       Message(err, err_len, importer.GetErrorString());
       return nullptr;
     }
-    auto* out = new Loaded;
+    auto out = std::make_unique<Loaded>();
     for (unsigned m = 0; m < scene->mNumMaterials; ++m) {
       aiString tex;
       const aiMaterial* mat = scene->mMaterials[m];
@@ -92,9 +93,12 @@ __attribute__((visibility("default"))) void* hsm_mesh_open(const char* path, int
         for (int j = 0; j < 3; ++j) out->tri.push_back(base + static_cast<int>(face.mIndices[j]));
       }
     }
-    return out;
+    return out.release();
   } catch (const std::exception& e) {
     Message(err, err_len, e.what());
+    return nullptr;
+  } catch (...) {
+    Message(err, err_len, "unknown error in assimp");
     return nullptr;
   }
 }
@@ -120,11 +124,13 @@ __attribute__((visibility("default"))) void hsm_mesh_copy(void* h, float* xyz, f
   std::copy(m->tri.begin(), m->tri.end(), tri);
 }
 
-// The diffuse texture path of material k as the file names it ("" none); returns its length.
+// The diffuse texture path of material k as the file names it ("" none); returns its length, -1
+// for no such material.
 __attribute__((visibility("default"))) long hsm_mesh_texture(void* h, long k, char* out,
                                                              size_t len) {
   const auto* m = static_cast<const Loaded*>(h);
-  const std::string& t = m->texture.at(static_cast<size_t>(k));
+  if (k < 0 || static_cast<size_t>(k) >= m->texture.size()) return -1;
+  const std::string& t = m->texture[static_cast<size_t>(k)];
   if (out && len > 0) std::snprintf(out, len, "%s", t.c_str());
   return static_cast<long>(t.size());
 }

@@ -156,11 +156,12 @@ __attribute__((visibility("default"))) int hsm_pcl_vfh(const float* xyz, int n,
 }
 
 // Locally convex connected patches (LCCP; Stein, Schoeler, Papon, Woergoetter, CVPR 2014) of n
-// points (x, y, z, finite): supervoxels (params: voxel and seed resolution, metres; the spatial
-// and normal importance), then adjacent supervoxels joined unless their surfaces meet at a
-// concave edge (params: concavity tolerance, degrees; smoothness threshold; the smallest
-// segment, supervoxels, merged into a neighbour). Writes labels[i] = the segment of point i (0
-// = none); returns the number of distinct segments, or -1 (message in err).
+// points (x, y, z, finite), as PCL's LCCP example with its smoothness check turned on: supervoxels
+// (params: voxel and seed resolution, metres; the spatial and normal importance), then adjacent
+// supervoxels joined unless their surfaces meet at a concave edge (params: concavity tolerance,
+// degrees; smoothness threshold; the smallest segment, supervoxels, merged into a neighbour).
+// Writes labels[i] = the segment of point i (0 = none); returns the number of distinct segments, or
+// -1 (message in err).
 __attribute__((visibility("default"))) int hsm_pcl_lccp(const float* xyz, int n,
                                                         const double* params, int* labels,
                                                         char* err, size_t err_len) {
