@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hsm/core/error.h"
+#include "hsm/learn/cross_validation.h"
 #include "hsm/learn/parallel.h"
 
 namespace hsm::learn {
@@ -50,9 +51,12 @@ ObjectClassifier ObjectClassifier::Train(
     std::span<const int> labels, const std::vector<std::string>& categories,
     const std::vector<std::string>& blocks, const ObjectDescriptorOptions& descriptor,
     const perception::VfhOptions& vfh, const LinearSvmOptions& svm, int threads,
-    const std::function<void(int, int)>& progress) {
+    const std::function<void(int, int)>& progress, std::span<const std::string> groups,
+    int calibration_folds) {
   HSM_CHECK(views.size() == names.size() && views.size() == labels.size(), DataError,
             "object classifier: views, names and labels differ in number");
+  HSM_CHECK(groups.empty() || groups.size() == views.size(), DataError,
+            "object classifier: one group per view, or none");
   HSM_CHECK(categories.size() >= 2, DataError, "object classifier: needs two categories or more");
   ObjectClassifier m;
   m.categories = categories;
@@ -75,7 +79,31 @@ ObjectClassifier ObjectClassifier::Train(
   if (progress) progress(base + n, total);
   std::vector<int> identity(categories.size());
   for (size_t c = 0; c < categories.size(); ++c) identity[c] = static_cast<int>(c);
-  m.svm = LinearSvm::Train(x, labels, identity, static_cast<int>(categories.size()), svm, true);
+  const int k = static_cast<int>(categories.size());
+  m.svm = LinearSvm::Train(x, labels, identity, k, svm, calibration_folds < 2);
+  if (calibration_folds >= 2) {
+    // The temperature from held-out scores; a held-out view whose class its fold's training
+    // set lacks says nothing about calibration and is left out.
+    std::vector<std::vector<double>> scores;
+    std::vector<int> truth;
+    for (const Fold& f : InnerFolds(labels, groups, calibration_folds, 1)) {
+      std::vector<std::vector<float>> xt;
+      std::vector<int> yt;
+      std::vector<char> present(static_cast<size_t>(k), 0);
+      for (int i : f.train) {
+        xt.push_back(x[static_cast<size_t>(i)]);
+        yt.push_back(labels[static_cast<size_t>(i)]);
+        present[static_cast<size_t>(labels[static_cast<size_t>(i)])] = 1;
+      }
+      const LinearSvm fold = LinearSvm::Train(xt, yt, identity, k, svm, false);
+      for (int i : f.test) {
+        if (!present[static_cast<size_t>(labels[static_cast<size_t>(i)])]) continue;
+        scores.push_back(fold.ClassScores(x[static_cast<size_t>(i)]));
+        truth.push_back(labels[static_cast<size_t>(i)]);
+      }
+    }
+    if (!truth.empty()) m.svm.Calibrate(scores, truth);
+  }
   return m;
 }
 

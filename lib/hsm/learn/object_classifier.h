@@ -2,7 +2,9 @@
 // An object category classifier (thesis §2.3.1, §4.1.1.1): descriptor blocks (HSSD, depth and
 // intensity HSSL from learn/object_descriptor.h, VFH from perception/vfh.h), each scaled to unit
 // length and concatenated, then a linear SVM (liblinear, one-vs-rest; learn/linear_svm.h) whose
-// softmax temperature is fitted on the training views.
+// softmax temperature is fitted on held-out scores: calibration_folds inner folds that hold out
+// whole groups (instances, scenes) when the views have groups, so a confidence says how often
+// the class is right on objects the model has not seen.
 #include <functional>
 #include <span>
 #include <string>
@@ -44,8 +46,9 @@ struct ObjectClassifier {
                                 const std::vector<std::string>& blocks,
                                 const ObjectDescriptorOptions& descriptor,
                                 const perception::VfhOptions& vfh, const LinearSvmOptions& svm,
-                                int threads = 1,
-                                const std::function<void(int, int)>& progress = {});
+                                int threads = 1, const std::function<void(int, int)>& progress = {},
+                                std::span<const std::string> groups = {},
+                                int calibration_folds = 3);
 
   std::vector<float> Features(const io::PointCloud& view, const std::string& name) const;
   // The category index; probabilities (one per category) when `p` is given.

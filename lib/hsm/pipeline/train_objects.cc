@@ -143,10 +143,11 @@ void RunTrainObjects(const TrainObjectsOptions& f) {
   }
   // The final model, on every view.
   std::vector<const io::PointCloud*> views;
-  std::vector<std::string> names;
+  std::vector<std::string> names, groups;
   for (const auto& v : set.views) {
     views.push_back(&v.cloud);
     names.push_back(v.name);
+    groups.push_back(v.group);
   }
   const auto t_model = std::chrono::steady_clock::now();
   std::optional<Progress> mbar;
@@ -155,13 +156,16 @@ void RunTrainObjects(const TrainObjectsOptions& f) {
       [&](int done, int total) {
         if (!mbar) mbar.emplace("final model", f.run.quiet ? 0 : total);
         mbar->Update(done);
-      });
+      },
+      groups);
   if (mbar) mbar->Finish();
   timing["final_model_s"] = SecondsSince(t_model);
   const std::string model_path = JoinPath(f.run.out, "model.json");
   WriteJsonFile(model_path, model.ToJson(), false);
-  md += "\n## Final model\n\n`model.json`: " + model_name + " on all " +
-        std::to_string(set.views.size()) + " views (" + Joined(set.categories) + ").\n";
+  md += internal::Concat("\n## Final model\n\n`model.json`: ", model_name, " on all ",
+                         set.views.size(), " views (", Joined(set.categories),
+                         "); softmax temperature ", model.svm.temperature(),
+                         ", fitted on 3 inner folds that hold out whole groups.\n");
   report["title"] = set.title;
   report["warnings"] = warnings;
   report["model"] = {{"blocks", blocks}, {"views", set.views.size()}};
