@@ -421,7 +421,8 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
                 {"height", cloud.height},
                 {"up", {s.up.x(), s.up.y(), s.up.z()}},
                 {"up_from_plane", s.up_from_plane},
-                {"floor", s.floor}};
+                {"floor", s.floor},
+                {"focal_px", focal}};
     if (!regridded.is_null()) rec["regridded"] = regridded;
     Json planes = Json::array();
     int walls = 0, tables = 0;
