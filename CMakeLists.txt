@@ -114,6 +114,10 @@ add_dependencies(hsm_perception hsm_hog)
 # start of a program linking them).
 add_library(hsm_pcl MODULE ${L}/perception/plugin/pcl_plugin.cc)
 target_link_libraries(hsm_pcl PRIVATE PCL::planes Eigen3::Eigen)
+# PCL's libraries free the Eigen-aligned buffers this plugin gets from them (and the reverse):
+# both sides must agree that glibc's malloc is aligned. Eigen assumes it is, except under
+# AddressSanitizer, which would make a sanitised plugin free PCL's buffers as its own.
+target_compile_definitions(hsm_pcl PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 set_target_properties(hsm_pcl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                                          CXX_VISIBILITY_PRESET hidden)
 add_dependencies(hsm_perception hsm_pcl)
