@@ -309,6 +309,18 @@ RecognitionReport RunRecognitionProtocol(const RecognitionSet& set, const Recogn
                                                 learn::ObjectChannel::kDepth};
   if (colour) channels.insert(channels.begin() + 1, learn::ObjectChannel::kIntensity);
   for (const auto& f : rows) r.rows.push_back({f, {}, learn::ConfusionMatrix(k)});
+  // Every row's blocks as indices into `channels` (-1: VFH).
+  std::vector<std::vector<int>> row_channel;
+  for (const auto& f : rows) {
+    row_channel.emplace_back();
+    for (const auto& b : f.blocks) {
+      row_channel.back().push_back(
+          b == "vfh" ? -1
+                     : static_cast<int>(std::find(channels.begin(), channels.end(),
+                                                  learn::ParseObjectChannel(b)) -
+                                        channels.begin()));
+    }
+  }
 
   const int total = o.trials * (n + 1) + n;
   int done = 0;
@@ -375,17 +387,11 @@ RecognitionReport RunRecognitionProtocol(const RecognitionSet& set, const Recogn
       block_ms[c].insert(block_ms[c].end(), ms[c].begin(), ms[c].end());
     }
     tick(n);
-    auto features = [&](const FeatureSet& f, int i) {
+    auto features = [&](size_t f, int i) {
       std::vector<float> v;
-      for (const auto& b : f.blocks) {
-        const std::vector<float>* src = &vfh[i];
-        if (b != "vfh") {
-          const auto ch = learn::ParseObjectChannel(b);
-          const size_t c = static_cast<size_t>(std::find(channels.begin(), channels.end(), ch) -
-                                               channels.begin());
-          src = &blocks[c][i];
-        }
-        v.insert(v.end(), src->begin(), src->end());
+      for (const int c : row_channel[f]) {
+        const std::vector<float>& src = c < 0 ? vfh[i] : blocks[static_cast<size_t>(c)][i];
+        v.insert(v.end(), src.begin(), src.end());
       }
       return v;
     };
@@ -395,14 +401,14 @@ RecognitionReport RunRecognitionProtocol(const RecognitionSet& set, const Recogn
       std::vector<std::vector<float>> x;
       std::vector<int> yt;
       for (int i : train) {
-        x.push_back(features(rows[f], i));
+        x.push_back(features(f, i));
         yt.push_back(y[i]);
       }
       const auto svm = learn::LinearSvm::Train(x, yt, identity, k, o.svm, false);
       int correct = 0;
       const auto t1 = std::chrono::steady_clock::now();
       for (int i : test) {
-        const int p = svm.Predict(features(rows[f], i));
+        const int p = svm.Predict(features(f, i));
         correct += p == y[i];
         r.rows[f].pooled.Add(y[i], p);
       }

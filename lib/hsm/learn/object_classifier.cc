@@ -9,15 +9,6 @@
 
 namespace hsm::learn {
 
-void ScaleToUnitLength(std::vector<float>* v) {
-  double n = 0;
-  for (float x : *v) n += static_cast<double>(x) * x;
-  if (n > 0) {
-    const float inv = static_cast<float>(1 / std::sqrt(n));
-    for (float& x : *v) x *= inv;
-  }
-}
-
 std::vector<ObjectChannel> ChannelsOfBlocks(const std::vector<std::string>& blocks) {
   if (blocks.empty()) throw ConfigError("objects: no descriptor block");
   std::vector<ObjectChannel> out;

@@ -22,9 +22,6 @@ namespace hsm::learn {
 // channel order; ConfigError on an unknown or repeated block or an empty list.
 std::vector<ObjectChannel> ChannelsOfBlocks(const std::vector<std::string>& blocks);
 
-// Scales v to unit length (a zero vector stays zero).
-void ScaleToUnitLength(std::vector<float>* v);
-
 // The blocks of a view in `blocks` order, each scaled to unit length.
 std::vector<float> CombinedFeatures(const io::PointCloud& view, const std::string& name,
                                     const std::vector<std::string>& blocks,

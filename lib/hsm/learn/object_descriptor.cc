@@ -61,6 +61,15 @@ ObjectDescriptorOptions ObjectDescriptorOptions::FromJson(const Json& j) {
   return o;
 }
 
+void ScaleToUnitLength(std::vector<float>* v) {
+  double n = 0;
+  for (float x : *v) n += static_cast<double>(x) * x;
+  if (n > 0) {
+    const float inv = static_cast<float>(1 / std::sqrt(n));
+    for (float& x : *v) x *= inv;
+  }
+}
+
 perception::ChannelMap ObjectChannelMap(const io::PointCloud& view, ObjectChannel c,
                                         const perception::ObjectChannelOptions& o,
                                         const std::string& name) {
@@ -200,12 +209,7 @@ std::vector<float> ObjectDescriptor::Pool(const perception::ChannelMap& map,
       base += static_cast<size_t>(n) * n;
     }
   }
-  double norm = 0;
-  for (float v : out) norm += static_cast<double>(v) * v;
-  if (norm > 0) {
-    const float inv = static_cast<float>(1 / std::sqrt(norm));
-    for (float& v : out) v *= inv;
-  }
+  ScaleToUnitLength(&out);
   return out;
 }
 

@@ -44,6 +44,9 @@ struct ObjectDescriptorOptions {
   static ObjectDescriptorOptions FromJson(const Json& j);
 };
 
+// Scales v to unit length (a zero vector stays zero).
+void ScaleToUnitLength(std::vector<float>* v);
+
 // The map of one channel of a view (DataError naming `name` on an unusable view).
 perception::ChannelMap ObjectChannelMap(const io::PointCloud& view, ObjectChannel c,
                                         const perception::ObjectChannelOptions& o,

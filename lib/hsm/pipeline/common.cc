@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
+#include <sstream>
 
 #include "hsm/core/file.h"
 #include "hsm/core/log.h"
@@ -120,6 +121,15 @@ NamedPath ParseNamedPath(const std::string& arg, bool is_folder) {
   HSM_CHECK(!n.name.empty() && n.name != "." && n.name != "..", UsageError, arg,
             ": name the data set (NAME=", n.path, ")");
   return n;
+}
+
+std::vector<std::string> SplitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
 }
 
 std::string Joined(const std::vector<std::string>& v) {

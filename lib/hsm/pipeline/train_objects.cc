@@ -43,17 +43,6 @@ void ReadRecognitionOptions(const Config& c, eval::RecognitionOptions* o,
   c.Get("c", &o->svm.c);
 }
 
-std::vector<std::string> SplitList(const std::string& s) {
-  std::vector<std::string> out;
-  size_t a = 0;
-  while (a <= s.size()) {
-    const size_t b = std::min(s.find(',', a), s.size());
-    if (b > a) out.push_back(s.substr(a, b - a));
-    a = b + 1;
-  }
-  return out;
-}
-
 }  // namespace
 
 void RunTrainObjects(const TrainObjectsOptions& f) {
