@@ -1,6 +1,7 @@
 // Object proposals (perception/object_proposals.h) on a ray-cast tabletop: a box and a box
 // stacked on it are one proposal, which the concave-edge split (LCCP) cuts in two; a lone box
-// is never cut; the proposals' points lie above the table.
+// is never cut; a box that an occluder cuts in two on the image is one proposal, two boxes with
+// the table between them stay two; the proposals' points lie above the table.
 #include "hsm/perception/object_proposals.h"
 
 #include <gtest/gtest.h>
@@ -56,14 +57,39 @@ io::PointCloud Tabletop(const std::vector<Aabb>& boxes) {
   return c;
 }
 
-std::vector<ObjectProposal> Propose(const io::PointCloud& c, bool split) {
+std::vector<ObjectProposal> Propose(const io::PointCloud& c, bool split,
+                                    bool merge_occluded = true) {
   const PlaneSegmentation s = SegmentPlanes(c, {});
   EXPECT_GE(s.table, 0);
   if (s.table < 0) return {};
   ObjectProposalOptions o;
   o.split_concave = split;
   o.concavity_deg = 20;
+  o.merge_occluded = merge_occluded;
   return ProposeObjects(c, s, s.table, o);
+}
+
+// A tall thin box in front of a wide low one hides the low box's middle from top to bottom.
+TEST(ObjectProposals, AnObjectCutInTwoByAnOccluderIsOneProposal) {
+  const Aabb occluder{{-0.28, -0.03, 0}, {-0.22, 0.03, 0.4}};
+  const Aabb behind{{0.0, -0.15, 0}, {0.1, 0.15, 0.12}};
+  const io::PointCloud scene = Tabletop({occluder, behind});
+  const auto apart = Propose(scene, false, false);
+  ASSERT_EQ(apart.size(), 3u);  // the occluder and the two visible ends of the low box
+  const auto p = Propose(scene, false);
+  ASSERT_EQ(p.size(), 2u);
+  // The low box is one proposal now: both its ends, as tall as it is.
+  const ObjectProposal& low = p[0].height_m < p[1].height_m ? p[0] : p[1];
+  const ObjectProposal& tall = p[0].height_m < p[1].height_m ? p[1] : p[0];
+  EXPECT_NEAR(low.height_m, 0.12, 0.02);
+  EXPECT_NEAR(tall.height_m, 0.4, 0.02);
+  const size_t ends =
+      apart[0].points.size() + apart[1].points.size() + apart[2].points.size() - tall.points.size();
+  EXPECT_EQ(low.points.size(), ends);
+  // Two boxes of one height with the table visible between them stay two.
+  const io::PointCloud pair =
+      Tabletop({{{0.0, -0.2, 0}, {0.1, -0.05, 0.12}}, {{0.0, 0.05, 0}, {0.1, 0.2, 0.12}}});
+  EXPECT_EQ(Propose(pair, false).size(), 2u);
 }
 
 TEST(ObjectProposals, StackedBoxesSplitAtTheirConcaveEdge) {

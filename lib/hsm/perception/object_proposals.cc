@@ -40,6 +40,7 @@ Json ObjectProposalOptions::ToJson() const {
           {"min_points", min_points},
           {"merge_growth", merge_growth},
           {"merge_top_m", merge_top_m},
+          {"merge_occluded", merge_occluded},
           {"split_concave", split_concave},
           {"concavity_deg", concavity_deg},
           {"min_part_fraction", min_part_fraction},
@@ -54,6 +55,7 @@ void ReadObjectProposalOptions(const Config& c, ObjectProposalOptions* o) {
   c.Get("min_points", &o->min_points);
   c.Get("merge_growth", &o->merge_growth);
   c.Get("merge_top_m", &o->merge_top_m);
+  c.Get("merge_occluded", &o->merge_occluded);
   c.Get("split_concave", &o->split_concave);
   c.Get("concavity_deg", &o->concavity_deg);
   c.Get("min_part_fraction", &o->min_part_fraction);
@@ -141,6 +143,53 @@ double FootprintLength(const io::PointCloud& c, const Eigen::Vector3d& e1,
   return std::max(r.size.width, r.size.height);
 }
 
+// Each piece's highest point above the plane and its mean depth's square (at least 1): the depth
+// noise, and so every height tolerance, grows with the square of range.
+struct PieceTops {
+  std::vector<double> top, z2;
+};
+PieceTops Tops(const io::PointCloud& c, const Plane& plane,
+               const std::vector<std::vector<int>>& pieces) {
+  PieceTops t{std::vector<double>(pieces.size(), 0), std::vector<double>(pieces.size(), 1)};
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    double z = 0;
+    for (int k : pieces[i]) {
+      const Eigen::Vector3d x = c.Point(static_cast<size_t>(k));
+      t.top[i] = std::max(t.top[i], plane.normal.dot(x) + plane.offset);
+      z += x.z();
+    }
+    z /= static_cast<double>(std::max<size_t>(1, pieces[i].size()));
+    t.z2[i] = std::max(1.0, z * z);
+  }
+  return t;
+}
+
+// Union-find over piece indices; Join keeps the lower index.
+struct PieceSets {
+  std::vector<int> root;
+  explicit PieceSets(size_t n) : root(n) {
+    for (size_t i = 0; i < n; ++i) root[i] = static_cast<int>(i);
+  }
+  int Find(int x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
+  }
+};
+
+// Moves piece `gone` into piece `keep` (gone is left empty).
+void Absorb(int keep, int gone, std::vector<std::vector<int>>* pieces) {
+  auto& k = (*pieces)[keep];
+  auto& g = (*pieces)[gone];
+  k.insert(k.end(), g.begin(), g.end());
+  g.clear();
+}
+
+void DropEmpty(std::vector<std::vector<int>>* pieces) {
+  pieces->erase(std::remove_if(pieces->begin(), pieces->end(),
+                               [](const std::vector<int>& p) { return p.empty(); }),
+                pieces->end());
+}
+
 // Pieces that touch on the pixel grid become one when together they reach at most
 // (1 + growth) times as far across the plane as the larger alone and their tops lie within
 // top_m max(1, z^2) of each other: the parts of one object seen apart (a mug's near wall and
@@ -162,46 +211,118 @@ void MergeCompact(const io::PointCloud& c, const Plane& plane, const Eigen::Vect
         if (b >= 0 && b != a) touch.insert({std::min(a, b), std::max(a, b)});
       }
     }
-  std::vector<int> root(pieces->size());
-  for (size_t i = 0; i < root.size(); ++i) root[i] = static_cast<int>(i);
-  const auto find = [&](int x) {
-    while (root[x] != x) x = root[x] = root[root[x]];
-    return x;
-  };
-  std::vector<double> length(pieces->size()), top(pieces->size(), 0), z2(pieces->size(), 1);
-  for (size_t i = 0; i < pieces->size(); ++i) {
-    length[i] = FootprintLength(c, e1, e2, (*pieces)[i]);
-    double z = 0;
-    for (int k : (*pieces)[i]) {
-      const Eigen::Vector3d x = c.Point(static_cast<size_t>(k));
-      top[i] = std::max(top[i], plane.normal.dot(x) + plane.offset);
-      z += x.z();
-    }
-    z /= std::max<size_t>(1, (*pieces)[i].size());
-    z2[i] = std::max(1.0, z * z);  // the depth noise grows with the square of range
-  }
+  PieceSets sets(pieces->size());
+  PieceTops t = Tops(c, plane, *pieces);
+  std::vector<double> length(pieces->size());
+  for (size_t i = 0; i < pieces->size(); ++i) length[i] = FootprintLength(c, e1, e2, (*pieces)[i]);
   for (bool merged = true; merged;) {
     merged = false;
     for (const auto& [pa, pb] : touch) {
-      const int a = find(pa), b = find(pb);
-      if (a == b || std::abs(top[a] - top[b]) > top_m * std::max(z2[a], z2[b])) continue;
+      const int a = sets.Find(pa), b = sets.Find(pb);
+      if (a == b || std::abs(t.top[a] - t.top[b]) > top_m * std::max(t.z2[a], t.z2[b])) continue;
       std::vector<int> both = (*pieces)[a];
       both.insert(both.end(), (*pieces)[b].begin(), (*pieces)[b].end());
       const double l = FootprintLength(c, e1, e2, both);
       if (l > (1 + growth) * std::max(length[a], length[b])) continue;
       const int keep = std::min(a, b), gone = std::max(a, b);
-      (*pieces)[keep] = std::move(both);
-      (*pieces)[gone].clear();
+      Absorb(keep, gone, pieces);
       length[keep] = l;
-      top[keep] = std::max(top[a], top[b]);
-      z2[keep] = std::max(z2[a], z2[b]);
-      root[gone] = keep;
+      t.top[keep] = std::max(t.top[a], t.top[b]);
+      t.z2[keep] = std::max(t.z2[a], t.z2[b]);
+      sets.root[gone] = keep;
       merged = true;
     }
   }
-  pieces->erase(std::remove_if(pieces->begin(), pieces->end(),
-                               [](const std::vector<int>& p) { return p.empty(); }),
-                pieces->end());
+  DropEmpty(pieces);
+}
+
+// Pieces that something nearer cuts apart become one: an object behind an occluder shows on
+// both sides of it. Each image row and column is followed both ways; two pieces are bridged on
+// that line when between a pixel of one and the next pixel of the other there are only pixels
+// without data, points off the plane in no piece (a depth edge's flying pixels) and points off
+// the plane nearer than both by more than the connection gap (the occluder: at least one), never
+// the plane. They merge when they are bridged on at least half the rows, or half the columns,
+// that cross the smaller of the two, and their tops lie within merge_top_m max(1, z^2) of each
+// other.
+void MergeOccluded(const io::PointCloud& c, const Plane& plane, const ObjectProposalOptions& o,
+                   double focal_px, std::vector<std::vector<int>>* pieces) {
+  const int w = c.width, h = c.height;
+  std::vector<int> label(c.size(), -1);
+  // The lines (rows, columns) that cross each piece, and those on which two pieces are bridged.
+  std::vector<std::set<int>> rows(pieces->size()), cols(pieces->size());
+  for (size_t p = 0; p < pieces->size(); ++p)
+    for (int i : (*pieces)[p]) {
+      label[i] = static_cast<int>(p);
+      rows[p].insert(i / w);
+      cols[p].insert(i % w);
+    }
+  std::map<std::pair<int, int>, std::pair<std::set<int>, std::set<int>>> bridged;
+  const auto gap = [&](double z) {
+    return std::max(o.gap_m * std::max(1.0, z * z), 4 * z / focal_px);
+  };
+  // Per pixel: depth (NaN without data) and whether the point lies off the plane.
+  std::vector<float> depth(c.size(), std::numeric_limits<float>::quiet_NaN());
+  std::vector<char> raised(c.size(), 0);
+  for (size_t i = 0; i < c.size(); ++i) {
+    if (!c.Valid(i)) continue;
+    const Eigen::Vector3d x = c.Point(i);
+    depth[i] = static_cast<float>(x.z());
+    raised[i] = plane.normal.dot(x) + plane.offset >= o.min_height_m * std::max(1.0, x.z() * x.z());
+  }
+  // Follows one line from pixel `start` in steps of `step` (negative: backwards).
+  const auto scan = [&](int start, int step, int count, bool row, int line) {
+    int last = -1;  // the last pixel of a piece at the depth being followed
+    double last_z = 0, last_gap = 0, deepest_between = 0;
+    bool occluded = false, blocked = false;
+    for (int k = 0; k < count; ++k) {
+      const int i = start + k * step;
+      const double z = depth[i];
+      if (std::isnan(z)) continue;
+      if (last < 0) {
+        if (label[i] >= 0) last = i, last_z = z, last_gap = gap(z);
+        continue;
+      }
+      if (raised[i] && z < last_z - last_gap) {  // an occluder
+        occluded = true;
+        deepest_between = std::max(deepest_between, z);
+        continue;
+      }
+      if (label[i] < 0) {
+        blocked |= !raised[i];  // the plane
+        continue;               // points off the plane in no piece: a depth edge's flying pixels
+      }
+      if (label[i] != label[last] && occluded && !blocked && deepest_between < z - gap(z)) {
+        auto& lines = bridged[{std::min(label[i], label[last]), std::max(label[i], label[last])}];
+        (row ? lines.first : lines.second).insert(line);
+      }
+      last = i, last_z = z, last_gap = gap(z);
+      occluded = blocked = false;
+      deepest_between = 0;
+    }
+  };
+  for (int v = 0; v < h; ++v) {
+    scan(v * w, 1, w, true, v);
+    scan(v * w + w - 1, -1, w, true, v);
+  }
+  for (int u = 0; u < w; ++u) {
+    scan(u, w, h, false, u);
+    scan((h - 1) * w + u, -w, h, false, u);
+  }
+  const PieceTops t = Tops(c, plane, *pieces);
+  PieceSets sets(pieces->size());
+  for (const auto& [ab, lines] : bridged) {
+    const auto [a, b] = ab;
+    const bool across_rows = 2 * lines.first.size() >= std::min(rows[a].size(), rows[b].size());
+    const bool across_cols = 2 * lines.second.size() >= std::min(cols[a].size(), cols[b].size());
+    if ((!across_rows && !across_cols) ||
+        std::abs(t.top[a] - t.top[b]) > o.merge_top_m * std::max(t.z2[a], t.z2[b]))
+      continue;
+    const int ra = sets.Find(a), rb = sets.Find(b);
+    if (ra == rb) continue;
+    Absorb(std::min(ra, rb), std::max(ra, rb), pieces);
+    sets.root[std::max(ra, rb)] = std::min(ra, rb);
+  }
+  DropEmpty(pieces);
 }
 
 }  // namespace
@@ -274,6 +395,7 @@ std::vector<ObjectProposal> ProposeObjects(const io::PointCloud& c, const PlaneS
   }
   if (o.merge_growth > 0)
     MergeCompact(c, plane, e1, e2, piece, o.merge_growth, o.merge_top_m, &pieces);
+  if (o.merge_occluded) MergeOccluded(c, plane, o, focal_px, &pieces);
   std::vector<ObjectProposal> out;
   for (std::vector<int>& points : pieces) {
     if (static_cast<int>(points.size()) < o.min_points) continue;

@@ -15,6 +15,9 @@
 // across the plane as the larger alone (the longer side of the smallest rectangle around their
 // feet), and their tops lie within merge_top_m max(1, z^2) of each other (a mug's near wall
 // and the inside of its far wall share the rim; two boxes side by side rarely share a height).
+// With merge_occluded, pieces that a nearer object cuts apart on the image merge too when their
+// tops agree as above: between them, along most image lines that cross them, lie only the
+// occluder (off the plane and nearer than both), flying pixels and missing data, never the plane.
 //
 // With split_concave, each piece is then cut where its surfaces meet at concave edges, so that
 // touching and stacked objects separate: PCL's locally convex connected patches (LCCP: voxel and
@@ -48,6 +51,9 @@ struct ObjectProposalOptions {
   // every scene group, scored on the other half; docs/results.md). merge_growth 0: never.
   double merge_growth = 0.1;
   double merge_top_m = 0.02;
+  // Pieces that a nearer object cuts apart merge when their tops agree as above: one object
+  // seen on both sides of an occluder (MergeOccluded in object_proposals.cc).
+  bool merge_occluded = true;
   bool split_concave = false;    // cut pieces at concave edges (LCCP)
   double concavity_deg = 10;     // LCCP's concavity tolerance (> 0)
   double min_part_fraction = 0;  // a split's parts each hold this share of the piece, [0, 1)
