@@ -109,7 +109,7 @@ TEST(Planes, BadInputAndOptions) {
 
 // Every mOSD learn scene: the table plane against the points labelled 1-9 (the table's parts),
 // point IoU >= 0.95 each (measured: 0.973 to 0.997); office1: a floor about 1.4 m below the
-// camera and the wall facing it.
+// camera, the wall facing it and the cluttered desk.
 TEST(PlanesRealData, MosdTablesAndTheOfficeFloor) {
   const std::string root = testing::DataDir() + "/objects";
   if (!std::filesystem::exists(root + "/mosd/learn")) GTEST_SKIP() << "no objects data at " << root;
@@ -139,6 +139,19 @@ TEST(PlanesRealData, MosdTablesAndTheOfficeFloor) {
   for (const Plane& p : office.planes)
     back_wall |= p.kind == PlaneKind::kWall && std::abs(p.normal.z()) > 0.95 && p.offset > 3.5;
   EXPECT_TRUE(back_wall);
+  // The desk at the left, under a keyboard, papers and binders, with monitors on it: a cluttered
+  // table 0.6-0.9 m above the floor (measured 0.80 m, 1.07 x 0.30 m across, 0.15 m2 of cells:
+  // only its near strip shows at the image's edge), left of the camera.
+  const Plane* desk = nullptr;
+  for (const Plane& p : office.planes)
+    if (p.kind == PlaneKind::kTable && p.cluttered) desk = &p;
+  ASSERT_NE(desk, nullptr);
+  EXPECT_GE(desk->height_m, 0.6);
+  EXPECT_LE(desk->height_m, 0.9);
+  EXPECT_GE(desk->area_m2, 0.1);
+  EXPECT_LT(desk->centroid.x(), -0.5);
+  EXPECT_GT(desk->extent_m.x(), 0.8);
+  EXPECT_NEAR(desk->normal.dot(office.up), 1, 1e-9);
 }
 
 }  // namespace planes_test

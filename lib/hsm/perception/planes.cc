@@ -1,10 +1,14 @@
 #include "hsm/perception/planes.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
+#include <set>
 
 #include "hsm/core/error.h"
 #include "hsm/core/plugin.h"
@@ -42,6 +46,112 @@ void Describe(const io::PointCloud& in, double focal_px, Plane* plane) {
     lo_b = std::min(lo_b, x.dot(b)), hi_b = std::max(hi_b, x.dot(b));
   }
   p.extent_m = Eigen::Vector2d(hi_a - lo_a, hi_b - lo_b);
+}
+
+// Per pixel of an organised cloud: the surface normal from the neighbours k pixels away on either
+// side (k = max(2, round(3 z)): the baseline grows with range as the depth noise does per metre
+// of baseline), oriented along `up`; zero where a neighbour is missing or a depth step lies
+// between (neighbours further apart than a surface seen at 10 degrees from grazing puts them).
+std::vector<Eigen::Vector3f> UpNormals(const io::PointCloud& in, const Eigen::Vector3d& up,
+                                       double focal_px) {
+  std::vector<Eigen::Vector3f> n(in.size(), Eigen::Vector3f::Zero());
+  const int w = in.width, h = in.height;
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const size_t i = static_cast<size_t>(v) * w + u;
+      if (!in.Valid(i)) continue;
+      const double z = in.Point(i).z();
+      const int k = std::max(2, static_cast<int>(std::lround(3 * z)));
+      if (u < k || v < k || u + k >= w || v + k >= h) continue;
+      const size_t l = i - k, r = i + k, t = i - static_cast<size_t>(k) * w,
+                   b = i + static_cast<size_t>(k) * w;
+      if (!in.Valid(l) || !in.Valid(r) || !in.Valid(t) || !in.Valid(b)) continue;
+      const Eigen::Vector3d dx = in.Point(r) - in.Point(l), dy = in.Point(b) - in.Point(t);
+      const double smooth = 2 * k * z / focal_px / std::sin(Deg(10));
+      if (dx.norm() > smooth || dy.norm() > smooth) continue;
+      Eigen::Vector3d m = dx.cross(dy);
+      if (m.norm() == 0) continue;
+      m.normalize();
+      n[i] = (m.dot(up) < 0 ? -m : m).cast<float>();
+    }
+  return n;
+}
+
+// Desks and tables under clutter (§2.3.2's large structures): a working desk shows little of its
+// top between keyboards, papers and binders, too little and too broken for a plane of its own,
+// but the desk and the flat things on it face up at one height. The points that face up (normal
+// within horizontal_tol_deg) at table heights, and belong to no floor or table plane yet, are
+// binned in cells of 5 x 5 cm across and 4 cm in height; cells of two points or more that touch
+// (26-neighbours) are one surface, a table when the cells it covers across reach
+// min_table_area_m2 (its area). Its plane is horizontal (normal up) at the median height of its
+// points.
+void AddClutteredSurfaces(const io::PointCloud& in, const PlaneOptions& o, double focal_px,
+                          double floor_height, PlaneSegmentation* out) {
+  std::vector<char> taken(in.size(), 0);
+  for (const Plane& p : out->planes)
+    if (p.kind == PlaneKind::kFloor || p.kind == PlaneKind::kTable)
+      for (int i : p.inliers) taken[static_cast<size_t>(i)] = 1;
+  const Eigen::Vector3d up = out->up;
+  Eigen::Vector3d e1 = Eigen::Vector3d::UnitX() - up.x() * up;
+  if (e1.norm() < 1e-6) e1 = Eigen::Vector3d::UnitZ() - up.z() * up;
+  e1.normalize();
+  const Eigen::Vector3d e2 = up.cross(e1);
+  const std::vector<Eigen::Vector3f> normal = UpNormals(in, up, focal_px);
+  const float cos_h = static_cast<float>(std::cos(Deg(o.horizontal_tol_deg)));
+  constexpr double kCell = 0.05, kLayer = 0.04;
+  using Key = std::array<int, 3>;
+  std::map<Key, std::vector<int>> cells;
+  for (size_t i = 0; i < in.size(); ++i) {
+    if (taken[i] || normal[i].dot(up.cast<float>()) < cos_h) continue;
+    const Eigen::Vector3d x = in.Point(i);
+    const double height = x.dot(up) - floor_height;
+    if (height < o.table_min_height_m || height > o.table_max_height_m) continue;
+    const Key key{static_cast<int>(std::floor(x.dot(e1) / kCell)),
+                  static_cast<int>(std::floor(x.dot(e2) / kCell)),
+                  static_cast<int>(std::floor(height / kLayer))};
+    cells[key].push_back(static_cast<int>(i));
+  }
+  std::map<Key, int> component;
+  for (const auto& [key, points] : cells) {
+    if (points.size() < 2 || component.count(key)) continue;
+    Plane p;
+    std::vector<Key> queue{key};
+    std::set<std::pair<int, int>> footprint;
+    component[key] = 1;
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const Key at = queue[q];
+      const std::vector<int>& here = cells[at];
+      footprint.insert({at[0], at[1]});
+      p.inliers.insert(p.inliers.end(), here.begin(), here.end());
+      for (int a = -1; a <= 1; ++a)
+        for (int b = -1; b <= 1; ++b)
+          for (int c = -1; c <= 1; ++c) {
+            const Key next{at[0] + a, at[1] + b, at[2] + c};
+            const auto it = cells.find(next);
+            if (it == cells.end() || it->second.size() < 2 || component.count(next)) continue;
+            component[next] = 1;
+            queue.push_back(next);
+          }
+    }
+    std::vector<double> heights;
+    heights.reserve(p.inliers.size());
+    for (int i : p.inliers) heights.push_back(in.Point(static_cast<size_t>(i)).dot(up));
+    std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+    p.normal = up;
+    p.offset = -heights[heights.size() / 2];
+    Describe(in, focal_px, &p);
+    // Its area: the cells it covers across, the clutter's too (its points show a fraction).
+    p.area_m2 = static_cast<double>(footprint.size()) * kCell * kCell;
+    if (p.area_m2 < o.min_table_area_m2) continue;
+    std::sort(p.inliers.begin(), p.inliers.end());
+    p.kind = PlaneKind::kTable;
+    p.cluttered = true;
+    p.height_m = -p.offset - floor_height;
+    out->planes.push_back(std::move(p));
+  }
+  std::stable_sort(out->planes.begin(), out->planes.end(), [](const Plane& a, const Plane& b) {
+    return a.inliers.size() > b.inliers.size();
+  });
 }
 
 }  // namespace
@@ -245,6 +355,7 @@ PlaneSegmentation SegmentPlanes(const io::PointCloud& in, const PlaneOptions& o,
       p.kind = PlaneKind::kWall;
     }
   }
+  if (out.floor) AddClutteredSurfaces(in, o, focal_px, floor_height, &out);
   if (!out.floor) {
     // No floor in view: the largest horizontal plane below the camera supports the objects.
     for (Plane& p : out.planes)
@@ -254,11 +365,11 @@ PlaneSegmentation SegmentPlanes(const io::PointCloud& in, const PlaneOptions& o,
         break;
       }
   }
+  // The table: the largest table surface by area (a desk before a box's top).
   for (size_t k = 0; k < out.planes.size(); ++k)
-    if (out.planes[k].kind == PlaneKind::kTable) {
+    if (out.planes[k].kind == PlaneKind::kTable &&
+        (out.table < 0 || out.planes[k].area_m2 > out.planes[out.table].area_m2))
       out.table = static_cast<int>(k);
-      break;
-    }
   return out;
 }
 

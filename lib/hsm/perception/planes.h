@@ -21,6 +21,10 @@
 //               above the floor is within [table_min_height_m, table_max_height_m] (desks,
 //               tables, counters), or, with no floor in view, the largest horizontal plane below
 //               the camera (a tabletop seen from above: the supporting surface);
+//               A desk under clutter shows too little of its top for a plane: the up-facing
+//               points at table heights that no floor or table plane holds, binned in 5 cm
+//               cells across and 4 cm in height, make a table where touching cells of two
+//               points or more cover min_table_area_m2 across (Plane::cluttered);
 //   wall        a vertical plane of at least min_wall_area_m2;
 //   other       the rest (shelves, seats, boxes' faces...).
 // The thresholds follow furniture standards (EN 527 desks 0.62-0.85 m; counters to 1.1 m), not
@@ -74,9 +78,13 @@ struct Plane {
   double offset = 0;                                 // n . x + offset = 0 for the plane's points x
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   double height_m = 0;  // the centroid above the floor (or the camera), along up
-  double area_m2 = 0;   // of its points' footprint: sum over points of (z / f)^2
+  double area_m2 = 0;  // its points' area: sum of (z / f)^2 / cos(incidence); cluttered: its cells'
+
   Eigen::Vector2d extent_m = Eigen::Vector2d::Zero();  // the two principal extents in the plane
   std::vector<int> inliers;                            // point indices (row * width + column)
+  // A table found from the up-facing points at one height (a desk under clutter), not fitted
+  // as a plane by the segmentation.
+  bool cluttered = false;
 };
 
 struct PlaneSegmentation {
@@ -84,7 +92,7 @@ struct PlaneSegmentation {
   Eigen::Vector3d up = Eigen::Vector3d(0, -1, 0);
   bool up_from_plane = false;  // up came from a horizontal plane (else the default -y)
   bool floor = false;          // a floor was found (heights are above it)
-  int table = -1;              // index of the largest table plane, -1 none
+  int table = -1;              // index of the table plane of the largest area, -1 none
 };
 
 // Planes of an organised cloud (DataError when it is not organised or has no valid point);

@@ -158,7 +158,30 @@ Json PlaneJson(const perception::Plane& p) {
           {"centroid", {p.centroid.x(), p.centroid.y(), p.centroid.z()}},
           {"height_m", p.height_m},
           {"area_m2", p.area_m2},
-          {"extent_m", {p.extent_m.x(), p.extent_m.y()}}};
+          {"extent_m", {p.extent_m.x(), p.extent_m.y()}},
+          {"cluttered", p.cluttered}};
+}
+
+// Proposals on every table plane, the table (the largest) first; a proposal that shares points
+// with one already taken (above two tables' hulls) is left out.
+std::vector<perception::ObjectProposal> ProposeOnTables(const io::PointCloud& cloud,
+                                                        const perception::PlaneSegmentation& s,
+                                                        const perception::ObjectProposalOptions& o,
+                                                        double focal) {
+  std::vector<perception::ObjectProposal> out;
+  if (s.table < 0) return out;
+  std::vector<int> order{s.table};
+  for (size_t k = 0; k < s.planes.size(); ++k)
+    if (s.planes[k].kind == perception::PlaneKind::kTable && static_cast<int>(k) != s.table)
+      order.push_back(static_cast<int>(k));
+  std::vector<char> taken(cloud.size(), 0);
+  for (int k : order)
+    for (perception::ObjectProposal& p : perception::ProposeObjects(cloud, s, k, o, focal)) {
+      if (std::any_of(p.points.begin(), p.points.end(), [&](int i) { return taken[i]; })) continue;
+      for (int i : p.points) taken[i] = 1;
+      out.push_back(std::move(p));
+    }
+  return out;
 }
 
 Json ProposalJson(const perception::ObjectProposal& p) {
@@ -368,7 +391,7 @@ void RunExtractObjects(const ExtractObjectsOptions& f) {
       } catch (const DataError& e) {
         throw DataError(in.path + ": " + e.what());
       }
-      if (s.table >= 0) proposals = perception::ProposeObjects(cloud, s, s.table, oo, focal);
+      proposals = ProposeOnTables(cloud, s, oo, focal);
     }
     std::vector<std::string> classes(proposals.size());
     std::vector<double> confidence(proposals.size(), 0);
