@@ -6,6 +6,7 @@
 //    model of hsm train objects): maps, sparse codes, pooling, SVM;
 //  * BM_Block/<channel>: one block alone (hssd, intensity, depth);
 //  * BM_Vfh: the VFH-only classifier's Predict (PCL normals within 3 cm, VFH, SVM);
+//  * BM_FullTwoLayers: BM_Full with §4.1.1.1's second layer (recognition.layers 2);
 //  * BM_LearnDictionaries: learning the three dictionaries from the training views (one
 //    iteration; reported in seconds).
 // Views: every 10th view of apple_1, apple_2, ball_1, ball_2 under $HSM_DATA/objects/uw-rgbd
@@ -68,15 +69,22 @@ const Data& GetData() {
   return d;
 }
 
-const hsm::learn::ObjectClassifier& Model(bool vfh) {
-  auto train = [](std::vector<std::string> blocks) {
+enum class Kind { kFull, kVfh, kTwoLayers };
+
+const hsm::learn::ObjectClassifier& Model(Kind kind) {
+  auto train = [](std::vector<std::string> blocks, int layers) {
     const Data& d = GetData();
+    hsm::learn::ObjectDescriptorOptions o;
+    o.layers = layers;
     return hsm::learn::ObjectClassifier::Train(d.train_ptrs, d.train_names, d.train_labels,
-                                               {"apple", "ball"}, blocks, {}, {}, {});
+                                               {"apple", "ball"}, blocks, o, {}, {});
   };
-  static const hsm::learn::ObjectClassifier full = train({"hssd", "intensity", "depth"});
-  static const hsm::learn::ObjectClassifier baseline = train({"vfh"});
-  return vfh ? baseline : full;
+  static const hsm::learn::ObjectClassifier full = train({"hssd", "intensity", "depth"}, 1);
+  static const hsm::learn::ObjectClassifier baseline = train({"vfh"}, 1);
+  if (kind == Kind::kFull) return full;
+  if (kind == Kind::kVfh) return baseline;
+  static const hsm::learn::ObjectClassifier two = train({"hssd", "intensity", "depth"}, 2);
+  return two;
 }
 
 bool Skip(benchmark::State& state) {
@@ -85,9 +93,9 @@ bool Skip(benchmark::State& state) {
   return true;
 }
 
-void Predict(benchmark::State& state, bool vfh) {
+void Predict(benchmark::State& state, Kind kind) {
   if (Skip(state)) return;
-  const auto& m = Model(vfh);
+  const auto& m = Model(kind);
   const auto& test = GetData().test;
   size_t i = 0;
   for (auto _ : state) {
@@ -98,16 +106,19 @@ void Predict(benchmark::State& state, bool vfh) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_Full(benchmark::State& state) { Predict(state, false); }
+void BM_Full(benchmark::State& state) { Predict(state, Kind::kFull); }
 BENCHMARK(BM_Full)->Unit(benchmark::kMillisecond);
 
-void BM_Vfh(benchmark::State& state) { Predict(state, true); }
+void BM_Vfh(benchmark::State& state) { Predict(state, Kind::kVfh); }
 BENCHMARK(BM_Vfh)->Unit(benchmark::kMillisecond);
+
+void BM_FullTwoLayers(benchmark::State& state) { Predict(state, Kind::kTwoLayers); }
+BENCHMARK(BM_FullTwoLayers)->Unit(benchmark::kMillisecond);
 
 void BM_Block(benchmark::State& state) {
   if (Skip(state)) return;
   const auto channel = static_cast<hsm::learn::ObjectChannel>(state.range(0));
-  const auto& m = Model(false);
+  const auto& m = Model(Kind::kFull);
   const auto& test = GetData().test;
   size_t i = 0;
   for (auto _ : state) {
@@ -146,6 +157,10 @@ class SummaryReporter : public hsm::bench::FrameRateReporter {
           "  HSSD + intensity + depth HSSL + SVM  %7.2f ms/crop: %s the %.0f ms target, "
           "%.0fx faster than the thesis' %.1f s\n",
           ms, ms <= kTargetMs ? "MEETS" : "MISSES", kTargetMs, kThesisMs / ms, kThesisMs / 1e3);
+    }
+    if (const auto two = FramesPerS("BM_FullTwoLayers")) {
+      std::printf("  the same with the second layer       %7.2f ms/crop: %s the target\n",
+                  1e3 / *two, 1e3 / *two <= kTargetMs ? "MEETS" : "MISSES");
     }
     if (vfh) std::printf("  VFH (PCL) + SVM, the baseline        %7.2f ms/crop\n", 1e3 / *vfh);
     if (full && vfh) {

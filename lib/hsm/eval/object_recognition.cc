@@ -270,6 +270,7 @@ Json FeatureResult::ToJson(const std::vector<std::string>& categories) const {
   return {{"feature", features.name},
           {"blocks", features.blocks},
           {"accuracy", accuracy},
+          {"weights", weights},
           {"mean", ms.mean},
           {"std", ms.std},
           {"pooled", pooled.ToJson(categories)}};
@@ -308,7 +309,7 @@ RecognitionReport RunRecognitionProtocol(const RecognitionSet& set, const Recogn
   std::vector<learn::ObjectChannel> channels = {learn::ObjectChannel::kSpin,
                                                 learn::ObjectChannel::kDepth};
   if (colour) channels.insert(channels.begin() + 1, learn::ObjectChannel::kIntensity);
-  for (const auto& f : rows) r.rows.push_back({f, {}, learn::ConfusionMatrix(k)});
+  for (const auto& f : rows) r.rows.push_back({f, {}, learn::ConfusionMatrix(k), {}});
   // Every row's blocks as indices into `channels` (-1: VFH).
   std::vector<std::vector<int>> row_channel;
   for (const auto& f : rows) {
@@ -387,28 +388,37 @@ RecognitionReport RunRecognitionProtocol(const RecognitionSet& set, const Recogn
       block_ms[c].insert(block_ms[c].end(), ms[c].begin(), ms[c].end());
     }
     tick(n);
-    auto features = [&](size_t f, int i) {
-      std::vector<float> v;
+    // Row f's blocks of view i.
+    auto row_blocks = [&](size_t f, int i) {
+      std::vector<std::vector<float>> v;
       for (const int c : row_channel[f]) {
-        const std::vector<float>& src = c < 0 ? vfh[i] : blocks[static_cast<size_t>(c)][i];
-        v.insert(v.end(), src.begin(), src.end());
+        v.push_back(c < 0 ? vfh[i] : blocks[static_cast<size_t>(c)][i]);
       }
       return v;
     };
     std::vector<int> identity(static_cast<size_t>(k));
     for (int c = 0; c < k; ++c) identity[c] = c;
     for (size_t f = 0; f < rows.size(); ++f) {
-      std::vector<std::vector<float>> x;
+      std::vector<std::vector<std::vector<float>>> xb;
       std::vector<int> yt;
+      std::vector<std::string> gt;
       for (int i : train) {
-        x.push_back(features(f, i));
+        xb.push_back(row_blocks(f, i));
         yt.push_back(y[i]);
+        gt.push_back(set.views[i].group);
       }
+      std::vector<double> w(row_channel[f].size(), 1.0);
+      if (o.weighting == learn::BlockWeighting::kInnerCv) {
+        w = learn::ChooseBlockWeights(xb, yt, gt, k, o.svm, 3, o.threads);
+      }
+      r.rows[f].weights.push_back(w);
+      std::vector<std::vector<float>> x;
+      for (const auto& v : xb) x.push_back(learn::WeightedConcat(v, w));
       const auto svm = learn::LinearSvm::Train(x, yt, identity, k, o.svm, false);
       int correct = 0;
       const auto t1 = std::chrono::steady_clock::now();
       for (int i : test) {
-        const int p = svm.Predict(features(f, i));
+        const int p = svm.Predict(learn::WeightedConcat(row_blocks(f, i), w));
         correct += p == y[i];
         r.rows[f].pooled.Add(y[i], p);
       }

@@ -100,13 +100,17 @@ struct RecognitionOptions {
   int hold_out = 1;  // groups of every category per trial
   uint64_t seed = 1;
   int threads = 1;
+  // How a combination row weights its blocks: equal, as the thesis concatenates them, or chosen
+  // per trial on its training views alone (inner folds over their groups).
+  learn::BlockWeighting weighting = learn::BlockWeighting::kEqual;
   void Check() const;
 };
 
 struct FeatureResult {
   FeatureSet features;
-  std::vector<double> accuracy;   // per trial
-  learn::ConfusionMatrix pooled;  // every trial's test views
+  std::vector<double> accuracy;              // per trial
+  learn::ConfusionMatrix pooled;             // every trial's test views
+  std::vector<std::vector<double>> weights;  // per trial, the blocks' weights
   Json ToJson(const std::vector<std::string>& categories) const;
 };
 

@@ -1,5 +1,6 @@
 #include "hsm/learn/object_descriptor.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -38,6 +39,17 @@ void ObjectDescriptorOptions::Check() const {
     throw ConfigError("recognition.pyramid_levels must be in [1, 4]");
   }
   if (patches_per_view < 1) throw ConfigError("recognition.patches_per_view must be >= 1");
+  if (layers < 1 || layers > 2) throw ConfigError("recognition.layers must be 1 or 2");
+  if (layer2_pool < 1 || layer2_group < 1 || layer2_dims < 1 || layer2_atoms < 1) {
+    throw ConfigError(
+        "recognition.layer2_pool, layer2_group, layer2_dims and layer2_atoms must be >= 1");
+  }
+  if (layer2_dims > layer2_group * layer2_group * coding.atoms) {
+    throw ConfigError("recognition.layer2_dims must be at most layer2_group^2 x atoms");
+  }
+  if (coding.nonzeros > layer2_atoms) {
+    throw ConfigError("recognition.nonzeros must be at most layer2_atoms");
+  }
 }
 
 Json ObjectDescriptorOptions::ToJson() const {
@@ -46,7 +58,12 @@ Json ObjectDescriptorOptions::ToJson() const {
           {"patch_px", patch_px},
           {"patch_step", patch_step},
           {"pyramid_levels", pyramid_levels},
-          {"patches_per_view", patches_per_view}};
+          {"patches_per_view", patches_per_view},
+          {"layers", layers},
+          {"layer2_pool", layer2_pool},
+          {"layer2_group", layer2_group},
+          {"layer2_dims", layer2_dims},
+          {"layer2_atoms", layer2_atoms}};
 }
 
 ObjectDescriptorOptions ObjectDescriptorOptions::FromJson(const Json& j) {
@@ -57,6 +74,11 @@ ObjectDescriptorOptions ObjectDescriptorOptions::FromJson(const Json& j) {
   o.patch_step = j.value("patch_step", o.patch_step);
   o.pyramid_levels = j.value("pyramid_levels", o.pyramid_levels);
   o.patches_per_view = j.value("patches_per_view", o.patches_per_view);
+  o.layers = j.value("layers", o.layers);
+  o.layer2_pool = j.value("layer2_pool", o.layer2_pool);
+  o.layer2_group = j.value("layer2_group", o.layer2_group);
+  o.layer2_dims = j.value("layer2_dims", o.layer2_dims);
+  o.layer2_atoms = j.value("layer2_atoms", o.layer2_atoms);
   o.Check();
   return o;
 }
@@ -86,7 +108,7 @@ perception::ChannelMap ObjectChannelMap(const io::PointCloud& view, ObjectChanne
 
 Eigen::MatrixXf MapSignals(const perception::ChannelMap& map, ObjectChannel c,
                            const ObjectDescriptorOptions& o, std::vector<float>* centres,
-                           int max_signals) {
+                           int max_signals, std::vector<int>* positions, int* grid_w, int* grid_h) {
   // Signal origins (top-left cell) and their size in cells.
   const int side = c == ObjectChannel::kSpin ? 1 : o.patch_px;
   const int step = c == ObjectChannel::kSpin ? 1 : o.patch_step;
@@ -108,6 +130,14 @@ Eigen::MatrixXf MapSignals(const perception::ChannelMap& map, ObjectChannel c,
       kept[i] = at[static_cast<size_t>(i) * at.size() / max_signals];
     }
     at.swap(kept);
+  }
+  const int gw = map.width >= side ? (map.width - side) / step + 1 : 0;
+  const int gh = map.height >= side ? (map.height - side) / step + 1 : 0;
+  if (grid_w) *grid_w = gw;
+  if (grid_h) *grid_h = gh;
+  if (positions) {
+    positions->clear();
+    for (const auto& [x0, y0] : at) positions->push_back(x0 / step + (y0 / step) * gw);
   }
   const int d = side * side * map.depth;
   Eigen::MatrixXf x(d, static_cast<Eigen::Index>(at.size()));
@@ -139,7 +169,8 @@ ObjectDescriptor ObjectDescriptor::Learn(std::span<const io::PointCloud* const> 
   ObjectDescriptor d;
   d.options_ = o;
   d.channels_ = channels;
-  const int total = static_cast<int>(views.size()) + static_cast<int>(channels.size());
+  const int total =
+      LearningSteps(static_cast<int>(views.size()), static_cast<int>(channels.size()), o.layers);
   std::vector<std::vector<Eigen::MatrixXf>> signals(channels.size());
   for (size_t v = 0; v < views.size(); ++v) {
     for (size_t c = 0; c < channels.size(); ++c) {
@@ -163,28 +194,184 @@ ObjectDescriptor ObjectDescriptor::Learn(std::span<const io::PointCloud* const> 
     d.dictionaries_.push_back(Dictionary::Learn(x, co));
     if (progress) progress(static_cast<int>(views.size() + c) + 1, total);
   }
+  if (o.layers == 2) {
+    d.LearnSecondLayer(views, names, progress, static_cast<int>(views.size() + channels.size()),
+                       total);
+  }
   return d;
 }
 
-const Dictionary& ObjectDescriptor::dictionary(ObjectChannel c) const {
+int LearningSteps(int views, int channels, int layers) { return layers * (views + channels); }
+
+void ObjectDescriptor::LearnSecondLayer(std::span<const io::PointCloud* const> views,
+                                        std::span<const std::string> names,
+                                        const std::function<void(int, int)>& progress, int done,
+                                        int total) {
+  const ObjectDescriptorOptions& o = options_;
+  std::vector<std::vector<Eigen::MatrixXf>> grouped(channels_.size());
+  for (size_t v = 0; v < views.size(); ++v) {
+    for (size_t c = 0; c < channels_.size(); ++c) {
+      const auto map = ObjectChannelMap(*views[v], channels_[c], o.maps, names[v]);
+      Eigen::MatrixXf g = GroupedFirstLayer(map, channels_[c], nullptr);
+      if (g.cols() > o.patches_per_view) {  // evenly spaced, as the first layer samples
+        Eigen::MatrixXf kept(g.rows(), o.patches_per_view);
+        for (int i = 0; i < o.patches_per_view; ++i) {
+          kept.col(i) = g.col(static_cast<Eigen::Index>(i) * g.cols() / o.patches_per_view);
+        }
+        g.swap(kept);
+      }
+      grouped[c].push_back(std::move(g));
+    }
+    if (progress) progress(done + static_cast<int>(v) + 1, total);
+  }
+  layer2_.clear();
+  for (size_t c = 0; c < channels_.size(); ++c) {
+    Eigen::Index n = 0;
+    for (const auto& m : grouped[c]) n += m.cols();
+    const Eigen::Index dim =
+        static_cast<Eigen::Index>(o.layer2_group) * o.layer2_group * dictionaries_[c].atoms();
+    HSM_CHECK(n > o.layer2_dims, DataError, "object descriptor: ", n, " second-layer signals of ",
+              ObjectChannelName(channels_[c]), " for ", o.layer2_dims, " components");
+    Eigen::MatrixXf x(dim, n);
+    n = 0;
+    for (auto& m : grouped[c]) {
+      x.middleCols(n, m.cols()) = m;
+      n += m.cols();
+      m.resize(0, 0);
+    }
+    Layer2 l;
+    l.mean = x.rowwise().mean();
+    x.colwise() -= l.mean;
+    // The principal axes from an even subsample of at most 5,000 signals (the covariance of
+    // 1,024 values needs no more).
+    const Eigen::Index m = std::min<Eigen::Index>(x.cols(), 5000);
+    Eigen::MatrixXd sub(dim, m);
+    for (Eigen::Index i = 0; i < m; ++i) sub.col(i) = x.col(i * x.cols() / m).cast<double>();
+    const Eigen::MatrixXd cov = sub * sub.transpose() / static_cast<double>(m);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(cov);
+    l.projection =
+        es.eigenvectors().rightCols(o.layer2_dims).rowwise().reverse().transpose().cast<float>();
+    const Eigen::MatrixXf y = l.projection * x;
+    SparseCodingOptions co = o.coding;
+    co.atoms = o.layer2_atoms;
+    co.seed = o.coding.seed + 100 + c;
+    l.dictionary = Dictionary::Learn(y, co);
+    layer2_.push_back(std::move(l));
+    if (progress) progress(done + static_cast<int>(views.size() + c) + 1, total);
+  }
+}
+
+size_t ObjectDescriptor::Index(ObjectChannel c) const {
   for (size_t i = 0; i < channels_.size(); ++i) {
-    if (channels_[i] == c) return dictionaries_[i];
+    if (channels_[i] == c) return i;
   }
   throw ConfigError("object descriptor: no " + std::string(ObjectChannelName(c)) +
                     " dictionary in this model");
 }
 
+const Dictionary& ObjectDescriptor::dictionary(ObjectChannel c) const {
+  return dictionaries_[Index(c)];
+}
+
 int ObjectDescriptor::BlockSize() const {
   int cells = 0;
   for (int l = 0; l < options_.pyramid_levels; ++l) cells += (1 << l) * (1 << l);
-  return cells * options_.coding.atoms;
+  return cells * (options_.layers == 2 ? options_.layer2_atoms : options_.coding.atoms);
+}
+
+std::vector<float> ObjectDescriptor::PooledFirstLayer(const perception::ChannelMap& map,
+                                                      ObjectChannel c, int* w, int* h) const {
+  const Dictionary& dict = dictionary(c);
+  std::vector<int> at;
+  int gw = 0, gh = 0;
+  const Eigen::MatrixXf x = MapSignals(map, c, options_, nullptr, 0, &at, &gw, &gh);
+  // Windows of layer2_pool positions, fewer when that would leave under 12 cells across.
+  const int pool = std::max(1, std::min(options_.layer2_pool, std::max(gw, gh) / 12));
+  *w = (gw + pool - 1) / pool;
+  *h = (gh + pool - 1) / pool;
+  const int k = dict.atoms();
+  std::vector<float> out(static_cast<size_t>(*w) * *h * k, 0.0f);
+  if (x.cols() == 0) return out;
+  HSM_CHECK(x.rows() == dict.dim(), DataError, "object descriptor: signals of ", x.rows(),
+            " values for a dictionary of ", dict.dim());
+  const Eigen::MatrixXf btx = dict.basis().transpose() * x;
+  std::vector<float> s(static_cast<size_t>(k));
+  OmpWorkspace ws;
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    dict.EncodeCorrelations(btx.col(i).data(), options_.coding.nonzeros, s.data(), &ws);
+    const int px = (at[i] % gw) / pool, py = (at[i] / gw) / pool;
+    float* cell = &out[(static_cast<size_t>(py) * *w + px) * k];
+    for (int j : ws.chosen) cell[j] = std::max(cell[j], std::abs(s[j]));
+  }
+  return out;
+}
+
+Eigen::MatrixXf ObjectDescriptor::GroupedFirstLayer(const perception::ChannelMap& map,
+                                                    ObjectChannel c,
+                                                    std::vector<float>* centres) const {
+  int w = 0, h = 0;
+  const std::vector<float> pooled = PooledFirstLayer(map, c, &w, &h);
+  const int g = options_.layer2_group, k = dictionary(c).atoms();
+  // Windows of g x g pooled cells at stride 1 (one window, zero-padded, on a smaller grid);
+  // windows without a code are left out.
+  std::vector<std::pair<int, int>> at;
+  for (int y = 0; y <= std::max(0, h - g); ++y) {
+    for (int x = 0; x <= std::max(0, w - g); ++x) {
+      bool any = false;
+      for (int dy = 0; dy < g && !any && y + dy < h; ++dy) {
+        for (int dx = 0; dx < g && !any && x + dx < w; ++dx) {
+          const float* cell = &pooled[(static_cast<size_t>(y + dy) * w + x + dx) * k];
+          any = std::any_of(cell, cell + k, [](float v) { return v != 0; });
+        }
+      }
+      if (any) at.emplace_back(x, y);
+    }
+  }
+  Eigen::MatrixXf out = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(g) * g * k,
+                                              static_cast<Eigen::Index>(at.size()));
+  if (centres) centres->resize(2 * at.size());
+  for (size_t i = 0; i < at.size(); ++i) {
+    const auto [x0, y0] = at[i];
+    for (int dy = 0; dy < g && y0 + dy < h; ++dy) {
+      for (int dx = 0; dx < g && x0 + dx < w; ++dx) {
+        const float* cell = &pooled[(static_cast<size_t>(y0 + dy) * w + x0 + dx) * k];
+        std::copy(
+            cell, cell + k,
+            out.col(static_cast<Eigen::Index>(i)).data() + (static_cast<size_t>(dy) * g + dx) * k);
+      }
+    }
+    if (centres) {
+      (*centres)[2 * i] = (x0 + 0.5f * std::min(g, w)) / static_cast<float>(w);
+      (*centres)[2 * i + 1] = (y0 + 0.5f * std::min(g, h)) / static_cast<float>(h);
+    }
+  }
+  return out;
+}
+
+Eigen::MatrixXf ObjectDescriptor::SecondLayerSignals(const perception::ChannelMap& map,
+                                                     ObjectChannel c,
+                                                     std::vector<float>* centres) const {
+  HSM_CHECK(layer2_.size() == channels_.size(), ConfigError,
+            "object descriptor: no second layer in this model");
+  const Layer2& l = layer2_[Index(c)];
+  Eigen::MatrixXf x = GroupedFirstLayer(map, c, centres);
+  x.colwise() -= l.mean;
+  return l.projection * x;
 }
 
 std::vector<float> ObjectDescriptor::Pool(const perception::ChannelMap& map,
                                           ObjectChannel c) const {
-  const Dictionary& dict = dictionary(c);
   std::vector<float> centres;
+  if (options_.layers == 2) {
+    const Eigen::MatrixXf y = SecondLayerSignals(map, c, &centres);
+    return PyramidPool(layer2_[Index(c)].dictionary, y, centres);
+  }
   const Eigen::MatrixXf x = MapSignals(map, c, options_, &centres);
+  return PyramidPool(dictionary(c), x, centres);
+}
+
+std::vector<float> ObjectDescriptor::PyramidPool(const Dictionary& dict, const Eigen::MatrixXf& x,
+                                                 const std::vector<float>& centres) const {
   std::vector<float> out(static_cast<size_t>(BlockSize()), 0.0f);
   if (x.cols() == 0) return out;
   if (x.rows() != dict.dim()) {
@@ -238,6 +425,16 @@ Json ObjectDescriptor::ToJson() const {
     j["channels"].push_back(ObjectChannelName(channels_[i]));
     j["dictionaries"].push_back(dictionaries_[i].ToJson());
   }
+  if (!layer2_.empty()) {
+    j["layer2"] = Json::array();
+    for (const Layer2& l : layer2_) {
+      const Eigen::MatrixXf rows = l.projection.transpose();  // column-major: row after row
+      j["layer2"].push_back(
+          {{"mean", std::vector<float>(l.mean.data(), l.mean.data() + l.mean.size())},
+           {"projection", std::vector<float>(rows.data(), rows.data() + rows.size())},
+           {"dictionary", l.dictionary.ToJson()}});
+    }
+  }
   return j;
 }
 
@@ -255,6 +452,27 @@ ObjectDescriptor ObjectDescriptor::FromJson(const Json& j) {
   for (const auto& dict : d.dictionaries_) {
     if (dict.atoms() != d.options_.coding.atoms) {
       throw DataError("object descriptor: a dictionary's atoms differ from its options");
+    }
+  }
+  if (d.options_.layers == 2) {
+    const Json& layers = j.at("layer2");
+    HSM_CHECK(layers.size() == d.channels_.size(), DataError,
+              "object descriptor: one second layer per channel expected");
+    const int dims = d.options_.layer2_dims;
+    const int in = d.options_.layer2_group * d.options_.layer2_group * d.options_.coding.atoms;
+    for (const auto& lj : layers) {
+      Layer2 l;
+      const auto mean = lj.at("mean").get<std::vector<float>>();
+      const auto proj = lj.at("projection").get<std::vector<float>>();
+      HSM_CHECK(static_cast<int>(mean.size()) == in &&
+                    proj.size() == static_cast<size_t>(dims) * static_cast<size_t>(in),
+                DataError, "object descriptor: a second layer of the wrong size");
+      l.mean = Eigen::Map<const Eigen::VectorXf>(mean.data(), in);
+      l.projection = Eigen::Map<const Eigen::MatrixXf>(proj.data(), in, dims).transpose();
+      l.dictionary = Dictionary::FromJson(lj.at("dictionary"));
+      HSM_CHECK(l.dictionary.dim() == dims && l.dictionary.atoms() == d.options_.layer2_atoms,
+                DataError, "object descriptor: a second-layer dictionary of the wrong size");
+      d.layer2_.push_back(std::move(l));
     }
   }
   return d;

@@ -11,8 +11,14 @@
 // 4 x 4 cells (§2.3.1.3: 21 cells), concatenated and scaled to unit length. Combinations are
 // the blocks side by side (§4.1.1.1: "combined ... by concatenating the feature vectors").
 //
-// Not here: §4.1.1.1's second layer (4 x 4 grouping of the pooled first-layer codes, PCA to 96,
-// a second dictionary of 128 / 2048 words). docs/results.md has what one layer measures.
+// With layers 2, §4.1.1.1's second layer takes the place of the first's pyramid: the first
+// layer's codes |s| on the grid of signal positions are max-pooled in non-overlapping
+// layer2_pool x layer2_pool windows (thesis 4; fewer when that would leave under 12 cells
+// across, as on the 24-cell spin map), every layer2_group x layer2_group window of pooled cells
+// (thesis 4, stride 1) is one signal of group^2 x 64 values, projected by PCA onto layer2_dims
+// (thesis 96) components, coded over a second dictionary of layer2_atoms words (thesis 128 for
+// HSSD, 2,048 for images) and max-pooled over the same pyramid; the PCA and the dictionary are
+// learned from the training views' first-layer codes.
 #include <functional>
 #include <span>
 #include <string>
@@ -39,7 +45,12 @@ struct ObjectDescriptorOptions {
   int patch_step = 1;          // between image patches (thesis 1)
   int pyramid_levels = 3;      // 1 x 1, 2 x 2, 4 x 4
   int patches_per_view = 200;  // signals of one view that dictionary learning samples
-  void Check() const;          // ConfigError naming recognition.<key>
+  int layers = 1;              // 1, or 2: the second layer above
+  int layer2_pool = 4;
+  int layer2_group = 4;
+  int layer2_dims = 96;
+  int layer2_atoms = 128;
+  void Check() const;  // ConfigError naming recognition.<key>
   Json ToJson() const;
   static ObjectDescriptorOptions FromJson(const Json& j);
 };
@@ -51,6 +62,10 @@ void ScaleToUnitLength(std::vector<float>* v);
 perception::ChannelMap ObjectChannelMap(const io::PointCloud& view, ObjectChannel c,
                                         const perception::ObjectChannelOptions& o,
                                         const std::string& name);
+
+// The progress steps of ObjectDescriptor::Learn: every view's maps and every dictionary, per
+// layer.
+int LearningSteps(int views, int channels, int layers);
 
 class ObjectDescriptor {
  public:
@@ -74,11 +89,15 @@ class ObjectDescriptor {
                            const std::string& name) const;
   // Pools the codes of a map's signals (the part of Block after the map).
   std::vector<float> Pool(const perception::ChannelMap& map, ObjectChannel c) const;
+  // The second layer's signals of a map (projected, one per column), with their centres.
+  Eigen::MatrixXf SecondLayerSignals(const perception::ChannelMap& map, ObjectChannel c,
+                                     std::vector<float>* centres) const;
   // Every channel's block, in channels() order, concatenated.
   std::vector<float> Compute(const io::PointCloud& view, const std::string& name) const;
 
   // {"format": "hsm.object-descriptor", "version": 1, "options", "channels",
-  //  "dictionaries": [hsm.dictionary per channel]}
+  //  "dictionaries": [hsm.dictionary per channel], with layers 2 "layer2": per channel
+  //  {"mean", "projection" (row after row), "dictionary"}}
   Json ToJson() const;
   static ObjectDescriptor FromJson(const Json& j);
 
@@ -86,13 +105,38 @@ class ObjectDescriptor {
   ObjectDescriptorOptions options_;
   std::vector<ObjectChannel> channels_;
   std::vector<Dictionary> dictionaries_;  // per channel
+  struct Layer2 {
+    Eigen::VectorXf mean;        // of the grouped first-layer codes
+    Eigen::MatrixXf projection;  // layer2_dims x their size: the leading principal axes
+    Dictionary dictionary;
+  };
+  std::vector<Layer2> layer2_;  // per channel, with layers 2
+  size_t Index(ObjectChannel c) const;
+  // The second layer's PCA and dictionaries from the views' first-layer codes (the first
+  // layer learned); progress continues from `done` of `total`.
+  void LearnSecondLayer(std::span<const io::PointCloud* const> views,
+                        std::span<const std::string> names,
+                        const std::function<void(int, int)>& progress, int done, int total);
+  // The raw second-layer signals of a map: g x g windows of pooled first-layer codes.
+  Eigen::MatrixXf GroupedFirstLayer(const perception::ChannelMap& map, ObjectChannel c,
+                                    std::vector<float>* centres) const;
+  // A map's first-layer codes |s| on the grid of signal positions (atoms values per position,
+  // zero where no signal), pooled in windows as the second layer does; *w x *h pooled cells.
+  std::vector<float> PooledFirstLayer(const perception::ChannelMap& map, ObjectChannel c, int* w,
+                                      int* h) const;
+  // Codes the columns of x over dict and max-pools them into a pyramid block (unit length).
+  std::vector<float> PyramidPool(const Dictionary& dict, const Eigen::MatrixXf& x,
+                                 const std::vector<float>& centres) const;
 };
 
 // The signals (one per column) of a map: patch windows of an image map, cells of the spin map;
 // centres (x, y in [0, 1)) for pooling when `centres` is given. `max_signals` > 0: an even
 // subsample of at most that many.
+// `positions` (when given): each signal's position on the grid of origins (x + y * grid width,
+// the grid's size in *grid_w x *grid_h).
 Eigen::MatrixXf MapSignals(const perception::ChannelMap& map, ObjectChannel c,
                            const ObjectDescriptorOptions& o, std::vector<float>* centres,
-                           int max_signals = 0);
+                           int max_signals = 0, std::vector<int>* positions = nullptr,
+                           int* grid_w = nullptr, int* grid_h = nullptr);
 
 }  // namespace hsm::learn

@@ -34,6 +34,11 @@ void ReadRecognitionOptions(const Config& c, eval::RecognitionOptions* o,
   c.Get("patch_step", &d.patch_step);
   c.Get("pyramid_levels", &d.pyramid_levels);
   c.Get("patches_per_view", &d.patches_per_view);
+  c.Get("layers", &d.layers);
+  c.Get("layer2_pool", &d.layer2_pool);
+  c.Get("layer2_group", &d.layer2_group);
+  c.Get("layer2_dims", &d.layer2_dims);
+  c.Get("layer2_atoms", &d.layer2_atoms);
   c.Get("atoms", &d.coding.atoms);
   c.Get("nonzeros", &d.coding.nonzeros);
   c.Get("iterations", &d.coding.iterations);
@@ -41,6 +46,13 @@ void ReadRecognitionOptions(const Config& c, eval::RecognitionOptions* o,
   c.Get("vfh_normal_radius_m", &o->vfh.normal_radius_m);
   c.Get("vfh_max_points", &o->vfh.max_points);
   c.Get("c", &o->svm.c);
+  std::string weighting(learn::BlockWeightingName(o->weighting));
+  c.Get("block_weights", &weighting);
+  try {
+    o->weighting = learn::ParseBlockWeighting(weighting);
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string("recognition.block_weights: ") + e.what());
+  }
 }
 
 }  // namespace
@@ -146,7 +158,7 @@ void RunTrainObjects(const TrainObjectsOptions& f) {
         if (!mbar) mbar.emplace("final model", f.run.quiet ? 0 : total);
         mbar->Update(done);
       },
-      groups);
+      groups, 3, o.weighting);
   if (mbar) mbar->Finish();
   timing["final_model_s"] = SecondsSince(t_model);
   const std::string model_path = JoinPath(f.run.out, "model.json");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <opencv2/imgproc.hpp>
 
 #include "hsm/core/error.h"
@@ -64,11 +65,15 @@ void RenderPlanes(const io::PointCloud& c, const perception::PlaneSegmentation& 
     cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 1,
                 cv::LINE_AA);
   }
+  // Objects in warm and bright colours, one after another, so that touching proposals part.
+  static const cv::Vec3b kObjects[] = {
+      {60, 60, 230}, {0, 150, 255}, {230, 220, 40}, {200, 80, 255}, {40, 240, 240}};
   for (size_t k = 0; k < objects.size(); ++k) {
+    const cv::Vec3b colour = kObjects[k % std::size(kObjects)];
     int u0 = c.width, v0 = c.height, u1 = -1, v1 = -1;
     for (int i : objects[k].points) {
       const int u = i % c.width, v = i / c.width;
-      img.at<cv::Vec3b>(v, u) = cv::Vec3b(60, 60, 230);
+      img.at<cv::Vec3b>(v, u) = colour;
       u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
     }
     if (u1 < 0) continue;

@@ -2,9 +2,9 @@
 // The picture of a cloud's planes (perception/planes.h) and object proposals
 // (perception/object_proposals.h): the cloud's colour image (grey where it has none) dimmed,
 // every plane's points in its kind's colour (floor ochre, wall blue, table green, other planes in
-// purples), each plane named at its centre with its height; each proposal's points in red, boxed
-// and numbered as in objects.jsonl, with its class when `classes` names one (one entry per
-// proposal, "" for none); and a title.
+// purples), each plane named at its centre with its height; each proposal's points in its own
+// colour (red, orange, cyan, pink, yellow in turn), boxed and numbered as in objects.jsonl, with
+// its class when `classes` names one (one entry per proposal, "" for none); and a title.
 #include <string>
 #include <vector>
 
