@@ -31,6 +31,8 @@ find_package(CLI11 REQUIRED)
 # because OpenCV's image codecs load some 130 shared libraries at every start of hsm.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc objdetect)
 find_package(PNG REQUIRED)
+# zlib (libpng's own) deflates the binary documents (core/binary_json.h: maps.hsmb).
+find_package(ZLIB REQUIRED)
 find_package(LIBSVM REQUIRED)
 find_package(LIBLINEAR REQUIRED)
 find_package(Threads REQUIRED)
@@ -53,7 +55,7 @@ add_custom_target(hsm_version_gen
 # this order.
 set(HSM_LAYERS core geometry grid io perception learn mapping planning sim viz eval pipeline)
 # External libraries per module (PUBLIC: a module's headers may expose them).
-set(HSM_DEPS_core nlohmann_json::nlohmann_json yaml-cpp PNG::PNG ${CMAKE_DL_LIBS})
+set(HSM_DEPS_core nlohmann_json::nlohmann_json yaml-cpp PNG::PNG ZLIB::ZLIB ${CMAKE_DL_LIBS})
 set(HSM_DEPS_geometry Eigen3::Eigen)
 set(HSM_DEPS_io opencv_core opencv_imgproc)
 set(HSM_DEPS_perception opencv_imgproc)

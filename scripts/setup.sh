@@ -6,7 +6,7 @@ PKGS=(
   build-essential cmake ninja-build pkg-config git
   nlohmann-json3-dev libyaml-cpp-dev libeigen3-dev libcli11-dev
   libopencv-dev libsvm-dev libsvm-tools liblinear-dev
-  libpng-dev libgtest-dev libgmock-dev libbenchmark-dev python3 time
+  libpng-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev python3 time
   libpcl-dev libassimp-dev
 )
 missing=()

@@ -47,10 +47,11 @@ void RegisterMapReplay(CLI::App& app) {
                 "timeline's simulated classifier: diagonal d, 'matrix' or a matrix file")
       ->capture_default_str();
   c->add_option("--classifier-mode", f->classifier_mode, "row or sampled")->capture_default_str();
-  c->add_option("--resume", f->resume, "continue from a maps.json written by map-replay")
+  c->add_option("--resume", f->resume, "continue from maps written by map-replay (.json, .hsmb)")
       ->check(CLI::ExistingFile);
   c->add_option("--snapshot-every", f->snapshot_every, "write maps every N records (0: never)")
       ->capture_default_str();
+  AddMapFormatFlag(c, &f->map_format);
   c->callback([f] { pipeline::RunMapReplay(*f); });
 }
 

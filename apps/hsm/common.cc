@@ -40,4 +40,12 @@ CLI::Validator NamedExistingFile() {
       "FILE");
 }
 
+void AddMapFormatFlag(CLI::App* cmd, std::string* format) {
+  cmd->add_option("--map-format", *format,
+                  "json (maps.json) or binary (maps.hsmb: deflated CBOR, checksummed; much "
+                  "smaller and quicker to read)")
+      ->check(CLI::IsMember({"json", "binary"}))
+      ->capture_default_str();
+}
+
 }  // namespace hsm::app

@@ -20,6 +20,8 @@ CLI::Validator NamedExistingFile();
 enum CommonFlag : int { kConfigFlag = 1, kSeedFlag = 2, kThreadsFlag = 4 };
 void AddCommonFlags(CLI::App* cmd, pipeline::RunOptions* f, const std::string& default_out,
                     int which = kConfigFlag | kSeedFlag | kThreadsFlag);
+// --map-format json|binary: the maps' file format (maps.json or maps.hsmb).
+void AddMapFormatFlag(CLI::App* cmd, std::string* format);
 
 // Each cmd_<name>.cc defines one of these; main.cc calls them all.
 void RegisterMapReplay(CLI::App& app);

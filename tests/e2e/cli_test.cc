@@ -368,6 +368,50 @@ TEST_F(EvalTimeline, MatrixClassifierWithAMappingIsAUsageError) {
 namespace hsm::e2e {
 namespace {
 
+// Binary maps: map-replay --map-format binary writes maps.hsmb, which map-query reads to the same
+// answer as maps.json, --resume continues, map-merge converts back byte for byte; a damaged file
+// is exit code 1 naming it, nothing written.
+TEST_F(MapQuery, BinaryMapsAnswerAsJsonDoAndDamageIsAnError) {
+  ASSERT_NO_FATAL_FAILURE(
+      ReplayGrid("D", "B", {"--places", P("D/places.yaml"), "--map-format", "binary"}));
+  ASSERT_TRUE(Exists(P("B/maps.hsmb")));
+  EXPECT_FALSE(Exists(P("B/maps.json")));
+  EXPECT_LT(std::filesystem::file_size(P("B/maps.hsmb")) * 10,
+            std::filesystem::file_size(P("N/maps.json")));
+  const std::vector<std::string> q = {"--place", "desk_0", "--time", "day 7 10:30", "--json"};
+  std::vector<std::string> a = {"map-query", P("N/maps.json")}, b = {"map-query", P("B/maps.hsmb")};
+  a.insert(a.end(), q.begin(), q.end());
+  b.insert(b.end(), q.begin(), q.end());
+  const RunResult ra = Hsm(a), rb = Hsm(b);
+  ASSERT_EQ(ra.exit_code, 0) << ra;
+  ASSERT_EQ(rb.exit_code, 0) << rb;
+  EXPECT_EQ(Json::parse(ra.out)["results"], Json::parse(rb.out)["results"]);
+  const RunResult c = Hsm({"map-merge", P("B/maps.hsmb"), "--out", P("C"), "--quiet"});
+  ASSERT_EQ(c.exit_code, 0) << c;
+  EXPECT_EQ(ReadFile(P("C/maps.json")), ReadFile(P("N/maps.json")));
+  // Half the log into a binary map, resumed from it with the other half: the maps of the whole.
+  ASSERT_NO_FATAL_FAILURE(SplitLog(P("D/observations.jsonl"), 2000, P("h1.jsonl"), P("h2.jsonl")));
+  const RunResult half =
+      Hsm({"map-replay", "--log", P("h1.jsonl"), "--map", P("D/office.yaml"), "--places",
+           P("D/places.yaml"), "--config", SourceDir() + "/configs/office-demo.yaml",
+           "--map-format", "binary", "--out", P("H"), "--quiet"});
+  ASSERT_EQ(half.exit_code, 0) << half;
+  const RunResult resumed = Hsm({"map-replay", "--log", P("h2.jsonl"), "--resume", P("H/maps.hsmb"),
+                                 "--out", P("R"), "--quiet"});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed;
+  const Json whole = ReadJson(P("N/maps.json")), parts = ReadJson(P("R/maps.json"));
+  EXPECT_EQ(parts["historical"], whole["historical"]);
+  EXPECT_EQ(parts["instant"], whole["instant"]);
+  const std::string bytes = ReadFile(P("B/maps.hsmb"));
+  WriteFile(P("cut.hsmb"), bytes.substr(0, bytes.size() / 2));
+  const RunResult cut = Hsm({"map-query", P("cut.hsmb"), "--json"});
+  EXPECT_EQ(cut.exit_code, 1) << cut;
+  EXPECT_NE(cut.err.find("cut.hsmb: cut short"), std::string::npos) << cut;
+  const RunResult merged = Hsm({"map-merge", P("cut.hsmb"), "--out", P("M2")});
+  EXPECT_EQ(merged.exit_code, 1) << merged;
+  EXPECT_FALSE(Exists(P("M2"))) << merged;
+}
+
 // ---- map-merge -------------------------------------------------------------------------------
 
 class MapMerge : public HsmTest {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
@@ -171,13 +172,19 @@ double HistoricalMap::BytesPerObservedCell() const {
   return static_cast<double>(q_.num_slots()) * k_ * sizeof(float) + node;
 }
 
-Json HistoricalMap::ToJson(const std::function<std::string(CellId)>& name) const {
+Json HistoricalMap::ToJson(const std::function<std::string(CellId)>& name, bool packed) const {
   Json cells = Json::object();
   std::vector<CellId> ids;
   for (const auto& kv : index_) ids.push_back(kv.first);
   std::sort(ids.begin(), ids.end());
   for (CellId c : ids) {
     const float* b = Find(c);
+    if (packed) {  // the whole block, float after float (little-endian), unobserved slots too
+      const auto* bytes = reinterpret_cast<const uint8_t*>(b);
+      cells[name(c)] = Json::binary(std::vector<uint8_t>(
+          bytes, bytes + sizeof(float) * static_cast<size_t>(q_.num_slots()) * k_));
+      continue;
+    }
     Json slots = Json::object();
     for (int s = 0; s < q_.num_slots(); ++s) {
       const float* v = b + static_cast<size_t>(s) * k_;
@@ -224,6 +231,18 @@ void HistoricalMap::FromJson(const Json& j, const std::function<CellId(const std
               " differs from the config's ", o_.method);
     for (const auto& [cname, slots] : j.at("cells").items()) {
       float* b = Block(id(cname));
+      if (slots.is_binary()) {
+        const auto& bytes = slots.get_binary();
+        HSM_CHECK(bytes.size() == sizeof(float) * static_cast<size_t>(q_.num_slots()) * k_,
+                  DataError, where, ": cell ", cname, " packs ", bytes.size(), " bytes, not ",
+                  q_.num_slots(), " slots of ", k_, " floats");
+        std::memcpy(b, bytes.data(), bytes.size());
+        for (size_t e = 0; e < static_cast<size_t>(q_.num_slots()) * k_; ++e) {
+          HSM_CHECK(std::isfinite(b[e]), DataError, where, ": cell ", cname,
+                    " holds a value that is not finite");
+        }
+        continue;
+      }
       for (const auto& [sname, vals] : slots.items()) {
         const int s = std::stoi(sname);
         HSM_CHECK(s >= 0 && s < q_.num_slots() && static_cast<int>(vals.size()) == k_, DataError,

@@ -67,7 +67,8 @@ class HistoricalMap {
   // Bytes of map storage per observed cell (the slot block plus index overhead).
   double BytesPerObservedCell() const;
 
-  Json ToJson(const std::function<std::string(CellId)>& name) const;
+  // packed: each cell's block as one byte string of float32s (binary map files), not per slot.
+  Json ToJson(const std::function<std::string(CellId)>& name, bool packed = false) const;
   void FromJson(const Json& j, const std::function<CellId(const std::string&)>& id,
                 const std::string& where);
 

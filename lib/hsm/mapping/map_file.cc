@@ -1,5 +1,6 @@
 #include "hsm/mapping/map_file.h"
 
+#include "hsm/core/binary_json.h"
 #include "hsm/core/error.h"
 
 namespace hsm::mapping {
@@ -59,7 +60,7 @@ grid::PlaceSet PlacesFromJson(const Json& j, const std::string& where) {
 }
 
 Json MapsToJson(const ContextMapper& mapper, const grid::PlaceSet& places, const ReplayStats& stats,
-                const std::string& occupancy_yaml) {
+                const std::string& occupancy_yaml, bool packed) {
   Json j = JsonHeader("maps", kMapFileVersion);
   j["options"] = mapper.options().ToJson();
   j["places"] = PlacesToJson(places);
@@ -77,9 +78,23 @@ Json MapsToJson(const ContextMapper& mapper, const grid::PlaceSet& places, const
   }
   j["instant"] = {{"cells", cells}};
   Json hist = Json::array();
-  for (const auto& h : mapper.historical()) hist.push_back(h.ToJson(name));
+  for (const auto& h : mapper.historical()) hist.push_back(h.ToJson(name, packed));
   j["historical"] = hist;
   return j;
+}
+
+bool IsBinaryMapPath(const std::string& path) {
+  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".hsmb") == 0;
+}
+
+void WriteMapFile(const std::string& path, const ContextMapper& mapper,
+                  const grid::PlaceSet& places, const ReplayStats& stats,
+                  const std::string& occupancy_yaml) {
+  if (IsBinaryMapPath(path)) {
+    WriteBinaryJsonFile(path, MapsToJson(mapper, places, stats, occupancy_yaml, true));
+  } else {
+    WriteJsonFile(path, MapsToJson(mapper, places, stats, occupancy_yaml), false);
+  }
 }
 
 void MergeMaps(const ContextMapper& from, ContextMapper* into) {
@@ -102,7 +117,7 @@ void MergeMaps(const ContextMapper& from, ContextMapper* into) {
 }
 
 LoadedMaps ReadMapFile(const std::string& path) {
-  Json j = ReadJsonFile(path);
+  Json j = ReadJsonOrBinaryFile(path);
   CheckJsonFormat(j, "maps", kMapFileVersion, path);
   LoadedMaps out;
   try {

@@ -3,11 +3,14 @@
 #include "hsm/core/file.h"
 #include "hsm/core/log.h"
 #include "hsm/mapping/map_file.h"
+#include "hsm/pipeline/map_replay.h"
 
 namespace hsm::pipeline {
 
 void RunMapMerge(const MapMergeOptions& f) {
   SetQuiet(f.run.quiet);
+  HSM_CHECK(!f.maps.empty(), UsageError, "give one map file or more");
+  MapFileExtension(f.map_format);  // checked before any work
   mapping::LoadedMaps base = mapping::ReadMapFile(f.maps[0]);
   const Json base_places = mapping::PlacesToJson(base.places);
   for (size_t i = 1; i < f.maps.size(); ++i) {
@@ -20,12 +23,11 @@ void RunMapMerge(const MapMergeOptions& f) {
     base.stats.Add(other.stats);
   }
   MakeDirs(f.run.out);
-  WriteJsonFile(JoinPath(f.run.out, "maps.json"),
-                mapping::MapsToJson(*base.mapper, base.places, base.stats, base.occupancy_yaml),
-                false);
+  const std::string path = JoinPath(f.run.out, "maps" + MapFileExtension(f.map_format));
+  mapping::WriteMapFile(path, *base.mapper, base.places, base.stats, base.occupancy_yaml);
   WriteProvenance(f.run.out, {{"mapping", base.options.ToJson()}, {"merged", f.maps}});
-  LogInfo("merged " + std::to_string(f.maps.size()) + " maps into " +
-          JoinPath(f.run.out, "maps.json"));
+  LogInfo(f.maps.size() == 1 ? "copied " + f.maps[0] + " to " + path
+                             : "merged " + std::to_string(f.maps.size()) + " maps into " + path);
 }
 
 }  // namespace hsm::pipeline

@@ -8,11 +8,13 @@
 namespace hsm::pipeline {
 
 struct MapMergeOptions {
-  RunOptions run;                 // the common flags the command takes
-  std::vector<std::string> maps;  // two or more maps.json of map-replay
+  RunOptions run;                   // the common flags the command takes
+  std::vector<std::string> maps;    // map files of map-replay (JSON or binary); one: a copy
+  std::string map_format = "json";  // --map-format: json (maps.json) or binary (maps.hsmb)
 };
 
-// Writes run.out/maps.json. DataError when the files' mapping options or places differ.
+// Writes run.out/maps.json (or maps.hsmb). DataError when the files' mapping options or places
+// differ.
 void RunMapMerge(const MapMergeOptions& o);
 
 }  // namespace hsm::pipeline

@@ -17,15 +17,12 @@
 #include "hsm/viz/render.h"
 
 namespace hsm::pipeline {
-namespace {
 
-void WriteMaps(const std::string& path, const mapping::ContextMapper& mapper,
-               const grid::PlaceSet& places, const mapping::ReplayStats& stats,
-               const std::string& occ_yaml) {
-  WriteJsonFile(path, mapping::MapsToJson(mapper, places, stats, occ_yaml), false);
+std::string MapFileExtension(const std::string& format) {
+  if (format == "json") return ".json";
+  if (format == "binary") return ".hsmb";
+  throw UsageError("--map-format must be json or binary, got '" + format + "'");
 }
-
-}  // namespace
 
 void RunMapReplay(const MapReplayOptions& f) {
   SetQuiet(f.run.quiet);
@@ -34,6 +31,7 @@ void RunMapReplay(const MapReplayOptions& f) {
   HSM_CHECK(f.resume.empty() || f.run.config.empty(), UsageError,
             "--resume continues with the options stored in the map file; drop --config");
   HSM_CHECK(f.cell_size_m > 0, UsageError, "--cell-size must be > 0");
+  const std::string ext = MapFileExtension(f.map_format);
 
   std::optional<io::Timeline> tl;
   std::optional<io::LabelMapping> lm;
@@ -108,8 +106,8 @@ void RunMapReplay(const MapReplayOptions& f) {
     since_snapshot = 0;
     MakeDirs(JoinPath(out, "snapshots"));
     last_snapshot =
-        JoinPath(out, "snapshots/maps-" + std::to_string(replayer.stats().records) + ".json");
-    WriteMaps(last_snapshot, *mapper, places, replayer.stats(), occ_yaml);
+        JoinPath(out, "snapshots/maps-" + std::to_string(replayer.stats().records) + ext);
+    mapping::WriteMapFile(last_snapshot, *mapper, places, replayer.stats(), occ_yaml);
   };
   try {
     if (tl) {
@@ -143,7 +141,7 @@ void RunMapReplay(const MapReplayOptions& f) {
             tl ? f.timeline : f.logs.front(), ": no observation records to replay");
   const mapping::ReplayStats& st = replayer.stats();
   MakeDirs(out);  // only now: a failed replay leaves no output folder behind
-  WriteMaps(JoinPath(out, "maps.json"), *mapper, places, st, occ_yaml);
+  mapping::WriteMapFile(JoinPath(out, "maps" + ext), *mapper, places, st, occ_yaml);
   Json summary = JsonHeader("replay", 1);
   summary["stats"] = st.ToJson();
   summary["cells_with_instant_estimate"] = mapper->instant().size();
@@ -171,7 +169,7 @@ void RunMapReplay(const MapReplayOptions& f) {
           (st.scored ? ", argmax accuracy against ground truth " +
                            std::to_string(static_cast<double>(st.correct) / st.scored)
                      : std::string()));
-  LogInfo("maps: " + JoinPath(out, "maps.json") + ", summary: " + JoinPath(out, "replay.json") +
+  LogInfo("maps: " + JoinPath(out, "maps" + ext) + ", summary: " + JoinPath(out, "replay.json") +
           (occ && places.kind() == grid::PlaceSet::Kind::kGrid
                ? ", picture: " + JoinPath(out, "maps.png")
                : std::string()));

@@ -15,13 +15,17 @@ struct MapReplayOptions {
   std::string map_yaml;           // --map: occupancy grid (ROS map_server YAML)
   std::string places_yaml;        // --places: named places YAML: places: [{name, pose: [x,y,th]}]
   std::string mapping;            // --mapping: timeline label mapping YAML (datasets/...)
-  std::string resume;             // --resume: continue from a maps.json written by map-replay
+  std::string resume;             // --resume: continue from maps written by map-replay
   double cell_size_m = 0.5;       // --cell-size: grid map cell size, metres
   // --classifier: timeline's simulated classifier: diagonal d, 'matrix' or a matrix file
   std::string classifier = "0.8";
   std::string classifier_mode = "sampled";  // --classifier-mode: row or sampled
-  long long snapshot_every = 0;  // --snapshot-every: write maps every N records (0: never)
+  long long snapshot_every = 0;     // --snapshot-every: write maps every N records (0: never)
+  std::string map_format = "json";  // --map-format: json (maps.json) or binary (maps.hsmb)
 };
+
+// ".json" or ".hsmb" for a --map-format value; UsageError otherwise.
+std::string MapFileExtension(const std::string& format);
 
 // Runs `hsm map-replay` (docs/commands/mapping.md): reads, computes and writes into o.run.out;
 // hsm::Error subclasses on bad input (their exit codes in apps/hsm/main.cc).
