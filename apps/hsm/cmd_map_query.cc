@@ -10,12 +10,15 @@ void RegisterMapQuery(CLI::App& app) {
   CLI::App* c =
       AddCommand(&app, "map-query",
                  "Context distribution of places at a time, from a map file.\n"
-                 "Reads a maps.json written by map-replay: the Instant map predicted to that time "
+                 "Reads the maps written by map-replay (maps.json or maps.hsmb): the Instant map "
+                 "predicted to that time "
                  "(eq. 2.16) fused with the historical priors.\n\n"
                  "Examples:\n"
                  "  hsm map-query out/aruba/maps.json --place Living_Room --time 'day 100 20:30'\n"
                  "  hsm map-query out/office/maps.json --time 14:00 --steps 3 --json");
-  c->add_option("maps", f->maps, "maps.json")->required()->check(CLI::ExistingFile);
+  c->add_option("maps", f->maps, "map file of map-replay (maps.json or maps.hsmb)")
+      ->required()
+      ->check(CLI::ExistingFile);
   c->add_option("--place", f->places, "place name(s) or grid cells 'ix,iy' (default: all known)");
   c->add_option("--time", f->time,
                 "seconds, 'day D HH:MM' or 'HH:MM' (default: the map's last observation)");

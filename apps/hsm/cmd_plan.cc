@@ -22,7 +22,9 @@ void RegisterPlan(CLI::App& app) {
       "      --time 'day 3 13:05' --robot 10,6 --call manager:deliver_document:boss --out out/p");
   AddCommonFlags(c, &f->run, "out/plan", kConfigFlag);
   c->add_option("--world", f->world, "world file (YAML)")->required()->check(CLI::ExistingFile);
-  c->add_option("--maps", f->maps, "maps.json (hsm.maps)")->required()->check(CLI::ExistingFile);
+  c->add_option("--maps", f->maps, "map file (hsm.maps: maps.json or maps.hsmb)")
+      ->required()
+      ->check(CLI::ExistingFile);
   c->add_option("--time", f->time, "decision time, 'day D HH:MM'")->required();
   c->add_option("--robot", f->robot, "robot position x,y[,theta] (metres)")->required();
   c->add_option("--carrying", f->carrying, "item tokens carried (e.g. coffee)");

@@ -1,5 +1,6 @@
 // Object proposals (perception/object_proposals.h) on a ray-cast tabletop: a box and a box
-// stacked on it are one proposal, which the concave-edge split (LCCP) cuts in two; a lone box
+// stacked on it are one piece, which the concave-edge split (LCCP) and the split of what stands
+// on a level top each cut in two; a chair-like base stays whole; a lone box
 // is never cut; a box that an occluder cuts in two on the image is one proposal, two boxes with
 // the table between them stay two; the proposals' points lie above the table.
 #include "hsm/perception/object_proposals.h"
@@ -58,7 +59,7 @@ io::PointCloud Tabletop(const std::vector<Aabb>& boxes) {
 }
 
 std::vector<ObjectProposal> Propose(const io::PointCloud& c, bool split,
-                                    bool merge_occluded = true) {
+                                    bool merge_occluded = true, bool split_stacked = false) {
   const PlaneSegmentation s = SegmentPlanes(c, {});
   EXPECT_GE(s.table, 0);
   if (s.table < 0) return {};
@@ -66,7 +67,26 @@ std::vector<ObjectProposal> Propose(const io::PointCloud& c, bool split,
   o.split_concave = split;
   o.concavity_deg = 20;
   o.merge_occluded = merge_occluded;
+  o.split_stacked = split_stacked;
   return ProposeObjects(c, s, s.table, o);
+}
+
+// A box standing on a larger box is cut off its top; a lone box, and a chair-like base (a cross
+// of two low bars with a column in its middle: the column stands inside the cross's hull, but the
+// bars cover little of it), stay whole.
+TEST(ObjectProposals, AnObjectStandingOnAnothersTopIsItsOwnProposal) {
+  const io::PointCloud stack =
+      Tabletop({{{-0.1, -0.12, 0}, {0.1, 0.12, 0.15}}, {{-0.06, -0.08, 0.15}, {0.06, 0.08, 0.27}}});
+  const auto parts = Propose(stack, false, true, true);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_NEAR(std::max(parts[0].height_m, parts[1].height_m), 0.27, 0.02);
+  EXPECT_NEAR(std::min(parts[0].height_m, parts[1].height_m), 0.15, 0.02);
+  EXPECT_EQ(Propose(Tabletop({{{-0.1, -0.12, 0}, {0.1, 0.12, 0.15}}}), false, true, true).size(),
+            1u);
+  const io::PointCloud base = Tabletop({{{-0.2, -0.02, 0}, {0.2, 0.02, 0.04}},
+                                        {{-0.02, -0.2, 0}, {0.02, 0.2, 0.04}},
+                                        {{-0.025, -0.025, 0.04}, {0.025, 0.025, 0.3}}});
+  EXPECT_EQ(Propose(base, false, true, true).size(), 1u);
 }
 
 // A tall thin box in front of a wide low one hides the low box's middle from top to bottom.

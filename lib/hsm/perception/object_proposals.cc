@@ -41,6 +41,7 @@ Json ObjectProposalOptions::ToJson() const {
           {"merge_growth", merge_growth},
           {"merge_top_m", merge_top_m},
           {"merge_occluded", merge_occluded},
+          {"split_stacked", split_stacked},
           {"split_concave", split_concave},
           {"concavity_deg", concavity_deg},
           {"min_part_fraction", min_part_fraction},
@@ -56,6 +57,7 @@ void ReadObjectProposalOptions(const Config& c, ObjectProposalOptions* o) {
   c.Get("merge_growth", &o->merge_growth);
   c.Get("merge_top_m", &o->merge_top_m);
   c.Get("merge_occluded", &o->merge_occluded);
+  c.Get("split_stacked", &o->split_stacked);
   c.Get("split_concave", &o->split_concave);
   c.Get("concavity_deg", &o->concavity_deg);
   c.Get("min_part_fraction", &o->min_part_fraction);
@@ -325,6 +327,111 @@ void MergeOccluded(const io::PointCloud& c, const Plane& plane, const ObjectProp
   DropEmpty(pieces);
 }
 
+// Objects stacked on others (a box on a box, or lying across one). A level top of a piece: its
+// up-facing points (normal within 15 degrees of the plane's) at one height, within
+// merge_top_m / 2 max(1, z^2), at least min_points / 3 of them. The points higher than that top by
+// merge_top_m max(1, z^2) whose feet lie inside its footprint (the convex hull of its points'
+// feet, shrunk by 1.5 cm) stand on it; with min_points of them, and with the feet of the top
+// and of what stands on it covering 60 % of that hull (in 2 cm cells: a surface, not a star's
+// arms), they and the points above the top's height joined to them on the pixel grid are the
+// upper object, the rest the lower one.
+// The lowest top that splits a piece is taken, and each part is looked at again. A bowl's inner
+// floor has only its own walls above it, and their feet lie outside the floor.
+void SplitStacked(const io::PointCloud& c, const Plane& plane, const Eigen::Vector3d& e1,
+                  const Eigen::Vector3d& e2, const ObjectProposalOptions& o, double focal_px,
+                  std::vector<std::vector<int>>* pieces) {
+  const std::vector<Eigen::Vector3f> normal = SurfaceNormals(c, plane.normal, focal_px);
+  const float cos_up = static_cast<float>(std::cos(15 * M_PI / 180));
+  const Eigen::Vector3f up = plane.normal.cast<float>();
+  const auto height = [&](int i) { return plane.normal.dot(c.Point(i)) + plane.offset; };
+  const auto z2 = [&](int i) { return std::max(1.0, c.Point(i).z() * c.Point(i).z()); };
+  // One split of `points`, or nothing.
+  const auto split = [&](const std::vector<int>& points) -> std::vector<std::vector<int>> {
+    if (static_cast<int>(points.size()) < 2 * o.min_points) return {};
+    std::map<int, std::vector<int>> level;  // up-facing points by 1 cm of height
+    for (int i : points) {
+      if (normal[i].dot(up) >= cos_up)
+        level[static_cast<int>(std::floor(height(i) / 0.01))].push_back(i);
+    }
+    for (const auto& [bin, seeds] : level) {  // lowest first
+      const double h = (bin + 0.5) * 0.01;
+      std::vector<cv::Point2f> foot;
+      for (const auto& [b2, pts] : level) {
+        for (int i : pts) {
+          if (std::abs(height(i) - h) <= 0.5 * o.merge_top_m * z2(i)) {
+            const Eigen::Vector3d x = c.Point(i);
+            foot.emplace_back(static_cast<float>(x.dot(e1)), static_cast<float>(x.dot(e2)));
+          }
+        }
+      }
+      if (3 * static_cast<int>(foot.size()) < o.min_points) continue;
+      std::vector<cv::Point2f> hull;
+      cv::convexHull(foot, hull);
+      std::vector<char> upper(c.size(), 0);
+      int standing = 0;
+      for (int i : points) {
+        if (height(i) <= h + o.merge_top_m * z2(i)) continue;
+        const Eigen::Vector3d x = c.Point(i);
+        const cv::Point2f f(static_cast<float>(x.dot(e1)), static_cast<float>(x.dot(e2)));
+        if (cv::pointPolygonTest(hull, f, true) >= 0.015) upper[i] = 1, ++standing;
+      }
+      if (standing < o.min_points) continue;
+      // The top must be a surface, not the arms of a star (a chair's base around its column):
+      // its feet and those of what stands on it (which hides the top beneath) cover most of the
+      // hull, in 2 cm cells.
+      std::set<std::pair<int, int>> covered;
+      const auto cover = [&](const cv::Point2f& f) {
+        covered.insert(
+            {static_cast<int>(std::floor(f.x / 0.02)), static_cast<int>(std::floor(f.y / 0.02))});
+      };
+      for (const auto& f : foot) cover(f);
+      for (int i : points) {
+        if (!upper[i]) continue;
+        const Eigen::Vector3d x = c.Point(i);
+        cover(cv::Point2f(static_cast<float>(x.dot(e1)), static_cast<float>(x.dot(e2))));
+      }
+      if (static_cast<double>(covered.size()) * 0.02 * 0.02 < 0.6 * cv::contourArea(hull)) continue;
+      // Grow over pixel neighbours of the piece above the top's height.
+      std::vector<char> in(c.size(), 0);
+      for (int i : points) in[i] = 1;
+      std::vector<int> queue;
+      for (int i : points)
+        if (upper[i]) queue.push_back(i);
+      for (size_t q = 0; q < queue.size(); ++q) {
+        const int i = queue[q], u = i % c.width, v = i / c.width;
+        for (int dv = -1; dv <= 1; ++dv)
+          for (int du = -1; du <= 1; ++du) {
+            const int uu = u + du, vv = v + dv;
+            if (uu < 0 || vv < 0 || uu >= c.width || vv >= c.height) continue;
+            const int j = vv * c.width + uu;
+            if (!in[j] || upper[j] || height(j) <= h + 0.5 * o.merge_top_m * z2(j)) continue;
+            upper[j] = 1;
+            queue.push_back(j);
+          }
+      }
+      std::vector<int> top, rest;
+      for (int i : points) (upper[i] ? top : rest).push_back(i);
+      if (static_cast<int>(rest.size()) < o.min_points) continue;
+      return {std::move(rest), std::move(top)};
+    }
+    return {};
+  };
+  std::vector<std::vector<int>> out;
+  std::vector<std::pair<std::vector<int>, int>> todo;
+  for (auto& p : *pieces) todo.emplace_back(std::move(p), 0);
+  while (!todo.empty()) {
+    auto [p, depth] = std::move(todo.back());
+    todo.pop_back();
+    std::vector<std::vector<int>> parts = depth < 3 ? split(p) : std::vector<std::vector<int>>{};
+    if (parts.empty()) {
+      out.push_back(std::move(p));
+      continue;
+    }
+    for (auto& part : parts) todo.emplace_back(std::move(part), depth + 1);
+  }
+  *pieces = std::move(out);
+}
+
 }  // namespace
 
 std::vector<ObjectProposal> ProposeObjects(const io::PointCloud& c, const PlaneSegmentation& s,
@@ -396,6 +503,7 @@ std::vector<ObjectProposal> ProposeObjects(const io::PointCloud& c, const PlaneS
   if (o.merge_growth > 0)
     MergeCompact(c, plane, e1, e2, piece, o.merge_growth, o.merge_top_m, &pieces);
   if (o.merge_occluded) MergeOccluded(c, plane, o, focal_px, &pieces);
+  if (o.split_stacked) SplitStacked(c, plane, e1, e2, o, focal_px, &pieces);
   std::vector<ObjectProposal> out;
   for (std::vector<int>& points : pieces) {
     if (static_cast<int>(points.size()) < o.min_points) continue;

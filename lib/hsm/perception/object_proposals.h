@@ -18,6 +18,9 @@
 // With merge_occluded, pieces that a nearer object cuts apart on the image merge too when their
 // tops agree as above: between them, along most image lines that cross them, lie only the
 // occluder (off the plane and nearer than both), flying pixels and missing data, never the plane.
+// With split_stacked, a piece is cut where an object stands on another's level top: the points
+// well above a level, up-facing top whose feet lie inside its footprint, and those joined to
+// them above it, are the upper object.
 //
 // With split_concave, each piece is then cut where its surfaces meet at concave edges, so that
 // touching and stacked objects separate: PCL's locally convex connected patches (LCCP: voxel and
@@ -54,6 +57,8 @@ struct ObjectProposalOptions {
   // Pieces that a nearer object cuts apart merge when their tops agree as above: one object
   // seen on both sides of an occluder (MergeOccluded in object_proposals.cc).
   bool merge_occluded = true;
+  // Pieces cut where an object stands on another's level top (SplitStacked in the .cc).
+  bool split_stacked = true;
   bool split_concave = false;    // cut pieces at concave edges (LCCP)
   double concavity_deg = 10;     // LCCP's concavity tolerance (> 0)
   double min_part_fraction = 0;  // a split's parts each hold this share of the piece, [0, 1)

@@ -48,35 +48,6 @@ void Describe(const io::PointCloud& in, double focal_px, Plane* plane) {
   p.extent_m = Eigen::Vector2d(hi_a - lo_a, hi_b - lo_b);
 }
 
-// Per pixel of an organised cloud: the surface normal from the neighbours k pixels away on either
-// side (k = max(2, round(3 z)): the baseline grows with range as the depth noise does per metre
-// of baseline), oriented along `up`; zero where a neighbour is missing or a depth step lies
-// between (neighbours further apart than a surface seen at 10 degrees from grazing puts them).
-std::vector<Eigen::Vector3f> UpNormals(const io::PointCloud& in, const Eigen::Vector3d& up,
-                                       double focal_px) {
-  std::vector<Eigen::Vector3f> n(in.size(), Eigen::Vector3f::Zero());
-  const int w = in.width, h = in.height;
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      const size_t i = static_cast<size_t>(v) * w + u;
-      if (!in.Valid(i)) continue;
-      const double z = in.Point(i).z();
-      const int k = std::max(2, static_cast<int>(std::lround(3 * z)));
-      if (u < k || v < k || u + k >= w || v + k >= h) continue;
-      const size_t l = i - k, r = i + k, t = i - static_cast<size_t>(k) * w,
-                   b = i + static_cast<size_t>(k) * w;
-      if (!in.Valid(l) || !in.Valid(r) || !in.Valid(t) || !in.Valid(b)) continue;
-      const Eigen::Vector3d dx = in.Point(r) - in.Point(l), dy = in.Point(b) - in.Point(t);
-      const double smooth = 2 * k * z / focal_px / std::sin(Deg(10));
-      if (dx.norm() > smooth || dy.norm() > smooth) continue;
-      Eigen::Vector3d m = dx.cross(dy);
-      if (m.norm() == 0) continue;
-      m.normalize();
-      n[i] = (m.dot(up) < 0 ? -m : m).cast<float>();
-    }
-  return n;
-}
-
 // Desks and tables under clutter (§2.3.2's large structures): a working desk shows little of its
 // top between keyboards, papers and binders, too little and too broken for a plane of its own,
 // but the desk and the flat things on it face up at one height. The points that face up (normal
@@ -96,7 +67,7 @@ void AddClutteredSurfaces(const io::PointCloud& in, const PlaneOptions& o, doubl
   if (e1.norm() < 1e-6) e1 = Eigen::Vector3d::UnitZ() - up.z() * up;
   e1.normalize();
   const Eigen::Vector3d e2 = up.cross(e1);
-  const std::vector<Eigen::Vector3f> normal = UpNormals(in, up, focal_px);
+  const std::vector<Eigen::Vector3f> normal = SurfaceNormals(in, up, focal_px);
   const float cos_h = static_cast<float>(std::cos(Deg(o.horizontal_tol_deg)));
   constexpr double kCell = 0.05, kLayer = 0.04;
   using Key = std::array<int, 3>;
@@ -155,6 +126,31 @@ void AddClutteredSurfaces(const io::PointCloud& in, const PlaneOptions& o, doubl
 }
 
 }  // namespace
+
+std::vector<Eigen::Vector3f> SurfaceNormals(const io::PointCloud& in, const Eigen::Vector3d& up,
+                                       double focal_px) {
+  std::vector<Eigen::Vector3f> n(in.size(), Eigen::Vector3f::Zero());
+  const int w = in.width, h = in.height;
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const size_t i = static_cast<size_t>(v) * w + u;
+      if (!in.Valid(i)) continue;
+      const double z = in.Point(i).z();
+      const int k = std::max(2, static_cast<int>(std::lround(3 * z)));
+      if (u < k || v < k || u + k >= w || v + k >= h) continue;
+      const size_t l = i - k, r = i + k, t = i - static_cast<size_t>(k) * w,
+                   b = i + static_cast<size_t>(k) * w;
+      if (!in.Valid(l) || !in.Valid(r) || !in.Valid(t) || !in.Valid(b)) continue;
+      const Eigen::Vector3d dx = in.Point(r) - in.Point(l), dy = in.Point(b) - in.Point(t);
+      const double smooth = 2 * k * z / focal_px / std::sin(Deg(10));
+      if (dx.norm() > smooth || dy.norm() > smooth) continue;
+      Eigen::Vector3d m = dx.cross(dy);
+      if (m.norm() == 0) continue;
+      m.normalize();
+      n[i] = (m.dot(up) < 0 ? -m : m).cast<float>();
+    }
+  return n;
+}
 
 std::string_view PlaneKindName(PlaneKind k) {
   switch (k) {

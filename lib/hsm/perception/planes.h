@@ -95,6 +95,13 @@ struct PlaneSegmentation {
   int table = -1;              // index of the table plane of the largest area, -1 none
 };
 
+// Per pixel of an organised cloud: the surface normal from the neighbours k pixels away on either
+// side (k = max(2, round(3 z)): the baseline grows with range as the depth noise does per metre
+// of baseline), oriented along `up`; zero where a neighbour is missing or a depth step lies
+// between (neighbours further apart than a surface seen at 10 degrees from grazing puts them).
+std::vector<Eigen::Vector3f> SurfaceNormals(const io::PointCloud& cloud, const Eigen::Vector3d& up,
+                                            double focal_px);
+
 // Planes of an organised cloud (DataError when it is not organised or has no valid point);
 // focal_px: the camera's focal length in pixels (for areas).
 PlaneSegmentation SegmentPlanes(const io::PointCloud& cloud, const PlaneOptions& o,
