@@ -128,7 +128,7 @@ void AddClutteredSurfaces(const io::PointCloud& in, const PlaneOptions& o, doubl
 }  // namespace
 
 std::vector<Eigen::Vector3f> SurfaceNormals(const io::PointCloud& in, const Eigen::Vector3d& up,
-                                       double focal_px) {
+                                            double focal_px) {
   std::vector<Eigen::Vector3f> n(in.size(), Eigen::Vector3f::Zero());
   const int w = in.width, h = in.height;
   for (int v = 0; v < h; ++v)
