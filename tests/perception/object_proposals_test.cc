@@ -58,8 +58,8 @@ io::PointCloud Tabletop(const std::vector<Aabb>& boxes) {
   return c;
 }
 
-std::vector<ObjectProposal> Propose(const io::PointCloud& c, bool split,
-                                    bool merge_occluded = true, bool split_stacked = false) {
+std::vector<ObjectProposal> Propose(const io::PointCloud& c, bool split, bool merge_occluded = true,
+                                    bool split_stacked = false) {
   const PlaneSegmentation s = SegmentPlanes(c, {});
   EXPECT_GE(s.table, 0);
   if (s.table < 0) return {};
