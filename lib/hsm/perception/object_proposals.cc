@@ -340,7 +340,11 @@ void MergeOccluded(const io::PointCloud& c, const Plane& plane, const ObjectProp
 void SplitStacked(const io::PointCloud& c, const Plane& plane, const Eigen::Vector3d& e1,
                   const Eigen::Vector3d& e2, const ObjectProposalOptions& o, double focal_px,
                   std::vector<std::vector<int>>* pieces) {
-  const std::vector<Eigen::Vector3f> normal = SurfaceNormals(c, plane.normal, focal_px);
+  std::vector<int> large;  // the points of pieces that could hold two objects
+  for (const auto& p : *pieces)
+    if (static_cast<int>(p.size()) >= 2 * o.min_points)
+      large.insert(large.end(), p.begin(), p.end());
+  const std::vector<Eigen::Vector3f> normal = SurfaceNormals(c, plane.normal, focal_px, &large);
   const float cos_up = static_cast<float>(std::cos(15 * M_PI / 180));
   const Eigen::Vector3f up = plane.normal.cast<float>();
   const auto height = [&](int i) { return plane.normal.dot(c.Point(i)) + plane.offset; };

@@ -128,27 +128,31 @@ void AddClutteredSurfaces(const io::PointCloud& in, const PlaneOptions& o, doubl
 }  // namespace
 
 std::vector<Eigen::Vector3f> SurfaceNormals(const io::PointCloud& in, const Eigen::Vector3d& up,
-                                            double focal_px) {
+                                            double focal_px, const std::vector<int>* only) {
   std::vector<Eigen::Vector3f> n(in.size(), Eigen::Vector3f::Zero());
   const int w = in.width, h = in.height;
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      const size_t i = static_cast<size_t>(v) * w + u;
-      if (!in.Valid(i)) continue;
-      const double z = in.Point(i).z();
-      const int k = std::max(2, static_cast<int>(std::lround(3 * z)));
-      if (u < k || v < k || u + k >= w || v + k >= h) continue;
-      const size_t l = i - k, r = i + k, t = i - static_cast<size_t>(k) * w,
-                   b = i + static_cast<size_t>(k) * w;
-      if (!in.Valid(l) || !in.Valid(r) || !in.Valid(t) || !in.Valid(b)) continue;
-      const Eigen::Vector3d dx = in.Point(r) - in.Point(l), dy = in.Point(b) - in.Point(t);
-      const double smooth = 2 * k * z / focal_px / std::sin(Deg(10));
-      if (dx.norm() > smooth || dy.norm() > smooth) continue;
-      Eigen::Vector3d m = dx.cross(dy);
-      if (m.norm() == 0) continue;
-      m.normalize();
-      n[i] = (m.dot(up) < 0 ? -m : m).cast<float>();
-    }
+  const auto at = [&](size_t i) {
+    if (!in.Valid(i)) return;
+    const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+    const double z = in.Point(i).z();
+    const int k = std::max(2, static_cast<int>(std::lround(3 * z)));
+    if (u < k || v < k || u + k >= w || v + k >= h) return;
+    const size_t l = i - k, r = i + k, t = i - static_cast<size_t>(k) * w,
+                 b = i + static_cast<size_t>(k) * w;
+    if (!in.Valid(l) || !in.Valid(r) || !in.Valid(t) || !in.Valid(b)) return;
+    const Eigen::Vector3d dx = in.Point(r) - in.Point(l), dy = in.Point(b) - in.Point(t);
+    const double smooth = 2 * k * z / focal_px / std::sin(Deg(10));
+    if (dx.norm() > smooth || dy.norm() > smooth) return;
+    Eigen::Vector3d m = dx.cross(dy);
+    if (m.norm() == 0) return;
+    m.normalize();
+    n[i] = (m.dot(up) < 0 ? -m : m).cast<float>();
+  };
+  if (only) {
+    for (int i : *only) at(static_cast<size_t>(i));
+  } else {
+    for (size_t i = 0; i < in.size(); ++i) at(i);
+  }
   return n;
 }
 

@@ -99,8 +99,10 @@ struct PlaneSegmentation {
 // side (k = max(2, round(3 z)): the baseline grows with range as the depth noise does per metre
 // of baseline), oriented along `up`; zero where a neighbour is missing or a depth step lies
 // between (neighbours further apart than a surface seen at 10 degrees from grazing puts them).
+// With `only`, just at its points (zero elsewhere).
 std::vector<Eigen::Vector3f> SurfaceNormals(const io::PointCloud& cloud, const Eigen::Vector3d& up,
-                                            double focal_px);
+                                            double focal_px,
+                                            const std::vector<int>* only = nullptr);
 
 // Planes of an organised cloud (DataError when it is not organised or has no valid point);
 // focal_px: the camera's focal length in pixels (for areas).
