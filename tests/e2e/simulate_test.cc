@@ -166,6 +166,35 @@ TEST(Simulate, Thesis43StoryAcrossSeeds) {
   EXPECT_GE(snack_ok, 8) << failures;
 }
 
+// --map-format binary: the same run writes maps.hsmb instead of maps.json, and a decision
+// planned from it equals the one planned from the JSON maps.
+TEST(Simulate, BinaryMapsPlanAsJsonMapsDo) {
+  TempDir tmp;
+  for (const std::string fmt : {"json", "binary"}) {
+    const RunResult r =
+        RunHsm({"simulate", "--world", kWorld, "--days", "2", "--policy", "hsm", "--no-snapshots",
+                "--map-format", fmt, "--out", tmp.path() + "/" + fmt, "--quiet"},
+               tmp.path());
+    ASSERT_EQ(r.exit_code, 0) << r;
+  }
+  EXPECT_FALSE(Exists(tmp.path() + "/binary/maps.json"));
+  EXPECT_EQ(ReadFile(tmp.path() + "/binary/summary.json"),
+            ReadFile(tmp.path() + "/json/summary.json"));
+  Json plans[2];
+  int k = 0;
+  for (const std::string maps : {"json/maps.json", "binary/maps.hsmb"}) {
+    const RunResult p = RunHsm(
+        {"plan", "--world", kWorld, "--maps", tmp.path() + "/" + maps, "--time", "day 1 13:05",
+         "--robot", "10,6", "--out", tmp.path() + "/plan" + std::to_string(k), "--quiet"},
+        tmp.path());
+    ASSERT_EQ(p.exit_code, 0) << p;
+    plans[k] = ReadJson(tmp.path() + "/plan" + std::to_string(k) + "/plan.json");
+    plans[k].erase("maps");
+    ++k;
+  }
+  EXPECT_EQ(plans[0], plans[1]);
+}
+
 TEST(Simulate, ClearErrors) {
   TempDir tmp;
   const RunResult r = RunHsm(

@@ -7,6 +7,7 @@
 #include "hsm/core/file.h"
 #include "hsm/core/log.h"
 #include "hsm/mapping/mapping_options.h"
+#include "hsm/pipeline/map_replay.h"
 #include "hsm/planning/behaviour_table.h"
 #include "hsm/planning/planner.h"
 #include "hsm/sim/simulator.h"
@@ -35,6 +36,7 @@ void RunSimulate(const SimulateCommandOptions& f) {
   o.threads = f.run.threads;
   o.policies = sim::ParsePolicies(f.policy);
   o.progress = !f.run.quiet;
+  o.binary_maps = MapFileExtension(f.map_format) == ".hsmb";
   o.Check();
 
   const std::string out = f.run.out;

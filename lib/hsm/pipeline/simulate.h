@@ -19,6 +19,7 @@ struct SimulateCommandOptions {
   // --entropy-threshold: mode switch threshold, nats (default simulate.entropy_threshold, 1.2)
   double entropy_threshold = -1;
   bool no_snapshots = false;  // --no-snapshots: do not write PNG snapshots
+  std::string map_format = "json";  // --map-format: json (maps.json) or binary (maps.hsmb)
 };
 
 // Runs `hsm simulate` (docs/commands/simulate.md): reads, computes and writes into o.run.out;

@@ -16,9 +16,10 @@ const char* PolicyName(Policy p);  // hsm, passive, no-history, oracle
 std::vector<Policy> ParsePolicies(const std::string& s);
 
 struct SimulateOptions {
-  int days = 7;       // simulated days, >= 1
-  uint64_t seed = 1;  // people's days, sensing draws, random calls
-  int threads = 1;    // policies run in parallel; results do not depend on it
+  int days = 7;              // simulated days, >= 1
+  uint64_t seed = 1;         // people's days, sensing draws, random calls
+  int threads = 1;           // policies run in parallel; results do not depend on it
+  bool binary_maps = false;  // write maps.hsmb (binary, mapping/map_file.h), not maps.json
   std::vector<Policy> policies = {Policy::kHsm, Policy::kPassive, Policy::kNoHistory,
                                   Policy::kOracle};
   int horizon = 4;                  // N_p of the task planner: tasks per plan, 1..32

@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "hsm/core/binary_json.h"
 #include "hsm/core/file.h"
 #include "hsm/core/json.h"
 #include "hsm/io/observation_log.h"
@@ -152,7 +153,11 @@ void WriteSimulationOutputs(const SimulationResult& r, const SimulateOptions& o,
   std::string truth;
   for (const Json& t : r.truth) truth += t.dump() + "\n";
   AtomicWriteFile(JoinPath(dir, "truth.jsonl"), truth);
-  WriteJsonFile(JoinPath(dir, "maps.json"), r.maps, false);
+  if (o.binary_maps) {
+    WriteBinaryJsonFile(JoinPath(dir, "maps.hsmb"), r.maps);
+  } else {
+    WriteJsonFile(JoinPath(dir, "maps.json"), r.maps, false);
+  }
 }
 
 }  // namespace hsm::sim
