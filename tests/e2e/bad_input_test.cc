@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -204,4 +205,39 @@ TEST_F(BadInput, TheGoodRecordsAloneReplay) {
 }
 
 }  // namespace
+}  // namespace hsm::e2e
+
+namespace hsm::e2e {
+namespace fuzz_regressions {
+
+// Every input a fuzzer once crashed a reader with (fuzz/regressions/<reader>/, scripts/fuzz.sh)
+// is now a clean error through the command that reads that format: exit code 1, a message
+// naming the file, no crash.
+TEST(FuzzRegressions, EveryCrashingInputIsACleanError) {
+  const std::filesystem::path root = SourceDir() + "/fuzz/regressions";
+  ASSERT_TRUE(std::filesystem::is_directory(root));
+  const std::map<std::string, std::vector<std::string>> command = {
+      {"map_file", {"map-query"}},
+      {"pcd", {"extract", "objects"}},
+      {"observation_log", {"map-replay", "--log"}}};
+  TempDir tmp;
+  int inputs = 0;
+  for (const auto& dir : std::filesystem::directory_iterator(root)) {
+    const std::string reader = dir.path().filename().string();
+    ASSERT_TRUE(command.count(reader)) << "no command reads " << reader;
+    for (const auto& f : std::filesystem::directory_iterator(dir.path())) {
+      std::vector<std::string> args = command.at(reader);
+      args.push_back(f.path().string());
+      args.insert(args.end(), {"--out", tmp.path() + "/out-" + std::to_string(inputs), "--quiet"});
+      if (reader == "map_file") args.resize(2);  // map-query prints, writes nothing
+      const RunResult r = RunHsm(args, tmp.path());
+      EXPECT_EQ(r.exit_code, 1) << r;
+      EXPECT_NE(r.err.find(f.path().filename().string()), std::string::npos) << r;
+      ++inputs;
+    }
+  }
+  EXPECT_GE(inputs, 2);
+}
+
+}  // namespace fuzz_regressions
 }  // namespace hsm::e2e

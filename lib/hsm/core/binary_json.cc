@@ -74,8 +74,11 @@ Json DecodeBinaryJson(std::string_view b, const std::string& name) {
             size, " payload bytes, the file has ", b.size() - kHeader);
   const std::string_view payload = b.substr(kHeader);
   HSM_CHECK(Crc32(payload) == crc, DataError, name, ": checksum mismatch (the file is corrupt)");
-  HSM_CHECK(raw <= std::numeric_limits<uLong>::max() && raw <= (uint64_t{1} << 40), DataError, name,
-            ": an implausible decoded size of ", raw, " bytes");
+  // Deflate shrinks by at most 1032:1, so a larger decoded size is a damaged header (and must not
+  // be allocated).
+  HSM_CHECK(raw <= std::numeric_limits<uLong>::max() && raw <= 1032 * size + 64, DataError, name,
+            ": the header gives ", raw, " decoded bytes for ", size,
+            " deflated ones, more than deflate can hold (the file is corrupt)");
   std::vector<uint8_t> cbor(static_cast<size_t>(raw));
   uLongf got = static_cast<uLongf>(raw);
   const int rc = uncompress(cbor.data(), &got, reinterpret_cast<const Bytef*>(payload.data()),
@@ -98,7 +101,7 @@ Json ReadJsonOrBinaryFile(const std::string& path) {
   if (IsBinaryJson(bytes)) return DecodeBinaryJson(bytes, path);
   try {
     return Json::parse(bytes);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // a syntax error, or a number out of range
     throw DataError(path + ": not valid JSON: " + e.what());
   }
 }

@@ -14,7 +14,7 @@ Json ReadJsonFile(const std::string& path) {
   const std::string text = ReadTextFile(path);
   try {
     return Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // a syntax error, or a number out of range
     throw DataError(path + ": not valid JSON: " + e.what());
   }
 }

@@ -18,7 +18,7 @@ struct SimulateCommandOptions {
   int horizon = -1;  // --horizon: planner horizon N_p, tasks (default 4)
   // --entropy-threshold: mode switch threshold, nats (default simulate.entropy_threshold, 1.2)
   double entropy_threshold = -1;
-  bool no_snapshots = false;  // --no-snapshots: do not write PNG snapshots
+  bool no_snapshots = false;        // --no-snapshots: do not write PNG snapshots
   std::string map_format = "json";  // --map-format: json (maps.json) or binary (maps.hsmb)
 };
 

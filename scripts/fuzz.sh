@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Coverage-guided fuzzing of hsm's readers with libFuzzer (Clang, ASan + UBSan): builds the
+# targets of fuzz/ in build-fuzz/ and runs each for SECONDS (default 20), from a corpus seeded
+# with fuzz/seeds/<target>/ and, where it has them, real files of $HSM_DATA (default
+# ../shared/data). A target's corpus grows in build-fuzz/corpus/<target>/ from run to run. A crash,
+# a sanitizer report or an exception other than hsm's own errors stops that target; its input
+# is written to build-fuzz/crash/<target>/ and the script exits 1 after the others have run.
+#
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]      (targets: the fuzz/<name>_fuzz.cc names)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+seconds=${1:-20}
+shift || true
+data=${HSM_DATA:-../shared/data}
+command -v clang++ > /dev/null || { echo "fuzz: needs clang++ (apt install clang)"; exit 2; }
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DHSM_FUZZ=ON -DHSM_BUILD_TESTS=OFF -DHSM_BUILD_BENCH=OFF -DHSM_FAST_BUILD=OFF > /dev/null
+targets=("$@")
+if [ ${#targets[@]} -eq 0 ]; then
+  for f in fuzz/*_fuzz.cc; do targets+=("$(basename "$f" _fuzz.cc)"); done
+fi
+ninja -C build-fuzz $(printf 'fuzz_%s ' "${targets[@]}") > /dev/null
+
+# Real files to seed from, per target (the small ones: libFuzzer caps an input's length).
+seed_real() {
+  case "$1" in
+    pcd) ls "$data"/objects/scenes/milk*.pcd 2> /dev/null || true ;;
+  esac
+}
+
+failed=()
+for t in "${targets[@]}"; do
+  corpus=build-fuzz/corpus/$t crash=build-fuzz/crash/$t
+  mkdir -p "$corpus" "$crash"
+  cp -n fuzz/seeds/"$t"/* "$corpus"/ 2> /dev/null || true
+  for f in $(seed_real "$t"); do cp -n "$f" "$corpus"/; done
+  log=build-fuzz/$t.log
+  if build-fuzz/fuzz_"$t" "$corpus" -max_total_time="$seconds" -artifact_prefix="$crash/" \
+      -print_final_stats=1 > "$log" 2>&1; then
+    execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo ?)
+    cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo ?)
+    printf 'fuzz %-16s ok: %s runs in %s s, coverage %s edges, corpus %s inputs\n' "$t" "$execs" \
+      "$seconds" "$cov" "$(ls "$corpus" | wc -l)"
+  else
+    printf 'fuzz %-16s FAILED: see %s and %s\n' "$t" "$log" "$crash"
+    grep -m3 -E 'ERROR|SUMMARY|terminate|what\(\)' "$log" || true
+    failed+=("$t")
+  fi
+done
+[ ${#failed[@]} -eq 0 ] || { echo "fuzz: ${#failed[@]} target(s) failed: ${failed[*]}"; exit 1; }
