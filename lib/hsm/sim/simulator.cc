@@ -90,8 +90,8 @@ class Runner final : private ExecutionHooks {
       logged->observations = std::move(observations_);
       logged->truth = std::move(truth_);
       mapper_->FlushHistorical();
-      logged->maps = mapping::MapsToJson(*mapper_, g_.places, replayer_->stats(), w_.map_yaml,
-                                         o_.binary_maps);
+      logged->maps =
+          mapping::MapsToJson(*mapper_, g_.places, replayer_->stats(), w_.map_yaml, o_.binary_maps);
     }
     return std::move(result_);
   }
