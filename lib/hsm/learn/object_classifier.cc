@@ -85,20 +85,22 @@ std::vector<double> ChooseBlockWeights(std::span<const std::vector<std::vector<f
   for (int c = 0; c < classes; ++c) identity[c] = c;
   std::vector<int> right(grid.size(), 0);
   ParallelFor(static_cast<int>(grid.size()), threads, [&](int g) {
+    // Every view under this setting, once for all folds.
+    std::vector<std::vector<float>> x(views.size());
+    for (size_t i = 0; i < views.size(); ++i) x[i] = WeightedConcat(views[i], grid[g]);
     for (const Fold& f : inner) {
       std::vector<std::vector<float>> xt;
       std::vector<int> yt;
       std::vector<char> present(static_cast<size_t>(classes), 0);
       for (int i : f.train) {
-        xt.push_back(WeightedConcat(views[static_cast<size_t>(i)], grid[g]));
+        xt.push_back(x[static_cast<size_t>(i)]);
         yt.push_back(labels[static_cast<size_t>(i)]);
         present[static_cast<size_t>(yt.back())] = 1;
       }
       if (std::count(present.begin(), present.end(), 1) < 2) continue;
       const LinearSvm m = LinearSvm::Train(xt, yt, identity, classes, svm, false);
       for (int i : f.test) {
-        right[g] += m.Predict(WeightedConcat(views[static_cast<size_t>(i)], grid[g])) ==
-                    labels[static_cast<size_t>(i)];
+        right[g] += m.Predict(x[static_cast<size_t>(i)]) == labels[static_cast<size_t>(i)];
       }
     }
   });

@@ -92,6 +92,45 @@ void ScaleToUnitLength(std::vector<float>* v) {
   }
 }
 
+namespace {
+
+// The matrices' columns side by side (each part is released as it is copied); `rows` for none.
+Eigen::MatrixXf StackColumns(std::vector<Eigen::MatrixXf>* parts, Eigen::Index rows) {
+  Eigen::Index n = 0;
+  for (const auto& m : *parts) n += m.cols();
+  Eigen::MatrixXf x(parts->empty() ? rows : parts->front().rows(), n);
+  n = 0;
+  for (auto& m : *parts) {
+    x.middleCols(n, m.cols()) = m;
+    n += m.cols();
+    m.resize(0, 0);
+  }
+  return x;
+}
+
+// Codes every column of x over dict (OMP with `nonzeros` atoms) and max-pools |s| (eq. 2.10)
+// into out: cells(i, cell) calls cell(offset) for each cell of `out` (atoms() values from
+// offset) that column i pools into. DataError when x's rows are not the dictionary's size.
+template <typename Cells>
+void CodeAndMaxPool(const Dictionary& dict, const Eigen::MatrixXf& x, int nonzeros,
+                    std::vector<float>* out, Cells cells) {
+  if (x.cols() == 0) return;
+  HSM_CHECK(x.rows() == dict.dim(), DataError, "object descriptor: signals of ", x.rows(),
+            " values for a dictionary of ", dict.dim());
+  const Eigen::MatrixXf btx = dict.basis().transpose() * x;
+  std::vector<float> s(static_cast<size_t>(dict.atoms()));
+  OmpWorkspace ws;
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    dict.EncodeCorrelations(btx.col(i).data(), nonzeros, s.data(), &ws);
+    cells(i, [&](size_t offset) {
+      float* cell = out->data() + offset;
+      for (int j : ws.chosen) cell[j] = std::max(cell[j], std::abs(s[j]));
+    });
+  }
+}
+
+}  // namespace
+
 perception::ChannelMap ObjectChannelMap(const io::PointCloud& view, ObjectChannel c,
                                         const perception::ObjectChannelOptions& o,
                                         const std::string& name) {
@@ -180,15 +219,7 @@ ObjectDescriptor ObjectDescriptor::Learn(std::span<const io::PointCloud* const> 
     if (progress) progress(static_cast<int>(v) + 1, total);
   }
   for (size_t c = 0; c < channels.size(); ++c) {
-    Eigen::Index n = 0;
-    for (const auto& m : signals[c]) n += m.cols();
-    Eigen::MatrixXf x(signals[c].front().rows(), n);
-    n = 0;
-    for (auto& m : signals[c]) {
-      x.middleCols(n, m.cols()) = m;
-      n += m.cols();
-      m.resize(0, 0);
-    }
+    const Eigen::MatrixXf x = StackColumns(&signals[c], 0);
     SparseCodingOptions co = o.coding;
     co.seed = o.coding.seed + c;
     d.dictionaries_.push_back(Dictionary::Learn(x, co));
@@ -226,19 +257,12 @@ void ObjectDescriptor::LearnSecondLayer(std::span<const io::PointCloud* const> v
   }
   layer2_.clear();
   for (size_t c = 0; c < channels_.size(); ++c) {
-    Eigen::Index n = 0;
-    for (const auto& m : grouped[c]) n += m.cols();
     const Eigen::Index dim =
         static_cast<Eigen::Index>(o.layer2_group) * o.layer2_group * dictionaries_[c].atoms();
-    HSM_CHECK(n > o.layer2_dims, DataError, "object descriptor: ", n, " second-layer signals of ",
-              ObjectChannelName(channels_[c]), " for ", o.layer2_dims, " components");
-    Eigen::MatrixXf x(dim, n);
-    n = 0;
-    for (auto& m : grouped[c]) {
-      x.middleCols(n, m.cols()) = m;
-      n += m.cols();
-      m.resize(0, 0);
-    }
+    Eigen::MatrixXf x = StackColumns(&grouped[c], dim);
+    HSM_CHECK(x.cols() > o.layer2_dims, DataError, "object descriptor: ", x.cols(),
+              " second-layer signals of ", ObjectChannelName(channels_[c]), " for ", o.layer2_dims,
+              " components");
     Layer2 l;
     l.mean = x.rowwise().mean();
     x.colwise() -= l.mean;
@@ -289,20 +313,12 @@ std::vector<float> ObjectDescriptor::PooledFirstLayer(const perception::ChannelM
   const int pool = std::max(1, std::min(options_.layer2_pool, std::max(gw, gh) / 12));
   *w = (gw + pool - 1) / pool;
   *h = (gh + pool - 1) / pool;
-  const int k = dict.atoms();
+  const size_t k = static_cast<size_t>(dict.atoms());
   std::vector<float> out(static_cast<size_t>(*w) * *h * k, 0.0f);
-  if (x.cols() == 0) return out;
-  HSM_CHECK(x.rows() == dict.dim(), DataError, "object descriptor: signals of ", x.rows(),
-            " values for a dictionary of ", dict.dim());
-  const Eigen::MatrixXf btx = dict.basis().transpose() * x;
-  std::vector<float> s(static_cast<size_t>(k));
-  OmpWorkspace ws;
-  for (Eigen::Index i = 0; i < x.cols(); ++i) {
-    dict.EncodeCorrelations(btx.col(i).data(), options_.coding.nonzeros, s.data(), &ws);
+  CodeAndMaxPool(dict, x, options_.coding.nonzeros, &out, [&](Eigen::Index i, auto&& cell) {
     const int px = (at[i] % gw) / pool, py = (at[i] / gw) / pool;
-    float* cell = &out[(static_cast<size_t>(py) * *w + px) * k];
-    for (int j : ws.chosen) cell[j] = std::max(cell[j], std::abs(s[j]));
-  }
+    cell((static_cast<size_t>(py) * *w + px) * k);
+  });
   return out;
 }
 
@@ -373,29 +389,19 @@ std::vector<float> ObjectDescriptor::Pool(const perception::ChannelMap& map,
 std::vector<float> ObjectDescriptor::PyramidPool(const Dictionary& dict, const Eigen::MatrixXf& x,
                                                  const std::vector<float>& centres) const {
   std::vector<float> out(static_cast<size_t>(BlockSize()), 0.0f);
-  if (x.cols() == 0) return out;
-  if (x.rows() != dict.dim()) {
-    throw DataError("object descriptor: signals of " + std::to_string(x.rows()) +
-                    " values for a dictionary of " + std::to_string(dict.dim()));
-  }
-  const int k = dict.atoms();
-  const Eigen::MatrixXf btx = dict.basis().transpose() * x;
-  std::vector<float> s(static_cast<size_t>(k));
-  OmpWorkspace ws;
-  for (Eigen::Index i = 0; i < x.cols(); ++i) {
-    dict.EncodeCorrelations(btx.col(i).data(), options_.coding.nonzeros, s.data(), &ws);
-    // Max pooling (eq. 2.10) into the signal's cell at every pyramid level.
+  const size_t k = static_cast<size_t>(dict.atoms());
+  CodeAndMaxPool(dict, x, options_.coding.nonzeros, &out, [&](Eigen::Index i, auto&& cell) {
+    // The signal's cell at every pyramid level.
     const float cx = centres[2 * i], cy = centres[2 * i + 1];
     size_t base = 0;
     for (int l = 0; l < options_.pyramid_levels; ++l) {
       const int n = 1 << l;
       const int gx = std::min(n - 1, static_cast<int>(cx * n));
       const int gy = std::min(n - 1, static_cast<int>(cy * n));
-      float* cell = &out[(base + static_cast<size_t>(gy) * n + gx) * k];
-      for (int j : ws.chosen) cell[j] = std::max(cell[j], std::abs(s[j]));
+      cell((base + static_cast<size_t>(gy) * n + gx) * k);
       base += static_cast<size_t>(n) * n;
     }
-  }
+  });
   ScaleToUnitLength(&out);
   return out;
 }

@@ -68,6 +68,22 @@ void ReadObjectProposalOptions(const Config& c, ObjectProposalOptions* o) {
 
 namespace {
 
+// Breadth-first over the 8-neighbours on the pixel grid from the pixels in `queue`: take(from, to)
+// claims pixel `to` for the search (true) or leaves it (false).
+template <typename Take>
+void GrowOnPixelGrid(const io::PointCloud& c, std::vector<int> queue, Take take) {
+  for (size_t q = 0; q < queue.size(); ++q) {
+    const int i = queue[q], u = i % c.width, v = i / c.width;
+    for (int dv = -1; dv <= 1; ++dv)
+      for (int du = -1; du <= 1; ++du) {
+        const int uu = u + du, vv = v + dv;
+        if ((du == 0 && dv == 0) || uu < 0 || vv < 0 || uu >= c.width || vv >= c.height) continue;
+        const int j = vv * c.width + uu;
+        if (take(i, j)) queue.push_back(j);
+      }
+  }
+}
+
 // LCCP (libhsm_pcl.so) on one piece: its parts, each a list of point indices.
 std::vector<std::vector<int>> SplitConcave(const io::PointCloud& c, const std::vector<int>& points,
                                            const ObjectProposalOptions& o) {
@@ -106,22 +122,16 @@ std::vector<std::vector<int>> SplitConcave(const io::PointCloud& c, const std::v
   // point gets the label of the nearest large part (the piece is connected).
   std::unordered_map<int, size_t> at;
   for (size_t k = 0; k < points.size(); ++k) at[points[k]] = k;
-  std::vector<size_t> queue;
+  std::vector<int> seeds;
   for (size_t k = 0; k < points.size(); ++k) {
-    if (label[k] != 0) queue.push_back(k);
+    if (label[k] != 0) seeds.push_back(points[k]);
   }
-  for (size_t q = 0; q < queue.size(); ++q) {
-    const size_t k = queue[q];
-    const int u = points[k] % c.width, v = points[k] / c.width;
-    for (int dv = -1; dv <= 1; ++dv)
-      for (int du = -1; du <= 1; ++du) {
-        if (u + du < 0 || u + du >= c.width) continue;
-        const auto it = at.find((v + dv) * c.width + u + du);
-        if (it == at.end() || label[it->second] != 0) continue;
-        label[it->second] = label[k];
-        queue.push_back(it->second);
-      }
-  }
+  GrowOnPixelGrid(c, std::move(seeds), [&](int from, int to) {
+    const auto it = at.find(to);
+    if (it == at.end() || label[it->second] != 0) return false;
+    label[it->second] = label[at.at(from)];
+    return true;
+  });
   std::map<int, std::vector<int>> parts;
   for (size_t k = 0; k < points.size(); ++k) {
     if (label[k] != 0) parts[label[k]].push_back(points[k]);
@@ -340,6 +350,8 @@ void MergeOccluded(const io::PointCloud& c, const Plane& plane, const ObjectProp
 void SplitStacked(const io::PointCloud& c, const Plane& plane, const Eigen::Vector3d& e1,
                   const Eigen::Vector3d& e2, const ObjectProposalOptions& o, double focal_px,
                   std::vector<std::vector<int>>* pieces) {
+  // A piece is cut at most this many times over (a stack of up to 2^3 objects).
+  constexpr int kMaxCuts = 3;
   std::vector<int> large;  // the points of pieces that could hold two objects
   for (const auto& p : *pieces)
     if (static_cast<int>(p.size()) >= 2 * o.min_points)
@@ -347,39 +359,40 @@ void SplitStacked(const io::PointCloud& c, const Plane& plane, const Eigen::Vect
   const std::vector<Eigen::Vector3f> normal = SurfaceNormals(c, plane.normal, focal_px, &large);
   const float cos_up = static_cast<float>(std::cos(15 * M_PI / 180));
   const Eigen::Vector3f up = plane.normal.cast<float>();
-  const auto height = [&](int i) { return plane.normal.dot(c.Point(i)) + plane.offset; };
-  const auto z2 = [&](int i) { return std::max(1.0, c.Point(i).z() * c.Point(i).z()); };
-  // One split of `points`, or nothing.
+  // Per point of those pieces: its height above the plane, the step merge_top_m max(1, z^2) and
+  // its foot on the plane.
+  std::vector<double> height(c.size(), 0), step(c.size(), 0);
+  std::vector<cv::Point2f> foot(c.size());
+  for (int i : large) {
+    const Eigen::Vector3d x = c.Point(static_cast<size_t>(i));
+    height[i] = plane.normal.dot(x) + plane.offset;
+    step[i] = o.merge_top_m * std::max(1.0, x.z() * x.z());
+    foot[i] = cv::Point2f(static_cast<float>(x.dot(e1)), static_cast<float>(x.dot(e2)));
+  }
+  std::vector<char> in(c.size(), 0), upper(c.size(), 0);  // cleared after every use
+  // One cut of `points` into the rest and what stands on a level top, or nothing.
   const auto split = [&](const std::vector<int>& points) -> std::vector<std::vector<int>> {
     if (static_cast<int>(points.size()) < 2 * o.min_points) return {};
-    std::map<int, std::vector<int>> level;  // up-facing points by 1 cm of height
+    std::vector<int> up_facing;
+    std::set<int> bins;  // of 1 cm of height, lowest first
     for (int i : points) {
-      if (normal[i].dot(up) >= cos_up)
-        level[static_cast<int>(std::floor(height(i) / 0.01))].push_back(i);
+      if (normal[i].dot(up) < cos_up) continue;
+      up_facing.push_back(i);
+      bins.insert(static_cast<int>(std::floor(height[i] / 0.01)));
     }
-    for (const auto& [bin, seeds] : level) {  // lowest first
+    for (int bin : bins) {
       const double h = (bin + 0.5) * 0.01;
-      std::vector<cv::Point2f> foot;
-      for (const auto& [b2, pts] : level) {
-        for (int i : pts) {
-          if (std::abs(height(i) - h) <= 0.5 * o.merge_top_m * z2(i)) {
-            const Eigen::Vector3d x = c.Point(i);
-            foot.emplace_back(static_cast<float>(x.dot(e1)), static_cast<float>(x.dot(e2)));
-          }
-        }
-      }
-      if (3 * static_cast<int>(foot.size()) < o.min_points) continue;
+      std::vector<cv::Point2f> top;
+      for (int i : up_facing)
+        if (std::abs(height[i] - h) <= 0.5 * step[i]) top.push_back(foot[i]);
+      if (3 * static_cast<int>(top.size()) < o.min_points) continue;
       std::vector<cv::Point2f> hull;
-      cv::convexHull(foot, hull);
-      std::vector<char> upper(c.size(), 0);
-      int standing = 0;
-      for (int i : points) {
-        if (height(i) <= h + o.merge_top_m * z2(i)) continue;
-        const Eigen::Vector3d x = c.Point(i);
-        const cv::Point2f f(static_cast<float>(x.dot(e1)), static_cast<float>(x.dot(e2)));
-        if (cv::pointPolygonTest(hull, f, true) >= 0.015) upper[i] = 1, ++standing;
-      }
-      if (standing < o.min_points) continue;
+      cv::convexHull(top, hull);
+      std::vector<int> standing;
+      for (int i : points)
+        if (height[i] > h + step[i] && cv::pointPolygonTest(hull, foot[i], true) >= 0.015)
+          standing.push_back(i);
+      if (static_cast<int>(standing.size()) < o.min_points) continue;
       // The top must be a surface, not the arms of a star (a chair's base around its column):
       // its feet and those of what stands on it (which hides the top beneath) cover most of the
       // hull, in 2 cm cells.
@@ -388,50 +401,39 @@ void SplitStacked(const io::PointCloud& c, const Plane& plane, const Eigen::Vect
         covered.insert(
             {static_cast<int>(std::floor(f.x / 0.02)), static_cast<int>(std::floor(f.y / 0.02))});
       };
-      for (const auto& f : foot) cover(f);
-      for (int i : points) {
-        if (!upper[i]) continue;
-        const Eigen::Vector3d x = c.Point(i);
-        cover(cv::Point2f(static_cast<float>(x.dot(e1)), static_cast<float>(x.dot(e2))));
-      }
+      for (const auto& f : top) cover(f);
+      for (int i : standing) cover(foot[i]);
       if (static_cast<double>(covered.size()) * 0.02 * 0.02 < 0.6 * cv::contourArea(hull)) continue;
-      // Grow over pixel neighbours of the piece above the top's height.
-      std::vector<char> in(c.size(), 0);
+      // What stands on the top, grown over the piece's pixels above the top's height.
       for (int i : points) in[i] = 1;
-      std::vector<int> queue;
-      for (int i : points)
-        if (upper[i]) queue.push_back(i);
-      for (size_t q = 0; q < queue.size(); ++q) {
-        const int i = queue[q], u = i % c.width, v = i / c.width;
-        for (int dv = -1; dv <= 1; ++dv)
-          for (int du = -1; du <= 1; ++du) {
-            const int uu = u + du, vv = v + dv;
-            if (uu < 0 || vv < 0 || uu >= c.width || vv >= c.height) continue;
-            const int j = vv * c.width + uu;
-            if (!in[j] || upper[j] || height(j) <= h + 0.5 * o.merge_top_m * z2(j)) continue;
-            upper[j] = 1;
-            queue.push_back(j);
-          }
-      }
-      std::vector<int> top, rest;
-      for (int i : points) (upper[i] ? top : rest).push_back(i);
+      for (int i : standing) upper[i] = 1;
+      GrowOnPixelGrid(c, standing, [&](int, int j) {
+        if (!in[j] || upper[j] || height[j] <= h + 0.5 * step[j]) return false;
+        upper[j] = 1;
+        return true;
+      });
+      std::vector<int> above, rest;
+      for (int i : points) (upper[i] ? above : rest).push_back(i);
+      for (int i : points) in[i] = upper[i] = 0;
       if (static_cast<int>(rest.size()) < o.min_points) continue;
-      return {std::move(rest), std::move(top)};
+      return {std::move(rest), std::move(above)};
     }
     return {};
   };
+  // Each piece, and each part of a cut, is looked at again (with the number of cuts behind it).
   std::vector<std::vector<int>> out;
   std::vector<std::pair<std::vector<int>, int>> todo;
   for (auto& p : *pieces) todo.emplace_back(std::move(p), 0);
   while (!todo.empty()) {
-    auto [p, depth] = std::move(todo.back());
+    auto [points, cuts] = std::move(todo.back());
     todo.pop_back();
-    std::vector<std::vector<int>> parts = depth < 3 ? split(p) : std::vector<std::vector<int>>{};
+    std::vector<std::vector<int>> parts;
+    if (cuts < kMaxCuts) parts = split(points);
     if (parts.empty()) {
-      out.push_back(std::move(p));
-      continue;
+      out.push_back(std::move(points));
+    } else {
+      for (auto& part : parts) todo.emplace_back(std::move(part), cuts + 1);
     }
-    for (auto& part : parts) todo.emplace_back(std::move(part), depth + 1);
   }
   *pieces = std::move(out);
 }

@@ -138,4 +138,10 @@ std::string Joined(const std::vector<std::string>& v) {
   return out;
 }
 
+std::string MapFileExtension(const std::string& format) {
+  if (format == "json") return ".json";
+  if (format == "binary") return ".hsmb";
+  throw UsageError("--map-format must be json or binary, got '" + format + "'");
+}
+
 }  // namespace hsm::pipeline

@@ -76,6 +76,9 @@ NamedPath ParseNamedPath(const std::string& arg, bool is_folder = false);
 std::string Joined(const std::vector<std::string>& v);
 // The items of a comma-separated flag value ("a,b,,c" -> a, b, c: empty items dropped).
 std::vector<std::string> SplitList(const std::string& s);
+// ".json" or ".hsmb" for a --map-format value (map-replay, map-merge, simulate); UsageError
+// otherwise.
+std::string MapFileExtension(const std::string& format);
 
 // --protocol of the training commands: "all" = {lopo, lfo} (and lodo with `several_sets`),
 // "none" = {}, or one of them; lodo (leave one data set out) needs several sets (UsageError

@@ -3,7 +3,6 @@
 #include "hsm/core/file.h"
 #include "hsm/core/log.h"
 #include "hsm/mapping/map_file.h"
-#include "hsm/pipeline/map_replay.h"
 
 namespace hsm::pipeline {
 

@@ -18,12 +18,6 @@
 
 namespace hsm::pipeline {
 
-std::string MapFileExtension(const std::string& format) {
-  if (format == "json") return ".json";
-  if (format == "binary") return ".hsmb";
-  throw UsageError("--map-format must be json or binary, got '" + format + "'");
-}
-
 void RunMapReplay(const MapReplayOptions& f) {
   SetQuiet(f.run.quiet);
   HSM_CHECK(f.logs.empty() != f.timeline.empty(), UsageError,

@@ -24,9 +24,6 @@ struct MapReplayOptions {
   std::string map_format = "json";  // --map-format: json (maps.json) or binary (maps.hsmb)
 };
 
-// ".json" or ".hsmb" for a --map-format value; UsageError otherwise.
-std::string MapFileExtension(const std::string& format);
-
 // Runs `hsm map-replay` (docs/commands/mapping.md): reads, computes and writes into o.run.out;
 // hsm::Error subclasses on bad input (their exit codes in apps/hsm/main.cc).
 void RunMapReplay(const MapReplayOptions& o);

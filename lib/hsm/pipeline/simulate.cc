@@ -7,7 +7,6 @@
 #include "hsm/core/file.h"
 #include "hsm/core/log.h"
 #include "hsm/mapping/mapping_options.h"
-#include "hsm/pipeline/map_replay.h"
 #include "hsm/planning/behaviour_table.h"
 #include "hsm/planning/planner.h"
 #include "hsm/sim/simulator.h"
