@@ -9,6 +9,30 @@
 
 namespace hsm::learn {
 
+namespace {
+
+// A fold's linear SVM, trained on its training views (x, labels), and which classes it saw.
+struct FoldModel {
+  LinearSvm svm;
+  std::vector<char> present;  // per class
+};
+FoldModel TrainFold(const Fold& f, const std::vector<std::vector<float>>& x,
+                    std::span<const int> labels, int classes, const LinearSvmOptions& svm) {
+  std::vector<std::vector<float>> xt;
+  std::vector<int> yt, identity(static_cast<size_t>(classes));
+  for (int c = 0; c < classes; ++c) identity[c] = c;
+  FoldModel m{{}, std::vector<char>(static_cast<size_t>(classes), 0)};
+  for (int i : f.train) {
+    xt.push_back(x[static_cast<size_t>(i)]);
+    yt.push_back(labels[static_cast<size_t>(i)]);
+    m.present[static_cast<size_t>(yt.back())] = 1;
+  }
+  m.svm = LinearSvm::Train(xt, yt, identity, classes, svm, false);
+  return m;
+}
+
+}  // namespace
+
 std::vector<ObjectChannel> ChannelsOfBlocks(const std::vector<std::string>& blocks) {
   if (blocks.empty()) throw ConfigError("objects: no descriptor block");
   std::vector<ObjectChannel> out;
@@ -81,26 +105,16 @@ std::vector<double> ChooseBlockWeights(std::span<const std::vector<std::vector<f
     }
   }
   const std::vector<Fold> inner = InnerFolds(labels, groups, folds, 1);
-  std::vector<int> identity(static_cast<size_t>(classes));
-  for (int c = 0; c < classes; ++c) identity[c] = c;
   std::vector<int> right(grid.size(), 0);
   ParallelFor(static_cast<int>(grid.size()), threads, [&](int g) {
     // Every view under this setting, once for all folds.
     std::vector<std::vector<float>> x(views.size());
     for (size_t i = 0; i < views.size(); ++i) x[i] = WeightedConcat(views[i], grid[g]);
     for (const Fold& f : inner) {
-      std::vector<std::vector<float>> xt;
-      std::vector<int> yt;
-      std::vector<char> present(static_cast<size_t>(classes), 0);
-      for (int i : f.train) {
-        xt.push_back(x[static_cast<size_t>(i)]);
-        yt.push_back(labels[static_cast<size_t>(i)]);
-        present[static_cast<size_t>(yt.back())] = 1;
-      }
-      if (std::count(present.begin(), present.end(), 1) < 2) continue;
-      const LinearSvm m = LinearSvm::Train(xt, yt, identity, classes, svm, false);
+      const FoldModel m = TrainFold(f, x, labels, classes, svm);
+      if (std::count(m.present.begin(), m.present.end(), 1) < 2) continue;
       for (int i : f.test) {
-        right[g] += m.Predict(x[static_cast<size_t>(i)]) == labels[static_cast<size_t>(i)];
+        right[g] += m.svm.Predict(x[static_cast<size_t>(i)]) == labels[static_cast<size_t>(i)];
       }
     }
   });
@@ -159,18 +173,10 @@ ObjectClassifier ObjectClassifier::Train(
     std::vector<std::vector<double>> scores;
     std::vector<int> truth;
     for (const Fold& f : InnerFolds(labels, groups, calibration_folds, 1)) {
-      std::vector<std::vector<float>> xt;
-      std::vector<int> yt;
-      std::vector<char> present(static_cast<size_t>(k), 0);
-      for (int i : f.train) {
-        xt.push_back(x[static_cast<size_t>(i)]);
-        yt.push_back(labels[static_cast<size_t>(i)]);
-        present[static_cast<size_t>(labels[static_cast<size_t>(i)])] = 1;
-      }
-      const LinearSvm fold = LinearSvm::Train(xt, yt, identity, k, svm, false);
+      const FoldModel fold = TrainFold(f, x, labels, k, svm);
       for (int i : f.test) {
-        if (!present[static_cast<size_t>(labels[static_cast<size_t>(i)])]) continue;
-        scores.push_back(fold.ClassScores(x[static_cast<size_t>(i)]));
+        if (!fold.present[static_cast<size_t>(labels[static_cast<size_t>(i)])]) continue;
+        scores.push_back(fold.svm.ClassScores(x[static_cast<size_t>(i)]));
         truth.push_back(labels[static_cast<size_t>(i)]);
       }
     }
