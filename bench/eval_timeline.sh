@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Wall time of one ECAI-2016 timeline variant on the aruba data (161,280 minutes, 112 days, one
-# core), printed beside the number of scored minutes and, from the same run, two baselines:
-# the thesis' own model (variant day+week+T, Bayes maps, eq. 2.18 product) and the process start
-# alone (`hsm --version`). Target: under 0.3 s; the ECAI-2016 benchmark's FreMEn-2 takes about
-# 3 s here for the same replay (quoted, not run: its code is not part of hsm). Builds nothing.
+# core), printed beside the number of scored minutes and, from the same run, three baselines:
+# hsm's single model (dirichlet day+week+T-prior), the thesis' own model (variant day+week+T,
+# Bayes maps, eq. 2.18 product) and the process start alone (`hsm --version`). Target: under
+# 0.3 s; the ECAI-2016 benchmark's FreMEn-2 takes about 3 s here for the same replay (quoted, not run: its code is not part of hsm). Builds nothing.
 #
 # Usage: bench/eval_timeline.sh [path/to/hsm]     (default build/hsm)
 #        HSM_DATA=/path/to/data bench/eval_timeline.sh   (default ../shared/data)
@@ -47,9 +47,11 @@ run_variant() {
     --quiet --out "$TMP/$2"
 }
 
-hsm_variant='dirichlet day+week+T-prior'
+hsm_variant='auto'
+single_variant='dirichlet day+week+T-prior'
 thesis_variant='day+week+T'
 t_hsm=$(run_variant "$hsm_variant" hsm)
+t_single=$(run_variant "$single_variant" single)
 t_thesis=$(run_variant "$thesis_variant" thesis)
 t_start=$(median_wall "$HSM" --version)
 scored=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["results"][0]["scored"])' \
@@ -61,7 +63,8 @@ replay() {
 
 echo "hsm eval timeline on aruba (112 days), classifier 0.8, one thread, median of $RUNS runs"
 echo "  scored minutes:                     $scored"
-echo "  '$hsm_variant' (hsm default):  ${t_hsm} s wall, $(replay hsm) s of it the replay"
+echo "  '$hsm_variant' (hsm default, model choice of 3):  ${t_hsm} s wall, $(replay hsm) s of it the replay"
+echo "  baseline '$single_variant' (one model):  ${t_single} s wall, $(replay single) s of it the replay"
 echo "  baseline '$thesis_variant' (thesis):        ${t_thesis} s wall, $(replay thesis) s of it the replay"
 echo "  baseline process start (hsm --version):     ${t_start} s"
 python3 -c "import sys; t=float(sys.argv[1]); print('  target %.1f s: %s' % (float(sys.argv[2]), 'met' if t <= float(sys.argv[2]) else 'NOT met'))" "$t_hsm" "$TARGET_S"

@@ -56,7 +56,8 @@ double SweepTime(long long i) {
 
 hsm::mapping::MappingOptions OfficeOptions(const std::string& method,
                                            const std::string& periodic_mode = "product") {
-  hsm::mapping::MappingOptions o;  // office contexts, boosts, day + week, step 60 s
+  // Office contexts, boosts, day + week, step 60 s; one model.
+  hsm::mapping::MappingOptions o = hsm::mapping::SingleModelOptions();
   o.historical.method = method;
   o.historical.commit = "observation";
   o.fusion.periodic_mode = periodic_mode;
@@ -75,10 +76,16 @@ void ReportCellRate(benchmark::State& state) {
 
 // ---- (1) ContextMapper::Fuse ----------------------------------------------------------------
 
-// Arg: 0 = fusion.periodic_mode "product" (eq. 2.18), 1 = "transition" (prior in the prediction).
+// Arg: 0 = fusion.periodic_mode "product" (eq. 2.18), 1 = "transition" (prior in the prediction),
+// 2 = "transition" with the default model choice among three candidates (shared maps).
 void BM_Fuse(benchmark::State& state) {
   const std::string mode = state.range(0) == 0 ? "product" : "transition";
-  hsm::mapping::ContextMapper mapper(OfficeOptions("bayes", mode));
+  hsm::mapping::MappingOptions o = OfficeOptions("bayes", mode);
+  if (state.range(0) == 2) {
+    o.historical.method = "dirichlet";
+    o.model_choice.candidates = hsm::mapping::DefaultCandidates();
+  }
+  hsm::mapping::ContextMapper mapper(o);
   const auto pool_a = LikelihoodPool(1), pool_b = LikelihoodPool(2);
   // Day and week priors for every cell in the slots the sweeps visit.
   for (CellId c = 0; c < kCells; ++c)
@@ -93,10 +100,11 @@ void BM_Fuse(benchmark::State& state) {
   sweep(SweepTime(0));  // every cell then has an instant estimate: the temporal term applies
   long long i = 1;
   for (auto _ : state) sweep(SweepTime(i++));
-  state.SetLabel("bayes day+week, periodic_mode " + mode);
+  state.SetLabel(o.historical.method + " day+week, periodic_mode " + mode +
+                 (mapper.candidates() > 1 ? ", model choice of 3" : ""));
   ReportCellRate(state);
 }
-BENCHMARK(BM_Fuse)->ArgName("transition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fuse)->ArgName("mode")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // ---- (3) Baseline: dense K x K transition and flat arrays -----------------------------------
 

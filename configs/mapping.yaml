@@ -32,3 +32,16 @@ mapping:
   logistic: {}                 # eq. 2.5 per scalar evidence source: {H: {w: [..K..], b: [..K..]}}
   # logistic_model: model.json # or model(s) written by hsm fit-logistic (hsm.logistic; a list
   #                            # merges them, e.g. [fit/logistic.json, objects-logistic.json])
+  model_choice:                # hsm: candidate models scored online by how well they predict the
+                               # evidence (prequential log-likelihood), model-averaged per place
+    candidates:                # each: the options above with these changed; [] turns it off
+      - {name: stay x1}                                 # the options as they are
+      - {name: stay x10, transition: {stay_scale: 10}}  # mean stay 1/(1-p) ten times as long
+      - {name: stay x100, transition: {stay_scale: 100}}
+      # other keys of a candidate: periodicities: [day], historical: {method, learning_rate,
+      # forgetting, prior_count}, fusion: {periodic_mode, temporal_weight},
+      # transition: {stay_probability}. Candidates with equal periodicity and historical
+      # options share their historical maps (bayes maps also need equal stay_probability).
+    forgetting: 0.999          # kept fraction of a candidate's log score per scored observation
+    scope: place               # place: weights per place | dataset: one set for all places
+    combine: average           # average: Bayesian model average | select: the best so far

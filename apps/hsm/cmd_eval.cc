@@ -33,7 +33,8 @@ void RegisterEval(CLI::App& app) {
   t->add_option("--variants", f->variants,
                 "comma-separated subset of: none, T, day, day+T, day+week, day+week+T, "
                 "'dirichlet day+week', 'dirichlet day+week+T', day+week+T-prior, 'dirichlet "
-                "day+week+T-prior' (default all)")
+                "day+week+T-prior', auto (the mapping config as it is: hsm's model choice) and "
+                "'candidate NAME' (one model-choice candidate alone) (default all)")
       ->delimiter(',');
   t->add_option("--mapping", f->mapping,
                 "label mapping YAML onto other labels, e.g. datasets/aruba/office-contexts.yaml")

@@ -69,9 +69,30 @@ TEST_F(Aruba, EvalTimelineAllVariantsMeetTheTargets) {
   const RunResult r = Hsm({"eval", "timeline", dir_, "--classifiers", "0.2,0.8", "--threads", "2",
                            "--out", P("E"), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r;
-  const auto acc = Accuracies(ReadJson(P("E/timeline-report.json")));
-  EXPECT_EQ(acc.size(), 2u * 10u);
+  const Json report = ReadJson(P("E/timeline-report.json"));
+  const auto acc = Accuracies(report);
+  // Ten fixed variants, "auto" (the defaults: model choice) and its three candidates alone.
+  EXPECT_EQ(acc.size(), 2u * 14u);
   ExpectTargets(acc);
+  // The defaults choose their model within 0.01 of the best variant, every candidate alone
+  // included, and report the choice per place.
+  for (const char* c : {"0.2", "0.8"}) {
+    double best = 0;
+    for (const auto& [key, a] : acc)
+      if (key.first == c && key.second != "auto") best = std::max(best, a);
+    EXPECT_GE(acc.at({c, "auto"}), best - 0.01) << "classifier " << c;
+  }
+  for (const auto& r : report["results"]) {
+    if (r["variant"] != "auto") continue;
+    const Json& mc = r["model_choice"];
+    EXPECT_EQ(mc["candidates"].size(), 3u) << mc.dump();
+    EXPECT_EQ(mc["cells"].size(), 9u) << mc.dump();  // aruba's locations but Outside
+    for (const auto& [place, cell] : mc["cells"].items()) {
+      double sum = 0;
+      for (double w : cell["weights"]) sum += w;
+      EXPECT_NEAR(sum, 1.0, 1e-9) << place;
+    }
+  }
 }
 
 TEST_F(Aruba, MapReplayWithTheOfficeMappingHasTheSixOfficeContexts) {

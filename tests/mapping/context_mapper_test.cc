@@ -8,6 +8,7 @@
 #include "common/test_util.h"
 #include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
+#include "hsm/mapping/replay.h"
 
 namespace hsm::mapping {
 namespace {
@@ -20,9 +21,11 @@ using Vec = std::vector<double>;
 
 // K = 3 labels {a, b, c}, p = 0.9 (T = 0.85 I + 0.05 11^T; the default boost edges name office
 // contexts and are skipped), step 60 s, no periodicities unless a test adds them, thesis Bayes
-// maps (eq. 2.17) committed at once, and the thesis' product fusion (eq. 2.18).
+// maps (eq. 2.17) committed at once, and the thesis' product fusion (eq. 2.18); one model (the
+// model choice has its own tests below).
 MappingOptions ThreeLabels() {
   MappingOptions o;
+  o.model_choice.candidates.clear();
   o.labels = LabelSet({"a", "b", "c"});
   o.transition.stay_probability = 0.9;
   o.periodicities.clear();
@@ -373,6 +376,195 @@ TEST(ContextMapperEstimate, AppliesTheTemporalWeightLikeAFusionWithoutEvidence) 
   ExpectNear(est, Normalised({pred[0] * pred[0], pred[1] * pred[1], pred[2] * pred[2]}));
   // A fusion with an uninformative term at that time gives the same.
   ExpectNear(Fuse(m, 0, 60.0, {1.0 / 3, 1.0 / 3, 1.0 / 3}), est);
+}
+
+}  // namespace
+}  // namespace hsm::mapping
+
+namespace hsm::mapping {
+namespace {
+
+// Model choice between two candidates of ThreeLabels() that differ only in the stay
+// probability p of eq. 2.16 (0.9 and 0.5), no periodicities.
+MappingOptions TwoStays() {
+  MappingOptions o = ThreeLabels();
+  CandidateOptions sticky, jumpy;
+  sticky.name = "sticky";
+  jumpy.name = "jumpy";
+  jumpy.stay_probability = 0.5;
+  o.model_choice.candidates = {sticky, jumpy};
+  o.model_choice.forgetting = 1.0;
+  return o;
+}
+
+MappingOptions Alone(const MappingOptions& o, int m) {
+  MappingOptions a = o;
+  a.model_choice.candidates = {o.model_choice.candidates[m]};
+  return a;
+}
+
+double LogDot(const Vec& a, const Vec& b) {
+  double s = 0;
+  for (size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return std::log(s);
+}
+
+TEST(ModelChoice, TheAverageWeighsEachCandidateByItsPredictiveLikelihood) {
+  const MappingOptions o = TwoStays();
+  ContextMapper m(o), sticky(Alone(o, 0)), jumpy(Alone(o, 1));
+  ASSERT_EQ(m.candidates(), 2);
+  EXPECT_EQ(m.candidate_name(1), "jumpy");
+  // First fusion: both priors are uniform, so both posteriors are the evidence.
+  ExpectNear(Fuse(m, 0, 0.0, kP1), Normalised(kP1));
+  EXPECT_NEAR(m.last_log_evidence(), std::log((0.6 + 0.3 + 0.1) / 3), 1e-12);
+  Fuse(sticky, 0, 0.0, kP1);
+  Fuse(jumpy, 0, 0.0, kP1);
+  // One step later: each candidate's prior is its own T applied to its own state, and the
+  // average weighs the posteriors by exp(S_m + ln Z_m) with S_m = ln Z_m of the first fusion
+  // (equal here) and Z_m = sum_e prior_m(e) L(e).
+  Vec ps(3), pj(3);
+  ASSERT_TRUE(sticky.Estimate(0, 60.0, ps));
+  ASSERT_TRUE(jumpy.Estimate(0, 60.0, pj));
+  const double zs = std::exp(LogDot(ps, kL2)), zj = std::exp(LogDot(pj, kL2));
+  const Vec post_s = Fuse(sticky, 0, 60.0, kL2), post_j = Fuse(jumpy, 0, 60.0, kL2);
+  Vec expected(3);
+  for (int e = 0; e < 3; ++e) expected[e] = (zs * post_s[e] + zj * post_j[e]) / (zs + zj);
+  ExpectNear(Fuse(m, 0, 60.0, kL2), expected, 1e-12);
+  // The averaged predictive likelihood: the candidates' Z under their weights before it.
+  EXPECT_NEAR(m.last_log_evidence(), std::log(0.5 * zs + 0.5 * zj), 1e-12);
+  // The weights now: proportional to Z_s and Z_j.
+  Vec w(2);
+  m.CandidateWeights(0, w);
+  ExpectNear(w, {zs / (zs + zj), zj / (zs + zj)}, 1e-12);
+}
+
+TEST(ModelChoice, TheCandidateThatPredictsTheEvidenceWins) {
+  // Long stays observed through a noisy classifier: the sticky candidate predicts the next
+  // detection better and takes the place's weight; a place with jumpy contexts goes the other
+  // way.
+  ContextMapper m(TwoStays());
+  Rng rng(5);
+  SimulatedClassifier clf = SimulatedClassifier::Diagonal(3, 0.6);
+  clf.mode = SimulatedClassifier::Mode::kSampled;
+  Vec lik(3);
+  for (int i = 0; i < 600; ++i) {
+    const double t = 60.0 * i;
+    clf.Likelihood(i / 100 % 3, rng, lik);  // place 0: a context holds for 100 minutes
+    Fuse(m, 0, t, lik);
+    clf.Likelihood(rng.SampleIndex(Vec{1.0 / 3, 1.0 / 3, 1.0 / 3}), rng, lik);  // place 1
+    Fuse(m, 1, t, lik);
+  }
+  Vec w(2);
+  m.CandidateWeights(0, w);
+  EXPECT_GT(w[0], 0.99);
+  m.CandidateWeights(1, w);
+  EXPECT_GT(w[1], 0.99);
+}
+
+TEST(ModelChoice, UnscoredFusionsLeaveTheWeightsAlone) {
+  ContextMapper m(TwoStays());
+  Fuse(m, 0, 0.0, kP1);
+  Fuse(m, 0, 60.0, kL2);
+  Vec before(2), after(2);
+  m.CandidateWeights(0, before);
+  const LikelihoodTerm term{1.0, kP1};
+  m.Fuse(0, 120.0, std::span<const LikelihoodTerm>(&term, 1), /*score=*/false);
+  m.CandidateWeights(0, after);
+  EXPECT_EQ(before, after);
+}
+
+TEST(ModelChoice, SelectTakesThePosteriorOfTheBestCandidateSoFar) {
+  MappingOptions o = TwoStays();
+  o.model_choice.combine = "select";
+  // Jumpy first, so that a tie (which goes to the first candidate) would select it.
+  std::swap(o.model_choice.candidates[0], o.model_choice.candidates[1]);
+  ContextMapper m(o), jumpy(Alone(o, 0)), sticky(Alone(o, 1));
+  for (ContextMapper* x : {&m, &jumpy, &sticky}) Fuse(*x, 0, 0.0, {0.9, 0.05, 0.05});
+  Vec w(2);
+  m.CandidateWeights(0, w);
+  EXPECT_EQ(w, (Vec{1.0, 0.0}));  // the first fusion scored both alike
+  // A repeat of the same evidence: the sticky candidate predicted it better, so it is
+  // selected from then on.
+  Fuse(m, 0, 60.0, {0.9, 0.05, 0.05});
+  Fuse(sticky, 0, 60.0, {0.9, 0.05, 0.05});
+  Fuse(jumpy, 0, 60.0, {0.9, 0.05, 0.05});
+  m.CandidateWeights(0, w);
+  EXPECT_EQ(w, (Vec{0.0, 1.0}));
+  ExpectNear(Fuse(m, 0, 120.0, kL2), Fuse(sticky, 0, 120.0, kL2), 1e-12);
+}
+
+TEST(ModelChoice, DatasetScopeSharesOneSetOfWeights) {
+  MappingOptions o = TwoStays();
+  o.model_choice.scope = "dataset";
+  ContextMapper m(o);
+  Fuse(m, 0, 0.0, kP1);
+  Fuse(m, 0, 60.0, kP1);
+  Vec w0(2), w9(2);
+  m.CandidateWeights(0, w0);
+  m.CandidateWeights(9, w9);  // never observed
+  EXPECT_EQ(w0, w9);
+  EXPECT_GT(w0[0], 0.5);
+}
+
+TEST(ModelChoice, CandidatesShareHistoricalMapsWhenTheyLearnTheSame) {
+  MappingOptions o = WithDayAndWeek(ThreeLabels());
+  o.historical.method = "dirichlet";
+  o.model_choice.candidates = DefaultCandidates();
+  EXPECT_EQ(ContextMapper(o).historical().size(), 2u);  // one day and one week map for all
+  // A day-only candidate uses the same day map.
+  CandidateOptions day;
+  day.name = "day";
+  day.periodicities = std::vector<std::string>{"day"};
+  o.model_choice.candidates.push_back(day);
+  EXPECT_EQ(ContextMapper(o).historical().size(), 2u);
+  // Bayes maps predict a slot with the transition model: one pair per stay probability.
+  o.historical.method = "bayes";
+  EXPECT_EQ(ContextMapper(o).historical().size(), 6u);
+  // Other historical options need maps of their own.
+  o.historical.method = "dirichlet";
+  CandidateOptions fast;
+  fast.name = "fast forgetting";
+  fast.forgetting = 0.5;
+  o.model_choice.candidates.push_back(fast);
+  EXPECT_EQ(ContextMapper(o).historical().size(), 4u);
+}
+
+TEST(ModelChoice, StayScaleMultipliesTheMeanStay) {
+  MappingOptions o = ThreeLabels();
+  o.transition.stay_probability = 0.98;  // a mean stay of 50 steps
+  CandidateOptions c;
+  c.name = "x10";
+  c.stay_scale = 10;
+  EXPECT_NEAR(CandidateMappingOptions(o, c).transition.stay_probability, 0.998, 1e-15);
+  c.stay_probability = 0.5;  // a given p is scaled too
+  EXPECT_NEAR(CandidateMappingOptions(o, c).transition.stay_probability, 0.95, 1e-15);
+}
+
+TEST(ModelChoice, BadOptionsAreConfigErrors) {
+  MappingOptions o = TwoStays();
+  o.model_choice.candidates[1].name = "sticky";
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { o.Check(); }, {"sticky", "twice"}));
+  o = TwoStays();
+  o.model_choice.candidates[1].name = "";
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { o.Check(); }, {"needs a name"}));
+  o = TwoStays();
+  o.model_choice.candidates[1].periodicities = std::vector<std::string>{"month"};
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { o.Check(); }, {"jumpy", "month"}));
+  o = TwoStays();
+  o.model_choice.candidates[1].method = "gmm";
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { o.Check(); }, {"jumpy", "gmm"}));
+  o = TwoStays();
+  o.model_choice.candidates[1].stay_scale = 0;
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { o.Check(); }, {"stay_scale"}));
+  o = TwoStays();
+  o.model_choice.forgetting = 0;
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { o.Check(); }, {"model_choice.forgetting"}));
+  o = TwoStays();
+  o.model_choice.scope = "room";
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { o.Check(); }, {"model_choice.scope", "room"}));
+  o = TwoStays();
+  o.model_choice.combine = "vote";
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { o.Check(); }, {"model_choice.combine", "vote"}));
 }
 
 }  // namespace

@@ -208,6 +208,51 @@ TEST_F(MapFileTest, BadOptionsAreADataError) {
       ThrowsWith<DataError>([&] { ReadMapFile(path); }, {path, "historical.methd: unknown key"}));
 }
 
+// With model choice (the defaults) the file carries every candidate's own state and the
+// scores: fusing on after a round trip gives bit-identical posteriors, including cells only
+// ever fused with unscored evidence.
+TEST_F(MapFileTest, ModelChoiceStateRoundTripsExactly) {
+  ContextMapper m{MappingOptions{}};
+  ASSERT_EQ(m.candidates(), 3);
+  Populate(m);
+  const Vec empty = {0.05, 0.05, 0.05, 0.05, 0.05, 0.75};
+  const LikelihoodTerm e{1.0, empty};
+  m.Fuse(1, 87400, std::span<const LikelihoodTerm>(&e, 1), /*score=*/false);
+  const Json j = MapsToJson(m, Places(), ReplayStats{}, "");
+  ASSERT_TRUE(j.contains("model_choice"));
+  EXPECT_TRUE(j["model_choice"]["cells"]["kitchen"]["scores"].is_null());
+  EXPECT_EQ(j["model_choice"]["cells"]["desk"]["weights"].size(), 3u);
+  LoadedMaps l = ReadMapFile(Write(j));
+  for (double t : {87460.0, 87520.0, 90000.0})
+    for (CellId c : {0, 1, 2, 3}) {
+      const Vec lik = {0.1, 0.2, 0.3, 0.1, 0.2, 0.1};
+      const LikelihoodTerm term{1.0, lik};
+      const auto pa = m.Fuse(c, t, std::span<const LikelihoodTerm>(&term, 1));
+      const Vec a(pa.begin(), pa.end());
+      const double la = m.last_log_evidence();
+      const auto pb = l.mapper->Fuse(c, t, std::span<const LikelihoodTerm>(&term, 1));
+      EXPECT_EQ(a, Vec(pb.begin(), pb.end())) << "cell " << c << " t " << t;
+      EXPECT_EQ(la, l.mapper->last_log_evidence());
+    }
+}
+
+TEST_F(MapFileTest, ModelChoiceStateThatDisagreesWithTheOptionsIsADataError) {
+  Json j = Sample();
+  j["model_choice"]["candidates"][1] = "stay x2";
+  std::string path = Write(j);
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { ReadMapFile(path); },
+                                    {path, "candidate 1 is 'stay x2'", "'stay x10'"}));
+  j = Sample();
+  j.erase("model_choice");
+  path = Write(j);
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { ReadMapFile(path); }, {path, "no model choice state"}));
+  j = Sample();
+  j["model_choice"]["cells"]["desk"]["scores"] = Vec{1.0};
+  path = Write(j);
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { ReadMapFile(path); }, {path, "cell desk has 1 scores for 3"}));
+}
+
 TEST_F(MapFileTest, MissingSectionIsADataError) {
   Json j = Sample();
   j.erase("replay");

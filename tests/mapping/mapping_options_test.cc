@@ -249,11 +249,12 @@ TEST(RepoConfigs, MappingYamlListsExactlyTheDefaults) {
   EXPECT_EQ(ReadRepoConfig("mapping.yaml").ToJson(), MappingOptions{}.ToJson());
 }
 
-TEST(RepoConfigs, ThesisConfigDiffersInMethodAndPeriodicMode) {
+TEST(RepoConfigs, ThesisConfigDiffersInMethodPeriodicModeAndModelChoice) {
   const MappingOptions t = ReadRepoConfig("mapping-thesis.yaml");
   EXPECT_EQ(t.historical.method, "bayes");
   EXPECT_EQ(t.fusion.periodic_mode, "product");
-  MappingOptions d;
+  EXPECT_TRUE(t.model_choice.candidates.empty());
+  MappingOptions d = SingleModelOptions();
   d.historical.method = "bayes";
   d.fusion.periodic_mode = "product";
   EXPECT_EQ(t.ToJson(), d.ToJson());

@@ -22,6 +22,15 @@ double Normalize(std::span<double> p) {
   return s;
 }
 
+double LogSumExp(std::span<const double> x) {
+  double m = -std::numeric_limits<double>::infinity();
+  for (double v : x) m = std::max(m, v);
+  if (!std::isfinite(m)) return m;
+  double s = 0;
+  for (double v : x) s += std::exp(v - m);
+  return m + std::log(s);
+}
+
 void NormalizeLog(std::span<double> logp) {
   double m = -std::numeric_limits<double>::infinity();
   for (double v : logp) m = std::max(m, v);

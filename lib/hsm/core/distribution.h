@@ -16,6 +16,8 @@ Distribution Uniform(int k);
 double Normalize(std::span<double> p);
 // In place: p = exp(logp - logsumexp(logp)). Handles -inf entries; all -inf gives uniform.
 void NormalizeLog(std::span<double> logp);
+// ln sum_i exp(x_i), without overflow; -inf for an empty or all -inf x.
+double LogSumExp(std::span<const double> x);
 // Shannon entropy in nats (0 log 0 = 0).
 double Entropy(std::span<const double> p);
 int Argmax(std::span<const double> p);

@@ -91,8 +91,38 @@ void WriteTimelineReport(const std::string& dir, const TimelineReportInfo& info,
       "Variants: `none` no prior; `T` transition term only (eq. 2.16); `day`, `day+week` "
       "historical maps of eq. 2.17 (Bayes filter, Table 3-1); `dirichlet` hsm's forgetting "
       "Dirichlet-count maps; `T-prior` hsm's transition term that carries the historical prior "
-      "(fusion.periodic_mode: transition) instead of multiplying it in at every minute.\n\n";
+      "(fusion.periodic_mode: transition) instead of multiplying it in at every minute; "
+      "`auto` the mapping config as it is (by default hsm's online model choice, which weighs "
+      "its candidates by how well each predicted the classifier's evidence, per place); "
+      "`candidate NAME` one of its candidates alone.\n\n";
   md += MarkdownTable(header, rows);
+  // The model each place chose under `auto`, per classifier: the candidate with the largest
+  // weight at the end, and that weight.
+  std::vector<std::string> mc_header = {"place"};
+  std::map<std::string, std::vector<std::string>> mc_rows;
+  for (const auto& c : clfs) {
+    auto it = by.find({"auto", c});
+    if (it == by.end() || it->second->model_choice.is_null()) continue;
+    mc_header.push_back("C=" + c);
+    for (const auto& [place, cell] : it->second->model_choice["cells"].items()) {
+      auto& row = mc_rows[place];
+      row.resize(mc_header.size() - 2);
+      double w = 0;
+      for (double x : cell["weights"]) w = std::max(w, x);
+      row.push_back(cell["chosen"].get<std::string>() + " (" + Fixed(w, 2) + ")");
+    }
+  }
+  if (mc_header.size() > 1) {
+    std::vector<std::vector<std::string>> table;
+    for (auto& [place, row] : mc_rows) {
+      row.resize(mc_header.size() - 1);
+      std::vector<std::string> r = {place};
+      r.insert(r.end(), row.begin(), row.end());
+      table.push_back(r);
+    }
+    md += "\nModel chosen per place by `auto` (its weight at the end of the timeline):\n\n";
+    md += MarkdownTable(mc_header, table);
+  }
   md +=
       "\nReference (the benchmark's own code on aruba, pooled over 112 days): weak (0.2) none "
       "0.199, FreMEn-2 0.667, GMM-2 0.724; strong (0.8) none 0.800, FreMEn-2 0.945, GMM-2 "

@@ -17,7 +17,17 @@ std::vector<TimelineVariant> StandardVariants() {
           {"dirichlet day+week", {"day", "week"}, false, "dirichlet"},
           {"dirichlet day+week+T", {"day", "week"}, true, "dirichlet"},
           {"day+week+T-prior", {"day", "week"}, true, "bayes", "transition"},
-          {"dirichlet day+week+T-prior", {"day", "week"}, true, "dirichlet", "transition"}};
+          {"dirichlet day+week+T-prior", {"day", "week"}, true, "dirichlet", "transition"},
+          {"auto", {}, false, "", "", true}};
+}
+
+std::vector<TimelineVariant> VariantsFor(const mapping::MappingOptions& o) {
+  std::vector<TimelineVariant> v = StandardVariants();
+  const auto& c = o.model_choice.candidates;
+  if (c.size() >= 2)
+    for (size_t i = 0; i < c.size(); ++i)
+      v.push_back({"candidate " + c[i].name, {}, false, "", "", true, static_cast<int>(i)});
+  return v;
 }
 
 Json TimelineResult::ToJson() const {
@@ -27,7 +37,9 @@ Json TimelineResult::ToJson() const {
           {"correct", correct},
           {"pooled_accuracy", pooled_accuracy},
           {"mean_day_accuracy", mean_day_accuracy},
-          {"day_accuracy", day_accuracy}};
+          {"day_accuracy", day_accuracy},
+          {"log_evidence", log_evidence},
+          {"model_choice", model_choice}};
 }
 
 TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping* lm,
@@ -41,25 +53,33 @@ TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping
   const int k = o.labels.size();
   HSM_CHECK(static_cast<int>(classifier.confusion.size()) == k, ConfigError, "classifier has ",
             classifier.confusion.size(), " classes, the labels ", k);
-  o.fusion.temporal_weight = v.temporal ? bo.base.fusion.temporal_weight : 0.0;
-  o.historical.method = v.method;
-  o.fusion.periodic_mode = v.periodic_mode;
-  std::vector<PeriodicityOptions> per;
-  for (const auto& name : v.periodicities) {
-    bool found = false;
-    for (const auto& p : bo.base.periodicities)
-      if (p.name == name) {
-        per.push_back(p);
-        found = true;
-      }
-    HSM_CHECK(found, ConfigError, "variant ", v.name, " needs a periodicity named '", name,
-              "' in the mapping config");
+  if (v.candidate >= 0) {
+    HSM_CHECK(v.candidate < static_cast<int>(o.model_choice.candidates.size()), ConfigError,
+              "variant ", v.name, ": no such model-choice candidate");
+    o.model_choice.candidates = {o.model_choice.candidates[v.candidate]};
   }
-  o.periodicities = per;
-  o.fusion.periodic_weights.clear();
-  for (const auto& [name, w] : bo.base.fusion.periodic_weights)
-    for (const auto& p : per)
-      if (p.name == name) o.fusion.periodic_weights[name] = w;
+  if (!v.as_configured) {
+    o.model_choice.candidates.clear();
+    o.fusion.temporal_weight = v.temporal ? bo.base.fusion.temporal_weight : 0.0;
+    o.historical.method = v.method;
+    o.fusion.periodic_mode = v.periodic_mode;
+    std::vector<PeriodicityOptions> per;
+    for (const auto& name : v.periodicities) {
+      bool found = false;
+      for (const auto& p : bo.base.periodicities)
+        if (p.name == name) {
+          per.push_back(p);
+          found = true;
+        }
+      HSM_CHECK(found, ConfigError, "variant ", v.name, " needs a periodicity named '", name,
+                "' in the mapping config");
+    }
+    o.periodicities = per;
+    o.fusion.periodic_weights.clear();
+    for (const auto& [name, w] : bo.base.fusion.periodic_weights)
+      for (const auto& p : per)
+        if (p.name == name) o.fusion.periodic_weights[name] = w;
+  }
   HSM_CHECK(bo.learn_from == "recognition" || bo.learn_from == "posterior" ||
                 bo.learn_from == "recognition-likelihood",
             ConfigError,
@@ -75,6 +95,7 @@ TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping
   r.classifier = classifier_name;
   const long long n = tl.minutes();
   long long day_scored = 0, day_correct = 0;
+  double log_evidence = 0;
   for (long long m = 0; m < n; ++m) {
     int truth = tl.activity[m];
     if (!(tl.none_activity && truth == *tl.none_activity)) {
@@ -86,6 +107,7 @@ TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping
         mapping::LikelihoodTerm term{1.0, lik};
         std::span<const double> post =
             mapper.Fuse(tl.location[m], t, std::span<const mapping::LikelihoodTerm>(&term, 1));
+        log_evidence += mapper.last_log_evidence();
         const int recognised = rng.SampleIndex(post);
         if (bo.learn_from == "recognition") {
           onehot[recognised] = 1.0;
@@ -110,10 +132,19 @@ TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping
       day_scored = day_correct = 0;
     }
   }
+  r.log_evidence = r.scored ? log_evidence / r.scored : 0.0;
   r.pooled_accuracy = r.scored ? static_cast<double>(r.correct) / r.scored : 0.0;
   double s = 0;
   for (double a : r.day_accuracy) s += a;
   r.mean_day_accuracy = r.day_accuracy.empty() ? 0.0 : s / r.day_accuracy.size();
+  if (mapper.candidates() > 1) {
+    Json mc = mapper.ModelChoiceToJson([&](mapping::CellId c) { return tl.location_names.at(c); });
+    for (auto& [name, cj] : mc["cells"].items()) {
+      cj.erase("states");
+      cj.erase("scores");
+    }
+    r.model_choice = mc;
+  }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -23,11 +23,19 @@ struct TimelineVariant {
   bool temporal = false;                   // the transition term of eq. 2.18
   std::string method = "bayes";            // historical map method
   std::string periodic_mode = "product";   // fusion.periodic_mode: product or transition
+  // The mapping config as it is, model choice included (the fields above are then unused).
+  bool as_configured = false;
+  // >= 0: the config's model-choice candidate of this index, alone.
+  int candidate = -1;
 };
 
-// The report's standard set: none, T, day, day+T, day+week, day+week+T, and the Dirichlet
-// alternative with and without T.
+// The report's standard set: none, T, day, day+T, day+week, day+week+T, the Dirichlet
+// alternative with and without T, the prior-in-transition variants, and "auto": the mapping
+// config as it is (by default hsm's online model choice among candidates).
 std::vector<TimelineVariant> StandardVariants();
+// The standard set, then, when the mapping options have model-choice candidates, each of them
+// alone ("candidate NAME").
+std::vector<TimelineVariant> VariantsFor(const mapping::MappingOptions& o);
 
 struct TimelineBenchmarkOptions {
   mapping::MappingOptions base;  // labels are replaced by the timeline's (or the mapping's)
@@ -45,7 +53,12 @@ struct TimelineResult {
   double pooled_accuracy = 0;    // correct / scored over all days
   double mean_day_accuracy = 0;  // mean over days with scored minutes
   std::vector<double> day_accuracy;
+  // Mean ln predictive likelihood of the classifier's evidence per scored minute (what model
+  // choice scores candidates by; no ground truth involved).
+  double log_evidence = 0;
   double seconds = 0;  // wall time of the replay
+  // With model choice: the candidates' weights at the end, per place and for the data set.
+  Json model_choice;
   Json ToJson() const;
 };
 

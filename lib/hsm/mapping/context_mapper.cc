@@ -8,27 +8,90 @@
 
 namespace hsm::mapping {
 
+namespace {
+
+// Historical maps are shared between candidates when they would learn the same thing: same
+// periodicity and historical options (and, for Bayes maps, which predict a slot with the
+// transition model, the same stay probability).
+bool SameMap(const PeriodicityOptions& pa, const MappingOptions& a, const PeriodicityOptions& pb,
+             const MappingOptions& b) {
+  const HistoricalOptions &ha = a.historical, &hb = b.historical;
+  return pa.name == pb.name && pa.period_s == pb.period_s && pa.slot_s == pb.slot_s &&
+         pa.offset_s == pb.offset_s && ha.method == hb.method &&
+         ha.learning_rate == hb.learning_rate && ha.floor == hb.floor &&
+         ha.forgetting == hb.forgetting && ha.prior_count == hb.prior_count &&
+         ha.commit == hb.commit &&
+         (ha.method != "bayes" || a.transition.stay_probability == b.transition.stay_probability);
+}
+
+}  // namespace
+
 ContextMapper::ContextMapper(const MappingOptions& options)
     : o_(options),
       k_(options.labels.size()),
-      transition_(options.transition, options.labels),
       instant_(k_),
       post_(k_),
       pred_(k_),
-      tmp_(k_) {
+      tmp_(k_),
+      lik_(k_) {
   o_.Check();
-  historical_.reserve(o_.periodicities.size());
-  for (const auto& p : o_.periodicities) {
-    historical_.emplace_back(Periodicity(p), k_, o_.historical, &transition_);
-    periodic_weights_.push_back(o_.fusion.PeriodicWeight(p.name));
+  std::vector<MappingOptions> per_head;
+  std::vector<std::string> names;
+  if (o_.model_choice.candidates.size() >= 2) {
+    for (const auto& c : o_.model_choice.candidates) {
+      per_head.push_back(CandidateMappingOptions(o_, c));
+      names.push_back(c.name);
+    }
+  } else {
+    per_head.push_back(o_.model_choice.candidates.empty()
+                           ? o_
+                           : CandidateMappingOptions(o_, o_.model_choice.candidates.front()));
+    names.push_back(o_.model_choice.candidates.empty() ? "default"
+                                                       : o_.model_choice.candidates.front().name);
   }
-  prior_in_transition_mode_ =
-      o_.fusion.periodic_mode == "transition" && o_.fusion.temporal_weight > 0;
+  // The maps' owners: the first candidate to need each distinct map.
+  std::vector<std::pair<int, int>> map_owner;  // (head, periodicity index)
+  for (size_t m = 0; m < per_head.size(); ++m) {
+    auto h = std::make_unique<Head>();
+    h->name = names[m];
+    h->options = per_head[m];
+    h->transition = TransitionModel(h->options.transition, h->options.labels);
+    if (per_head.size() == 1) {
+      h->instant = &instant_;
+    } else {
+      h->own_instant = std::make_unique<InstantMap>(k_);
+      h->instant = h->own_instant.get();
+    }
+    for (size_t q = 0; q < h->options.periodicities.size(); ++q) {
+      const PeriodicityOptions& p = h->options.periodicities[q];
+      int found = -1;
+      for (size_t i = 0; i < map_owner.size() && found < 0; ++i) {
+        const MappingOptions& owner = per_head[map_owner[i].first];
+        if (SameMap(owner.periodicities[map_owner[i].second], owner, p, h->options))
+          found = static_cast<int>(i);
+      }
+      if (found < 0) {
+        found = static_cast<int>(historical_.size());
+        map_owner.emplace_back(static_cast<int>(m), static_cast<int>(q));
+        historical_.emplace_back(Periodicity(p), k_, h->options.historical, &h->transition);
+      }
+      h->maps.push_back(found);
+      h->weights.push_back(h->options.fusion.PeriodicWeight(p.name));
+    }
+    h->prior_in_transition_mode =
+        h->options.fusion.periodic_mode == "transition" && h->options.fusion.temporal_weight > 0;
+    heads_.push_back(std::move(h));
+  }
+  dataset_scores_.assign(heads_.size(), 0.0);
+  head_post_.resize(heads_.size() * k_);
+  weights_.resize(heads_.size());
+  log_z_.resize(heads_.size());
+  prior_w_.resize(heads_.size());
 }
 
-long long ContextMapper::StepsBetween(double from, double to) const {
+long long ContextMapper::StepsBetween(const Head& h, double from, double to) const {
   if (to <= from) return 0;
-  const double n = std::floor((to - from) / o_.fusion.step_s + 1e-9);
+  const double n = std::floor((to - from) / h.options.fusion.step_s + 1e-9);
   // Far beyond convergence the prediction is stationary; the cap keeps the cast defined.
   return n >= static_cast<double>(kMaxSteps) ? kMaxSteps : static_cast<long long>(n);
 }
@@ -38,7 +101,8 @@ namespace {
 // acc *= max(p, floor)^w elementwise: one factor of eq. 2.18 in the probability domain (the
 // log-sum of eq. 2.18 exponentiated), rescaled when it nears underflow. w == 1, the usual
 // weight, costs one multiply per context instead of a log and an exp.
-void MultiplyTerm(std::span<double> acc, std::span<const double> p, double w, double floor) {
+// Returns ln of the factor the product was divided by (0 when it was not rescaled).
+double MultiplyTerm(std::span<double> acc, std::span<const double> p, double w, double floor) {
   double m = 0;
   const size_t k = acc.size();
   if (w == 1.0) {
@@ -46,51 +110,150 @@ void MultiplyTerm(std::span<double> acc, std::span<const double> p, double w, do
   } else {
     for (size_t e = 0; e < k; ++e) m = std::max(m, acc[e] *= std::pow(std::max(p[e], floor), w));
   }
-  if (m > 0 && m < 1e-150)
+  if (m > 0 && m < 1e-150) {
     for (double& v : acc) v /= m;
+    return std::log(m);
+  }
+  return 0.0;
 }
 
 }  // namespace
 
-std::span<const double> ContextMapper::Fuse(CellId cell, double t,
-                                            std::span<const LikelihoodTerm> evidence) {
-  std::fill(post_.begin(), post_.end(), 1.0);
-  const double lf = o_.fusion.likelihood_floor;
-  // Evidence terms (human-object, posture, human-human, ...): prod_s P(E | s)^theta_s.
-  for (const auto& term : evidence)
-    if (term.weight != 0) MultiplyTerm(post_, term.p, term.weight, lf);
-  const int idx = instant_.Find(cell);
+double ContextMapper::FuseHead(Head& h, CellId cell, double t, std::span<const double> lik,
+                               std::span<double> post) {
+  // The candidate's prior P_m(E^(t) | past): temporal and periodic terms of eq. 2.18.
+  std::fill(post.begin(), post.end(), 1.0);
+  const int idx = h.instant->Find(cell);
   double state_t = t;
   bool same_timestamp = false, prior_in_transition = false;
   if (idx >= 0) {
-    const double* prev = instant_.At(idx);
-    same_timestamp = instant_.fused_time_at(idx) == t;
-    const double w = o_.fusion.temporal_weight;
-    const long long n = StepsBetween(instant_.state_time_at(idx), t);
+    const double* prev = h.instant->At(idx);
+    same_timestamp = h.instant->fused_time_at(idx) == t;
+    const double w = h.options.fusion.temporal_weight;
+    const long long n = StepsBetween(h, h.instant->state_time_at(idx), t);
     // After a capped gap the state simply refers to now.
-    state_t = n == kMaxSteps ? t : instant_.state_time_at(idx) + n * o_.fusion.step_s;
+    state_t = n == kMaxSteps ? t : h.instant->state_time_at(idx) + n * h.options.fusion.step_s;
     if (w > 0 || same_timestamp) {
       const double wt = same_timestamp ? 1.0 : w;
-      if (!same_timestamp && prior_in_transition_mode_ && PeriodicPrior(cell, t, tmp_)) {
+      if (!same_timestamp && h.prior_in_transition_mode && HeadPrior(h, cell, t, tmp_)) {
         // hsm's prior-informed transition: stay with p per step, otherwise move to the context
         // the historical maps expect now; the periodic term is then inside the temporal one.
-        PriorInformedPrediction(std::span<const double>(prev, k_), tmp_, n, pred_);
+        PriorInformedPrediction(h, std::span<const double>(prev, k_), tmp_, n, pred_);
         prior_in_transition = true;
       } else {
         // Temporal term: sum_f T(E | f) E^(t-1)(f), with T applied once per elapsed step.
-        transition_.PredictSteps(std::span<const double>(prev, k_), pred_, n);
+        h.transition.PredictSteps(std::span<const double>(prev, k_), pred_, n);
       }
-      MultiplyTerm(post_, pred_, wt, 1e-300);
+      MultiplyTerm(post, pred_, wt, 1e-300);
     }
   }
   // Periodic terms, once per timestamp: prod_Q P(E | M_Q^{q(t)})^theta_Q.
-  if (!same_timestamp && !prior_in_transition && PeriodicPrior(cell, t, tmp_))
-    MultiplyTerm(post_, tmp_, 1.0, 1e-300);
-  Normalize(post_);  // eq. 2.19: divide by Z
+  if (!same_timestamp && !prior_in_transition && HeadPrior(h, cell, t, tmp_))
+    MultiplyTerm(post, tmp_, 1.0, 1e-300);
+  // Times the evidence, normalised (eq. 2.19). Z = (sum of prior x evidence) / (sum of prior) is
+  // the predictive likelihood of the evidence.
+  double prior_sum = 0, z = 0;
+  for (int e = 0; e < k_; ++e) {
+    prior_sum += post[e];
+    z += post[e] *= lik[e];
+  }
+  if (z > 0) {
+    const double inv = 1.0 / z;
+    for (double& v : post) v *= inv;
+    z /= prior_sum;
+  } else {  // prior and evidence disagree beyond double range: the evidence decides
+    std::copy(lik.begin(), lik.end(), post.begin());
+    Normalize(post);
+    z = 1e-300;
+  }
   if (idx >= 0)
-    instant_.SetAt(idx, post_, state_t, t);
+    h.instant->SetAt(idx, post, state_t, t);
   else
-    instant_.Set(cell, post_, state_t, t);
+    h.instant->Set(cell, post, state_t, t);
+  return z;
+}
+
+const double* ContextMapper::Scores(CellId cell) const {
+  if (o_.model_choice.scope == "dataset") return dataset_scores_.data();
+  auto it = score_index_.find(cell);
+  return it == score_index_.end() ? nullptr : scores_.data() + it->second;
+}
+
+double* ContextMapper::MutableScores(CellId cell) {
+  auto it = score_index_.find(cell);
+  if (it == score_index_.end()) {
+    it = score_index_.emplace(cell, scores_.size()).first;
+    scores_.insert(scores_.end(), heads_.size(), 0.0);
+  }
+  return scores_.data() + it->second;
+}
+
+void ContextMapper::CandidateWeights(CellId cell, std::span<double> out) const {
+  const int n = candidates();
+  const double* s = Scores(cell);
+  if (!s) s = dataset_scores_.data();
+  if (o_.model_choice.combine == "select") {
+    std::fill(out.begin(), out.end(), 0.0);
+    out[std::max_element(s, s + n) - s] = 1.0;
+    return;
+  }
+  std::copy(s, s + n, out.begin());
+  NormalizeLog(out);
+}
+
+std::span<const double> ContextMapper::Fuse(CellId cell, double t,
+                                            std::span<const LikelihoodTerm> evidence, bool score) {
+  // Evidence terms (human-object, posture, human-human, ...): prod_s P(E | s)^theta_s, kept
+  // with its scale so the predictive likelihood is the real one.
+  std::fill(lik_.begin(), lik_.end(), 1.0);
+  double log_scale = 0;
+  const double lf = o_.fusion.likelihood_floor;
+  for (const auto& term : evidence)
+    if (term.weight != 0) log_scale += MultiplyTerm(lik_, term.p, term.weight, lf);
+  const int n = candidates();
+  if (n == 1) {
+    // The logarithm is taken only when asked for (last_log_evidence).
+    last_z_ = FuseHead(*heads_[0], cell, t, lik_, post_);
+    last_log_scale_ = log_scale;
+    return post_;
+  }
+  // Model choice: every candidate fuses in its own way and scores the evidence by ln Z_m.
+  for (int m = 0; m < n; ++m)
+    log_z_[m] =
+        std::log(FuseHead(*heads_[m], cell, t, lik_,
+                          std::span<double>(head_post_.data() + static_cast<size_t>(m) * k_, k_)));
+  // The candidates' weights before this evidence, exp(lambda S_m): forgetting flattens what
+  // older evidence says. A place never scored starts from equal weights.
+  const double keep = o_.model_choice.forgetting;
+  const double* s = Scores(cell);
+  for (int m = 0; m < n; ++m) {
+    prior_w_[m] = s ? keep * s[m] : 0.0;
+    weights_[m] = prior_w_[m] + log_z_[m];  // ln of the weights after it, unnormalised
+  }
+  // ln of the averaged predictive likelihood, sum_m P(m | past) Z_m.
+  last_z_ = 1.0;
+  last_log_scale_ = LogSumExp(weights_) - LogSumExp(prior_w_) + log_scale;
+  if (o_.model_choice.combine == "select" || !score)
+    CandidateWeights(cell, weights_);  // the choice made before this evidence
+  else
+    NormalizeLog(weights_);  // Bayes: P(m | past, evidence)
+  if (score) {
+    double* place = MutableScores(cell);
+    for (int m = 0; m < n; ++m) {
+      place[m] = keep * place[m] + log_z_[m];
+      dataset_scores_[m] = keep * dataset_scores_[m] + log_z_[m];
+    }
+  }
+  std::fill(post_.begin(), post_.end(), 0.0);
+  for (int m = 0; m < n; ++m) {
+    const double* pm = head_post_.data() + static_cast<size_t>(m) * k_;
+    for (int e = 0; e < k_; ++e) post_[e] += weights_[m] * pm[e];
+  }
+  const int idx = instant_.Find(cell);
+  if (idx >= 0)
+    instant_.SetAt(idx, post_, t, t);
+  else
+    instant_.Set(cell, post_, t, t);
   return post_;
 }
 
@@ -106,19 +269,19 @@ void ContextMapper::FlushHistorical() {
   for (auto& h : historical_) h.FlushAll();
 }
 
-void ContextMapper::PriorInformedPrediction(std::span<const double> prev,
+void ContextMapper::PriorInformedPrediction(const Head& h, std::span<const double> prev,
                                             std::span<const double> prior, long long n,
                                             std::span<double> out) const {
-  const double pn = std::pow(o_.transition.stay_probability, static_cast<double>(n));
+  const double pn = std::pow(h.options.transition.stay_probability, static_cast<double>(n));
   for (int e = 0; e < k_; ++e) out[e] = pn * prev[e] + (1 - pn) * prior[e];
 }
 
-bool ContextMapper::PeriodicPrior(CellId cell, double t, std::span<double> out) const {
+bool ContextMapper::HeadPrior(const Head& h, CellId cell, double t, std::span<double> out) const {
   Scratch pr(k_);
   bool any = false;
-  for (size_t i = 0; i < historical_.size(); ++i) {
-    const double w = periodic_weights_[i];
-    if (w == 0 || !historical_[i].Prior(cell, t, pr.span())) continue;
+  for (size_t i = 0; i < h.maps.size(); ++i) {
+    const double w = h.weights[i];
+    if (w == 0 || !historical_[h.maps[i]].Prior(cell, t, pr.span())) continue;
     if (!any) std::fill(out.begin(), out.end(), 1.0);
     any = true;
     MultiplyTerm(out, pr.span(), w, 1e-300);
@@ -127,27 +290,58 @@ bool ContextMapper::PeriodicPrior(CellId cell, double t, std::span<double> out) 
   return any;
 }
 
-bool ContextMapper::Estimate(CellId cell, double t, std::span<double> out) const {
-  const int idx = instant_.Find(cell);
+namespace {
+
+// out = sum_m w_m f_m over the candidates whose f_m exists (weights renormalised over them);
+// false when none does.
+template <typename F>
+bool AverageOverCandidates(int n, std::span<const double> w, int k, std::span<double> out, F f) {
+  Scratch one(k);
+  double total = 0;
+  std::fill(out.begin(), out.end(), 0.0);
+  for (int m = 0; m < n; ++m) {
+    if (w[m] == 0 || !f(m, one.span())) continue;
+    total += w[m];
+    for (int e = 0; e < k; ++e) out[e] += w[m] * one.span()[e];
+  }
+  if (total <= 0) return false;
+  for (double& v : out) v /= total;
+  return true;
+}
+
+}  // namespace
+
+bool ContextMapper::PeriodicPrior(CellId cell, double t, std::span<double> out) const {
+  if (candidates() == 1) return HeadPrior(*heads_[0], cell, t, out);
+  std::vector<double> w(candidates());
+  CandidateWeights(cell, w);
+  return AverageOverCandidates(candidates(), w, k_, out, [&](int m, std::span<double> o) {
+    return HeadPrior(*heads_[m], cell, t, o);
+  });
+}
+
+bool ContextMapper::HeadEstimate(const Head& h, CellId cell, double t,
+                                 std::span<double> out) const {
+  const int idx = h.instant->Find(cell);
   Scratch prior(k_);
-  const bool has_prior = PeriodicPrior(cell, t, prior.span());
+  const bool has_prior = HeadPrior(h, cell, t, prior.span());
   if (idx >= 0) {
-    const double* prev = instant_.At(idx);
-    if (instant_.fused_time_at(idx) == t) {  // the stored estimate already holds this timestamp
+    const double* prev = h.instant->At(idx);
+    if (h.instant->fused_time_at(idx) == t) {  // the stored estimate already holds this timestamp
       std::copy(prev, prev + k_, out.begin());
       return true;
     }
-    const double w = o_.fusion.temporal_weight;
+    const double w = h.options.fusion.temporal_weight;
     if (w > 0) {
       // As Fuse with no evidence: the temporal term (weight theta_phi), times the periodic
       // prior unless the prior is already inside the prediction.
-      const long long n = StepsBetween(instant_.state_time_at(idx), t);
+      const long long n = StepsBetween(h, h.instant->state_time_at(idx), t);
       Scratch pred(k_);
-      const bool prior_inside = prior_in_transition_mode_ && has_prior;
+      const bool prior_inside = h.prior_in_transition_mode && has_prior;
       if (prior_inside)
-        PriorInformedPrediction(std::span<const double>(prev, k_), prior.span(), n, pred.span());
+        PriorInformedPrediction(h, std::span<const double>(prev, k_), prior.span(), n, pred.span());
       else
-        transition_.PredictSteps(std::span<const double>(prev, k_), pred.span(), n);
+        h.transition.PredictSteps(std::span<const double>(prev, k_), pred.span(), n);
       std::fill(out.begin(), out.end(), 1.0);
       MultiplyTerm(out, pred.span(), w, 1e-300);
       if (has_prior && !prior_inside) MultiplyTerm(out, prior.span(), 1.0, 1e-300);
@@ -158,6 +352,15 @@ bool ContextMapper::Estimate(CellId cell, double t, std::span<double> out) const
   if (!has_prior) return false;
   std::copy(prior.data(), prior.data() + k_, out.begin());
   return true;
+}
+
+bool ContextMapper::Estimate(CellId cell, double t, std::span<double> out) const {
+  if (candidates() == 1) return HeadEstimate(*heads_[0], cell, t, out);
+  std::vector<double> w(candidates());
+  CandidateWeights(cell, w);
+  return AverageOverCandidates(candidates(), w, k_, out, [&](int m, std::span<double> o) {
+    return HeadEstimate(*heads_[m], cell, t, o);
+  });
 }
 
 bool ContextMapper::Predict(CellId cell, double t, int n_steps, std::span<double> out) const {
@@ -172,6 +375,105 @@ std::vector<CellId> ContextMapper::KnownCells() const {
     for (CellId c : h.Cells()) s.insert(c);
   std::vector<CellId> v(s.begin(), s.end());
   return v;
+}
+
+Json ContextMapper::ModelChoiceToJson(const std::function<std::string(CellId)>& name) const {
+  const int n = candidates();
+  if (n == 1) return nullptr;
+  Json names = Json::array();
+  for (const auto& h : heads_) names.push_back(h->name);
+  // Every cell that a candidate has a state of or that has scores (a cell only ever fused with
+  // unscored evidence has states and no scores).
+  std::set<CellId> cells;
+  for (const auto& [c, off] : score_index_) cells.insert(c);
+  for (const auto& h : heads_)
+    for (CellId c : h->instant->Cells()) cells.insert(c);
+  Json cj = Json::object();
+  std::vector<double> w(n);
+  for (CellId c : cells) {
+    auto it = score_index_.find(c);
+    CandidateWeights(c, w);
+    Json states = Json::array();
+    for (const auto& h : heads_) {
+      const int idx = h->instant->Find(c);
+      if (idx < 0) {
+        states.push_back(nullptr);
+        continue;
+      }
+      const double* p = h->instant->At(idx);
+      states.push_back({{"state_t", h->instant->state_time_at(idx)},
+                        {"fused_t", h->instant->fused_time_at(idx)},
+                        {"p", std::vector<double>(p, p + k_)}});
+    }
+    Json& cell = cj[name(c)];
+    cell = {{"chosen", heads_[std::max_element(w.begin(), w.end()) - w.begin()]->name},
+            {"weights", w},
+            {"scores", nullptr},
+            {"states", states}};
+    if (it != score_index_.end())
+      cell["scores"] =
+          std::vector<double>(scores_.data() + it->second, scores_.data() + it->second + n);
+  }
+  CandidateWeights(-1, w);
+  return {{"candidates", names},
+          {"dataset_scores", dataset_scores_},
+          {"dataset_weights", w},
+          {"cells", cj}};
+}
+
+void ContextMapper::ModelChoiceFromJson(const Json& j,
+                                        const std::function<CellId(const std::string&)>& id,
+                                        const std::string& where) {
+  const int n = candidates();
+  if (n == 1) {
+    HSM_CHECK(j.is_null(), DataError, where, ": model choice state for options without one");
+    return;
+  }
+  HSM_CHECK(j.is_object(), DataError, where, ": the options name ", n,
+            " candidate models but the file has no model choice state");
+  const auto names = j.at("candidates").get<std::vector<std::string>>();
+  HSM_CHECK(static_cast<int>(names.size()) == n, DataError, where, ": file has ", names.size(),
+            " candidate models, options name ", n);
+  for (int m = 0; m < n; ++m)
+    HSM_CHECK(names[m] == heads_[m]->name, DataError, where, ": candidate ", m, " is '", names[m],
+              "' in the file, '", heads_[m]->name, "' in its options");
+  auto scores = [&](const Json& v, const std::string& what) {
+    auto s = v.get<std::vector<double>>();
+    HSM_CHECK(static_cast<int>(s.size()) == n, DataError, where, ": ", what, " has ", s.size(),
+              " scores for ", n, " candidates");
+    return s;
+  };
+  dataset_scores_ = scores(j.at("dataset_scores"), "the data set");
+  for (const auto& [cname, cj] : j.at("cells").items()) {
+    const CellId c = id(cname);
+    if (!cj.at("scores").is_null()) {
+      const auto s = scores(cj.at("scores"), "cell " + cname);
+      std::copy(s.begin(), s.end(), MutableScores(c));
+    }
+    const Json& states = cj.at("states");
+    HSM_CHECK(states.is_array() && static_cast<int>(states.size()) == n, DataError, where,
+              ": cell ", cname, " needs one state per candidate");
+    for (int m = 0; m < n; ++m) {
+      if (states[m].is_null()) continue;
+      const auto p = states[m].at("p").get<std::vector<double>>();
+      HSM_CHECK(static_cast<int>(p.size()) == k_, DataError, where, ": cell ", cname, " candidate ",
+                names[m], " has ", p.size(), " values, expected ", k_);
+      heads_[m]->instant->Set(c, p, states[m].at("state_t").get<double>(),
+                              states[m].at("fused_t").get<double>());
+    }
+  }
+}
+
+void ContextMapper::MergeModelChoice(const ContextMapper& other) {
+  const int n = candidates();
+  if (n == 1) return;
+  HSM_CHECK(other.candidates() == n, ConfigError, "cannot merge maps with different candidates");
+  for (int m = 0; m < n; ++m) dataset_scores_[m] += other.dataset_scores_[m];
+  for (const auto& [c, off] : other.score_index_) {
+    double* s = MutableScores(c);
+    for (int m = 0; m < n; ++m) s[m] += other.scores_[off + m];
+  }
+  for (int m = 0; m < n; ++m) heads_[m]->instant->MergeNewer(*other.heads_[m]->instant);
 }
 
 }  // namespace hsm::mapping

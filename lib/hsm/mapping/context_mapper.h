@@ -12,7 +12,24 @@
 // p^n E^(t-1) + (1 - p^n) P(E | M^{q(t)}), i.e. a context stays with p per step and otherwise
 // moves to what the maps expect at this time, so the prior is not multiplied in again at every
 // step of a long stay.
+//
+// Online model choice (mapping.model_choice, hsm's): with two or more candidate models every
+// candidate m fuses the same evidence with its own temporal state and maps. Before it learns, it
+// scores the evidence by its predictive likelihood
+//   Z_m = sum_e P_m(E^(t) = e | past) prod_s P(e | s)^theta_s,
+// which is eq. 2.19's normaliser with the prior normalised first. Each place (and the data set)
+// keeps S_m = sum of ln Z_m over its observations (forgotten by model_choice.forgetting per
+// observation), and the posterior is the Bayesian model average
+//   P(E | evidence) = sum_m w_m P_m(E | evidence),  w_m proportional to exp(S_m + ln Z_m),
+// or, with combine "select", the posterior of the candidate with the highest S_m so far.
+// Candidates with the same periodicity and historical options share one historical map, so
+// the maps cost memory once per distinct model of the past, not once per candidate.
+#include <cmath>
+#include <functional>
+#include <memory>
 #include <span>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "hsm/core/distribution.h"
@@ -37,12 +54,17 @@ class ContextMapper {
 
   const MappingOptions& options() const { return o_; }
   int k() const { return k_; }
-  const TransitionModel& transition() const { return transition_; }
+  // The transition model of the first candidate (the only one without model choice).
+  const TransitionModel& transition() const { return heads_.front()->transition; }
 
   // Fuses evidence into the cell at time t (eq. 2.18-2.19) and stores the result in the Instant
   // map. A second fusion at the same t continues from the first (the periodic term is counted
-  // once per timestamp). Returns the posterior (valid until the next call).
-  std::span<const double> Fuse(CellId cell, double t, std::span<const LikelihoodTerm> evidence);
+  // once per timestamp). Returns the posterior (valid until the next call). With model choice,
+  // `score` false fuses without scoring the candidates: for pseudo-evidence such as the
+  // empty-cell likelihood, which says that nobody is there rather than what context someone
+  // is in, and which would otherwise reward candidates for predicting absence.
+  std::span<const double> Fuse(CellId cell, double t, std::span<const LikelihoodTerm> evidence,
+                               bool score = true);
   // Updates every historical map of the cell from an estimate (Table 3-1).
   void Learn(CellId cell, double t, std::span<const double> estimate);
   // Moves time forward: commits historical slot visits that have ended.
@@ -54,31 +76,72 @@ class ContextMapper {
   bool Estimate(CellId cell, double t, std::span<double> out) const;
   // N-step prediction E^(t + n step_s) (n >= 0).
   bool Predict(CellId cell, double t, int n_steps, std::span<double> out) const;
-  // Periodic prior alone: product of the historical priors at t (false when none has info).
+  // Periodic prior alone: product of the historical priors at t (false when none has info);
+  // with model choice, the candidates' priors averaged with their weights at the cell.
   bool PeriodicPrior(CellId cell, double t, std::span<double> out) const;
 
+  // Model choice. candidates() is 1 without it. The weights of the candidates at a cell now
+  // (the data set's before the cell has been observed, or with scope "dataset").
+  int candidates() const { return static_cast<int>(heads_.size()); }
+  const std::string& candidate_name(int m) const { return heads_[m]->name; }
+  void CandidateWeights(CellId cell, std::span<double> out) const;
+  // ln of the predictive likelihood of the evidence of the last Fuse (model averaged).
+  double last_log_evidence() const { return std::log(last_z_) + last_log_scale_; }
+  // The model choice's state (scores, every candidate's own instant estimates) for map files;
+  // null without model choice.
+  Json ModelChoiceToJson(const std::function<std::string(CellId)>& name) const;
+  void ModelChoiceFromJson(const Json& j, const std::function<CellId(const std::string&)>& id,
+                           const std::string& where);
+  // Adds another mapper's scores and keeps each candidate's most recent estimate per cell.
+  void MergeModelChoice(const ContextMapper& other);
+
+  // The fused estimates (model averaged with model choice).
   InstantMap& instant() { return instant_; }
   const InstantMap& instant() const { return instant_; }
+  // Every distinct historical map (shared by the candidates that use it).
   std::vector<HistoricalMap>& historical() { return historical_; }
   const std::vector<HistoricalMap>& historical() const { return historical_; }
   // Every cell with instant or historical information, sorted.
   std::vector<CellId> KnownCells() const;
 
  private:
+  // One candidate model: its fusion settings, transition model, maps and temporal state.
+  struct Head {
+    std::string name;
+    MappingOptions options;  // the candidate's resolved options
+    TransitionModel transition;
+    std::unique_ptr<InstantMap> own_instant;  // with model choice; else the mapper's instant_
+    InstantMap* instant = nullptr;
+    std::vector<int> maps;        // indices into historical_
+    std::vector<double> weights;  // theta_Q per map
+    bool prior_in_transition_mode = false;
+  };
   static constexpr long long kMaxSteps = 1'000'000'000;
-  long long StepsBetween(double from, double to) const;
+  long long StepsBetween(const Head& h, double from, double to) const;
   // out = p^n prev + (1 - p^n) prior: n steps of "stay with p, else move as the prior says".
-  void PriorInformedPrediction(std::span<const double> prev, std::span<const double> prior,
-                               long long n, std::span<double> out) const;
+  void PriorInformedPrediction(const Head& h, std::span<const double> prev,
+                               std::span<const double> prior, long long n,
+                               std::span<double> out) const;
+  bool HeadPrior(const Head& h, CellId cell, double t, std::span<double> out) const;
+  bool HeadEstimate(const Head& h, CellId cell, double t, std::span<double> out) const;
+  // One candidate's fusion of the evidence product `lik`: its posterior into `post`, stored in
+  // its instant map; returns Z (see above).
+  double FuseHead(Head& h, CellId cell, double t, std::span<const double> lik,
+                  std::span<double> post);
+  // The scores that weight the candidates at a cell (the cell's or the data set's); null when
+  // the cell has none yet.
+  const double* Scores(CellId cell) const;
+  double* MutableScores(CellId cell);  // the cell's scores, created (zero) when new
 
   MappingOptions o_;
   int k_;
-  TransitionModel transition_;
+  std::vector<std::unique_ptr<Head>> heads_;
   InstantMap instant_;
   std::vector<HistoricalMap> historical_;
-  std::vector<double> periodic_weights_;  // theta_Q per historical map
-  bool prior_in_transition_mode_ = false;
-  std::vector<double> post_, pred_, tmp_;
+  std::unordered_map<CellId, size_t> score_index_;  // cell -> offset of its scores in scores_
+  std::vector<double> scores_, dataset_scores_;
+  double last_z_ = 1, last_log_scale_ = 0;  // last_log_evidence() = ln z + scale
+  std::vector<double> post_, pred_, tmp_, lik_, head_post_, weights_, log_z_, prior_w_;
 };
 
 }  // namespace hsm::mapping

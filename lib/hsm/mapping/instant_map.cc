@@ -41,4 +41,11 @@ double InstantMap::BytesPerObservedCell() const {
   return k_ * sizeof(double) + sizeof(Meta) + sizeof(CellId) + sizeof(size_t) + 3 * sizeof(void*);
 }
 
+void InstantMap::MergeNewer(const InstantMap& other) {
+  for (CellId c : other.Cells()) {
+    if (Has(c) && fused_time(c) >= other.fused_time(c)) continue;
+    Set(c, std::span<const double>(other.Get(c), k_), other.state_time(c), other.fused_time(c));
+  }
+}
+
 }  // namespace hsm::mapping

@@ -33,6 +33,8 @@ class InstantMap {
   // Stores p as the estimate at state time state_t (on the step grid) fused at fused_t.
   void Set(CellId c, std::span<const double> p, double state_t, double fused_t);
   std::vector<CellId> Cells() const;  // sorted
+  // Takes every cell of `other` that it has fused more recently (two robots' maps merged).
+  void MergeNewer(const InstantMap& other);
   size_t size() const { return index_.size(); }
   double BytesPerObservedCell() const;
 

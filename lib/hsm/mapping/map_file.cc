@@ -67,6 +67,7 @@ Json MapsToJson(const ContextMapper& mapper, const grid::PlaceSet& places, const
   if (!occupancy_yaml.empty()) j["occupancy_map"] = occupancy_yaml;
   j["replay"] = stats.ToJson();
   j["replay"]["log_loss_sum"] = stats.log_loss;
+  j["replay"]["log_evidence_sum"] = stats.log_evidence;
   auto name = [&](CellId c) { return places.Name(c); };
   Json cells = Json::object();
   const auto& inst = mapper.instant();
@@ -80,6 +81,7 @@ Json MapsToJson(const ContextMapper& mapper, const grid::PlaceSet& places, const
   Json hist = Json::array();
   for (const auto& h : mapper.historical()) hist.push_back(h.ToJson(name, packed));
   j["historical"] = hist;
+  if (mapper.candidates() > 1) j["model_choice"] = mapper.ModelChoiceToJson(name);
   return j;
 }
 
@@ -107,13 +109,8 @@ void MergeMaps(const ContextMapper& from, ContextMapper* into) {
     into->historical()[i].FlushAll();
     into->historical()[i].Merge(h);
   }
-  for (CellId c : from.instant().Cells()) {
-    if (into->instant().Has(c) && into->instant().fused_time(c) >= from.instant().fused_time(c))
-      continue;
-    const double* p = from.instant().Get(c);
-    into->instant().Set(c, std::span<const double>(p, from.k()), from.instant().state_time(c),
-                        from.instant().fused_time(c));
-  }
+  into->instant().MergeNewer(from.instant());
+  into->MergeModelChoice(from);
 }
 
 LoadedMaps ReadMapFile(const std::string& path) {
@@ -144,6 +141,7 @@ LoadedMaps ReadMapFile(const std::string& path) {
     out.stats.correct = r.at("correct").get<long long>();
     // The exact sum (the mean alone would not give it back bit for bit).
     out.stats.log_loss = r.at("log_loss_sum").get<double>();
+    out.stats.log_evidence = r.value("log_evidence_sum", 0.0);
     out.stats.first_t = r.at("first_t").get<double>();
     out.stats.last_t = r.at("last_t").get<double>();
     for (const auto& [cname, cj] : j.at("instant").at("cells").items()) {
@@ -157,6 +155,8 @@ LoadedMaps ReadMapFile(const std::string& path) {
     HSM_CHECK(hj.size() == out.mapper->historical().size(), DataError, path, ": file has ",
               hj.size(), " historical maps, options name ", out.mapper->historical().size());
     for (size_t i = 0; i < hj.size(); ++i) out.mapper->historical()[i].FromJson(hj[i], id, path);
+    out.mapper->ModelChoiceFromJson(j.contains("model_choice") ? j.at("model_choice") : Json(), id,
+                                    path);
   } catch (const Json::exception& e) {
     throw DataError(path + ": bad map file: " + e.what());
   }

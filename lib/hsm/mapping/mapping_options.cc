@@ -1,6 +1,7 @@
 #include "hsm/mapping/mapping_options.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
@@ -55,6 +56,72 @@ void MappingOptions::Check() const {
   }
   HSM_CHECK(logistic.sources().empty() || logistic.k() == k, ConfigError, "the logistic model has ",
             logistic.k(), " contexts for a label set of ", k);
+  const ModelChoiceOptions& mc = model_choice;
+  HSM_CHECK(mc.forgetting > 0 && mc.forgetting <= 1, ConfigError,
+            "model_choice.forgetting must be in (0, 1], got ", mc.forgetting);
+  HSM_CHECK(mc.scope == "place" || mc.scope == "dataset", ConfigError,
+            "model_choice.scope must be place or dataset, got '", mc.scope, "'");
+  HSM_CHECK(mc.combine == "average" || mc.combine == "select", ConfigError,
+            "model_choice.combine must be average or select, got '", mc.combine, "'");
+  for (size_t i = 0; i < mc.candidates.size(); ++i) {
+    const CandidateOptions& c = mc.candidates[i];
+    HSM_CHECK(!c.name.empty(), ConfigError, "model_choice.candidates[", i, "]: needs a name");
+    for (size_t j = 0; j < i; ++j)
+      HSM_CHECK(mc.candidates[j].name != c.name, ConfigError, "model_choice.candidates: name '",
+                c.name, "' appears twice");
+    try {
+      CandidateMappingOptions(*this, c).Check();
+    } catch (const ConfigError& e) {
+      throw ConfigError(internal::Concat("model_choice.candidates.", c.name, ": ", e.what()));
+    }
+  }
+}
+
+std::vector<CandidateOptions> DefaultCandidates() {
+  std::vector<CandidateOptions> c(3);
+  c[0].name = "stay x1";
+  c[1].name = "stay x10";
+  c[1].stay_scale = 10;
+  c[2].name = "stay x100";
+  c[2].stay_scale = 100;
+  return c;
+}
+
+MappingOptions CandidateMappingOptions(const MappingOptions& base, const CandidateOptions& c) {
+  MappingOptions o = base;
+  o.model_choice = ModelChoiceOptions();
+  o.model_choice.candidates.clear();
+  if (c.periodicities) {
+    o.periodicities.clear();
+    for (const auto& name : *c.periodicities) {
+      bool found = false;
+      for (const auto& p : base.periodicities)
+        if (p.name == name) {
+          o.periodicities.push_back(p);
+          found = true;
+        }
+      HSM_CHECK(found, ConfigError, "periodicities: no periodicity named '", name, "'");
+    }
+    // Weights of periodicities the candidate does not use would name unknown periodicities.
+    std::erase_if(o.fusion.periodic_weights, [&](const auto& kv) {
+      for (const auto& p : o.periodicities)
+        if (p.name == kv.first) return false;
+      return true;
+    });
+  }
+  if (c.method) o.historical.method = *c.method;
+  if (c.learning_rate) o.historical.learning_rate = *c.learning_rate;
+  if (c.forgetting) o.historical.forgetting = *c.forgetting;
+  if (c.prior_count) o.historical.prior_count = *c.prior_count;
+  if (c.periodic_mode) o.fusion.periodic_mode = *c.periodic_mode;
+  if (c.temporal_weight) o.fusion.temporal_weight = *c.temporal_weight;
+  if (c.stay_probability) o.transition.stay_probability = *c.stay_probability;
+  if (c.stay_scale) {
+    HSM_CHECK(*c.stay_scale > 0 && std::isfinite(*c.stay_scale), ConfigError,
+              "transition.stay_scale must be > 0, got ", *c.stay_scale);
+    o.transition.stay_probability = 1 - (1 - o.transition.stay_probability) / *c.stay_scale;
+  }
+  return o;
 }
 
 namespace {
@@ -81,9 +148,15 @@ Distribution ReadLabelDistribution(const Config& c, const LabelSet& labels) {
 
 }  // namespace
 
-MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir,
-                                  const LabelSet* data_labels) {
+MappingOptions SingleModelOptions() {
   MappingOptions o;
+  o.model_choice.candidates.clear();
+  return o;
+}
+
+MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir,
+                                  const LabelSet* data_labels, const MappingOptions* defaults) {
+  MappingOptions o = defaults ? *defaults : MappingOptions();
   std::vector<std::string> labels;
   if (c.Get("labels", &labels)) o.labels = LabelSet(labels);
   if (data_labels) {
@@ -157,9 +230,55 @@ MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir,
     perception::LogisticModel m = perception::LogisticModel::FromJsonFile(path, o.labels);
     for (const auto& [src, p] : m.sources()) o.logistic.Set(src, p);
   }
+  Config mc = c.Child("model_choice");
+  mc.Get("forgetting", &o.model_choice.forgetting);
+  mc.Get("scope", &o.model_choice.scope);
+  mc.Get("combine", &o.model_choice.combine);
+  if (mc.Has("candidates")) {
+    o.model_choice.candidates.clear();
+    for (const Config& cc : mc.List("candidates")) {
+      CandidateOptions co;
+      cc.Get("name", &co.name);
+      auto opt = [&](const Config& sec, const std::string& key, auto* out) {
+        typename std::remove_reference_t<decltype(*out)>::value_type v;
+        if (sec.Get(key, &v)) *out = v;
+      };
+      opt(cc, "periodicities", &co.periodicities);
+      Config ch = cc.Child("historical");
+      opt(ch, "method", &co.method);
+      opt(ch, "learning_rate", &co.learning_rate);
+      opt(ch, "forgetting", &co.forgetting);
+      opt(ch, "prior_count", &co.prior_count);
+      Config cf = cc.Child("fusion");
+      opt(cf, "periodic_mode", &co.periodic_mode);
+      opt(cf, "temporal_weight", &co.temporal_weight);
+      Config ct = cc.Child("transition");
+      opt(ct, "stay_probability", &co.stay_probability);
+      opt(ct, "stay_scale", &co.stay_scale);
+      o.model_choice.candidates.push_back(co);
+    }
+  }
   o.Check();
   return o;
 }
+
+namespace {
+
+Json CandidateOptionsToJson(const CandidateOptions& c) {
+  Json j = {{"name", c.name}};
+  if (c.periodicities) j["periodicities"] = *c.periodicities;
+  if (c.method) j["historical"]["method"] = *c.method;
+  if (c.learning_rate) j["historical"]["learning_rate"] = *c.learning_rate;
+  if (c.forgetting) j["historical"]["forgetting"] = *c.forgetting;
+  if (c.prior_count) j["historical"]["prior_count"] = *c.prior_count;
+  if (c.periodic_mode) j["fusion"]["periodic_mode"] = *c.periodic_mode;
+  if (c.temporal_weight) j["fusion"]["temporal_weight"] = *c.temporal_weight;
+  if (c.stay_probability) j["transition"]["stay_probability"] = *c.stay_probability;
+  if (c.stay_scale) j["transition"]["stay_scale"] = *c.stay_scale;
+  return j;
+}
+
+}  // namespace
 
 Json MappingOptions::ToJson() const {
   Json edges = Json::array();
@@ -179,6 +298,12 @@ Json MappingOptions::ToJson() const {
       if ((*observation.empty_cell)[i] > 0) ec[labels.name(i)] = (*observation.empty_cell)[i];
     ob["empty_cell"] = ec;
   }
+  Json candidates = Json::array();
+  for (const auto& c : model_choice.candidates) candidates.push_back(CandidateOptionsToJson(c));
+  const Json mc = {{"candidates", candidates},
+                   {"forgetting", model_choice.forgetting},
+                   {"scope", model_choice.scope},
+                   {"combine", model_choice.combine}};
   return {{"labels", labels.names()},
           {"transition",
            {{"stay_probability", transition.stay_probability},
@@ -202,7 +327,8 @@ Json MappingOptions::ToJson() const {
             {"step_s", fusion.step_s},
             {"likelihood_floor", fusion.likelihood_floor}}},
           {"observation", ob},
-          {"logistic", logistic.ToJson()}};
+          {"logistic", logistic.ToJson()},
+          {"model_choice", mc}};
 }
 
 MappingOptions MappingOptionsFromJson(const Json& j, const std::string& where) {

@@ -39,6 +39,42 @@ struct ObservationModelOptions {
   std::optional<Distribution> empty_cell;
 };
 
+// One candidate model of the online model choice (see context_mapper.h): the base options with
+// some of them changed. Unset fields keep the base's value.
+struct CandidateOptions {
+  std::string name;
+  std::optional<std::vector<std::string>> periodicities;  // names of base periodicities to use
+  std::optional<std::string> method;                      // historical.method
+  std::optional<double> learning_rate, forgetting, prior_count;  // historical.*
+  std::optional<std::string> periodic_mode;                      // fusion.periodic_mode
+  std::optional<double> temporal_weight;                         // fusion.temporal_weight
+  std::optional<double> stay_probability;                        // transition.stay_probability
+  // Multiplies the mean stay 1 / (1 - p) of the (base or given) stay probability p: the
+  // candidate's p is 1 - (1 - p) / stay_scale.
+  std::optional<double> stay_scale;
+};
+
+// The default candidates: the base options with the mean stay of a context (eq. 2.16's p)
+// 1, 10 and 100 times as long (p = 0.9, 0.99, 0.999 with the default p; 10, 100 and 1000
+// minutes). Historical maps are shared by all three.
+std::vector<CandidateOptions> DefaultCandidates();
+
+// hsm's online model choice. With two or more candidates every one of them fuses the same
+// evidence; each is scored by its prequential log-likelihood of that evidence (it predicts the
+// evidence before it learns from it), and the posterior is their Bayesian model average with
+// weights from those scores. No ground truth is needed.
+struct ModelChoiceOptions {
+  // Fewer than two: the base options alone (an empty list in a config turns model choice off).
+  std::vector<CandidateOptions> candidates = DefaultCandidates();
+  // Kept fraction of a candidate's log score per scored observation (1: plain Bayesian model
+  // averaging; below 1 lets the choice change when the data do; 0.999 keeps about the last
+  // 1000 observations of a place).
+  double forgetting = 0.999;
+  std::string scope = "place";  // the weights follow each place's scores, or the data set's
+  // "average": the model average; "select": the posterior of the best-scored candidate so far.
+  std::string combine = "average";
+};
+
 struct MappingOptions {
   LabelSet labels = LabelSet::OfficeContexts();
   TransitionOptions transition;
@@ -52,17 +88,27 @@ struct MappingOptions {
   ObservationModelOptions observation;
   perception::LogisticModel logistic;             // eq. 2.5 parameters per scalar evidence source
   std::vector<std::string> logistic_model_paths;  // hsm.logistic files (config logistic_model)
+  ModelChoiceOptions model_choice;
 
   void Check() const;
   Json ToJson() const;
 };
 
+// The options of one candidate: the base with the candidate's changes and no model choice.
+MappingOptions CandidateMappingOptions(const MappingOptions& base, const CandidateOptions& c);
+
 // Reads the `mapping` section (or a whole file of it). Unknown keys are ConfigErrors.
 // `labels`, when given, is the label set the data imposes (a timeline's activities or a label
 // mapping's targets): label-dependent options are read against it, and a `labels` key in the
 // config must then equal it.
+// `defaults`, when given, are the values of keys the config does not set (else the defaults
+// above).
 MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir = ".",
-                                  const LabelSet* labels = nullptr);
+                                  const LabelSet* labels = nullptr,
+                                  const MappingOptions* defaults = nullptr);
+// The defaults without model choice: one model, the thesis' structure with hsm's two
+// improvements (the simulator's default; its planner thresholds were chosen with it).
+MappingOptions SingleModelOptions();
 // Reads MappingOptions back from ToJson() output (map files carry their options).
 MappingOptions MappingOptionsFromJson(const Json& j, const std::string& where);
 

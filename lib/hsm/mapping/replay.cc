@@ -16,6 +16,7 @@ Json ReplayStats::ToJson() const {
           {"correct", correct},
           {"accuracy", scored ? static_cast<double>(correct) / scored : 0.0},
           {"mean_log_loss", scored ? log_loss / scored : 0.0},
+          {"mean_log_evidence", fusions ? log_evidence / fusions : 0.0},
           {"first_t", first_t},
           {"last_t", last_t}};
 }
@@ -33,6 +34,7 @@ void ReplayStats::Add(const ReplayStats& o) {
   scored += o.scored;
   correct += o.correct;
   log_loss += o.log_loss;
+  log_evidence += o.log_evidence;
 }
 
 SimulatedClassifier SimulatedClassifier::Diagonal(int k, double d) {
@@ -94,10 +96,12 @@ void Replayer::EvidenceTerms(const std::vector<io::EvidenceTerm>& ev,
 }
 
 std::span<const double> Replayer::FuseCell(CellId cell, double t,
-                                           std::span<const LikelihoodTerm> terms, int truth) {
+                                           std::span<const LikelihoodTerm> terms, int truth,
+                                           bool about_contexts) {
   const int k = mapper_->k();
-  std::span<const double> post = mapper_->Fuse(cell, t, terms);
+  std::span<const double> post = mapper_->Fuse(cell, t, terms, about_contexts);
   ++stats_.fusions;
+  stats_.log_evidence += mapper_->last_log_evidence();
   if (truth >= 0) {
     ++stats_.scored;
     if (Argmax(post) == truth) ++stats_.correct;
@@ -183,7 +187,8 @@ void Replayer::Apply(const io::Observation& o, const std::string& file) {
       if (!per_cell.count(c)) per_cell[c].push_back({1.0, *empty});
   for (auto& [c, v] : per_cell) {
     auto it = truth_of.find(c);
-    FuseCell(c, o.t, v, it == truth_of.end() ? -1 : it->second);
+    const bool person = !(empty && v.size() == 1 && v[0].p.data() == empty->data());
+    FuseCell(c, o.t, v, it == truth_of.end() ? -1 : it->second, person);
   }
 }
 

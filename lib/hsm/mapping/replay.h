@@ -21,6 +21,9 @@ struct ReplayStats {
   long long scored = 0;   // fusions with a ground-truth label
   long long correct = 0;  // ... whose posterior argmax equals it
   double log_loss = 0;    // sum of -ln P(truth) over scored fusions
+  // Sum over fusions of ln of the evidence's predictive likelihood (what model choice scores
+  // by; it needs no ground truth).
+  double log_evidence = 0;
   double first_t = 0, last_t = 0;
   Json ToJson() const;
   // Counts of two replays together (e.g. two robots' maps merged).
@@ -54,9 +57,10 @@ class Replayer {
   // Applies one record; `file` names the source in errors. Records must come in time order.
   void Apply(const io::Observation& o, const std::string& file);
   // Fuses evidence into one cell, learns the historical maps and scores against `truth` (< 0:
-  // none). Returns the posterior.
+  // none). Returns the posterior. `about_contexts` false: the evidence is the empty-cell
+  // convention, not a sensor's word on a person's context (see ContextMapper::Fuse).
   std::span<const double> FuseCell(CellId cell, double t, std::span<const LikelihoodTerm> terms,
-                                   int truth);
+                                   int truth, bool about_contexts = true);
   const ReplayStats& stats() const { return stats_; }
   // Checks that time does not go backwards, counts the record and commits ended slots.
   void Tick(double t, const std::string& file, long line);

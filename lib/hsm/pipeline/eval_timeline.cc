@@ -32,7 +32,7 @@ void RunEvalTimeline(const EvalTimelineOptions& f) {
                                                   : mapping::SimulatedClassifier::Mode::kSampled;
 
   std::vector<eval::TimelineVariant> variants;
-  const auto all = eval::StandardVariants();
+  const auto all = eval::VariantsFor(bo.base);
   if (f.variants.empty()) {
     variants = all;
   } else {

@@ -14,7 +14,8 @@ struct EvalTimelineOptions {
   // confusion.matrix) or a matrix file
   std::vector<std::string> classifiers = {"0.2", "0.8", "matrix"};
   // --variants: comma-separated subset of: none, T, day, day+T, day+week, day+week+T, 'dirichlet
-  // day+week', 'dirichlet day+week+T', day+week+T-prior, 'dirichlet day+week+T-prior' (default all)
+  // day+week', 'dirichlet day+week+T', day+week+T-prior, 'dirichlet day+week+T-prior', auto,
+  // 'candidate NAME' (default all)
   std::vector<std::string> variants;
   // --mapping: label mapping YAML onto other labels, e.g. datasets/aruba/office-contexts.yaml
   std::string mapping;

@@ -148,6 +148,19 @@ void RunMapReplay(const MapReplayOptions& f) {
                     {"bytes_per_observed_cell", h.BytesPerObservedCell()}});
   summary["historical"] = hist;
   summary["instant_bytes_per_observed_cell"] = mapper->instant().BytesPerObservedCell();
+  if (mapper->candidates() > 1) {
+    // The model each place chose (its largest weight); maps.json has every place's weights.
+    const Json mc = mapper->ModelChoiceToJson([&](mapping::CellId c) { return places.Name(c); });
+    Json count = Json::object();
+    for (const auto& [place, cell] : mc["cells"].items()) {
+      const std::string chosen = cell["chosen"];
+      count[chosen] = count.value(chosen, 0) + 1;
+    }
+    summary["model_choice"] = {{"candidates", mc["candidates"]},
+                               {"dataset_weights", mc["dataset_weights"]},
+                               {"places_by_chosen_model", count}};
+    LogInfo("model choice: places by chosen model " + count.dump());
+  }
   WriteJsonFile(JoinPath(out, "replay.json"), summary);
   if (occ && places.kind() == grid::PlaceSet::Kind::kGrid)
     viz::RenderGridMap(*mapper, places, *occ, st.last_t, JoinPath(out, "maps.png"));

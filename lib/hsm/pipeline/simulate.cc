@@ -22,7 +22,7 @@ void RunSimulate(const SimulateCommandOptions& f) {
   Config cfg = LoadConfig(f.run);
   const std::string base = ConfigDir(f.run);
   sim::SimulationConfig sc;
-  sc.mapping = mapping::ReadMappingOptions(cfg.Child("mapping"), base, &world.labels);
+  sc.mapping = mapping::ReadMappingOptions(cfg.Child("mapping"), base, &world.labels, &sc.mapping);
   sc.behaviours = planning::ReadBehaviourTable(cfg.Child("behaviours"));
   sc.planner = planning::ReadPlannerOptions(cfg.Child("planner"));
   sim::SimulateOptions o;

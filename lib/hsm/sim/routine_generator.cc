@@ -219,14 +219,29 @@ long long WriteOfficeDataset(const OfficeRoutineOptions& o, const std::string& d
     places += buf;
   }
   AtomicWriteFile(JoinPath(dir, "places.yaml"), places);
-  for (const auto& tl : people) io::WriteTimeline(tl, JoinPath(dir, "timelines/" + tl.dir));
-
   // The patrol log: the robot dwells at each waypoint; people it sees get a posture-classifier
   // likelihood (a detection j drawn from the confusion row of their true context, then the
   // column C[.][j]) and their true context.
   const LabelSet labels = LabelSet::OfficeContexts();
   const int k = labels.size();
   const double d = o.classifier_diagonal, off = (1 - d) / (k - 1);
+  // Each timeline carries that classifier as its confusion.matrix (row 0: None, as ECAI data
+  // sets have it), so `hsm eval timeline --classifiers matrix` runs on generated offices.
+  std::string matrix;
+  for (int i = 0; i <= k; ++i) {
+    for (int j = 0; j <= k; ++j) {
+      const double v = i == 0 || j == 0 ? (i == j ? 1.0 : 0.0) : (i == j ? d : off);
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%s%.9g", j ? " " : "", v);
+      matrix += buf;
+    }
+    matrix += '\n';
+  }
+  for (const auto& tl : people) {
+    const std::string tdir = JoinPath(dir, "timelines/" + tl.dir);
+    io::WriteTimeline(tl, tdir);
+    AtomicWriteFile(JoinPath(tdir, "confusion.matrix"), matrix);
+  }
   Rng rng(o.seed ^ 0x9e3779b97f4a7c15ULL);
   io::ObservationLogWriter log(JoinPath(dir, "observations.jsonl"), labels);
   const int n_places = static_cast<int>(w.places.size());

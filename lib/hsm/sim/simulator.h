@@ -87,7 +87,10 @@ struct SimulationResult {
 struct SimulationConfig {
   planning::BehaviourTable behaviours = planning::BehaviourTable::Thesis();
   planning::PlannerOptions planner;
-  mapping::MappingOptions mapping;
+  // One model unless a config adds model-choice candidates: the planner's entropy thresholds
+  // were chosen with one model's forecasts (candidates with long stays forecast confidently
+  // from the temporal term alone, before any history exists).
+  mapping::MappingOptions mapping = mapping::SingleModelOptions();
 };
 
 // Runs every policy of `o` over o.days days of `w`. Throws ConfigError / DataError on a bad
