@@ -42,6 +42,6 @@ mapping:
       # forgetting, prior_count}, fusion: {periodic_mode, temporal_weight},
       # transition: {stay_probability}. Candidates with equal periodicity and historical
       # options share their historical maps (bayes maps also need equal stay_probability).
-    forgetting: 0.999          # kept fraction of a candidate's log score per scored observation
+    forgetting: 0.9999         # kept fraction of a candidate's log score per scored observation
     scope: place               # place: weights per place | dataset: one set for all places
     combine: average           # average: Bayesian model average | select: the best so far

@@ -146,7 +146,19 @@ TEST_F(MapReplay, NamedPlacesModeWritesNamedMapsAndNoPicture) {
   for (const auto& p : maps["places"]["places"]) names.push_back(p["name"]);
   EXPECT_EQ(names,
             (std::vector<std::string>{"desk_0", "desk_1", "meeting_room", "kitchen", "sofa"}));
-  EXPECT_EQ(ReadJson(P("N/replay.json"))["stats"]["records"], 7 * 1440);
+  const Json replay = ReadJson(P("N/replay.json"));
+  EXPECT_EQ(replay["stats"]["records"], 7 * 1440);
+  EXPECT_LT(replay["stats"]["mean_log_evidence"].get<double>(), 0.0);
+  // The defaults' model choice: every place that saw someone chose a candidate, in both files.
+  int chosen = 0;
+  for (const auto& [name, n] : replay["model_choice"]["places_by_chosen_model"].items())
+    chosen += n.get<int>();
+  EXPECT_EQ(chosen, static_cast<int>(maps["model_choice"]["cells"].size()));
+  EXPECT_GE(chosen, 1);
+  for (const auto& [place, cell] : maps["model_choice"]["cells"].items()) {
+    EXPECT_EQ(cell["weights"].size(), 3u) << place;
+    EXPECT_EQ(cell["states"].size(), 3u) << place;
+  }
   EXPECT_TRUE(Exists(P("N/effective-config.json")));
   EXPECT_FALSE(Exists(P("N/maps.png"))) << "a named-places replay drew a grid picture";
 }
@@ -335,6 +347,55 @@ TEST_F(EvalTimeline, EveryVariantCanBeSelectedByName) {
   ASSERT_EQ(r.exit_code, 0) << r;
   EXPECT_TRUE(ReadFile(P("all/timeline-report.json")) == ReadFile(P("named/timeline-report.json")))
       << "--variants " << names << " gives another report than the default";
+}
+
+// The defaults choose among three candidates: "auto" and each candidate alone are rows, the
+// report names the model every place chose, and without candidates "auto" is the single model.
+TEST_F(EvalTimeline, ModelChoiceRowsAndTheChosenModelPerPlace) {
+  ASSERT_NO_FATAL_FAILURE(Generate("D"));
+  RunResult r =
+      Hsm({"eval", "timeline", P("D/timelines/p0"), "--classifiers", "0.8,matrix", "--variants",
+           "auto,candidate stay x1,candidate stay x100,dirichlet day+week+T-prior", "--out", P("E"),
+           "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json rep = ReadJson(P("E/timeline-report.json"));
+  ASSERT_EQ(rep["results"].size(), 8u);
+  std::map<std::string, const Json*> by;
+  for (const auto& res : rep["results"])
+    by[res["variant"].get<std::string>() + "/" + res["classifier"].get<std::string>()] = &res;
+  for (const char* c : {"0.8", "matrix"}) {
+    const Json& a = *by.at(std::string("auto/") + c);
+    ASSERT_TRUE(a["model_choice"].is_object()) << a.dump();
+    EXPECT_EQ(a["model_choice"]["candidates"],
+              Json(std::vector<std::string>{"stay x1", "stay x10", "stay x100"}));
+    EXPECT_GE(a["model_choice"]["cells"].size(), 1u);
+    EXPECT_LT(a["log_evidence"].get<double>(), 0.0);
+    // The first candidate alone is hsm's single model.
+    EXPECT_EQ((*by.at(std::string("candidate stay x1/") + c))["correct"],
+              (*by.at(std::string("dirichlet day+week+T-prior/") + c))["correct"]);
+    EXPECT_TRUE(by.at(std::string("candidate stay x1/") + c)->at("model_choice").is_null());
+  }
+  // The generated timeline carries its classifier (diagonal 0.7) as confusion.matrix.
+  EXPECT_NEAR(by.at("candidate stay x1/matrix")->at("pooled_accuracy").get<double>(), 0.9, 0.1);
+  const std::string md = ReadFile(P("E/timeline-report.md"));
+  EXPECT_NE(md.find("Model chosen per place by `auto`"), std::string::npos) << md;
+  EXPECT_NE(md.find("| desk_0 | stay x"), std::string::npos) << md;
+
+  WriteFile(P("one.yaml"), "mapping:\n  model_choice: {candidates: []}\n");
+  r = Hsm({"eval", "timeline", P("D/timelines/p0"), "--classifiers", "0.8", "--config",
+           P("one.yaml"), "--out", P("one"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json one = ReadJson(P("one/timeline-report.json"));
+  EXPECT_EQ(one["results"].size(), 11u);  // the fixed variants and auto; no candidates
+  for (const auto& res : one["results"])
+    if (res["variant"] == "auto") {
+      EXPECT_TRUE(res["model_choice"].is_null());
+      EXPECT_EQ(res["correct"], (*by.at("dirichlet day+week+T-prior/0.8"))["correct"]);
+    }
+  r = Hsm({"eval", "timeline", P("D/timelines/p0"), "--classifiers", "0.8", "--config",
+           P("one.yaml"), "--variants", "candidate stay x10", "--out", P("none"), "--quiet"});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("unknown variant 'candidate stay x10'"), std::string::npos) << r;
 }
 
 TEST_F(EvalTimeline, UnknownVariantIsAUsageErrorNamingIt) {

@@ -95,6 +95,20 @@ TEST_F(Aruba, EvalTimelineAllVariantsMeetTheTargets) {
   }
 }
 
+// With independent classifier errors (sampled mode) the defaults' model choice reaches the
+// targets the single model misses: >= 0.80 (weak) and >= 0.97 (strong) pooled.
+TEST_F(Aruba, SampledModeModelChoiceMeetsTheTargets) {
+  const RunResult r =
+      Hsm({"eval", "timeline", dir_, "--classifiers", "0.2,0.8", "--classifier-mode", "sampled",
+           "--variants", std::string("auto,") + kPriorInTransition, "--threads", "2", "--out",
+           P("S"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const auto acc = Accuracies(ReadJson(P("S/timeline-report.json")));
+  EXPECT_GE(acc.at({"0.2", "auto"}), 0.80);
+  EXPECT_GE(acc.at({"0.8", "auto"}), 0.97);
+  EXPECT_GT(acc.at({"0.2", "auto"}), acc.at({"0.2", kPriorInTransition}) + 0.1);
+}
+
 TEST_F(Aruba, MapReplayWithTheOfficeMappingHasTheSixOfficeContexts) {
   const RunResult r = Hsm({"map-replay", "--timeline", dir_, "--mapping",
                            SourceDir() + "/datasets/aruba/office-contexts.yaml", "--classifier",

@@ -253,6 +253,18 @@ TEST_F(MapFileTest, ModelChoiceStateThatDisagreesWithTheOptionsIsADataError) {
       ThrowsWith<DataError>([&] { ReadMapFile(path); }, {path, "cell desk has 1 scores for 3"}));
 }
 
+// Files written before model choice existed have no model_choice in their options: they hold
+// one model, and read back as one.
+TEST_F(MapFileTest, FilesFromBeforeModelChoiceReadAsOneModel) {
+  ContextMapper m{SingleModelOptions()};
+  Populate(m);
+  Json j = MapsToJson(m, Places(), ReplayStats{}, "");
+  j["options"].erase("model_choice");
+  LoadedMaps l = ReadMapFile(Write(j));
+  EXPECT_EQ(l.mapper->candidates(), 1);
+  ExpectSameMaps(m, *l.mapper);
+}
+
 TEST_F(MapFileTest, MissingSectionIsADataError) {
   Json j = Sample();
   j.erase("replay");

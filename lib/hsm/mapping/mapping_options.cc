@@ -334,7 +334,10 @@ Json MappingOptions::ToJson() const {
 MappingOptions MappingOptionsFromJson(const Json& j, const std::string& where) {
   // The JSON written by ToJson() is also valid YAML (YAML 1.2 is a superset of JSON).
   Config c = Config::Parse(j.dump(), where + " (options)");
-  MappingOptions o = ReadMappingOptions(c);
+  // Files from before model choice existed hold one model's options.
+  const MappingOptions single = SingleModelOptions();
+  MappingOptions o =
+      ReadMappingOptions(c, ".", nullptr, j.contains("model_choice") ? nullptr : &single);
   c.Finish();
   return o;
 }

@@ -67,9 +67,9 @@ struct ModelChoiceOptions {
   // Fewer than two: the base options alone (an empty list in a config turns model choice off).
   std::vector<CandidateOptions> candidates = DefaultCandidates();
   // Kept fraction of a candidate's log score per scored observation (1: plain Bayesian model
-  // averaging; below 1 lets the choice change when the data do; 0.999 keeps about the last
-  // 1000 observations of a place).
-  double forgetting = 0.999;
+  // averaging; below 1 lets the choice change when the data do; 0.9999 remembers about the
+  // last 10,000 observations of a place, a week of minutes).
+  double forgetting = 0.9999;
   std::string scope = "place";  // the weights follow each place's scores, or the data set's
   // "average": the model average; "select": the posterior of the best-scored candidate so far.
   std::string combine = "average";
