@@ -178,3 +178,15 @@ TEST(Config, MapValues) {
 
 }  // namespace
 }  // namespace hsm
+
+namespace hsm {
+namespace {
+
+TEST(Config, TextThatIsNotUtf8IsAConfigErrorNamingTheLine) {
+  EXPECT_TRUE(ThrowsWith<ConfigError>(
+      [] { Config::Parse("mapping:\n  labels: [a, \xfe\xff]\n", "x.yaml"); },
+      {"x.yaml:2: not valid UTF-8 (byte 24)"}));
+}
+
+}  // namespace
+}  // namespace hsm

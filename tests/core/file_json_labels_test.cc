@@ -206,3 +206,24 @@ TEST(PathBelow, NamesFollowThePathsAsWritten) {
 
 }  // namespace path_below_test
 }  // namespace hsm
+
+namespace hsm {
+namespace {
+
+TEST(Utf8, ValidTextPassesAndTheFirstBadByteIsNamed) {
+  EXPECT_TRUE(IsValidUtf8(""));
+  EXPECT_TRUE(IsValidUtf8("concentrating"));
+  EXPECT_TRUE(IsValidUtf8("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"));  // é € 😀
+  size_t bad = 99;
+  EXPECT_FALSE(IsValidUtf8("ab\xfe\xff", &bad));
+  EXPECT_EQ(bad, 2u);
+  EXPECT_FALSE(IsValidUtf8("x\xc3", &bad));  // cut short
+  EXPECT_EQ(bad, 1u);
+  EXPECT_FALSE(IsValidUtf8("\xc0\xaf"));          // overlong '/'
+  EXPECT_FALSE(IsValidUtf8("\xed\xa0\x80"));      // a surrogate
+  EXPECT_FALSE(IsValidUtf8("\xf4\x90\x80\x80"));  // beyond U+10FFFF
+  EXPECT_FALSE(IsValidUtf8("\x80"));              // a lone continuation byte
+}
+
+}  // namespace
+}  // namespace hsm

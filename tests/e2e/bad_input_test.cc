@@ -216,27 +216,33 @@ namespace fuzz_regressions {
 TEST(FuzzRegressions, EveryCrashingInputIsACleanError) {
   const std::filesystem::path root = SourceDir() + "/fuzz/regressions";
   ASSERT_TRUE(std::filesystem::is_directory(root));
-  const std::map<std::string, std::vector<std::string>> command = {
-      {"map_file", {"map-query"}},
-      {"pcd", {"extract", "objects"}},
-      {"observation_log", {"map-replay", "--log"}}};
+  // Per reader: a command that reads the input, and its exit code (1 bad data, 2 bad config).
+  struct Reader {
+    std::vector<std::string> args;
+    int exit_code;
+  };
+  const std::map<std::string, Reader> command = {
+      {"map_file", {{"map-query"}, 1}},
+      {"pcd", {{"extract", "objects"}, 1}},
+      {"observation_log", {{"map-replay", "--log"}, 1}},
+      {"mapping_config", {{"generate", "office", "--config"}, 2}}};
   TempDir tmp;
   int inputs = 0;
   for (const auto& dir : std::filesystem::directory_iterator(root)) {
     const std::string reader = dir.path().filename().string();
     ASSERT_TRUE(command.count(reader)) << "no command reads " << reader;
     for (const auto& f : std::filesystem::directory_iterator(dir.path())) {
-      std::vector<std::string> args = command.at(reader);
+      std::vector<std::string> args = command.at(reader).args;
       args.push_back(f.path().string());
       args.insert(args.end(), {"--out", tmp.path() + "/out-" + std::to_string(inputs), "--quiet"});
       if (reader == "map_file") args.resize(2);  // map-query prints, writes nothing
       const RunResult r = RunHsm(args, tmp.path());
-      EXPECT_EQ(r.exit_code, 1) << r;
+      EXPECT_EQ(r.exit_code, command.at(reader).exit_code) << r;
       EXPECT_NE(r.err.find(f.path().filename().string()), std::string::npos) << r;
       ++inputs;
     }
   }
-  EXPECT_GE(inputs, 2);
+  EXPECT_GE(inputs, 3);
 }
 
 }  // namespace fuzz_regressions

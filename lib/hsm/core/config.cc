@@ -1,6 +1,9 @@
 #include "hsm/core/config.h"
 
+#include <algorithm>
+
 #include "hsm/core/file.h"
+#include "hsm/core/json.h"
 
 namespace hsm {
 
@@ -14,6 +17,13 @@ Config::Config(YAML::Node node, std::string source, std::string path)
       children_(std::make_shared<std::vector<Config>>()) {}
 
 Config Config::Parse(const std::string& text, const std::string& source) {
+  // YAML is Unicode, and names from a config end up in JSON outputs.
+  size_t bad = 0;
+  if (!IsValidUtf8(text, &bad)) {
+    const long line = 1 + std::count(text.begin(), text.begin() + bad, '\n');
+    throw ConfigError(internal::Concat(source, ":", line, ": not valid UTF-8 (byte ", bad + 1,
+                                       "); YAML files are UTF-8 text"));
+  }
   YAML::Node n;
   try {
     n = YAML::Load(text);

@@ -20,6 +20,10 @@ Json ParseJsonLine(std::string_view line, const std::string& where);
 // Checks "format" == "hsm.<kind>" and 1 <= version <= max_version; returns the version.
 int CheckJsonFormat(const Json& j, const std::string& kind, int max_version,
                     const std::string& path);
+// Whether s is valid UTF-8 (what JSON strings must be: a name read from a text file ends up in
+// JSON outputs, which cannot hold other bytes). On false, *bad (when given) is the offset of
+// the first byte that is not.
+bool IsValidUtf8(std::string_view s, size_t* bad = nullptr);
 // Pretty (indent 1) or compact dump, then AtomicWriteFile.
 void WriteJsonFile(const std::string& path, const Json& j, bool pretty = true);
 

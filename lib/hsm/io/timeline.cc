@@ -9,6 +9,7 @@
 #include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
+#include "hsm/core/json.h"
 #include "hsm/io/text_lines.h"
 
 namespace hsm::io {
@@ -37,6 +38,7 @@ std::vector<std::string> ReadNames(const std::string& path) {
     }
     HSM_CHECK(!blank_line, DataError, Where(path, blank_line),
               "empty line (expected one name per line)");
+    HSM_CHECK(IsValidUtf8(name), DataError, Where(path, line), "not valid UTF-8 text");
     HSM_CHECK(seen.insert(name).second, DataError, Where(path, line), "name '", name,
               "' appears twice");
     names.emplace_back(name);

@@ -290,34 +290,27 @@ bool ContextMapper::HeadPrior(const Head& h, CellId cell, double t, std::span<do
   return any;
 }
 
-namespace {
-
-// out = sum_m w_m f_m over the candidates whose f_m exists (weights renormalised over them);
-// false when none does.
-template <typename F>
-bool AverageOverCandidates(int n, std::span<const double> w, int k, std::span<double> out, F f) {
-  Scratch one(k);
+bool ContextMapper::Averaged(HeadFn fn, CellId cell, double t, std::span<double> out) const {
+  const int n = candidates();
+  if (n == 1) return (this->*fn)(*heads_[0], cell, t, out);
+  // sum_m w_m f_m over the candidates whose f_m exists (weights renormalised over them).
+  std::vector<double> w(n);
+  CandidateWeights(cell, w);
+  Scratch one(k_);
   double total = 0;
   std::fill(out.begin(), out.end(), 0.0);
   for (int m = 0; m < n; ++m) {
-    if (w[m] == 0 || !f(m, one.span())) continue;
+    if (w[m] == 0 || !(this->*fn)(*heads_[m], cell, t, one.span())) continue;
     total += w[m];
-    for (int e = 0; e < k; ++e) out[e] += w[m] * one.span()[e];
+    for (int e = 0; e < k_; ++e) out[e] += w[m] * one[e];
   }
   if (total <= 0) return false;
   for (double& v : out) v /= total;
   return true;
 }
 
-}  // namespace
-
 bool ContextMapper::PeriodicPrior(CellId cell, double t, std::span<double> out) const {
-  if (candidates() == 1) return HeadPrior(*heads_[0], cell, t, out);
-  std::vector<double> w(candidates());
-  CandidateWeights(cell, w);
-  return AverageOverCandidates(candidates(), w, k_, out, [&](int m, std::span<double> o) {
-    return HeadPrior(*heads_[m], cell, t, o);
-  });
+  return Averaged(&ContextMapper::HeadPrior, cell, t, out);
 }
 
 bool ContextMapper::HeadEstimate(const Head& h, CellId cell, double t,
@@ -355,12 +348,7 @@ bool ContextMapper::HeadEstimate(const Head& h, CellId cell, double t,
 }
 
 bool ContextMapper::Estimate(CellId cell, double t, std::span<double> out) const {
-  if (candidates() == 1) return HeadEstimate(*heads_[0], cell, t, out);
-  std::vector<double> w(candidates());
-  CandidateWeights(cell, w);
-  return AverageOverCandidates(candidates(), w, k_, out, [&](int m, std::span<double> o) {
-    return HeadEstimate(*heads_[m], cell, t, o);
-  });
+  return Averaged(&ContextMapper::HeadEstimate, cell, t, out);
 }
 
 bool ContextMapper::Predict(CellId cell, double t, int n_steps, std::span<double> out) const {

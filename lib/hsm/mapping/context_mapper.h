@@ -124,6 +124,10 @@ class ContextMapper {
                                std::span<double> out) const;
   bool HeadPrior(const Head& h, CellId cell, double t, std::span<double> out) const;
   bool HeadEstimate(const Head& h, CellId cell, double t, std::span<double> out) const;
+  // One candidate's answer, or the candidates' answers averaged with their weights at the cell
+  // (over those that have one; false when none has).
+  using HeadFn = bool (ContextMapper::*)(const Head&, CellId, double, std::span<double>) const;
+  bool Averaged(HeadFn fn, CellId cell, double t, std::span<double> out) const;
   // One candidate's fusion of the evidence product `lik`: its posterior into `post`, stored in
   // its instant map; returns Z (see above).
   double FuseHead(Head& h, CellId cell, double t, std::span<const double> lik,

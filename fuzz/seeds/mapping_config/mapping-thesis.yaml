@@ -1,0 +1,11 @@
+# The thesis' mapping method exactly (Chapter 3): Bayes-filter historical maps (eq. 2.17,
+# Table 3-1) whose periodic terms multiply the posterior at every timestamp (eq. 2.18).
+# configs/mapping.yaml lists every key; the hsm defaults differ in these two and in choosing
+# among candidate models online (model_choice), which the thesis does not do.
+mapping:
+  historical:
+    method: bayes
+  fusion:
+    periodic_mode: product
+  model_choice:
+    candidates: []
