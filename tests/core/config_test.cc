@@ -8,6 +8,7 @@
 
 #include "common/test_util.h"
 #include "hsm/core/error.h"
+#include "hsm/core/file.h"
 
 namespace hsm {
 namespace {
@@ -186,6 +187,24 @@ TEST(Config, TextThatIsNotUtf8IsAConfigErrorNamingTheLine) {
   EXPECT_TRUE(ThrowsWith<ConfigError>(
       [] { Config::Parse("mapping:\n  labels: [a, \xfe\xff]\n", "x.yaml"); },
       {"x.yaml:2: not valid UTF-8 (byte 24)"}));
+}
+
+}  // namespace
+}  // namespace hsm
+
+namespace hsm {
+namespace {
+
+TEST(Config, AListOrMapAsAKeyIsAConfigErrorNamingTheLine) {
+  EXPECT_TRUE(ThrowsWith<ConfigError>(
+      [] { Config::Parse("mapping:\n  observation:\n    ? [a, b]\n    : 1\n", "x.yaml"); },
+      {"x.yaml:3: a key must be a plain name"}));
+  EXPECT_TRUE(ThrowsWith<ConfigError>([] { Config::Parse("a:\n  - {? {b: 1} : 2}\n", "y.yaml"); },
+                                      {"y.yaml:2: a key must"}));
+}
+
+TEST(Config, FileExistsIsFalseForANameTooLong) {
+  EXPECT_FALSE(FileExists(internal::Concat("/tmp/", std::string(5000, 'x'))));
 }
 
 }  // namespace

@@ -225,7 +225,10 @@ TEST(FuzzRegressions, EveryCrashingInputIsACleanError) {
       {"map_file", {{"map-query"}, 1}},
       {"pcd", {{"extract", "objects"}, 1}},
       {"observation_log", {{"map-replay", "--log"}, 1}},
-      {"mapping_config", {{"generate", "office", "--config"}, 2}}};
+      {"mapping_config", {{"generate", "office", "--config"}, 2}},
+      {"occupancy_map",
+       {{"map-replay", "--log", SourceDir() + "/fuzz/seeds/observation_log/office.jsonl", "--map"},
+        1}}};
   TempDir tmp;
   int inputs = 0;
   for (const auto& dir : std::filesystem::directory_iterator(root)) {
@@ -242,7 +245,7 @@ TEST(FuzzRegressions, EveryCrashingInputIsACleanError) {
       ++inputs;
     }
   }
-  EXPECT_GE(inputs, 3);
+  EXPECT_GE(inputs, 5);
 }
 
 }  // namespace fuzz_regressions

@@ -479,18 +479,56 @@ TEST(ModelChoice, SelectTakesThePosteriorOfTheBestCandidateSoFar) {
   // Jumpy first, so that a tie (which goes to the first candidate) would select it.
   std::swap(o.model_choice.candidates[0], o.model_choice.candidates[1]);
   ContextMapper m(o), jumpy(Alone(o, 0)), sticky(Alone(o, 1));
-  for (ContextMapper* x : {&m, &jumpy, &sticky}) Fuse(*x, 0, 0.0, {0.9, 0.05, 0.05});
+  const Vec e = {0.9, 0.05, 0.05};
+  // The first fusion scores both alike: the tie selects jumpy.
+  Fuse(jumpy, 0, 0.0, e);
+  Fuse(sticky, 0, 0.0, e);
+  ExpectNear(Fuse(m, 0, 0.0, e), Normalised(e), 1e-12);
   Vec w(2);
   m.CandidateWeights(0, w);
-  EXPECT_EQ(w, (Vec{1.0, 0.0}));  // the first fusion scored both alike
-  // A repeat of the same evidence: the sticky candidate predicted it better, so it is
-  // selected from then on.
-  Fuse(m, 0, 60.0, {0.9, 0.05, 0.05});
-  Fuse(sticky, 0, 60.0, {0.9, 0.05, 0.05});
-  Fuse(jumpy, 0, 60.0, {0.9, 0.05, 0.05});
+  EXPECT_EQ(w, (Vec{1.0, 0.0}));
+  // A repeat of the same evidence: the sticky candidate predicted it better, so it is selected,
+  // and its posterior is the result; the estimate at that time agrees.
+  const Vec post_j = Fuse(jumpy, 0, 60.0, e), post_s = Fuse(sticky, 0, 60.0, e);
+  const Vec post = Fuse(m, 0, 60.0, e);
+  ExpectNear(post, post_s, 1e-12);
+  EXPECT_GT(std::abs(post_s[0] - post_j[0]), 1e-3);  // the two candidates do differ here
   m.CandidateWeights(0, w);
   EXPECT_EQ(w, (Vec{0.0, 1.0}));
-  ExpectNear(Fuse(m, 0, 120.0, kL2), Fuse(sticky, 0, 120.0, kL2), 1e-12);
+  Vec est(3);
+  ASSERT_TRUE(m.Estimate(0, 60.0, est));
+  ExpectNear(est, post, 1e-12);
+}
+
+TEST(ModelChoice, TheAverageAndItsEstimateAgreeAndANewPlaceStartsFromEqualWeights) {
+  const MappingOptions o = TwoStays();
+  ContextMapper m(o);
+  for (int i = 0; i < 5; ++i) Fuse(m, 0, 60.0 * i, kP1);  // place 0 favours the sticky one
+  Vec w(2);
+  m.CandidateWeights(7, w);  // place 7 never seen
+  EXPECT_EQ(w, (Vec{0.5, 0.5}));
+  const Vec post = Fuse(m, 7, 300.0, kL2);
+  Vec est(3);
+  ASSERT_TRUE(m.Estimate(7, 300.0, est));
+  ExpectNear(est, post, 1e-12);
+}
+
+TEST(ModelChoice, APriorAndEvidenceThatBarelyOverlapGiveAFinitePosterior) {
+  // K = 2, p = 1, a periodic prior at the floor for the first context, and evidence so sharp
+  // that its floor underflows: prior x evidence is subnormal.
+  MappingOptions o = WithDay(ThreeLabels());
+  o.labels = LabelSet({"a", "b"});
+  o.transition.stay_probability = 1.0;
+  o.fusion.periodic_weights = {{"day", 3.0}};
+  ContextMapper m(o);
+  m.Learn(0, 0.0, Vec{0.0, 1.0});
+  const Vec only_b = {0.0, 1.0}, only_a = {1.0, 0.0};
+  const LikelihoodTerm b{60.0, only_b}, a{60.0, only_a};
+  m.Fuse(0, 0.0, std::span<const LikelihoodTerm>(&b, 1));
+  const auto post = m.Fuse(0, 60.0, std::span<const LikelihoodTerm>(&a, 1));
+  for (double v : post) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_NEAR(post[0] + post[1], 1.0, 1e-12);
+  EXPECT_TRUE(std::isfinite(m.last_log_evidence()));
 }
 
 TEST(ModelChoice, DatasetScopeSharesOneSetOfWeights) {

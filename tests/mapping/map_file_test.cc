@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "common/test_util.h"
+#include "hsm/core/binary_json.h"
 #include "hsm/core/error.h"
 #include "hsm/core/json.h"
 
@@ -251,6 +253,17 @@ TEST_F(MapFileTest, ModelChoiceStateThatDisagreesWithTheOptionsIsADataError) {
   path = Write(j);
   EXPECT_TRUE(
       ThrowsWith<DataError>([&] { ReadMapFile(path); }, {path, "cell desk has 1 scores for 3"}));
+  j = Sample();
+  j["model_choice"]["cells"]["desk"]["states"][1]["p"] = Vec{2.0, 0, 0, 0, 0, 0};
+  path = Write(j);
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { ReadMapFile(path); }, {path, "cell desk candidate stay x10"}));
+  // Binary files can hold an infinite score; it is refused too.
+  j = Sample();
+  j["model_choice"]["dataset_scores"][0] = std::numeric_limits<double>::infinity();
+  path = dir_.File("maps.hsmb");
+  WriteBinaryJsonFile(path, j);
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { ReadMapFile(path); }, {path, "not finite"}));
 }
 
 // Files written before model choice existed have no model_choice in their options: they hold

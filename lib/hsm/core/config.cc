@@ -32,7 +32,22 @@ Config Config::Parse(const std::string& text, const std::string& source) {
   }
   if (n.IsNull()) n = YAML::Node(YAML::NodeType::Map);
   HSM_CHECK(n.IsMap(), ConfigError, source, ": the top level must be a map of keys");
+  CheckKeys(n, source);
   return Config(n, source, "");
+}
+
+void Config::CheckKeys(const YAML::Node& n, const std::string& source) {
+  // Every reader takes a map's keys as names: a list or map as a key (YAML's "? " form) is
+  // refused here once, with its line, instead of in each reader.
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      HSM_CHECK(kv.first.IsScalar(), ConfigError, source, ":", kv.first.Mark().line + 1,
+                ": a key must be a plain name, not a list or a map");
+      CheckKeys(kv.second, source);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& e : n) CheckKeys(e, source);
+  }
 }
 
 Config Config::LoadFile(const std::string& path) {

@@ -47,6 +47,8 @@ class Config {
  private:
   Config(YAML::Node node, std::string source, std::string path);
   static std::string Dump(const YAML::Node& n);
+  // ConfigError unless every key of every map under n is a scalar.
+  static void CheckKeys(const YAML::Node& n, const std::string& source);
 
   YAML::Node node_;
   std::string source_, path_;

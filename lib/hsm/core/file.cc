@@ -34,7 +34,10 @@ std::string ReadTextFile(const std::string& path) {
   return ss.str();
 }
 
-bool FileExists(const std::string& path) { return std::filesystem::exists(path); }
+bool FileExists(const std::string& path) {
+  std::error_code ec;  // a name too long or a permission problem is "does not exist", no throw
+  return std::filesystem::exists(path, ec);
+}
 
 void MakeDirs(const std::string& path) {
   if (path.empty()) return;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "hsm/core/error.h"
@@ -158,14 +159,13 @@ double ContextMapper::FuseHead(Head& h, CellId cell, double t, std::span<const d
     z += post[e] *= lik[e];
   }
   if (z > 0) {
-    const double inv = 1.0 / z;
-    for (double& v : post) v *= inv;
+    for (double& v : post) v /= z;  // a division: 1 / z may overflow when z is subnormal
     z /= prior_sum;
-  } else {  // prior and evidence disagree beyond double range: the evidence decides
-    std::copy(lik.begin(), lik.end(), post.begin());
-    Normalize(post);
-    z = 1e-300;
+  } else {
+    Normalize(post);  // prior and evidence share nothing representable: uniform, as eq. 2.19
   }
+  // The smallest normal double instead of 0, so a score never becomes -inf.
+  z = std::max(z, std::numeric_limits<double>::min());
   if (idx >= 0)
     h.instant->SetAt(idx, post, state_t, t);
   else
@@ -191,7 +191,11 @@ double* ContextMapper::MutableScores(CellId cell) {
 void ContextMapper::CandidateWeights(CellId cell, std::span<double> out) const {
   const int n = candidates();
   const double* s = Scores(cell);
-  if (!s) s = dataset_scores_.data();
+  if (!s) {  // a place never scored: equal weights (select: the first candidate), as Fuse has
+    std::fill(out.begin(), out.end(), o_.model_choice.combine == "select" ? 0.0 : 1.0 / n);
+    if (o_.model_choice.combine == "select") out[0] = 1.0;
+    return;
+  }
   if (o_.model_choice.combine == "select") {
     std::fill(out.begin(), out.end(), 0.0);
     out[std::max_element(s, s + n) - s] = 1.0;
@@ -233,10 +237,6 @@ std::span<const double> ContextMapper::Fuse(CellId cell, double t,
   // ln of the averaged predictive likelihood, sum_m P(m | past) Z_m.
   last_z_ = 1.0;
   last_log_scale_ = LogSumExp(weights_) - LogSumExp(prior_w_) + log_scale;
-  if (o_.model_choice.combine == "select" || !score)
-    CandidateWeights(cell, weights_);  // the choice made before this evidence
-  else
-    NormalizeLog(weights_);  // Bayes: P(m | past, evidence)
   if (score) {
     double* place = MutableScores(cell);
     for (int m = 0; m < n; ++m) {
@@ -244,6 +244,13 @@ std::span<const double> ContextMapper::Fuse(CellId cell, double t,
       dataset_scores_[m] = keep * dataset_scores_[m] + log_z_[m];
     }
   }
+  // The weights after this evidence, as CandidateWeights gives them from now on: average,
+  // P(m | past, evidence) (= exp of the updated scores, normalised); select, the best of them;
+  // unscored evidence leaves the weights as they were.
+  if (score && o_.model_choice.combine == "average")
+    NormalizeLog(weights_);
+  else
+    CandidateWeights(cell, weights_);
   std::fill(post_.begin(), post_.end(), 0.0);
   for (int m = 0; m < n; ++m) {
     const double* pm = head_post_.data() + static_cast<size_t>(m) * k_;
@@ -429,6 +436,8 @@ void ContextMapper::ModelChoiceFromJson(const Json& j,
     auto s = v.get<std::vector<double>>();
     HSM_CHECK(static_cast<int>(s.size()) == n, DataError, where, ": ", what, " has ", s.size(),
               " scores for ", n, " candidates");
+    for (double x : s)
+      HSM_CHECK(std::isfinite(x), DataError, where, ": ", what, " has a score that is not finite");
     return s;
   };
   dataset_scores_ = scores(j.at("dataset_scores"), "the data set");
@@ -446,6 +455,7 @@ void ContextMapper::ModelChoiceFromJson(const Json& j,
       const auto p = states[m].at("p").get<std::vector<double>>();
       HSM_CHECK(static_cast<int>(p.size()) == k_, DataError, where, ": cell ", cname, " candidate ",
                 names[m], " has ", p.size(), " values, expected ", k_);
+      CheckDistribution(p, 1e-6, where + ": cell " + cname + " candidate " + names[m] + ": ");
       heads_[m]->instant->Set(c, p, states[m].at("state_t").get<double>(),
                               states[m].at("fused_t").get<double>());
     }

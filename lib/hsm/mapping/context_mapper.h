@@ -21,7 +21,8 @@
 // keeps S_m = sum of ln Z_m over its observations (forgotten by model_choice.forgetting per
 // observation), and the posterior is the Bayesian model average
 //   P(E | evidence) = sum_m w_m P_m(E | evidence),  w_m proportional to exp(S_m + ln Z_m),
-// or, with combine "select", the posterior of the candidate with the highest S_m so far.
+// or, with combine "select", the posterior of the candidate with the highest S_m, this evidence
+// included.
 // Candidates with the same periodicity and historical options share one historical map, so
 // the maps cost memory once per distinct model of the past, not once per candidate.
 #include <cmath>

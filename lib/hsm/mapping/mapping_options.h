@@ -71,7 +71,8 @@ struct ModelChoiceOptions {
   // last 10,000 observations of a place, a week of minutes).
   double forgetting = 0.9999;
   std::string scope = "place";  // the weights follow each place's scores, or the data set's
-  // "average": the model average; "select": the posterior of the best-scored candidate so far.
+  // "average": the model average; "select": the posterior of the best-scored candidate (its
+  // score including the evidence being fused).
   std::string combine = "average";
 };
 

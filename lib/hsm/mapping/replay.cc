@@ -101,7 +101,7 @@ std::span<const double> Replayer::FuseCell(CellId cell, double t,
   const int k = mapper_->k();
   std::span<const double> post = mapper_->Fuse(cell, t, terms, about_contexts);
   ++stats_.fusions;
-  stats_.log_evidence += mapper_->last_log_evidence();
+  if (about_contexts) stats_.log_evidence += mapper_->last_log_evidence();
   if (truth >= 0) {
     ++stats_.scored;
     if (Argmax(post) == truth) ++stats_.correct;
