@@ -24,18 +24,25 @@ void Expect(F&& fn) {
   }
 }
 
-// A file holding `data` (for readers that take a path), rewritten for every input; one per
-// process, under $TMPDIR.
-inline const std::string& InputFile(const uint8_t* data, size_t size, const char* suffix) {
-  static const std::string path = [suffix] {
-    const char* tmp = std::getenv("TMPDIR");
-    return std::string(tmp && *tmp ? tmp : "/tmp") + "/hsm-fuzz-" + std::to_string(getpid()) +
-           suffix;
-  }();
+// "$TMPDIR/hsm-fuzz-<pid><suffix>": one scratch name per process and suffix.
+inline std::string ScratchPath(const char* suffix) {
+  const char* tmp = std::getenv("TMPDIR");
+  return std::string(tmp && *tmp ? tmp : "/tmp") + "/hsm-fuzz-" + std::to_string(getpid()) + suffix;
+}
+
+// Writes size bytes to path (abort on failure: a fuzzing set-up problem, not a finding).
+inline void WriteBytes(const std::string& path, const void* data, size_t size) {
   FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) std::abort();
   if (size) std::fwrite(data, 1, size, f);
   std::fclose(f);
+}
+
+// A file holding `data` (for readers that take a path), rewritten for every input; one per
+// process, under $TMPDIR.
+inline const std::string& InputFile(const uint8_t* data, size_t size, const char* suffix) {
+  static const std::string path = ScratchPath(suffix);
+  WriteBytes(path, data, size);
   return path;
 }
 
@@ -59,19 +66,12 @@ inline std::vector<std::string> Parts(const uint8_t* data, size_t size, size_t n
 inline const std::string& InputDir(const std::vector<std::string>& parts,
                                    const std::vector<std::string>& files) {
   static const std::string dir = [] {
-    const char* tmp = std::getenv("TMPDIR");
-    std::string d =
-        std::string(tmp && *tmp ? tmp : "/tmp") + "/hsm-fuzz-" + std::to_string(getpid()) + ".d";
+    std::string d = ScratchPath(".d");
     mkdir(d.c_str(), 0700);
     return d;
   }();
-  for (size_t i = 0; i < files.size() && i < parts.size(); ++i) {
-    const std::string path = dir + "/" + files[i];
-    FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) std::abort();
-    std::fwrite(parts[i].data(), 1, parts[i].size(), f);
-    std::fclose(f);
-  }
+  for (size_t i = 0; i < files.size() && i < parts.size(); ++i)
+    WriteBytes(dir + "/" + files[i], parts[i].data(), parts[i].size());
   return dir;
 }
 

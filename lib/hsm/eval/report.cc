@@ -99,27 +99,26 @@ void WriteTimelineReport(const std::string& dir, const TimelineReportInfo& info,
   // The model each place chose under `auto`, per classifier: the candidate with the largest
   // weight at the end, and that weight.
   std::vector<std::string> mc_header = {"place"};
-  std::map<std::string, std::vector<std::string>> mc_rows;
+  std::vector<const Json*> choices;  // per column: the model_choice of `auto` for a classifier
   for (const auto& c : clfs) {
     auto it = by.find({"auto", c});
     if (it == by.end() || it->second->model_choice.is_null()) continue;
     mc_header.push_back("C=" + c);
-    for (const auto& [place, cell] : it->second->model_choice["cells"].items()) {
+    choices.push_back(&it->second->model_choice);
+  }
+  std::map<std::string, std::vector<std::string>> mc_rows;  // place -> [place, column...]
+  for (size_t i = 0; i < choices.size(); ++i)
+    for (const auto& [place, cell] : (*choices[i])["cells"].items()) {
       auto& row = mc_rows[place];
-      row.resize(mc_header.size() - 2);
+      row.resize(choices.size() + 1);
+      row[0] = place;
       double w = 0;
       for (double x : cell["weights"]) w = std::max(w, x);
-      row.push_back(cell["chosen"].get<std::string>() + " (" + Fixed(w, 2) + ")");
+      row[i + 1] = cell["chosen"].get<std::string>() + " (" + Fixed(w, 2) + ")";
     }
-  }
-  if (mc_header.size() > 1) {
+  if (!choices.empty()) {
     std::vector<std::vector<std::string>> table;
-    for (auto& [place, row] : mc_rows) {
-      row.resize(mc_header.size() - 1);
-      std::vector<std::string> r = {place};
-      r.insert(r.end(), row.begin(), row.end());
-      table.push_back(r);
-    }
+    for (auto& [place, row] : mc_rows) table.push_back(row);
     md += "\nModel chosen per place by `auto` (its weight at the end of the timeline):\n\n";
     md += MarkdownTable(mc_header, table);
   }

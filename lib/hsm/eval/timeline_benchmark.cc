@@ -138,12 +138,8 @@ TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping
   for (double a : r.day_accuracy) s += a;
   r.mean_day_accuracy = r.day_accuracy.empty() ? 0.0 : s / r.day_accuracy.size();
   if (mapper.candidates() > 1) {
-    Json mc = mapper.ModelChoiceToJson([&](mapping::CellId c) { return tl.location_names.at(c); });
-    for (auto& [name, cj] : mc["cells"].items()) {
-      cj.erase("states");
-      cj.erase("scores");
-    }
-    r.model_choice = mc;
+    r.model_choice = mapper.ModelChoiceToJson(
+        [&](mapping::CellId c) { return tl.location_names.at(c); }, /*with_state=*/false);
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

@@ -36,25 +36,20 @@ ContextMapper::ContextMapper(const MappingOptions& options)
       tmp_(k_),
       lik_(k_) {
   o_.Check();
-  std::vector<MappingOptions> per_head;
-  std::vector<std::string> names;
-  if (o_.model_choice.candidates.size() >= 2) {
-    for (const auto& c : o_.model_choice.candidates) {
-      per_head.push_back(CandidateMappingOptions(o_, c));
-      names.push_back(c.name);
-    }
-  } else {
-    per_head.push_back(o_.model_choice.candidates.empty()
-                           ? o_
-                           : CandidateMappingOptions(o_, o_.model_choice.candidates.front()));
-    names.push_back(o_.model_choice.candidates.empty() ? "default"
-                                                       : o_.model_choice.candidates.front().name);
+  // One head per candidate; one candidate (a lone configured one, or the options as they are)
+  // is a single model.
+  std::vector<CandidateOptions> candidates = o_.model_choice.candidates;
+  if (candidates.empty()) {
+    candidates.resize(1);
+    candidates[0].name = "default";
   }
+  std::vector<MappingOptions> per_head;
+  for (const auto& c : candidates) per_head.push_back(CandidateMappingOptions(o_, c));
   // The maps' owners: the first candidate to need each distinct map.
   std::vector<std::pair<int, int>> map_owner;  // (head, periodicity index)
   for (size_t m = 0; m < per_head.size(); ++m) {
     auto h = std::make_unique<Head>();
-    h->name = names[m];
+    h->name = candidates[m].name;
     h->options = per_head[m];
     h->transition = TransitionModel(h->options.transition, h->options.labels);
     if (per_head.size() == 1) {
@@ -190,19 +185,18 @@ double* ContextMapper::MutableScores(CellId cell) {
 
 void ContextMapper::CandidateWeights(CellId cell, std::span<double> out) const {
   const int n = candidates();
+  // A place never scored (s null) weighs its candidates equally, as Fuse does; select then
+  // takes the first.
   const double* s = Scores(cell);
-  if (!s) {  // a place never scored: equal weights (select: the first candidate), as Fuse has
-    std::fill(out.begin(), out.end(), o_.model_choice.combine == "select" ? 0.0 : 1.0 / n);
-    if (o_.model_choice.combine == "select") out[0] = 1.0;
-    return;
-  }
   if (o_.model_choice.combine == "select") {
     std::fill(out.begin(), out.end(), 0.0);
-    out[std::max_element(s, s + n) - s] = 1.0;
-    return;
+    out[s ? std::max_element(s, s + n) - s : 0] = 1.0;
+  } else if (!s) {
+    std::fill(out.begin(), out.end(), 1.0 / n);
+  } else {
+    std::copy(s, s + n, out.begin());
+    NormalizeLog(out);
   }
-  std::copy(s, s + n, out.begin());
-  NormalizeLog(out);
 }
 
 std::span<const double> ContextMapper::Fuse(CellId cell, double t,
@@ -229,7 +223,12 @@ std::span<const double> ContextMapper::Fuse(CellId cell, double t,
   // The candidates' weights before this evidence, exp(lambda S_m): forgetting flattens what
   // older evidence says. A place never scored starts from equal weights.
   const double keep = o_.model_choice.forgetting;
-  const double* s = Scores(cell);
+  // Scored evidence creates the place's scores (zero, as for a place never scored) with one
+  // lookup; the data set's scores stand for every place with scope "dataset".
+  double* place = score ? MutableScores(cell) : nullptr;
+  const double* s = o_.model_choice.scope == "dataset" ? dataset_scores_.data()
+                    : place                            ? place
+                                                       : Scores(cell);
   for (int m = 0; m < n; ++m) {
     prior_w_[m] = s ? keep * s[m] : 0.0;
     weights_[m] = prior_w_[m] + log_z_[m];  // ln of the weights after it, unnormalised
@@ -237,8 +236,7 @@ std::span<const double> ContextMapper::Fuse(CellId cell, double t,
   // ln of the averaged predictive likelihood, sum_m P(m | past) Z_m.
   last_z_ = 1.0;
   last_log_scale_ = LogSumExp(weights_) - LogSumExp(prior_w_) + log_scale;
-  if (score) {
-    double* place = MutableScores(cell);
+  if (place) {
     for (int m = 0; m < n; ++m) {
       place[m] = keep * place[m] + log_z_[m];
       dataset_scores_[m] = keep * dataset_scores_[m] + log_z_[m];
@@ -301,9 +299,8 @@ bool ContextMapper::Averaged(HeadFn fn, CellId cell, double t, std::span<double>
   const int n = candidates();
   if (n == 1) return (this->*fn)(*heads_[0], cell, t, out);
   // sum_m w_m f_m over the candidates whose f_m exists (weights renormalised over them).
-  std::vector<double> w(n);
-  CandidateWeights(cell, w);
-  Scratch one(k_);
+  Scratch w(n), one(k_);
+  CandidateWeights(cell, w.span());
   double total = 0;
   std::fill(out.begin(), out.end(), 0.0);
   for (int m = 0; m < n; ++m) {
@@ -372,7 +369,8 @@ std::vector<CellId> ContextMapper::KnownCells() const {
   return v;
 }
 
-Json ContextMapper::ModelChoiceToJson(const std::function<std::string(CellId)>& name) const {
+Json ContextMapper::ModelChoiceToJson(const std::function<std::string(CellId)>& name,
+                                      bool with_state) const {
   const int n = candidates();
   if (n == 1) return nullptr;
   Json names = Json::array();
@@ -386,8 +384,11 @@ Json ContextMapper::ModelChoiceToJson(const std::function<std::string(CellId)>& 
   Json cj = Json::object();
   std::vector<double> w(n);
   for (CellId c : cells) {
-    auto it = score_index_.find(c);
     CandidateWeights(c, w);
+    Json& cell = cj[name(c)];
+    cell = {{"chosen", heads_[std::max_element(w.begin(), w.end()) - w.begin()]->name},
+            {"weights", w}};
+    if (!with_state) continue;
     Json states = Json::array();
     for (const auto& h : heads_) {
       const int idx = h->instant->Find(c);
@@ -400,14 +401,12 @@ Json ContextMapper::ModelChoiceToJson(const std::function<std::string(CellId)>& 
                         {"fused_t", h->instant->fused_time_at(idx)},
                         {"p", std::vector<double>(p, p + k_)}});
     }
-    Json& cell = cj[name(c)];
-    cell = {{"chosen", heads_[std::max_element(w.begin(), w.end()) - w.begin()]->name},
-            {"weights", w},
-            {"scores", nullptr},
-            {"states", states}};
-    if (it != score_index_.end())
-      cell["scores"] =
-          std::vector<double>(scores_.data() + it->second, scores_.data() + it->second + n);
+    auto it = score_index_.find(c);
+    cell["scores"] = it == score_index_.end()
+                         ? Json()
+                         : Json(std::vector<double>(scores_.data() + it->second,
+                                                    scores_.data() + it->second + n));
+    cell["states"] = states;
   }
   CandidateWeights(-1, w);
   return {{"candidates", names},

@@ -88,9 +88,11 @@ class ContextMapper {
   void CandidateWeights(CellId cell, std::span<double> out) const;
   // ln of the predictive likelihood of the evidence of the last Fuse (model averaged).
   double last_log_evidence() const { return std::log(last_z_) + last_log_scale_; }
-  // The model choice's state (scores, every candidate's own instant estimates) for map files;
-  // null without model choice.
-  Json ModelChoiceToJson(const std::function<std::string(CellId)>& name) const;
+  // The model choice's state for map files: per cell the chosen candidate and the weights, and
+  // with `with_state` the scores and every candidate's own instant estimate (what a resume
+  // needs; reports leave them out). Null without model choice.
+  Json ModelChoiceToJson(const std::function<std::string(CellId)>& name,
+                         bool with_state = true) const;
   void ModelChoiceFromJson(const Json& j, const std::function<CellId(const std::string&)>& id,
                            const std::string& where);
   // Adds another mapper's scores and keeps each candidate's most recent estimate per cell.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "hsm/core/error.h"
 #include "hsm/core/progress.h"
@@ -182,13 +184,16 @@ void Replayer::Apply(const io::Observation& o, const std::string& file) {
     }
   }
   const auto& empty = mapper_->options().observation.empty_cell;
+  std::set<CellId> nobody;  // cells whose only evidence is the empty-cell likelihood
   if (empty)
     for (CellId c : visible)
-      if (!per_cell.count(c)) per_cell[c].push_back({1.0, *empty});
+      if (!per_cell.count(c)) {
+        per_cell[c].push_back({1.0, *empty});
+        nobody.insert(c);
+      }
   for (auto& [c, v] : per_cell) {
     auto it = truth_of.find(c);
-    const bool person = !(empty && v.size() == 1 && v[0].p.data() == empty->data());
-    FuseCell(c, o.t, v, it == truth_of.end() ? -1 : it->second, person);
+    FuseCell(c, o.t, v, it == truth_of.end() ? -1 : it->second, !nobody.count(c));
   }
 }
 

@@ -422,17 +422,17 @@ void SplitStacked(const io::PointCloud& c, const Plane& plane, const Eigen::Vect
   };
   // Each piece, and each part of a cut, is looked at again (with the number of cuts behind it).
   std::vector<std::vector<int>> out;
-  std::vector<std::pair<std::vector<int>, int>> todo;
-  for (auto& p : *pieces) todo.emplace_back(std::move(p), 0);
-  while (!todo.empty()) {
-    auto [points, cuts] = std::move(todo.back());
-    todo.pop_back();
+  std::vector<std::pair<std::vector<int>, int>> pending;
+  for (auto& p : *pieces) pending.emplace_back(std::move(p), 0);
+  while (!pending.empty()) {
+    auto [points, cuts] = std::move(pending.back());
+    pending.pop_back();
     std::vector<std::vector<int>> parts;
     if (cuts < kMaxCuts) parts = split(points);
     if (parts.empty()) {
       out.push_back(std::move(points));
     } else {
-      for (auto& part : parts) todo.emplace_back(std::move(part), cuts + 1);
+      for (auto& part : parts) pending.emplace_back(std::move(part), cuts + 1);
     }
   }
   *pieces = std::move(out);

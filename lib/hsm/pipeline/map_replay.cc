@@ -150,7 +150,8 @@ void RunMapReplay(const MapReplayOptions& f) {
   summary["instant_bytes_per_observed_cell"] = mapper->instant().BytesPerObservedCell();
   if (mapper->candidates() > 1) {
     // The model each place chose (its largest weight); maps.json has every place's weights.
-    const Json mc = mapper->ModelChoiceToJson([&](mapping::CellId c) { return places.Name(c); });
+    const Json mc = mapper->ModelChoiceToJson([&](mapping::CellId c) { return places.Name(c); },
+                                              /*with_state=*/false);
     Json count = Json::object();
     for (const auto& [place, cell] : mc["cells"].items()) {
       const std::string chosen = cell["chosen"];
