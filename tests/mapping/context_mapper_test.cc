@@ -461,6 +461,18 @@ TEST(ModelChoice, TheCandidateThatPredictsTheEvidenceWins) {
   EXPECT_GT(w[1], 0.99);
 }
 
+TEST(ModelChoice, TheDataSetsWeightsFollowItsScores) {
+  ContextMapper m(TwoStays());
+  for (int i = 0; i < 5; ++i) Fuse(m, 0, 60.0 * i, kP1);
+  Vec w(2);
+  m.CandidateWeights(0, w);
+  const Json j = m.ModelChoiceToJson([](CellId c) { return std::to_string(c); }, false);
+  // One place: the data set's weights are that place's.
+  ExpectNear(j["dataset_weights"].get<Vec>(), w, 1e-12);
+  EXPECT_GT(w[0], 0.6);
+  EXPECT_FALSE(j["cells"]["0"].contains("states"));
+}
+
 TEST(ModelChoice, UnscoredFusionsLeaveTheWeightsAlone) {
   ContextMapper m(TwoStays());
   Fuse(m, 0, 0.0, kP1);

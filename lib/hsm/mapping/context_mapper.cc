@@ -184,10 +184,13 @@ double* ContextMapper::MutableScores(CellId cell) {
 }
 
 void ContextMapper::CandidateWeights(CellId cell, std::span<double> out) const {
+  WeightsFromScores(Scores(cell), out);
+}
+
+void ContextMapper::WeightsFromScores(const double* s, std::span<double> out) const {
   const int n = candidates();
-  // A place never scored (s null) weighs its candidates equally, as Fuse does; select then
+  // No scores (a place never scored) weigh the candidates equally, as Fuse does; select then
   // takes the first.
-  const double* s = Scores(cell);
   if (o_.model_choice.combine == "select") {
     std::fill(out.begin(), out.end(), 0.0);
     out[s ? std::max_element(s, s + n) - s : 0] = 1.0;
@@ -408,7 +411,7 @@ Json ContextMapper::ModelChoiceToJson(const std::function<std::string(CellId)>& 
                                                     scores_.data() + it->second + n));
     cell["states"] = states;
   }
-  CandidateWeights(-1, w);
+  WeightsFromScores(dataset_scores_.data(), w);
   return {{"candidates", names},
           {"dataset_scores", dataset_scores_},
           {"dataset_weights", w},

@@ -139,6 +139,8 @@ class ContextMapper {
   // the cell has none yet.
   const double* Scores(CellId cell) const;
   double* MutableScores(CellId cell);  // the cell's scores, created (zero) when new
+  // The candidates' weights given scores s (null: none yet).
+  void WeightsFromScores(const double* s, std::span<double> out) const;
 
   MappingOptions o_;
   int k_;
