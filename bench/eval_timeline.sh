@@ -63,7 +63,7 @@ replay() {
 
 echo "hsm eval timeline on aruba (112 days), classifier 0.8, one thread, median of $RUNS runs"
 echo "  scored minutes:                     $scored"
-echo "  '$hsm_variant' (hsm default, model choice of 3):  ${t_hsm} s wall, $(replay hsm) s of it the replay"
+echo "  '$hsm_variant' (hsm default, model choice of 6):  ${t_hsm} s wall, $(replay hsm) s of it the replay"
 echo "  baseline '$single_variant' (one model):  ${t_single} s wall, $(replay single) s of it the replay"
 echo "  baseline '$thesis_variant' (thesis):        ${t_thesis} s wall, $(replay thesis) s of it the replay"
 echo "  baseline process start (hsm --version):     ${t_start} s"

@@ -77,14 +77,16 @@ void ReportCellRate(benchmark::State& state) {
 // ---- (1) ContextMapper::Fuse ----------------------------------------------------------------
 
 // Arg: 0 = fusion.periodic_mode "product" (eq. 2.18), 1 = "transition" (prior in the prediction),
-// 2 = "transition" with the default model choice among three candidates (shared maps).
+// 2 = "transition" with the model choice among three stays on shared day and week maps,
+// 3 = the defaults: those three and three on a shared spectral map (model choice of 6).
 void BM_Fuse(benchmark::State& state) {
   const std::string mode = state.range(0) == 0 ? "product" : "transition";
   hsm::mapping::MappingOptions o = OfficeOptions("bayes", mode);
-  if (state.range(0) == 2) {
+  if (state.range(0) >= 2) {
     o.historical.method = "dirichlet";
     o.model_choice.candidates = hsm::mapping::DefaultCandidates();
   }
+  if (state.range(0) == 3) o.periodicities = hsm::mapping::DefaultPeriodicities();
   hsm::mapping::ContextMapper mapper(o);
   const auto pool_a = LikelihoodPool(1), pool_b = LikelihoodPool(2);
   // Day and week priors for every cell in the slots the sweeps visit.
@@ -100,11 +102,14 @@ void BM_Fuse(benchmark::State& state) {
   sweep(SweepTime(0));  // every cell then has an instant estimate: the temporal term applies
   long long i = 1;
   for (auto _ : state) sweep(SweepTime(i++));
-  state.SetLabel(o.historical.method + " day+week, periodic_mode " + mode +
-                 (mapper.candidates() > 1 ? ", model choice of 3" : ""));
+  state.SetLabel(o.historical.method + (state.range(0) == 3 ? " day+week+spectral" : " day+week") +
+                 ", periodic_mode " + mode +
+                 (mapper.candidates() > 1
+                      ? ", model choice of " + std::to_string(mapper.candidates())
+                      : std::string()));
   ReportCellRate(state);
 }
-BENCHMARK(BM_Fuse)->ArgName("mode")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fuse)->ArgName("mode")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 // ---- (3) Baseline: dense K x K transition and flat arrays -----------------------------------
 

@@ -10,6 +10,12 @@ mapping:
   periodicities:               # one historical map per periodicity q(t) (thesis §3.1)
     - {name: day, period_s: 86400, slot_s: 900, offset_s: 0}
     - {name: week, period_s: 604800, slot_s: 900, offset_s: 0}
+    # kind: spectral (hsm's, FreMEn-like; the default kind is slots) finds its own periods among
+    # the harmonics period_s / j down to shortest_s (4 weeks ... 6 h: a week, 3.5 days, a day,
+    # 12 h and 8 h exactly); a context uses at most max_components of them, their number
+    # chosen per place by the predictive likelihood of about the last order_window_s seconds.
+    - {name: rhythms, kind: spectral, period_s: 2419200, slot_s: 900, offset_s: 0,
+       shortest_s: 21600, max_components: 4, order_window_s: 604800}
   historical:                  # thesis §3.2
     method: dirichlet          # dirichlet (hsm: forgetting counts, mergeable) | bayes (eq. 2.17)
     learning_rate: 1.0         # gamma: weight of a slot visit (dirichlet) / exponent of P(E) (bayes)
@@ -35,13 +41,18 @@ mapping:
   model_choice:                # hsm: candidate models scored online by how well they predict the
                                # evidence (prequential log-likelihood), model-averaged per place
     candidates:                # each: the options above with these changed; [] turns it off
-      - {name: stay x1}                                 # the options as they are
-      - {name: stay x10, transition: {stay_scale: 10}}  # mean stay 1/(1-p) ten times as long
-      - {name: stay x100, transition: {stay_scale: 100}}
-      # other keys of a candidate: periodicities: [day], historical: {method, learning_rate,
-      # forgetting, prior_count}, fusion: {periodic_mode, temporal_weight},
-      # transition: {stay_probability}. Candidates with equal periodicity and historical
-      # options share their historical maps (bayes maps also need equal stay_probability).
+      # periodicity_kind: slots | spectral: the periodicities of that kind (a spectral candidate
+      # is left out when there is no spectral periodicity), or periodicities: [day, ...] by name
+      - {name: stay x1, periodicity_kind: slots}      # the options as they are, on day and week
+      - {name: stay x10, periodicity_kind: slots, transition: {stay_scale: 10}}  # stays x10
+      - {name: stay x100, periodicity_kind: slots, transition: {stay_scale: 100}}
+      - {name: spectral x1, periodicity_kind: spectral}  # the same three on the spectral map
+      - {name: spectral x10, periodicity_kind: spectral, transition: {stay_scale: 10}}
+      - {name: spectral x100, periodicity_kind: spectral, transition: {stay_scale: 100}}
+      # other keys of a candidate: historical: {method, learning_rate, forgetting,
+      # prior_count}, fusion: {periodic_mode, temporal_weight}, transition: {stay_probability}.
+      # Candidates with equal periodicity and historical options share their historical maps
+      # (bayes maps also need equal stay_probability).
     forgetting: 0.9999         # kept fraction of a candidate's log score per scored observation
     scope: place               # place: weights per place | dataset: one set for all places
     combine: average           # average: Bayesian model average | select: the best so far

@@ -4,8 +4,10 @@
 #include "hsm/core/binary_json.h"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <string>
+#include <vector>
 
 #include "common/test_util.h"
 #include "hsm/core/error.h"
@@ -25,6 +27,10 @@ Json Sample() {
   j["name"] = "desk_0 ✓";
   j["list"] = {0.1, 0.2, 1e-300, -0.0};
   j["bytes"] = Json::binary({1, 2, 3, 250});
+  std::vector<uint8_t> block(1000);  // long enough to be stored after the CBOR
+  for (size_t i = 0; i < block.size(); ++i) block[i] = static_cast<uint8_t>(i * 7);
+  j["block"] = Json::binary(block);
+  j["blocks"] = {Json::binary(std::vector<uint8_t>(64, 9)), Json::binary({5})};
   j["nested"] = {{"a", {{"b", nullptr}, {"c", true}}}};
   return j;
 }
@@ -54,9 +60,9 @@ TEST(BinaryJson, DamagedFilesAreErrorsNamingTheFile) {
   EXPECT_TRUE(
       ThrowsWith<DataError>([&] { DecodeBinaryJson(flipped, "m.hsmb"); }, {"m.hsmb", "checksum"}));
   std::string future = b;
-  future[8] = 2;
+  future[8] = 3;
   EXPECT_TRUE(ThrowsWith<DataError>([&] { DecodeBinaryJson(future, "m.hsmb"); },
-                                    {"m.hsmb", "version 2", "reads up to 1"}));
+                                    {"m.hsmb", "version 3", "reads up to 2"}));
   EXPECT_TRUE(
       ThrowsWith<DataError>([&] { DecodeBinaryJson("{}", "m.hsmb"); }, {"m.hsmb", "magic"}));
   const testing::TempDir dir;
@@ -64,6 +70,28 @@ TEST(BinaryJson, DamagedFilesAreErrorsNamingTheFile) {
   EXPECT_TRUE(
       ThrowsWith<DataError>([&] { ReadJsonOrBinaryFile(bad); }, {"bad.json", "not valid JSON"}));
   EXPECT_THROW(DecodeBinaryJson(flipped, "m"), DataError);
+}
+
+// Files of container version 1 (the CBOR alone, deflated, byte strings in place) read as before.
+TEST(BinaryJson, VersionOneContainersStillRead) {
+  const Json j = Sample();
+  const std::vector<uint8_t> cbor = Json::to_cbor(j);
+  uLongf size = compressBound(static_cast<uLong>(cbor.size()));
+  std::string payload(size, '\0');
+  ASSERT_EQ(compress2(reinterpret_cast<Bytef*>(payload.data()), &size, cbor.data(),
+                      static_cast<uLong>(cbor.size()), 1),
+            Z_OK);
+  payload.resize(size);
+  auto le = [](uint64_t v, int n) {
+    std::string out;
+    for (int i = 0; i < n; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+    return out;
+  };
+  const uLong crc = crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(payload.data()),
+                          static_cast<uInt>(payload.size()));
+  const std::string v1 = std::string("\x89HSM\r\n\x1a\n", 8) + le(1, 4) + le(crc, 4) +
+                         le(cbor.size(), 8) + le(payload.size(), 8) + payload;
+  EXPECT_EQ(DecodeBinaryJson(v1, "old.hsmb"), j);
 }
 
 }  // namespace binary_json_test

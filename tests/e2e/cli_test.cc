@@ -2,6 +2,7 @@
 // subcommands' outputs, determinism (seeds, --threads) and map-replay --resume.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -156,8 +157,8 @@ TEST_F(MapReplay, NamedPlacesModeWritesNamedMapsAndNoPicture) {
   EXPECT_EQ(chosen, static_cast<int>(maps["model_choice"]["cells"].size()));
   EXPECT_GE(chosen, 1);
   for (const auto& [place, cell] : maps["model_choice"]["cells"].items()) {
-    EXPECT_EQ(cell["weights"].size(), 3u) << place;
-    EXPECT_EQ(cell["states"].size(), 3u) << place;
+    EXPECT_EQ(cell["weights"].size(), 6u) << place;
+    EXPECT_EQ(cell["states"].size(), 6u) << place;
   }
   EXPECT_TRUE(Exists(P("N/effective-config.json")));
   EXPECT_FALSE(Exists(P("N/maps.png"))) << "a named-places replay drew a grid picture";
@@ -367,7 +368,8 @@ TEST_F(EvalTimeline, ModelChoiceRowsAndTheChosenModelPerPlace) {
     const Json& a = *by.at(std::string("auto/") + c);
     ASSERT_TRUE(a["model_choice"].is_object()) << a.dump();
     EXPECT_EQ(a["model_choice"]["candidates"],
-              Json(std::vector<std::string>{"stay x1", "stay x10", "stay x100"}));
+              Json(std::vector<std::string>{"stay x1", "stay x10", "stay x100", "spectral x1",
+                                            "spectral x10", "spectral x100"}));
     EXPECT_GE(a["model_choice"]["cells"].size(), 1u);
     EXPECT_LT(a["log_evidence"].get<double>(), 0.0);
     // The first candidate alone is hsm's single model.
@@ -379,9 +381,14 @@ TEST_F(EvalTimeline, ModelChoiceRowsAndTheChosenModelPerPlace) {
   EXPECT_NEAR(by.at("candidate stay x1/matrix")->at("pooled_accuracy").get<double>(), 0.9, 0.1);
   const std::string md = ReadFile(P("E/timeline-report.md"));
   EXPECT_NE(md.find("Model chosen per place by `auto`"), std::string::npos) << md;
-  EXPECT_NE(md.find("| desk_0 | stay x"), std::string::npos) << md;
+  EXPECT_TRUE(md.find("| desk_0 | stay x") != std::string::npos ||
+              md.find("| desk_0 | spectral x") != std::string::npos)
+      << md;
 
-  WriteFile(P("one.yaml"), "mapping:\n  model_choice: {candidates: []}\n");
+  // Without candidates, the one model uses every listed periodicity.
+  WriteFile(P("one.yaml"),
+            "mapping:\n  model_choice: {candidates: []}\n"
+            "  periodicities: [{name: day}, {name: week, period_s: 604800}]\n");
   r = Hsm({"eval", "timeline", P("D/timelines/p0"), "--classifiers", "0.8", "--config",
            P("one.yaml"), "--out", P("one"), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r;
@@ -437,7 +444,9 @@ TEST_F(MapQuery, BinaryMapsAnswerAsJsonDoAndDamageIsAnError) {
       ReplayGrid("D", "B", {"--places", P("D/places.yaml"), "--map-format", "binary"}));
   ASSERT_TRUE(Exists(P("B/maps.hsmb")));
   EXPECT_FALSE(Exists(P("B/maps.json")));
-  EXPECT_LT(std::filesystem::file_size(P("B/maps.hsmb")) * 10,
+  // On five places the spectral map's sums, which do not compress, weigh most (7.7x); on the
+  // demo's grid, 45x (bench/map_format.sh measures it).
+  EXPECT_LT(std::filesystem::file_size(P("B/maps.hsmb")) * 5,
             std::filesystem::file_size(P("N/maps.json")));
   const std::vector<std::string> q = {"--place", "desk_0", "--time", "day 7 10:30", "--json"};
   std::vector<std::string> a = {"map-query", P("N/maps.json")}, b = {"map-query", P("B/maps.hsmb")};
@@ -623,6 +632,59 @@ TEST_F(HsmTest, GenerateReadsItsConfigSectionAndFlagsWin) {
   EXPECT_EQ(r.exit_code, 2) << r;
   EXPECT_NE(r.err.find("generate.peple"), std::string::npos) << r;
   EXPECT_FALSE(Exists(P("B")));
+}
+
+}  // namespace
+}  // namespace hsm::e2e
+
+namespace hsm::e2e {
+namespace {
+
+// Rhythms planted into the generated office (3.5 days in the meeting room, 8-hour shifts on
+// the sofa) are found by a spectral map: replay.json's data-set peaks and map-query's per-place
+// peaks name them within 2 %.
+TEST_F(HsmTest, SpectralMapsFindPlantedRhythms) {
+  WriteFile(P("g.yaml"),
+            "generate:\n  rhythms:\n"
+            "    - {period_h: 84, place: meeting_room, context: social, otherwise: concentrating}\n"
+            "    - {period_h: 8, place: sofa, context: napping, otherwise: relaxed}\n");
+  RunResult r = Hsm({"generate", "office", "--config", P("g.yaml"), "--people", "2", "--days", "28",
+                     "--out", P("D"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_EQ(ReadJson(P("D/effective-config.json"))["config"]["generate"]["rhythms"].size(), 2u);
+  EXPECT_TRUE(Exists(P("D/timelines/r1/activity.min")));
+  WriteFile(P("m.yaml"),
+            "mapping:\n  periodicities:\n    - {name: day}\n"
+            "    - {name: rhythms, kind: spectral, max_components: 3}\n");
+  r = Hsm({"map-replay", "--log", P("D/observations.jsonl"), "--map", P("D/office.yaml"),
+           "--places", P("D/places.yaml"), "--config", P("m.yaml"), "--out", P("R"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json hist = ReadJson(P("R/replay.json"))["historical"];
+  ASSERT_EQ(hist.size(), 2u);
+  ASSERT_EQ(hist[1]["periodicity"], "rhythms");
+  const Json& peaks = hist[1]["periods"];
+  ASSERT_GE(peaks.size(), 2u);
+  std::vector<double> top = {peaks[0]["period_h"], peaks[1]["period_h"]};
+  std::sort(top.begin(), top.end());
+  EXPECT_NEAR(top[0], 8, 0.16) << peaks.dump();
+  EXPECT_NEAR(top[1], 84, 1.68) << peaks.dump();
+  r = Hsm({"map-query", P("R/maps.json"), "--place", "meeting_room", "--place", "sofa", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json q = Json::parse(r.out);
+  ASSERT_EQ(q["results"].size(), 2u);
+  const double want[] = {84, 8};
+  for (int i = 0; i < 2; ++i) {
+    const Json& rh = q["results"][i]["rhythms"]["rhythms"];
+    EXPECT_GE(rh["components"].get<int>(), 1) << rh.dump();
+    EXPECT_NEAR(rh["periods"][0]["period_h"].get<double>(), want[i], 0.02 * want[i]) << rh.dump();
+    EXPECT_TRUE(q["results"][i]["historical_priors"].contains("rhythms"));
+  }
+  // A spectral key on a slot map is a config error.
+  WriteFile(P("bad.yaml"), "mapping:\n  periodicities:\n    - {name: day, max_components: 3}\n");
+  r = Hsm({"map-replay", "--log", P("D/observations.jsonl"), "--places", P("D/places.yaml"),
+           "--map", P("D/office.yaml"), "--config", P("bad.yaml"), "--out", P("B")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("max_components"), std::string::npos) << r;
 }
 
 }  // namespace

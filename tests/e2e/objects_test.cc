@@ -477,7 +477,11 @@ TEST_F(Objects, DetectedObjectsMoveTheDeskTowardsWork) {
   r = Hsm({"extract", "groups", P("office/observations.jsonl"), "--map", P("office/office.yaml"),
            "--out", P("ev-none"), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r;
+  // One model on day and week maps (the simulator's): the desk's context is then not yet sure
+  // from the posture evidence alone, and the objects' evidence shows.
   const std::string flat_h =
+      "  model_choice: {candidates: []}\n"
+      "  periodicities: [{name: day}, {name: week, period_s: 604800}]\n"
       "  logistic:\n"
       "    H.mprox: {w: [0, 0, 0, 0, 0, 0], b: [0, 0, 0, 0, 0, 0]}\n"
       "    H.ord: {w: [0, 0, 0, 0, 0, 0], b: [0, 0, 0, 0, 0, 0]}\n"

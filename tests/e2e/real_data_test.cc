@@ -71,8 +71,8 @@ TEST_F(Aruba, EvalTimelineAllVariantsMeetTheTargets) {
   ASSERT_EQ(r.exit_code, 0) << r;
   const Json report = ReadJson(P("E/timeline-report.json"));
   const auto acc = Accuracies(report);
-  // Ten fixed variants, "auto" (the defaults: model choice) and its three candidates alone.
-  EXPECT_EQ(acc.size(), 2u * 14u);
+  // Ten fixed variants, "auto" (the defaults: model choice) and its six candidates alone.
+  EXPECT_EQ(acc.size(), 2u * 17u);
   ExpectTargets(acc);
   // The defaults choose their model within 0.01 of the best variant, every candidate alone
   // included, and report the choice per place.
@@ -85,7 +85,7 @@ TEST_F(Aruba, EvalTimelineAllVariantsMeetTheTargets) {
   for (const auto& r : report["results"]) {
     if (r["variant"] != "auto") continue;
     const Json& mc = r["model_choice"];
-    EXPECT_EQ(mc["candidates"].size(), 3u) << mc.dump();
+    EXPECT_EQ(mc["candidates"].size(), 6u) << mc.dump();
     EXPECT_EQ(mc["cells"].size(), 9u) << mc.dump();  // aruba's locations but Outside
     for (const auto& [place, cell] : mc["cells"].items()) {
       double sum = 0;

@@ -83,17 +83,21 @@ class MapFileTest : public ::testing::Test {
   TempDir dir_;
 };
 
-// The defaults (Dirichlet maps, prior in the transition) and the thesis' (Bayes maps, product).
+// Day and week slot maps with hsm's rules (Dirichlet maps, prior in the transition), the thesis'
+// (Bayes maps, product), and the defaults (day, week and spectral maps, model choice).
 std::vector<MappingOptions> RoundTripOptions() {
-  MappingOptions thesis;
+  MappingOptions slots;
+  slots.periodicities = ThesisPeriodicities();
+  MappingOptions thesis = slots;
   thesis.historical.method = "bayes";
   thesis.fusion.periodic_mode = "product";
-  return {MappingOptions{}, thesis};
+  return {slots, thesis, MappingOptions{}};
 }
 
 TEST_F(MapFileTest, RoundTripKeepsEstimatesAndHistoricalPriors) {
   for (const MappingOptions& o : RoundTripOptions()) {
-    SCOPED_TRACE(o.historical.method + ", " + o.fusion.periodic_mode);
+    SCOPED_TRACE(o.historical.method + ", " + o.fusion.periodic_mode + ", " +
+                 o.periodicities[0].name);
     ContextMapper m(o);
     Populate(m);
     ReplayStats stats;
@@ -126,11 +130,14 @@ TEST_F(MapFileTest, RoundTripKeepsEstimatesAndHistoricalPriors) {
     // The pending slot visit (t = 87400, week slot 97, seen on no earlier week) came along:
     // committing it gives the same priors.
     Vec p(6);
-    EXPECT_FALSE(l.mapper->historical()[1].Prior(0, 87400, p));
+    const HistoricalMap& last = l.mapper->historical().back();
+    if (!last.periodicity().options().spectral()) {
+      EXPECT_FALSE(last.Prior(0, 87400, p));
+    }
     m.FlushHistorical();
     l.mapper->FlushHistorical();
     ExpectSameMaps(m, *l.mapper);
-    EXPECT_TRUE(l.mapper->historical()[1].Prior(0, 87400, p));
+    EXPECT_TRUE(last.Prior(0, 87400, p));
   }
 }
 
@@ -191,7 +198,7 @@ TEST_F(MapFileTest, HistoricalMapCountMismatchIsADataError) {
   j["historical"].erase(1);
   const std::string path = Write(j);
   EXPECT_TRUE(ThrowsWith<DataError>([&] { ReadMapFile(path); },
-                                    {path, ": file has 1 historical maps, options name 2"}));
+                                    {path, ": file has 2 historical maps, options name 3"}));
 }
 
 TEST_F(MapFileTest, UnknownPlaceIsADataError) {
@@ -215,7 +222,7 @@ TEST_F(MapFileTest, BadOptionsAreADataError) {
 // ever fused with unscored evidence.
 TEST_F(MapFileTest, ModelChoiceStateRoundTripsExactly) {
   ContextMapper m{MappingOptions{}};
-  ASSERT_EQ(m.candidates(), 3);
+  ASSERT_EQ(m.candidates(), 6);
   Populate(m);
   const Vec empty = {0.05, 0.05, 0.05, 0.05, 0.05, 0.75};
   const LikelihoodTerm e{1.0, empty};
@@ -223,7 +230,7 @@ TEST_F(MapFileTest, ModelChoiceStateRoundTripsExactly) {
   const Json j = MapsToJson(m, Places(), ReplayStats{}, "");
   ASSERT_TRUE(j.contains("model_choice"));
   EXPECT_TRUE(j["model_choice"]["cells"]["kitchen"]["scores"].is_null());
-  EXPECT_EQ(j["model_choice"]["cells"]["desk"]["weights"].size(), 3u);
+  EXPECT_EQ(j["model_choice"]["cells"]["desk"]["weights"].size(), 6u);
   LoadedMaps l = ReadMapFile(Write(j));
   for (double t : {87460.0, 87520.0, 90000.0})
     for (CellId c : {0, 1, 2, 3}) {
@@ -252,7 +259,7 @@ TEST_F(MapFileTest, ModelChoiceStateThatDisagreesWithTheOptionsIsADataError) {
   j["model_choice"]["cells"]["desk"]["scores"] = Vec{1.0};
   path = Write(j);
   EXPECT_TRUE(
-      ThrowsWith<DataError>([&] { ReadMapFile(path); }, {path, "cell desk has 1 scores for 3"}));
+      ThrowsWith<DataError>([&] { ReadMapFile(path); }, {path, "cell desk has 1 scores for 6"}));
   j = Sample();
   j["model_choice"]["cells"]["desk"]["states"][1]["p"] = Vec{2.0, 0, 0, 0, 0, 0};
   path = Write(j);

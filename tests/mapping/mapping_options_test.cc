@@ -61,9 +61,30 @@ TEST(ReadMappingOptions, DefaultsFromAnEmptyConfig) {
   EXPECT_EQ(o.transition.stay_probability, 0.9);
   EXPECT_EQ(o.transition.boost, 0.05);
   EXPECT_FALSE(o.transition.edges_from_config);
-  ASSERT_EQ(o.periodicities.size(), 2u);
+  ASSERT_EQ(o.periodicities.size(), 3u);
   EXPECT_EQ(o.periodicities[1].name, "week");
   EXPECT_EQ(o.periodicities[1].period_s, 7 * 86400.0);
+  EXPECT_TRUE(o.periodicities[2] == SpectralPeriodicity());
+  EXPECT_EQ(o.periodicities[2].name, "rhythms");
+  EXPECT_EQ(o.periodicities[2].period_s, 4 * kSecondsPerWeek);
+  EXPECT_EQ(o.periodicities[2].harmonics(), 112);
+  // Three stays on the slot maps, three on the spectral map.
+  ASSERT_EQ(o.model_choice.candidates.size(), 6u);
+  EXPECT_EQ(o.model_choice.candidates[0].name, "stay x1");
+  EXPECT_EQ(*o.model_choice.candidates[2].periodicity_kind, "slots");
+  EXPECT_EQ(o.model_choice.candidates[4].name, "spectral x10");
+  EXPECT_EQ(*o.model_choice.candidates[4].stay_scale, 10);
+  EXPECT_EQ(*o.model_choice.candidates[4].periodicity_kind, "spectral");
+  EXPECT_EQ(CandidateMappingOptions(o, o.model_choice.candidates[4]).periodicities.size(), 1u);
+  EXPECT_EQ(CandidateMappingOptions(o, o.model_choice.candidates[1]).periodicities.size(), 2u);
+  EXPECT_EQ(UsableCandidates(o).size(), 6u);
+  // A config with slot periodicities only uses the three stays on them.
+  const MappingOptions day = Read("periodicities:\n  - {name: day}\n");
+  const auto usable = UsableCandidates(day);
+  ASSERT_EQ(usable.size(), 3u);
+  EXPECT_EQ(usable[2].name, "stay x100");
+  EXPECT_EQ(day.ToJson()["model_choice"]["candidates"].size(), 3u);
+  EXPECT_EQ(ContextMapper(day).candidates(), 3);
   EXPECT_EQ(o.historical.method, "dirichlet");
   EXPECT_EQ(o.historical.commit, "slot");
   EXPECT_EQ(o.fusion.periodic_mode, "transition");
@@ -215,6 +236,30 @@ TEST(MappingOptionsJson, RoundTripIsEqual) {
     EXPECT_EQ(r.periodicities.size(), o.periodicities.size());
     EXPECT_EQ(r.logistic.ToJson(), o.logistic.ToJson());
   }
+}
+
+TEST(MappingOptionsJson, SpectralPeriodicityRoundTrips) {
+  const MappingOptions o = Read(
+      "periodicities:\n  - {name: day}\n"
+      "  - {name: rhythms, kind: spectral, shortest_s: 28800, max_components: 2, "
+      "order_window_s: 1209600}\n");
+  ASSERT_EQ(o.periodicities.size(), 2u);
+  const PeriodicityOptions& p = o.periodicities[1];
+  EXPECT_TRUE(p.spectral());
+  EXPECT_EQ(p.period_s, 4 * kSecondsPerWeek);  // a spectral map's default base period
+  EXPECT_EQ(p.shortest_s, 28800);
+  EXPECT_EQ(p.harmonics(), 84);
+  EXPECT_EQ(p.max_components, 2);
+  EXPECT_EQ(p.order_window_s, 1209600);
+  EXPECT_FALSE(o.periodicities[0].spectral());
+  const Json j = o.ToJson();
+  EXPECT_FALSE(j["periodicities"][0].contains("kind"));  // slot maps' options are unchanged
+  const MappingOptions r = MappingOptionsFromJson(j, "maps.json");
+  EXPECT_TRUE(r.periodicities[1] == p);
+  EXPECT_EQ(r.ToJson(), j);
+  EXPECT_TRUE(
+      ThrowsWith<ConfigError>([] { Read("periodicities:\n  - {name: day, shortest_s: 3600}\n"); },
+                              {"periodicities[0].shortest_s: unknown key"}));
 }
 
 TEST(MappingOptionsJson, SpecificValues) {

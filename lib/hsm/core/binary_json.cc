@@ -37,6 +37,41 @@ uint32_t Crc32(std::string_view b) {
   return static_cast<uint32_t>(crc);
 }
 
+// Version 2: byte strings of kBlobMin bytes or more are stored after the CBOR, in document
+// order, each replaced in the CBOR by an 8-byte byte string (its size, little-endian) tagged
+// kBlobTag; reading them back is then one copy each instead of nlohmann's byte-by-byte read.
+constexpr size_t kBlobMin = 64;
+constexpr uint64_t kBlobTag = 0x48534d42;  // "HSMB"
+
+void MoveBlobsOut(Json* j, std::string* blobs) {
+  if (j->is_binary()) {
+    auto& b = j->get_binary();
+    if (b.size() < kBlobMin || b.has_subtype()) return;
+    blobs->append(reinterpret_cast<const char*>(b.data()), b.size());
+    std::string size;
+    PutLe(b.size(), 8, &size);
+    *j = Json::binary(std::vector<uint8_t>(size.begin(), size.end()), kBlobTag);
+  } else if (j->is_structured()) {
+    for (auto& v : *j) MoveBlobsOut(&v, blobs);
+  }
+}
+
+void MoveBlobsIn(Json* j, std::string_view blobs, size_t* at, const std::string& name) {
+  if (j->is_binary()) {
+    auto& b = j->get_binary();
+    if (!b.has_subtype() || b.subtype() != kBlobTag) return;
+    HSM_CHECK(b.size() == 8, DataError, name, ": a blob reference of ", b.size(), " bytes, not 8");
+    const uint64_t n =
+        GetLe(std::string_view(reinterpret_cast<const char*>(b.data()), b.size()), 0, 8);
+    HSM_CHECK(n <= blobs.size() - *at, DataError, name, ": a blob runs past the payload's end");
+    const auto* p = reinterpret_cast<const uint8_t*>(blobs.data() + *at);
+    *j = Json::binary(std::vector<uint8_t>(p, p + n));
+    *at += n;
+  } else if (j->is_structured()) {
+    for (auto& v : *j) MoveBlobsIn(&v, blobs, at, name);
+  }
+}
+
 }  // namespace
 
 bool IsBinaryJson(std::string_view bytes) {
@@ -45,17 +80,25 @@ bool IsBinaryJson(std::string_view bytes) {
 }
 
 std::string EncodeBinaryJson(const Json& j) {
-  const std::vector<uint8_t> cbor = Json::to_cbor(j);
-  uLongf size = compressBound(static_cast<uLong>(cbor.size()));
+  Json doc = j;
+  std::string blobs;
+  MoveBlobsOut(&doc, &blobs);
+  const std::vector<uint8_t> cbor = Json::to_cbor(doc);
+  std::string raw;  // the CBOR's size, the CBOR, the blobs
+  PutLe(cbor.size(), 8, &raw);
+  raw.append(reinterpret_cast<const char*>(cbor.data()), cbor.size());
+  raw += blobs;
+  uLongf size = compressBound(static_cast<uLong>(raw.size()));
   std::string payload(size, '\0');
-  const int rc = compress2(reinterpret_cast<Bytef*>(payload.data()), &size, cbor.data(),
-                           static_cast<uLong>(cbor.size()), Z_BEST_SPEED);
+  const int rc = compress2(reinterpret_cast<Bytef*>(payload.data()), &size,
+                           reinterpret_cast<const Bytef*>(raw.data()),
+                           static_cast<uLong>(raw.size()), Z_BEST_SPEED);
   HSM_CHECK(rc == Z_OK, IoError, "binary JSON: deflate failed (zlib error ", rc, ")");
   payload.resize(size);
   std::string out(kMagic, sizeof kMagic);
   PutLe(kBinaryJsonVersion, 4, &out);
   PutLe(Crc32(payload), 4, &out);
-  PutLe(cbor.size(), 8, &out);
+  PutLe(raw.size(), 8, &out);
   PutLe(payload.size(), 8, &out);
   out += payload;
   return out;
@@ -86,7 +129,19 @@ Json DecodeBinaryJson(std::string_view b, const std::string& name) {
   HSM_CHECK(rc == Z_OK && got == raw, DataError, name,
             ": the payload does not inflate to its recorded size (zlib ", rc, ")");
   try {
-    return Json::from_cbor(cbor);
+    if (version == 1) return Json::from_cbor(cbor);
+    const std::string_view all(reinterpret_cast<const char*>(cbor.data()), cbor.size());
+    HSM_CHECK(all.size() >= 8 && GetLe(all, 0, 8) <= all.size() - 8, DataError, name,
+              ": the payload's CBOR size is past its end");
+    const size_t n = GetLe(all, 0, 8);
+    Json j = Json::from_cbor(cbor.begin() + 8, cbor.begin() + 8 + static_cast<ptrdiff_t>(n), true,
+                             true, Json::cbor_tag_handler_t::store);
+    size_t at = 0;
+    const std::string_view blobs = all.substr(8 + n);
+    MoveBlobsIn(&j, blobs, &at, name);
+    HSM_CHECK(at == blobs.size(), DataError, name, ": ", blobs.size() - at,
+              " payload bytes that no blob reference names");
+    return j;
   } catch (const Json::exception& e) {
     throw DataError(name + ": not valid CBOR: " + e.what());
   }

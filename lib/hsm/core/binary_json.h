@@ -5,11 +5,15 @@
 //
 //   bytes 0-7    magic 0x89 'H' 'S' 'M' '\r' '\n' 0x1a '\n' (as PNG's: a copy in text mode or a
 //                file cut short shows)
-//   bytes 8-11   container version (1), little-endian uint32
+//   bytes 8-11   container version (2), little-endian uint32
 //   bytes 12-15  CRC-32 (zlib's) of the payload, little-endian
-//   bytes 16-23  the CBOR's size in bytes, little-endian uint64
+//   bytes 16-23  the inflated payload's size in bytes, little-endian uint64
 //   bytes 24-31  the payload's size in bytes, little-endian uint64
-//   bytes 32-    the payload: the CBOR, deflated
+//   bytes 32-    the payload, deflated: the CBOR's size (little-endian uint64), the CBOR, then
+//                every byte string of 64 bytes or more, in document order, each replaced in
+//                the CBOR by an 8-byte byte string of its size tagged 0x48534d42 ("HSMB")
+//
+// Version 1 (read too) held the CBOR alone, every byte string in place.
 //
 // The document inside keeps its own "format" and "version" keys (CheckJsonFormat).
 #include <string>
@@ -19,7 +23,7 @@
 
 namespace hsm {
 
-constexpr int kBinaryJsonVersion = 1;
+constexpr int kBinaryJsonVersion = 2;
 
 // Whether `bytes` start with the binary document's magic.
 bool IsBinaryJson(std::string_view bytes);

@@ -1,5 +1,6 @@
 #include "hsm/core/time.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -18,6 +19,26 @@ void PeriodicityOptions::Check() const {
             "': period_s (", period_s, ") must be a whole number of slots of ", slot_s, " s");
   HSM_CHECK(n <= 1e7, ConfigError, "periodicity '", name, "': too many slots (", n, ")");
   HSM_CHECK(std::isfinite(offset_s), ConfigError, "periodicity '", name, "': offset_s not finite");
+  HSM_CHECK(kind == "slots" || kind == "spectral", ConfigError, "periodicity '", name,
+            "': kind must be slots or spectral, got '", kind, "'");
+  if (!spectral()) return;
+  HSM_CHECK(std::isfinite(shortest_s) && shortest_s >= 2 * slot_s && shortest_s <= period_s,
+            ConfigError, "periodicity '", name,
+            "': shortest_s must be in [2 slot_s, period_s] (a sample per slot_s sees no shorter "
+            "period), got ",
+            shortest_s);
+  HSM_CHECK(harmonics() <= 1000, ConfigError, "periodicity '", name, "': period_s / shortest_s (",
+            harmonics(), " harmonics) must be at most 1000");
+  HSM_CHECK(max_components >= 0 && max_components <= std::min(16, harmonics()), ConfigError,
+            "periodicity '", name,
+            "': max_components must be in [0, min(16, harmonics = ", harmonics(), ")], got ",
+            max_components);
+  HSM_CHECK(std::isfinite(order_window_s) && order_window_s >= slot_s, ConfigError, "periodicity '",
+            name, "': order_window_s must be >= slot_s, got ", order_window_s);
+}
+
+int PeriodicityOptions::harmonics() const {
+  return static_cast<int>(std::floor(period_s / shortest_s + 1e-9));
 }
 
 Periodicity::Periodicity(const PeriodicityOptions& o) : o_(o) {

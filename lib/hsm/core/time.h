@@ -16,7 +16,21 @@ struct PeriodicityOptions {
   // Added to t before folding, seconds. With Unix timestamps (1970-01-01 was a Thursday) an
   // offset of 3 days makes week slot 0 Monday 00:00 UTC; add the UTC offset for local time.
   double offset_s = 0.0;
+  // "slots": one value per slot of the period (thesis §3.1). "spectral": periodic components
+  // at the harmonics period_s / j, j = 1 .. period_s / shortest_s, in the manner of FreMEn
+  // (Krajnik et al.), so rhythms other than the period itself (12 h, 8 h shifts, 3.5 days) are
+  // found from the data; slot_s is then the length of one sample.
+  std::string kind = "slots";
+  double shortest_s = 6 * 3600.0;  // spectral: the shortest period, >= 2 slot_s (Nyquist)
+  int max_components = 4;          // spectral: the most components a context uses
+  // spectral: how many components to use is chosen by the predictive likelihood of about the
+  // latest this many seconds of a place's samples.
+  double order_window_s = kSecondsPerWeek;
   void Check() const;
+  bool spectral() const { return kind == "spectral"; }
+  // spectral: the number of harmonics, floor(period_s / shortest_s).
+  int harmonics() const;
+  bool operator==(const PeriodicityOptions&) const = default;
 };
 
 // q(t) of thesis §3.1 for one periodicity.

@@ -23,7 +23,7 @@ std::vector<TimelineVariant> StandardVariants() {
 
 std::vector<TimelineVariant> VariantsFor(const mapping::MappingOptions& o) {
   std::vector<TimelineVariant> v = StandardVariants();
-  const auto& c = o.model_choice.candidates;
+  const auto c = mapping::UsableCandidates(o);
   if (c.size() >= 2)
     for (size_t i = 0; i < c.size(); ++i)
       v.push_back({"candidate " + c[i].name, {}, false, "", "", true, static_cast<int>(i)});
@@ -54,20 +54,27 @@ TimelineResult RunTimelineVariant(const io::Timeline& tl, const io::LabelMapping
   HSM_CHECK(static_cast<int>(classifier.confusion.size()) == k, ConfigError, "classifier has ",
             classifier.confusion.size(), " classes, the labels ", k);
   if (v.candidate >= 0) {
-    HSM_CHECK(v.candidate < static_cast<int>(o.model_choice.candidates.size()), ConfigError,
-              "variant ", v.name, ": no such model-choice candidate");
-    o.model_choice.candidates = {o.model_choice.candidates[v.candidate]};
+    const auto c = mapping::UsableCandidates(o);
+    HSM_CHECK(v.candidate < static_cast<int>(c.size()), ConfigError, "variant ", v.name,
+              ": no such model-choice candidate");
+    o.model_choice.candidates = {c[v.candidate]};
   }
   if (!v.as_configured) {
     o.model_choice.candidates.clear();
     o.fusion.temporal_weight = v.temporal ? bo.base.fusion.temporal_weight : 0.0;
     o.historical.method = v.method;
     o.fusion.periodic_mode = v.periodic_mode;
+    // The config's day and week when it has them (their slots and offsets), else the thesis'.
     std::vector<PeriodicityOptions> per;
     for (const auto& name : v.periodicities) {
       bool found = false;
       for (const auto& p : bo.base.periodicities)
-        if (p.name == name) {
+        if (p.name == name && !p.spectral()) {
+          per.push_back(p);
+          found = true;
+        }
+      for (const auto& p : mapping::ThesisPeriodicities())
+        if (!found && p.name == name) {
           per.push_back(p);
           found = true;
         }

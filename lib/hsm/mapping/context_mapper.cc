@@ -13,15 +13,14 @@ namespace {
 
 // Historical maps are shared between candidates when they would learn the same thing: same
 // periodicity and historical options (and, for Bayes maps, which predict a slot with the
-// transition model, the same stay probability).
+// transition model, the same stay probability). Spectral maps only use the floor and commit.
 bool SameMap(const PeriodicityOptions& pa, const MappingOptions& a, const PeriodicityOptions& pb,
              const MappingOptions& b) {
   const HistoricalOptions &ha = a.historical, &hb = b.historical;
-  return pa.name == pb.name && pa.period_s == pb.period_s && pa.slot_s == pb.slot_s &&
-         pa.offset_s == pb.offset_s && ha.method == hb.method &&
-         ha.learning_rate == hb.learning_rate && ha.floor == hb.floor &&
+  if (!(pa == pb) || ha.floor != hb.floor || ha.commit != hb.commit) return false;
+  if (pa.spectral()) return true;
+  return ha.method == hb.method && ha.learning_rate == hb.learning_rate &&
          ha.forgetting == hb.forgetting && ha.prior_count == hb.prior_count &&
-         ha.commit == hb.commit &&
          (ha.method != "bayes" || a.transition.stay_probability == b.transition.stay_probability);
 }
 
@@ -38,7 +37,7 @@ ContextMapper::ContextMapper(const MappingOptions& options)
   o_.Check();
   // One head per candidate; one candidate (a lone configured one, or the options as they are)
   // is a single model.
-  std::vector<CandidateOptions> candidates = o_.model_choice.candidates;
+  std::vector<CandidateOptions> candidates = UsableCandidates(o_);
   if (candidates.empty()) {
     candidates.resize(1);
     candidates[0].name = "default";
@@ -79,6 +78,8 @@ ContextMapper::ContextMapper(const MappingOptions& options)
     heads_.push_back(std::move(h));
   }
   dataset_scores_.assign(heads_.size(), 0.0);
+  memo_.p.resize(historical_.size() * k_);
+  memo_.state.resize(historical_.size());
   head_post_.resize(heads_.size() * k_);
   weights_.resize(heads_.size());
   log_z_.resize(heads_.size());
@@ -116,7 +117,7 @@ double MultiplyTerm(std::span<double> acc, std::span<const double> p, double w, 
 }  // namespace
 
 double ContextMapper::FuseHead(Head& h, CellId cell, double t, std::span<const double> lik,
-                               std::span<double> post) {
+                               std::span<double> post, PriorMemo* memo) {
   // The candidate's prior P_m(E^(t) | past): temporal and periodic terms of eq. 2.18.
   std::fill(post.begin(), post.end(), 1.0);
   const int idx = h.instant->Find(cell);
@@ -131,7 +132,7 @@ double ContextMapper::FuseHead(Head& h, CellId cell, double t, std::span<const d
     state_t = n == kMaxSteps ? t : h.instant->state_time_at(idx) + n * h.options.fusion.step_s;
     if (w > 0 || same_timestamp) {
       const double wt = same_timestamp ? 1.0 : w;
-      if (!same_timestamp && h.prior_in_transition_mode && HeadPrior(h, cell, t, tmp_)) {
+      if (!same_timestamp && h.prior_in_transition_mode && HeadPrior(h, cell, t, tmp_, memo)) {
         // hsm's prior-informed transition: stay with p per step, otherwise move to the context
         // the historical maps expect now; the periodic term is then inside the temporal one.
         PriorInformedPrediction(h, std::span<const double>(prev, k_), tmp_, n, pred_);
@@ -144,7 +145,7 @@ double ContextMapper::FuseHead(Head& h, CellId cell, double t, std::span<const d
     }
   }
   // Periodic terms, once per timestamp: prod_Q P(E | M_Q^{q(t)})^theta_Q.
-  if (!same_timestamp && !prior_in_transition && HeadPrior(h, cell, t, tmp_))
+  if (!same_timestamp && !prior_in_transition && HeadPrior(h, cell, t, tmp_, memo))
     MultiplyTerm(post, tmp_, 1.0, 1e-300);
   // Times the evidence, normalised (eq. 2.19). Z = (sum of prior x evidence) / (sum of prior) is
   // the predictive likelihood of the evidence.
@@ -219,10 +220,11 @@ std::span<const double> ContextMapper::Fuse(CellId cell, double t,
     return post_;
   }
   // Model choice: every candidate fuses in its own way and scores the evidence by ln Z_m.
+  std::fill(memo_.state.begin(), memo_.state.end(), 0);
   for (int m = 0; m < n; ++m)
-    log_z_[m] =
-        std::log(FuseHead(*heads_[m], cell, t, lik_,
-                          std::span<double>(head_post_.data() + static_cast<size_t>(m) * k_, k_)));
+    log_z_[m] = std::log(
+        FuseHead(*heads_[m], cell, t, lik_,
+                 std::span<double>(head_post_.data() + static_cast<size_t>(m) * k_, k_), &memo_));
   // The candidates' weights before this evidence, exp(lambda S_m): forgetting flattens what
   // older evidence says. A place never scored starts from equal weights.
   const double keep = o_.model_choice.forgetting;
@@ -284,15 +286,27 @@ void ContextMapper::PriorInformedPrediction(const Head& h, std::span<const doubl
   for (int e = 0; e < k_; ++e) out[e] = pn * prev[e] + (1 - pn) * prior[e];
 }
 
-bool ContextMapper::HeadPrior(const Head& h, CellId cell, double t, std::span<double> out) const {
+bool ContextMapper::HeadPrior(const Head& h, CellId cell, double t, std::span<double> out,
+                              PriorMemo* memo) const {
   Scratch pr(k_);
   bool any = false;
   for (size_t i = 0; i < h.maps.size(); ++i) {
     const double w = h.weights[i];
-    if (w == 0 || !historical_[h.maps[i]].Prior(cell, t, pr.span())) continue;
+    if (w == 0) continue;
+    std::span<double> p = pr.span();
+    bool has;
+    if (memo) {  // a map shared by several candidates answers once
+      const int q = h.maps[i];
+      p = std::span<double>(memo->p.data() + static_cast<size_t>(q) * k_, k_);
+      if (memo->state[q] == 0) memo->state[q] = historical_[q].Prior(cell, t, p) ? 1 : 2;
+      has = memo->state[q] == 1;
+    } else {
+      has = historical_[h.maps[i]].Prior(cell, t, p);
+    }
+    if (!has) continue;
     if (!any) std::fill(out.begin(), out.end(), 1.0);
     any = true;
-    MultiplyTerm(out, pr.span(), w, 1e-300);
+    MultiplyTerm(out, p, w, 1e-300);
   }
   if (any) Normalize(out);
   return any;
@@ -300,14 +314,17 @@ bool ContextMapper::HeadPrior(const Head& h, CellId cell, double t, std::span<do
 
 bool ContextMapper::Averaged(HeadFn fn, CellId cell, double t, std::span<double> out) const {
   const int n = candidates();
-  if (n == 1) return (this->*fn)(*heads_[0], cell, t, out);
+  if (n == 1) return (this->*fn)(*heads_[0], cell, t, out, nullptr);
+  PriorMemo memo;
+  memo.p.resize(historical_.size() * k_);
+  memo.state.assign(historical_.size(), 0);
   // sum_m w_m f_m over the candidates whose f_m exists (weights renormalised over them).
   Scratch w(n), one(k_);
   CandidateWeights(cell, w.span());
   double total = 0;
   std::fill(out.begin(), out.end(), 0.0);
   for (int m = 0; m < n; ++m) {
-    if (w[m] == 0 || !(this->*fn)(*heads_[m], cell, t, one.span())) continue;
+    if (w[m] == 0 || !(this->*fn)(*heads_[m], cell, t, one.span(), &memo)) continue;
     total += w[m];
     for (int e = 0; e < k_; ++e) out[e] += w[m] * one[e];
   }
@@ -320,11 +337,11 @@ bool ContextMapper::PeriodicPrior(CellId cell, double t, std::span<double> out) 
   return Averaged(&ContextMapper::HeadPrior, cell, t, out);
 }
 
-bool ContextMapper::HeadEstimate(const Head& h, CellId cell, double t,
-                                 std::span<double> out) const {
+bool ContextMapper::HeadEstimate(const Head& h, CellId cell, double t, std::span<double> out,
+                                 PriorMemo* memo) const {
   const int idx = h.instant->Find(cell);
   Scratch prior(k_);
-  const bool has_prior = HeadPrior(h, cell, t, prior.span());
+  const bool has_prior = HeadPrior(h, cell, t, prior.span(), memo);
   if (idx >= 0) {
     const double* prev = h.instant->At(idx);
     if (h.instant->fused_time_at(idx) == t) {  // the stored estimate already holds this timestamp

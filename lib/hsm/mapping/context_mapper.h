@@ -125,16 +125,25 @@ class ContextMapper {
   void PriorInformedPrediction(const Head& h, std::span<const double> prev,
                                std::span<const double> prior, long long n,
                                std::span<double> out) const;
-  bool HeadPrior(const Head& h, CellId cell, double t, std::span<double> out) const;
-  bool HeadEstimate(const Head& h, CellId cell, double t, std::span<double> out) const;
+  // Every historical map's prior at the (cell, t) being fused, each asked once for all the
+  // candidates that share the map. state: 0 not asked yet, 1 has a prior, 2 has none.
+  struct PriorMemo {
+    std::vector<double> p;  // maps x K
+    std::vector<signed char> state;
+  };
+  bool HeadPrior(const Head& h, CellId cell, double t, std::span<double> out,
+                 PriorMemo* memo = nullptr) const;
+  bool HeadEstimate(const Head& h, CellId cell, double t, std::span<double> out,
+                    PriorMemo* memo = nullptr) const;
   // One candidate's answer, or the candidates' answers averaged with their weights at the cell
   // (over those that have one; false when none has).
-  using HeadFn = bool (ContextMapper::*)(const Head&, CellId, double, std::span<double>) const;
+  using HeadFn = bool (ContextMapper::*)(const Head&, CellId, double, std::span<double>,
+                                         PriorMemo*) const;
   bool Averaged(HeadFn fn, CellId cell, double t, std::span<double> out) const;
   // One candidate's fusion of the evidence product `lik`: its posterior into `post`, stored in
   // its instant map; returns Z (see above).
   double FuseHead(Head& h, CellId cell, double t, std::span<const double> lik,
-                  std::span<double> post);
+                  std::span<double> post, PriorMemo* memo = nullptr);
   // The scores that weight the candidates at a cell (the cell's or the data set's); null when
   // the cell has none yet.
   const double* Scores(CellId cell) const;
@@ -151,6 +160,7 @@ class ContextMapper {
   std::vector<double> scores_, dataset_scores_;
   double last_z_ = 1, last_log_scale_ = 0;  // last_log_evidence() = ln z + scale
   std::vector<double> post_, pred_, tmp_, lik_, head_post_, weights_, log_z_, prior_w_;
+  PriorMemo memo_;
 };
 
 }  // namespace hsm::mapping

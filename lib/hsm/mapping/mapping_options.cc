@@ -78,19 +78,53 @@ void MappingOptions::Check() const {
 }
 
 std::vector<CandidateOptions> DefaultCandidates() {
-  std::vector<CandidateOptions> c(3);
-  c[0].name = "stay x1";
-  c[1].name = "stay x10";
-  c[1].stay_scale = 10;
-  c[2].name = "stay x100";
-  c[2].stay_scale = 100;
+  std::vector<CandidateOptions> c;
+  for (const char* kind : {"slots", "spectral"}) {
+    for (double scale : {1.0, 10.0, 100.0}) {
+      CandidateOptions o;
+      o.name = internal::Concat(kind == std::string("slots") ? "stay" : "spectral", " x",
+                                static_cast<int>(scale));
+      o.periodicity_kind = kind;
+      if (scale != 1) o.stay_scale = scale;
+      c.push_back(std::move(o));
+    }
+  }
   return c;
+}
+
+std::vector<CandidateOptions> UsableCandidates(const MappingOptions& o) {
+  const bool spectral = std::any_of(o.periodicities.begin(), o.periodicities.end(),
+                                    [](const PeriodicityOptions& p) { return p.spectral(); });
+  std::vector<CandidateOptions> c;
+  for (const auto& cand : o.model_choice.candidates)
+    if (spectral || cand.periodicity_kind != "spectral") c.push_back(cand);
+  return c;
+}
+
+std::vector<PeriodicityOptions> DefaultPeriodicities() {
+  std::vector<PeriodicityOptions> p = ThesisPeriodicities();
+  p.push_back(SpectralPeriodicity());
+  return p;
 }
 
 MappingOptions CandidateMappingOptions(const MappingOptions& base, const CandidateOptions& c) {
   MappingOptions o = base;
   o.model_choice = ModelChoiceOptions();
   o.model_choice.candidates.clear();
+  HSM_CHECK(!(c.periodicities && c.periodicity_kind), ConfigError,
+            "set periodicities or periodicity_kind, not both");
+  if (c.periodicity_kind) {
+    HSM_CHECK(*c.periodicity_kind == "slots" || *c.periodicity_kind == "spectral", ConfigError,
+              "periodicity_kind must be slots or spectral, got '", *c.periodicity_kind, "'");
+    std::erase_if(o.periodicities, [&](const PeriodicityOptions& p) {
+      return p.spectral() != (*c.periodicity_kind == "spectral");
+    });
+    std::erase_if(o.fusion.periodic_weights, [&](const auto& kv) {
+      for (const auto& p : o.periodicities)
+        if (p.name == kv.first) return false;
+      return true;
+    });
+  }
   if (c.periodicities) {
     o.periodicities.clear();
     for (const auto& name : *c.periodicities) {
@@ -148,9 +182,23 @@ Distribution ReadLabelDistribution(const Config& c, const LabelSet& labels) {
 
 }  // namespace
 
+PeriodicityOptions SpectralPeriodicity() {
+  PeriodicityOptions p;
+  p.name = "rhythms";
+  p.kind = "spectral";
+  p.period_s = 4 * kSecondsPerWeek;
+  p.slot_s = 900.0;
+  return p;  // shortest_s 6 h, max_components 4, order_window_s a week: the struct's defaults
+}
+
+std::vector<PeriodicityOptions> ThesisPeriodicities() {
+  return {{"day", kSecondsPerDay, 900.0, 0.0}, {"week", kSecondsPerWeek, 900.0, 0.0}};
+}
+
 MappingOptions SingleModelOptions() {
   MappingOptions o;
   o.model_choice.candidates.clear();
+  o.periodicities = ThesisPeriodicities();
   return o;
 }
 
@@ -182,11 +230,20 @@ MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir,
   if (c.Has("periodicities")) {
     o.periodicities.clear();
     for (const Config& p : c.List("periodicities")) {
-      PeriodicityOptions po;
+      std::string kind = "slots";
+      p.Get("kind", &kind);
+      // A spectral entry's unset keys are the default spectral map's (name "rhythms").
+      PeriodicityOptions po = kind == "spectral" ? SpectralPeriodicity() : PeriodicityOptions{};
+      po.kind = kind;
       p.Get("name", &po.name);
       p.Get("period_s", &po.period_s);
       p.Get("slot_s", &po.slot_s);
       p.Get("offset_s", &po.offset_s);
+      if (po.spectral()) {  // the spectral keys mean nothing to a slot map
+        p.Get("shortest_s", &po.shortest_s);
+        p.Get("max_components", &po.max_components);
+        p.Get("order_window_s", &po.order_window_s);
+      }
       o.periodicities.push_back(po);
     }
   }
@@ -244,6 +301,7 @@ MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir,
         if (sec.Get(key, &v)) *out = v;
       };
       opt(cc, "periodicities", &co.periodicities);
+      opt(cc, "periodicity_kind", &co.periodicity_kind);
       Config ch = cc.Child("historical");
       opt(ch, "method", &co.method);
       opt(ch, "learning_rate", &co.learning_rate);
@@ -267,6 +325,7 @@ namespace {
 Json CandidateOptionsToJson(const CandidateOptions& c) {
   Json j = {{"name", c.name}};
   if (c.periodicities) j["periodicities"] = *c.periodicities;
+  if (c.periodicity_kind) j["periodicity_kind"] = *c.periodicity_kind;
   if (c.method) j["historical"]["method"] = *c.method;
   if (c.learning_rate) j["historical"]["learning_rate"] = *c.learning_rate;
   if (c.forgetting) j["historical"]["forgetting"] = *c.forgetting;
@@ -286,11 +345,18 @@ Json MappingOptions::ToJson() const {
   for (const auto& [a, b] : transition.boost_edges)
     if (labels.Find(a) && labels.Find(b)) edges.push_back({a, b});
   Json per = Json::array();
-  for (const auto& p : periodicities)
+  for (const auto& p : periodicities) {
     per.push_back({{"name", p.name},
                    {"period_s", p.period_s},
                    {"slot_s", p.slot_s},
                    {"offset_s", p.offset_s}});
+    if (p.spectral()) {
+      per.back()["kind"] = p.kind;
+      per.back()["shortest_s"] = p.shortest_s;
+      per.back()["max_components"] = p.max_components;
+      per.back()["order_window_s"] = p.order_window_s;
+    }
+  }
   Json ob = {{"nearby_radius_m", observation.nearby_radius_m}};
   if (observation.empty_cell) {
     Json ec = Json::object();
@@ -299,7 +365,7 @@ Json MappingOptions::ToJson() const {
     ob["empty_cell"] = ec;
   }
   Json candidates = Json::array();
-  for (const auto& c : model_choice.candidates) candidates.push_back(CandidateOptionsToJson(c));
+  for (const auto& c : UsableCandidates(*this)) candidates.push_back(CandidateOptionsToJson(c));
   const Json mc = {{"candidates", candidates},
                    {"forgetting", model_choice.forgetting},
                    {"scope", model_choice.scope},

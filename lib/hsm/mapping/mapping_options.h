@@ -39,12 +39,21 @@ struct ObservationModelOptions {
   std::optional<Distribution> empty_cell;
 };
 
+// The default spectral periodicity "rhythms": harmonics of 4 weeks down to 6 hours, 15-minute
+// samples, at most 4 components a context, their number chosen on about the latest week.
+PeriodicityOptions SpectralPeriodicity();
+// The thesis' periodicities (§3.1): "day" and "week", 15-minute slots.
+std::vector<PeriodicityOptions> ThesisPeriodicities();
+
 // One candidate model of the online model choice (see context_mapper.h): the base options with
 // some of them changed. Unset fields keep the base's value.
 struct CandidateOptions {
   std::string name;
   std::optional<std::vector<std::string>> periodicities;  // names of base periodicities to use
-  std::optional<std::string> method;                      // historical.method
+  // Instead of names: "slots", the base's slot periodicities (perhaps none), or "spectral", its
+  // spectral ones (a candidate of kind spectral is left out when the base has none).
+  std::optional<std::string> periodicity_kind;
+  std::optional<std::string> method;                             // historical.method
   std::optional<double> learning_rate, forgetting, prior_count;  // historical.*
   std::optional<std::string> periodic_mode;                      // fusion.periodic_mode
   std::optional<double> temporal_weight;                         // fusion.temporal_weight
@@ -54,17 +63,21 @@ struct CandidateOptions {
   std::optional<double> stay_scale;
 };
 
-// The default candidates: the base options with the mean stay of a context (eq. 2.16's p)
-// 1, 10 and 100 times as long (p = 0.9, 0.99, 0.999 with the default p; 10, 100 and 1000
-// minutes). Historical maps are shared by all three.
+// The default candidates: the base options with the mean stay of a context (eq. 2.16's p) 1, 10
+// and 100 times as long (p = 0.9, 0.99, 0.999 with the default p; 10, 100 and 1000 minutes),
+// once on the slot periodicities ("stay x1", "stay x10", "stay x100") and once on the spectral
+// ones ("spectral x1", ...). Candidates of one kind share their historical maps.
 std::vector<CandidateOptions> DefaultCandidates();
+// The defaults' periodicities: the thesis' day and week slot maps and one spectral map.
+std::vector<PeriodicityOptions> DefaultPeriodicities();
 
 // hsm's online model choice. With two or more candidates every one of them fuses the same
 // evidence; each is scored by its prequential log-likelihood of that evidence (it predicts the
 // evidence before it learns from it), and the posterior is their Bayesian model average with
 // weights from those scores. No ground truth is needed.
 struct ModelChoiceOptions {
-  // Fewer than two: the base options alone (an empty list in a config turns model choice off).
+  // Fewer than two (after UsableCandidates): the base options alone (an empty list in a config
+  // turns model choice off).
   std::vector<CandidateOptions> candidates = DefaultCandidates();
   // Kept fraction of a candidate's log score per scored observation (1: plain Bayesian model
   // averaging; below 1 lets the choice change when the data do; 0.9999 remembers about the
@@ -79,8 +92,7 @@ struct ModelChoiceOptions {
 struct MappingOptions {
   LabelSet labels = LabelSet::OfficeContexts();
   TransitionOptions transition;
-  std::vector<PeriodicityOptions> periodicities = {{"day", kSecondsPerDay, 900.0, 0.0},
-                                                   {"week", kSecondsPerWeek, 900.0, 0.0}};
+  std::vector<PeriodicityOptions> periodicities = DefaultPeriodicities();
   HistoricalOptions historical;
   // What the historical maps learn from: "posterior" (the fused instant estimate, thesis
   // §3.2) or "evidence" (the normalised product of the evidence terms only).
@@ -95,6 +107,9 @@ struct MappingOptions {
   Json ToJson() const;
 };
 
+// The candidates in use: the options' candidates but those of periodicity_kind "spectral" when
+// the options have no spectral periodicity (so the defaults follow a config's periodicities).
+std::vector<CandidateOptions> UsableCandidates(const MappingOptions& o);
 // The options of one candidate: the base with the candidate's changes and no model choice.
 MappingOptions CandidateMappingOptions(const MappingOptions& base, const CandidateOptions& c);
 
@@ -107,8 +122,9 @@ MappingOptions CandidateMappingOptions(const MappingOptions& base, const Candida
 MappingOptions ReadMappingOptions(const Config& c, const std::string& base_dir = ".",
                                   const LabelSet* labels = nullptr,
                                   const MappingOptions* defaults = nullptr);
-// The defaults without model choice: one model, the thesis' structure with hsm's two
-// improvements (the simulator's default; its planner thresholds were chosen with it).
+// The defaults without model choice and with the thesis' day and week slot maps: one model, the
+// thesis' structure with hsm's two improvements (the simulator's default; its planner
+// thresholds were chosen with it).
 MappingOptions SingleModelOptions();
 // Reads MappingOptions back from ToJson() output (map files carry their options).
 MappingOptions MappingOptionsFromJson(const Json& j, const std::string& where);

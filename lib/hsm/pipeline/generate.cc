@@ -17,6 +17,14 @@ void RunGenerateOffice(const GenerateOfficeOptions& f) {
   if (f.absent_day_probability) o.absent_day_probability = *f.absent_day_probability;
   o.seed = f.run.seed;
   const long long n = sim::WriteOfficeDataset(o, f.run.out);
+  Json rhythms = Json::array();
+  for (const auto& r : o.rhythms)
+    rhythms.push_back({{"period_h", r.period_h},
+                       {"duty", r.duty},
+                       {"phase_h", r.phase_h},
+                       {"place", r.place},
+                       {"context", r.context},
+                       {"otherwise", r.otherwise}});
   WriteProvenance(f.run.out, {{"generate",
                                {{"people", o.people},
                                 {"days", o.days},
@@ -25,7 +33,8 @@ void RunGenerateOffice(const GenerateOfficeOptions& f) {
                                 {"classifier_diagonal", o.classifier_diagonal},
                                 {"robot_fov_rad", o.robot_fov_rad},
                                 {"robot_range_m", o.robot_range_m},
-                                {"robot_dwell_min", o.robot_dwell_min}}},
+                                {"robot_dwell_min", o.robot_dwell_min},
+                                {"rhythms", rhythms}}},
                               {"seed", o.seed}});
   LogInfo("generated " + std::to_string(o.people) + " people over " + std::to_string(o.days) +
           " days, " + std::to_string(n) + " observation records, in " + f.run.out);

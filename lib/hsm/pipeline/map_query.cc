@@ -86,11 +86,15 @@ void RunMapQuery(const MapQueryOptions& f) {
     r["entropy_nats"] = Entropy(p);
     Json priors = Json::object();
     std::vector<double> pr(k);
-    for (const auto& h : m.mapper->historical())
-      if (h.Prior(c, t, pr))
-        priors[h.periodicity().name() + " " + h.periodicity().SlotLabel(h.periodicity().Slot(t))] =
-            DistJson(labels, pr);
+    Json rhythms = Json::object();
+    for (const auto& h : m.mapper->historical()) {
+      if (h.Prior(c, t, pr)) priors[h.PriorLabel(t)] = DistJson(labels, pr);
+      if (h.SpectralOrder(c) >= 0)
+        rhythms[h.periodicity().name()] = {{"components", h.SpectralOrder(c)},
+                                           {"periods", mapping::PeaksToJson(h.Peaks(&c, 4))}};
+    }
     r["historical_priors"] = priors;
+    if (!rhythms.empty()) r["rhythms"] = rhythms;
     Json pred = Json::array();
     for (int i = 1; i <= f.steps; ++i) {
       m.mapper->Predict(c, t, i, p);

@@ -140,12 +140,15 @@ void RunMapReplay(const MapReplayOptions& f) {
   summary["stats"] = st.ToJson();
   summary["cells_with_instant_estimate"] = mapper->instant().size();
   Json hist = Json::array();
-  for (const auto& h : mapper->historical())
+  for (const auto& h : mapper->historical()) {
     hist.push_back({{"periodicity", h.periodicity().name()},
                     {"slots", h.periodicity().num_slots()},
                     {"observed_cells", h.observed_cells()},
                     {"slots_with_information", h.slot_count()},
                     {"bytes_per_observed_cell", h.BytesPerObservedCell()}});
+    if (h.periodicity().options().spectral())
+      hist.back()["periods"] = mapping::PeaksToJson(h.Peaks(nullptr, 8));
+  }
   summary["historical"] = hist;
   summary["instant_bytes_per_observed_cell"] = mapper->instant().BytesPerObservedCell();
   if (mapper->candidates() > 1) {

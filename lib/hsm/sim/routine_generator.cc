@@ -79,6 +79,18 @@ void OfficeRoutineOptions::Check() const {
             "classifier_diagonal must be in (0, 1]");
   HSM_CHECK(robot_fov_rad > 0 && robot_range_m > 0 && robot_dwell_min >= 1, ConfigError,
             "robot fov, range and dwell must be positive");
+  for (size_t i = 0; i < rhythms.size(); ++i) {
+    const PlantedRhythm& r = rhythms[i];
+    HSM_CHECK(std::isfinite(r.period_h) && r.period_h >= 2.0 / 60 && r.period_h <= 24 * 3660,
+              ConfigError, "rhythms[", i, "].period_h must be in [2 min, 10 years], got ",
+              r.period_h);
+    HSM_CHECK(r.duty > 0 && r.duty < 1, ConfigError, "rhythms[", i, "].duty must be in (0, 1)");
+    HSM_CHECK(std::isfinite(r.phase_h), ConfigError, "rhythms[", i, "].phase_h is not finite");
+    HSM_CHECK(LabelSet::OfficeContexts().Find(r.context), ConfigError, "rhythms[", i,
+              "].context: '", r.context, "' is not an office context");
+    HSM_CHECK(r.otherwise.empty() || LabelSet::OfficeContexts().Find(r.otherwise), ConfigError,
+              "rhythms[", i, "].otherwise: '", r.otherwise, "' is not an office context");
+  }
 }
 
 void ReadOfficeRoutineOptions(const Config& c, OfficeRoutineOptions* o) {
@@ -90,6 +102,19 @@ void ReadOfficeRoutineOptions(const Config& c, OfficeRoutineOptions* o) {
   c.Get("robot_fov_rad", &o->robot_fov_rad);
   c.Get("robot_range_m", &o->robot_range_m);
   c.Get("robot_dwell_min", &o->robot_dwell_min);
+  if (c.Has("rhythms")) {
+    o->rhythms.clear();
+    for (const Config& r : c.List("rhythms")) {
+      PlantedRhythm pr;
+      r.Get("period_h", &pr.period_h);
+      r.Get("duty", &pr.duty);
+      r.Get("phase_h", &pr.phase_h);
+      r.Get("place", &pr.place);
+      r.Get("context", &pr.context);
+      r.Get("otherwise", &pr.otherwise);
+      o->rhythms.push_back(pr);
+    }
+  }
 }
 
 OfficeWorld DrawOffice(int people) {
@@ -202,6 +227,29 @@ std::vector<io::Timeline> GenerateRoutines(const OfficeRoutineOptions& o, const 
     }
     out.push_back(std::move(tl));
   }
+  for (size_t i = 0; i < o.rhythms.size(); ++i) {
+    const PlantedRhythm& r = o.rhythms[i];
+    int place = -1;
+    for (int p = 0; p < n_places; ++p)
+      if (w.places[p].name == r.place) place = p;
+    HSM_CHECK(place >= 0, ConfigError, "rhythms[", i, "].place: the office has no place '", r.place,
+              "'");
+    io::Timeline tl;
+    tl.dir = Numbered("r", static_cast<int>(i));
+    tl.activity_names = act;
+    tl.location_names = loc;
+    tl.none_activity = 0;
+    tl.activity.assign(static_cast<size_t>(o.days) * io::Timeline::kMinutesPerDay, kNone);
+    tl.location.assign(tl.activity.size(), outside);
+    const int ctx = 1 + *contexts.Find(r.context);
+    const int other = r.otherwise.empty() ? kNone : 1 + *contexts.Find(r.otherwise);
+    for (size_t m = 0; m < tl.activity.size(); ++m) {
+      const double cycle = (static_cast<double>(m) / 60 - r.phase_h) / r.period_h;
+      tl.activity[m] = cycle - std::floor(cycle) < r.duty ? ctx : other;
+      if (tl.activity[m] != kNone) tl.location[m] = place;
+    }
+    out.push_back(std::move(tl));
+  }
   return out;
 }
 
@@ -255,13 +303,14 @@ long long WriteOfficeDataset(const OfficeRoutineOptions& o, const std::string& d
     rec.pose = wp;
     rec.fov_rad = o.robot_fov_rad;
     rec.range_m = o.robot_range_m;
-    for (int i = 0; i < o.people; ++i) {
+    for (int i = 0; i < static_cast<int>(people.size()); ++i) {
       const int ctx = people[i].activity[m];
       const int place = people[i].location[m];
       if (ctx == kNone || place >= n_places) continue;
       // Seats around shared places, so people in one room stand apart.
       const auto& pose = *w.places[place].pose;
-      const bool shared = place >= n_places - 3;
+      // Planted rhythms' people sit at the place itself.
+      const bool shared = place >= n_places - 3 && i < o.people;
       const double dx = shared ? 0.7 * (i % 4) - 1.05 : 0.0;
       const Eigen::Vector2d at(pose.x + dx, pose.y);
       const Eigen::Vector2d rel = at - wp.position();
@@ -278,7 +327,7 @@ long long WriteOfficeDataset(const OfficeRoutineOptions& o, const std::string& d
       lik[j] = d;
       Normalize(lik);
       io::PersonObservation po;
-      po.id = Numbered("p", i);
+      po.id = people[i].dir;
       po.x = at.x();
       po.y = at.y();
       po.theta = pose.theta;

@@ -16,6 +16,19 @@
 
 namespace hsm::sim {
 
+// A rhythm planted into the office (for testing rhythm discovery): one more person, "r<i>",
+// who is at `place` in `context` during the first `duty` of every cycle of `period_h` hours
+// (counted from `phase_h`), weekends included, and for the rest of the cycle in context
+// `otherwise` there, or outside when `otherwise` is empty.
+struct PlantedRhythm {
+  double period_h = 8;
+  double duty = 0.5;
+  double phase_h = 0;
+  std::string place = "meeting_room";  // a place of the drawn office
+  std::string context = "social";      // an office context
+  std::string otherwise;               // an office context, or empty
+};
+
 struct OfficeRoutineOptions {
   int people = 4;                        // 1..8, one desk each
   int days = 28;                         // day 0 is a Monday
@@ -25,6 +38,7 @@ struct OfficeRoutineOptions {
   double robot_fov_rad = 1.6;            // camera horizontal field of view, radians (wide angle)
   double robot_range_m = 7.0;            // camera range, metres
   int robot_dwell_min = 2;               // minutes at each patrol waypoint
+  std::vector<PlantedRhythm> rhythms;    // none by default
   uint64_t seed = 1;
   void Check() const;
 };
@@ -43,8 +57,8 @@ struct OfficeWorld {
 // with a sofa and an open-plan area.
 OfficeWorld DrawOffice(int people);
 
-// One timeline per person: activities = None (absent, no ground truth) + the six office
-// contexts; locations = the world's places + "outside".
+// One timeline per person (then one per planted rhythm): activities = None (absent, no ground
+// truth) + the six office contexts; locations = the world's places + "outside".
 std::vector<io::Timeline> GenerateRoutines(const OfficeRoutineOptions& o, const OfficeWorld& w);
 
 // Writes <dir>/office.yaml + office.pgm, places.yaml, observations.jsonl (the patrol log) and
