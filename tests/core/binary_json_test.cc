@@ -96,3 +96,27 @@ TEST(BinaryJson, VersionOneContainersStillRead) {
 
 }  // namespace binary_json_test
 }  // namespace hsm
+
+namespace hsm {
+namespace json_integer_test {
+
+// Integers read from JSON are checked (core/json.h): whole numbers in range, also when written
+// as floats; anything else is a type_error, never the undefined cast nlohmann would make.
+TEST(JsonInteger, WholeNumbersInRangeReadOthersAreTypeErrors) {
+  EXPECT_EQ(Json::parse("3").get<int>(), 3);
+  EXPECT_EQ(Json::parse("-3").get<long long>(), -3);
+  EXPECT_EQ(Json::parse("3.0").get<int>(), 3);
+  EXPECT_EQ(Json::parse("4294967296").get<unsigned long>(), 4294967296UL);
+  EXPECT_EQ(Json::parse("18446744073709551615").get<uint64_t>(), 18446744073709551615ULL);
+  EXPECT_EQ(Json::parse("[1, 2, 3]").get<std::vector<int>>(), (std::vector<int>{1, 2, 3}));
+  for (const char* bad : {"1e46", "2.5", "4294967296", "-1e300", "9.3e18"})
+    EXPECT_THROW(Json::parse(bad).get<int>(), Json::type_error) << bad;
+  EXPECT_THROW(Json::parse("-1").get<size_t>(), Json::type_error);
+  EXPECT_THROW(Json::parse("18446744073709551615").get<long long>(), Json::type_error);
+  EXPECT_THROW(Json::parse("\"7\"").get<int>(), Json::type_error);
+  // Writing is unchanged.
+  EXPECT_EQ(Json({{"a", 5}, {"b", size_t{7}}, {"c", -2LL}}).dump(), R"({"a":5,"b":7,"c":-2})");
+}
+
+}  // namespace json_integer_test
+}  // namespace hsm

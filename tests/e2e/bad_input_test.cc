@@ -228,7 +228,10 @@ TEST(FuzzRegressions, EveryCrashingInputIsACleanError) {
       {"mapping_config", {{"generate", "office", "--config"}, 2}},
       {"occupancy_map",
        {{"map-replay", "--log", SourceDir() + "/fuzz/seeds/observation_log/office.jsonl", "--map"},
-        1}}};
+        1}},
+      // The model is read before the features (any file will do).
+      {"skeleton_model",
+       {{"classify", SourceDir() + "/README.md", "--place", "desk", "--model"}, 1}}};
   TempDir tmp;
   int inputs = 0;
   for (const auto& dir : std::filesystem::directory_iterator(root)) {

@@ -14,12 +14,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
+
+#include "hsm/core/json.h"
 
 extern char** environ;
 
