@@ -51,6 +51,14 @@ struct SpectralLayout {
   size_t scores() const { return context(k); }
 };
 
+// n alpha_ej of a spectral block b: sum (s_e - mu_e) exp(-i w_j t) = C_ej - mu_e B_j, with c the
+// context's sums and j zero-based (harmonic j + 1).
+std::complex<double> NAlpha(const float* b, const SpectralLayout& L, const float* c, double mu,
+                            int j) {
+  const float* bal = b + L.balance();
+  return {c[1 + 2 * j] - mu * bal[2 * j], c[2 + 2 * j] - mu * bal[2 * j + 1]};
+}
+
 // z[j] = exp(i j theta) for j = 0..n, theta = 2 pi (t + offset) / period folded first so the
 // phase keeps its precision for Unix timestamps; by recurrence from one sincos.
 void Phasors(const PeriodicityOptions& q, double t, int n, HistoricalMap::Phasor* z) {
@@ -96,15 +104,13 @@ HistoricalMap::Components HistoricalMap::Strongest(const float* b, int m) const 
   // the m largest by insertion into a short list, strongest first (ties: the longer period).
   std::vector<double> best(m);
   std::vector<int> at(m);
-  const float* bal = b + L.balance();
   for (int e = 0; e < k_; ++e) {
     const float* c = b + L.context(e);
     const double mu = c[0] / n;
     out.mu[e] = mu;
     int kept = 0;
     for (int j = 0; j < harmonics_; ++j) {
-      const double re = c[1 + 2 * j] - mu * bal[2 * j], im = c[2 + 2 * j] - mu * bal[2 * j + 1];
-      const double power = re * re + im * im;
+      const double power = std::norm(NAlpha(b, L, c, mu, j));
       if (kept == m && !(power > best[m - 1])) continue;
       int i = kept < m ? kept++ : m - 1;
       for (; i > 0 && power > best[i - 1]; --i) {
@@ -117,8 +123,7 @@ HistoricalMap::Components HistoricalMap::Strongest(const float* b, int m) const 
     for (int i = 0; i < m; ++i) {
       const int j = at[i];
       out.j[static_cast<size_t>(e) * m + i] = j + 1;
-      out.alpha[static_cast<size_t>(e) * m + i] = {(c[1 + 2 * j] - mu * bal[2 * j]) / n,
-                                                   (c[2 + 2 * j] - mu * bal[2 * j + 1]) / n};
+      out.alpha[static_cast<size_t>(e) * m + i] = NAlpha(b, L, c, mu, j) / n;
       out.j_max = std::max(out.j_max, j + 1);
     }
   }
@@ -198,9 +203,7 @@ const float* HistoricalMap::Find(CellId cell) const {
 }
 
 bool HistoricalMap::Prior(CellId cell, double t, std::span<double> out) const {
-  const float* b = Find(cell);
-  if (!b) return false;
-  if (spectral_) {
+  if (spectral_) {  // the cached components alone (they exist for every cell with samples)
     auto it = components_.find(cell);
     if (it == components_.end()) return false;
     const Components& c = it->second;
@@ -209,6 +212,8 @@ bool HistoricalMap::Prior(CellId cell, double t, std::span<double> out) const {
     Evaluate(c, z, c.chosen, out);
     return true;
   }
+  const float* b = Find(cell);
+  if (!b) return false;
   const float* v = b + static_cast<size_t>(q_.Slot(t)) * k_;
   if (v[0] < 0) return false;
   if (bayes_) {
@@ -379,9 +384,7 @@ std::vector<SpectralPeak> HistoricalMap::Peaks(const CellId* cell, int max_peaks
       const float* c = b + L.context(e);
       const double mu = c[0] / n;
       for (int j = 0; j < harmonics_; ++j) {
-        const std::complex<double> a(c[1 + 2 * j] - mu * b[L.balance() + 2 * j],
-                                     c[2 + 2 * j] - mu * b[L.balance() + 1 + 2 * j]);
-        power[j] += std::norm(a) / n;  // n |alpha|^2
+        power[j] += std::norm(NAlpha(b, L, c, mu, j)) / n;  // n |alpha|^2
       }
     }
   };

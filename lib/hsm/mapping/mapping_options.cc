@@ -119,11 +119,6 @@ MappingOptions CandidateMappingOptions(const MappingOptions& base, const Candida
     std::erase_if(o.periodicities, [&](const PeriodicityOptions& p) {
       return p.spectral() != (*c.periodicity_kind == "spectral");
     });
-    std::erase_if(o.fusion.periodic_weights, [&](const auto& kv) {
-      for (const auto& p : o.periodicities)
-        if (p.name == kv.first) return false;
-      return true;
-    });
   }
   if (c.periodicities) {
     o.periodicities.clear();
@@ -136,13 +131,14 @@ MappingOptions CandidateMappingOptions(const MappingOptions& base, const Candida
         }
       HSM_CHECK(found, ConfigError, "periodicities: no periodicity named '", name, "'");
     }
-    // Weights of periodicities the candidate does not use would name unknown periodicities.
+  }
+  // Weights of periodicities the candidate does not use would name unknown periodicities.
+  if (c.periodicities || c.periodicity_kind)
     std::erase_if(o.fusion.periodic_weights, [&](const auto& kv) {
       for (const auto& p : o.periodicities)
         if (p.name == kv.first) return false;
       return true;
     });
-  }
   if (c.method) o.historical.method = *c.method;
   if (c.learning_rate) o.historical.learning_rate = *c.learning_rate;
   if (c.forgetting) o.historical.forgetting = *c.forgetting;
