@@ -2,7 +2,8 @@
 # Set-up, build and the whole CTest suite. Real-data tests read $HSM_DATA (default
 # ../shared/data) and skip, saying why, when it is absent.
 # HSM_SANITIZE=1 scripts/test.sh runs the suite under ASan + UBSan (in build-sanitize/).
-# Then every fuzz target runs for HSM_FUZZ_SECONDS (default 20; 0: none), scripts/fuzz.sh: a
+# Then the reproducibility check (scripts/digest.sh: outputs identical across --threads and
+# across -O3 / -O0 builds; HSM_DIGEST=0 skips it), and every fuzz target runs for HSM_FUZZ_SECONDS (default 20; 0: none), scripts/fuzz.sh: a
 # crash fails the suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,5 +17,6 @@ fi
 cd "$dir"
 ctest --output-on-failure -j "$(nproc)"
 cd ..
+if [ "${HSM_DIGEST:-1}" != "0" ]; then bash scripts/digest.sh "$dir/hsm"; fi
 fuzz_seconds=${HSM_FUZZ_SECONDS:-20}
 if [ "$fuzz_seconds" != "0" ]; then bash scripts/fuzz.sh "$fuzz_seconds"; fi

@@ -44,7 +44,7 @@ void RegisterClassify(CLI::App& app) {
               "lay the sequences one after another in time (each 1 s after the previous one "
               "ends) instead of at their recorded times; for data sets whose sequences all "
               "start at 0");
-  c->callback([f] { pipeline::RunClassify(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunClassify(*f); });
 }
 
 }  // namespace hsm::app

@@ -47,7 +47,7 @@ void RegisterEval(CLI::App& app) {
                 "row: the benchmark's likelihood row C[true]; sampled: a detection j ~ C[true] "
                 "and the likelihood column C[.][j]")
       ->capture_default_str();
-  t->callback([f] { RunEvalTimeline(*f); });
+  RunInOutputFolder(t, &f->run, [f] { RunEvalTimeline(*f); });
   RegisterEvalGroups(eval);
   RegisterEvalPosture(eval);
 }

@@ -48,7 +48,7 @@ void RegisterEvalGroups(CLI::App* eval) {
                 "(1 = none)")
       ->delimiter(',')
       ->capture_default_str();
-  c->callback([f] { pipeline::RunEvalGroups(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunEvalGroups(*f); });
 }
 
 }  // namespace hsm::app

@@ -35,7 +35,7 @@ void RegisterEvalPosture(CLI::App* eval) {
   c->add_option("--edge-fraction", f->edge_fraction,
                 "fraction of a sit-down / stand-up clip scored at each end")
       ->capture_default_str();
-  c->callback([f] { pipeline::RunEvalPosture(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunEvalPosture(*f); });
 }
 
 }  // namespace hsm::app

@@ -40,7 +40,7 @@ void RegisterExtract(CLI::App& app) {
   c->add_option("--up", f->up,
                 "where 'up' comes from: hint (the data set's y axis) or legs (estimated per "
                 "sequence from the shanks, for a tilted camera); overrides the config");
-  c->callback([f] { pipeline::RunExtractSkeleton(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunExtractSkeleton(*f); });
   RegisterExtractGroups(extract);
   RegisterExtractRgbd(extract);
   RegisterExtractObjects(extract);

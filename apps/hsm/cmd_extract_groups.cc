@@ -49,7 +49,7 @@ void RegisterExtractGroups(CLI::App* extract) {
   c->add_option("--objects", f->objects,
                 "YAML objects: [{class, x, y, theta?}] of the scene (logs): adds L.<class>")
       ->check(CLI::ExistingFile);
-  c->callback([f] { pipeline::RunExtractGroups(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunExtractGroups(*f); });
 }
 
 }  // namespace hsm::app

@@ -66,7 +66,7 @@ void RegisterExtractObjects(CLI::App* extract) {
   c->add_option("--labels", f->labels,
                 "mosd: score labelled clouds (label 1-9 the table, 10 k + j part j of object "
                 "k) against the table plane and the object proposals");
-  c->callback([f] { pipeline::RunExtractObjects(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunExtractObjects(*f); });
 }
 
 }  // namespace hsm::app

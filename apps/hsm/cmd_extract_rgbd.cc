@@ -50,7 +50,7 @@ void RegisterExtractRgbd(CLI::App* extract) {
                 "activity -> context mapping: ground truth of the evidence from the renderer's "
                 "skeleton.jsonl")
       ->check(CLI::ExistingFile);
-  c->callback([f] { pipeline::RunExtractRgbd(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunExtractRgbd(*f); });
 }
 
 }  // namespace hsm::app

@@ -49,7 +49,7 @@ void RegisterFitLogistic(CLI::App& app) {
   c->add_option("--l2", f->options.fit.l2, "L2 penalty on the standardised slopes")
       ->capture_default_str();
   c->add_option("--bins", f->options.bins, "reliability-diagram bins")->capture_default_str();
-  c->callback([f] { pipeline::RunFitLogistic(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunFitLogistic(*f); });
 }
 
 }  // namespace hsm::app

@@ -33,7 +33,7 @@ void RegisterGenerate(CLI::App& app) {
   CLI::Option* absent =
       c->add_option("--absent", f->shown.absent_day_probability, "probability of a day away");
   for (CLI::Option* opt : {people, days, clf, absent}) opt->capture_default_str();
-  c->callback([f, people, days, clf, absent] {
+  RunInOutputFolder(c, &f->run.run, [f, people, days, clf, absent] {
     if (people->count()) f->run.people = f->shown.people;
     if (days->count()) f->run.days = f->shown.days;
     if (clf->count()) f->run.classifier_diagonal = f->shown.classifier_diagonal;

@@ -24,7 +24,7 @@ void RegisterMapMerge(CLI::App& app) {
       ->expected(1, 1000)
       ->check(CLI::ExistingFile);
   AddMapFormatFlag(c, &f->map_format);
-  c->callback([f] { pipeline::RunMapMerge(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunMapMerge(*f); });
 }
 
 }  // namespace hsm::app

@@ -52,7 +52,7 @@ void RegisterMapReplay(CLI::App& app) {
   c->add_option("--snapshot-every", f->snapshot_every, "write maps every N records (0: never)")
       ->capture_default_str();
   AddMapFormatFlag(c, &f->map_format);
-  c->callback([f] { pipeline::RunMapReplay(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunMapReplay(*f); });
 }
 
 }  // namespace hsm::app

@@ -40,7 +40,7 @@ void RegisterPlan(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--forecast-window", f->forecast_window_s, "seconds of forecast")
       ->capture_default_str();
-  c->callback([f] { pipeline::RunPlan(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunPlan(*f); });
 }
 
 }  // namespace hsm::app

@@ -52,7 +52,7 @@ void RegisterRender(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--stride", f->stride, "render every n-th frame")->capture_default_str();
   c->add_option("--max-frames", f->max_frames, "frames per view (0: all)")->capture_default_str();
-  c->callback([f] { pipeline::RunRender(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunRender(*f); });
 }
 
 }  // namespace hsm::app

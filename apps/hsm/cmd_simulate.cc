@@ -51,7 +51,7 @@ void RegisterSimulate(CLI::App& app) {
                 "mode switch threshold, nats (default simulate.entropy_threshold, 1.2)");
   c->add_flag("--no-snapshots", f->no_snapshots, "do not write PNG snapshots");
   AddMapFormatFlag(c, &f->map_format);
-  c->callback([f] { pipeline::RunSimulate(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunSimulate(*f); });
 }
 
 }  // namespace hsm::app

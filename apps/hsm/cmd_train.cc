@@ -71,7 +71,7 @@ void RegisterTrain(CLI::App& app) {
                 "also write the final joint model's standardised training data in libsvm "
                 "format (to compare with svm-train)");
   c->add_option("--title", f->title, "data set name for the report and figures");
-  c->callback([f] { pipeline::RunTrainSkeleton(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunTrainSkeleton(*f); });
   RegisterTrainHog(train);
   RegisterTrainObjects(train);
 }

@@ -57,7 +57,7 @@ void RegisterTrainHog(CLI::App* train) {
   c->add_flag("--skip-bad", f->skip_bad, "skip and count bad frames instead of stopping");
   c->add_flag("--no-skeleton", f->no_skeleton, "leave the skeleton classifier out");
   c->add_option("--title", f->title, "data set name for the report and figures");
-  c->callback([f] { pipeline::RunTrainHog(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunTrainHog(*f); });
 }
 
 }  // namespace hsm::app

@@ -53,7 +53,7 @@ void RegisterTrainObjects(CLI::App* train) {
                 "(default hssd,intensity,depth; without colour hssd,depth)");
   c->add_flag("--no-protocol", f->no_protocol, "train the final model only");
   c->add_option("--title", f->title, "data set name for the report and figures");
-  c->callback([f] { pipeline::RunTrainObjects(*f); });
+  RunInOutputFolder(c, &f->run, [f] { pipeline::RunTrainObjects(*f); });
 }
 
 }  // namespace hsm::app

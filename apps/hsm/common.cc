@@ -1,5 +1,7 @@
 #include "common.h"
 
+#include "hsm/core/file.h"
+
 namespace hsm::app {
 
 CLI::App* AddCommand(CLI::App* parent, const std::string& name, const std::string& help) {
@@ -27,6 +29,16 @@ void AddCommonFlags(CLI::App* cmd, pipeline::RunOptions* f, const std::string& d
         ->check(CLI::Range(1, 256))
         ->capture_default_str();
   cmd->add_flag("--quiet", f->quiet, "no progress or info messages (errors still print)");
+}
+
+void RunInOutputFolder(CLI::App* cmd, const pipeline::RunOptions* f, std::function<void()> run) {
+  cmd->callback([cmd, f, run = std::move(run)] {
+    std::string name = cmd->get_name();
+    for (const CLI::App* p = cmd->get_parent(); p && p->get_parent(); p = p->get_parent())
+      name = p->get_name() + " " + name;
+    const FolderLock lock(f->out, "hsm " + name);
+    run();
+  });
 }
 
 CLI::Validator NamedExistingFile() {

@@ -3,6 +3,7 @@
 // registry. A command file only binds flags to its pipeline's options and calls the pipeline
 // (lib/hsm/pipeline/); errors become exit codes in main.cc.
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <string>
 
 #include "hsm/pipeline/common.h"
@@ -20,6 +21,10 @@ CLI::Validator NamedExistingFile();
 enum CommonFlag : int { kConfigFlag = 1, kSeedFlag = 2, kThreadsFlag = 4 };
 void AddCommonFlags(CLI::App* cmd, pipeline::RunOptions* f, const std::string& default_out,
                     int which = kConfigFlag | kSeedFlag | kThreadsFlag);
+// Sets `run` (the command's pipeline) as the command's callback, run holding its --out folder
+// (FolderLock, core/file.h): a second run into the same folder refuses with a clear message while
+// this one writes, and temporaries a killed run left there are removed first.
+void RunInOutputFolder(CLI::App* cmd, const pipeline::RunOptions* f, std::function<void()> run);
 // --map-format json|binary: the maps' file format (maps.json or maps.hsmb).
 void AddMapFormatFlag(CLI::App* cmd, std::string* format);
 

@@ -1,6 +1,7 @@
 // hsm: human-context semantic mapping for office service robots. One binary, one subcommand per
 // stage; docs/commands/ describes every one.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 
@@ -9,6 +10,9 @@
 #include "hsm/core/version.h"
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, which becomes a clear error
+  // naming the file, instead of killing the process with SIGXFSZ mid-file.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       "hsm: human-context semantic mapping for office service robots.\n"
       "Infers people's context (concentrating, tired, relaxed, napping, social, neutral), builds\n"

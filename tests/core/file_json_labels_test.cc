@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -62,6 +64,88 @@ TEST(AtomicWriteFile, MissingFolderIsAnIoError) {
   const std::string path = dir.File("no/such/folder/out.txt");
   EXPECT_TRUE(ThrowsWith<IoError>([&] { AtomicWriteFile(path, "x"); }, {path, "cannot write"}));
   EXPECT_TRUE(dir.List().empty());
+}
+
+TEST(IsAtomicTempName, RecognisesTheWritersTemporaries) {
+  long pid = 0;
+  EXPECT_TRUE(IsAtomicTempName("maps.json.tmp.1234", &pid));
+  EXPECT_EQ(pid, 1234);
+  EXPECT_FALSE(IsAtomicTempName("maps.json", &pid));
+  EXPECT_FALSE(IsAtomicTempName("maps.json.tmp.", &pid));
+  EXPECT_FALSE(IsAtomicTempName("maps.json.tmp.12a", &pid));
+  EXPECT_FALSE(IsAtomicTempName(".tmp.12", &pid));  // no name before it
+  EXPECT_FALSE(IsAtomicTempName("x.tmp.99999999999999999999", &pid));
+}
+
+// ---- FolderLock -----------------------------------------------------------------------------
+
+TEST(FolderLock, ASecondHolderIsRefusedNamingTheFirst) {
+  TempDir dir;
+  const std::string out = dir.File("out");
+  {
+    const FolderLock first(out, "hsm map-replay");
+    EXPECT_TRUE(FileExists(JoinPath(out, FolderLock::kFileName)));
+    EXPECT_TRUE(
+        ThrowsWith<IoError>([&] { FolderLock second(out, "hsm simulate"); },
+                            {out, "in use by another run", "pid " + std::to_string(::getpid()),
+                             "hsm map-replay", "choose another --out"}));
+    AtomicWriteFile(JoinPath(out, "maps.json"), "{}");
+  }
+  // Released: the lock file is gone, the outputs stay, and the folder can be taken again.
+  EXPECT_EQ(dir.List(), (std::vector<std::string>{"out"}));
+  EXPECT_FALSE(FileExists(JoinPath(out, FolderLock::kFileName)));
+  EXPECT_TRUE(FileExists(JoinPath(out, "maps.json")));
+  const FolderLock again(out, "hsm simulate");
+}
+
+TEST(FolderLock, AFolderItCreatedAndThatStayedEmptyIsRemoved) {
+  TempDir dir;
+  { const FolderLock lock(dir.File("new/out"), "hsm x"); }
+  EXPECT_FALSE(FileExists(dir.File("new/out")));  // a failed run leaves no empty output folder
+  EXPECT_TRUE(FileExists(dir.File("new")));       // only the folder itself
+  MakeDirs(dir.File("existing"));
+  { const FolderLock lock(dir.File("existing"), "hsm x"); }
+  EXPECT_TRUE(FileExists(dir.File("existing")));  // a folder that was there stays
+}
+
+TEST(FolderLock, ALockFileOfAKilledRunDoesNotBlock) {
+  TempDir dir;
+  MakeDirs(dir.File("out"));
+  // What a run killed with -9 leaves: the file, but no lock on it (the kernel dropped it).
+  dir.Write("out/.hsm.lock", "pid 1, hsm simulate, since 2026-01-01T00:00:00Z\n");
+  const FolderLock lock(dir.File("out"), "hsm simulate");
+  EXPECT_NE(ReadTextFile(dir.File("out/.hsm.lock")).find("pid " + std::to_string(::getpid())),
+            std::string::npos);
+}
+
+TEST(FolderLock, RemovesTemporariesOfDeadProcessesOnly) {
+  TempDir dir;
+  MakeDirs(dir.File("out/snapshots"));
+  const std::string dead = ".tmp.999999999";  // above any pid_max
+  const std::string mine = ".tmp." + std::to_string(::getpid());
+  const std::string alive = ".tmp." + std::to_string(::getppid());
+  dir.Write("out/maps.json" + dead, "partial");
+  dir.Write("out/snapshots/maps-10.json" + dead, "partial");
+  dir.Write("out/replay.json" + mine, "being written");
+  dir.Write("out/plan.json" + alive, "being written by a live run");
+  dir.Write("out/notes.tmp.txt", "not a temporary");
+  { const FolderLock lock(dir.File("out"), "hsm map-replay"); }
+  EXPECT_FALSE(FileExists(dir.File("out/maps.json" + dead)));
+  EXPECT_FALSE(FileExists(dir.File("out/snapshots/maps-10.json" + dead)));
+  EXPECT_TRUE(FileExists(dir.File("out/replay.json" + mine)));
+  EXPECT_TRUE(FileExists(dir.File("out/plan.json" + alive)));
+  EXPECT_TRUE(FileExists(dir.File("out/notes.tmp.txt")));
+}
+
+TEST(FolderLock, AnUnwritableFolderIsAnIoError) {
+  if (::geteuid() == 0) GTEST_SKIP() << "running as root: permissions do not stop writes";
+  TempDir dir;
+  MakeDirs(dir.File("ro"));
+  std::filesystem::permissions(
+      dir.File("ro"), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+  EXPECT_TRUE(ThrowsWith<IoError>([&] { FolderLock lock(dir.File("ro"), "hsm x"); },
+                                  {dir.File("ro"), "cannot write"}));
+  std::filesystem::permissions(dir.File("ro"), std::filesystem::perms::owner_all);
 }
 
 TEST(ReadTextFile, MissingFileIsAnIoError) {

@@ -9,15 +9,20 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <ostream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <thread>
 #include <vector>
 
 #include "hsm/core/json.h"
@@ -112,16 +117,25 @@ inline std::ostream& operator<<(std::ostream& os, const RunResult& r) {
   return os;
 }
 
-// Runs `binary` with `args` (no shell involved) and the environment plus `env` ("NAME=value"
-// entries); stdout and stderr go to files in `scratch_dir`, which are read back and removed.
-inline RunResult RunProgram(const std::string& binary, const std::vector<std::string>& args,
+// A program started by SpawnProgram, to be waited for with WaitProgram.
+struct Spawned {
+  pid_t pid = -1;
+  std::vector<std::string> args;
+  std::string out_path, err_path;
+};
+
+// Starts `binary` with `args` (no shell involved) and the environment plus `env` ("NAME=value"
+// entries); stdout and stderr go to files in `scratch_dir`. pid < 0 (and a test failure) when
+// it cannot start.
+inline Spawned SpawnProgram(const std::string& binary, const std::vector<std::string>& args,
                             const std::string& scratch_dir,
                             const std::vector<std::string>& env = {}) {
   static int counter = 0;
-  RunResult r;
-  r.args = args;
+  Spawned s;
+  s.args = args;
   const std::string stem = scratch_dir + "/.hsm-run-" + std::to_string(counter++);
-  const std::string out_path = stem + ".out", err_path = stem + ".err";
+  s.out_path = stem + ".out";
+  s.err_path = stem + ".err";
   std::vector<std::string> argv_s = {binary};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -131,9 +145,9 @@ inline RunResult RunProgram(const std::string& binary, const std::vector<std::st
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(),
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, s.out_path.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(),
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, s.err_path.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
   std::vector<std::string> env_s;
   for (char** e = environ; *e; ++e) env_s.push_back(*e);
@@ -141,26 +155,54 @@ inline RunResult RunProgram(const std::string& binary, const std::vector<std::st
   std::vector<char*> envp;
   for (auto& e : env_s) envp.push_back(e.data());
   envp.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+  const int rc = posix_spawnp(&s.pid, argv[0], &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
     ADD_FAILURE() << "cannot start " << binary << ": " << std::strerror(rc);
-    return r;
+    s.pid = -1;
   }
+  return s;
+}
+
+// Waits for a spawned program; its exit status, stdout and stderr (the files are removed).
+inline RunResult WaitProgram(const Spawned& s) {
+  RunResult r;
+  r.args = s.args;
+  if (s.pid < 0) return r;
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  while (waitpid(s.pid, &status, 0) < 0 && errno == EINTR) {
   }
   if (WIFEXITED(status))
     r.exit_code = WEXITSTATUS(status);
   else if (WIFSIGNALED(status))
     r.exit_code = 128 + WTERMSIG(status);
-  r.out = ReadFile(out_path);
-  r.err = ReadFile(err_path);
+  r.out = ReadFile(s.out_path);
+  r.err = ReadFile(s.err_path);
   std::error_code ec;
-  std::filesystem::remove(out_path, ec);
-  std::filesystem::remove(err_path, ec);
+  std::filesystem::remove(s.out_path, ec);
+  std::filesystem::remove(s.err_path, ec);
   return r;
+}
+
+// Runs `binary` with `args` to its end (SpawnProgram, WaitProgram).
+inline RunResult RunProgram(const std::string& binary, const std::vector<std::string>& args,
+                            const std::string& scratch_dir,
+                            const std::vector<std::string>& env = {}) {
+  return WaitProgram(SpawnProgram(binary, args, scratch_dir, env));
+}
+
+// Every regular file below `dir` (relative path -> content), but those whose file name is in
+// `skip`.
+inline std::map<std::string, std::string> FolderFiles(const std::string& dir,
+                                                      const std::set<std::string>& skip = {}) {
+  std::map<std::string, std::string> files;
+  std::error_code ec;
+  for (std::filesystem::recursive_directory_iterator it(dir, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    if (!it->is_regular_file() || skip.count(it->path().filename().string())) continue;
+    files[std::filesystem::relative(it->path(), dir).string()] = ReadFile(it->path().string());
+  }
+  return files;
 }
 
 // Runs HSM_BINARY with `args` (RunProgram).
@@ -202,6 +244,59 @@ class HsmTest : public ::testing::Test {
     args.insert(args.end(), extra.begin(), extra.end());
     const RunResult r = Hsm(args);
     ASSERT_EQ(r.exit_code, 0) << r;
+  }
+
+  // Runs hsm `args` (which write into the folder `out`) to its end; then, for each of
+  // `fractions` of that run's wall time, from an empty `out`: starts it again, kills it with
+  // SIGKILL at that moment, checks that every file it left under a final name is complete (equal
+  // to the uninterrupted run's), and re-runs it, which must give byte-identical outputs with no
+  // temporary or lock file left. Files named in `volatile_files` (timings) are not compared.
+  void ExpectKilledRunsRerunIdentically(const std::vector<std::string>& args,
+                                        const std::string& out,
+                                        const std::set<std::string>& volatile_files,
+                                        const std::vector<double>& fractions = {0.1, 0.3, 0.5, 0.7,
+                                                                                0.9}) const {
+    auto clean = [&] {
+      std::error_code ec;
+      std::filesystem::remove_all(out, ec);
+    };
+    clean();
+    const auto t0 = std::chrono::steady_clock::now();
+    const RunResult ref = Hsm(args);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ASSERT_EQ(ref.exit_code, 0) << ref;
+    const std::map<std::string, std::string> want = FolderFiles(out, volatile_files);
+    ASSERT_FALSE(want.empty());
+    int killed = 0;
+    for (double f : fractions) {
+      clean();
+      const Spawned s = SpawnProgram(HSM_BINARY, args, tmp_.path());
+      ASSERT_GE(s.pid, 0);
+      std::this_thread::sleep_for(std::chrono::duration<double>(f * wall));
+      ::kill(s.pid, SIGKILL);
+      const RunResult k = WaitProgram(s);
+      if (k.exit_code == 128 + SIGKILL) ++killed;
+      for (const auto& [name, content] : FolderFiles(out, volatile_files)) {
+        const std::string file = std::filesystem::path(name).filename().string();
+        if (file == ".hsm.lock" || file.find(".tmp.") != std::string::npos) continue;
+        auto it = want.find(name);
+        ASSERT_TRUE(it != want.end()) << name << " after a kill at " << f << " of the run";
+        EXPECT_TRUE(it->second == content) << name << " is incomplete after a kill at " << f;
+      }
+      const RunResult again = Hsm(args);
+      ASSERT_EQ(again.exit_code, 0) << again;
+      const std::map<std::string, std::string> got = FolderFiles(out, volatile_files);
+      EXPECT_EQ(got.size(), want.size()) << "files differ after a kill at " << f;
+      for (const auto& [name, content] : want) {
+        auto it = got.find(name);
+        EXPECT_TRUE(it != got.end() && it->second == content)
+            << name << " differs from the uninterrupted run's after a kill at " << f;
+      }
+    }
+    // The kills must have hit running processes (else the test proved nothing).
+    EXPECT_GE(killed, static_cast<int>(fractions.size()) / 2 + 1)
+        << "only " << killed << " of " << fractions.size() << " kills hit a running process";
   }
 
   TempDir tmp_;

@@ -77,6 +77,20 @@ class Skeleton : public HsmTest {
   }
 };
 
+// A training killed with SIGKILL at any moment: its re-run gives the uninterrupted run's outputs
+// byte for byte (timings aside), and no file under a final name is ever partial.
+TEST_F(Skeleton, AKilledTrainingRerunsToIdenticalOutputs) {
+  WriteKard("kard", 3);
+  ASSERT_EQ(Hsm({"extract", "skeleton", P("kard"), "--format", "kard", "--out", P("x"), "--quiet"})
+                .exit_code,
+            0);
+  ExpectKilledRunsRerunIdentically(
+      {"train", "skeleton", P("x/features.csv"), "--mapping", KardMapping(), "--protocol", "all",
+       "--config", FastConfig(), "--title", "synthetic", "--threads", "2", "--out", P("m"),
+       "--quiet"},
+      P("m"), {"timing.json"});
+}
+
 TEST_F(Skeleton, ExtractTrainClassifyReplay) {
   WriteKard("kard", 3);
   RunResult r = Hsm({"extract", "skeleton", P("kard"), "--format", "kard", "--out", P("x")});

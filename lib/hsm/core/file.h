@@ -36,6 +36,31 @@ class AtomicFileWriter {
   std::string path_, tmp_, buf_;
   int fd_ = -1;
 };
+// Sole use of an output folder while a run writes into it: an advisory lock (flock) on
+// <folder>/.hsm.lock, held until destruction. The kernel drops the lock when its process dies,
+// so a run killed with -9 never leaves the folder stuck; the file (which names the holder) is
+// removed on release. Acquiring creates the folder, removes temporary files (AtomicFileWriter's)
+// that a killed run left in it or its subfolders, and throws IoError when another live process
+// holds the folder, naming it. On release, a folder that this lock created and that stayed
+// empty is removed again, so a failed run leaves no empty output folder behind.
+class FolderLock {
+ public:
+  // `holder` describes this run in the lock file (e.g. "hsm map-replay").
+  FolderLock(std::string folder, const std::string& holder);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+  const std::string& folder() const { return folder_; }
+  static constexpr const char* kFileName = ".hsm.lock";
+
+ private:
+  std::string folder_, path_;
+  int fd_ = -1;
+  bool created_ = false;
+};
+// Whether `name` is a temporary file of AtomicFileWriter ("<name>.tmp.<pid>"); *pid gets its pid.
+bool IsAtomicTempName(const std::string& name, long* pid);
+
 // Folder part of a path ("." when none).
 std::string DirName(const std::string& path);
 // a/b joined with a separator.
