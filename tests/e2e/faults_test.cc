@@ -149,6 +149,28 @@ TEST_F(Faults, AFullFileSystemIsAClearErrorAndThePreviousOutputsStayIntact) {
   EXPECT_TRUE(leftovers.empty());
 }
 
+TEST_F(Faults, MapsBeyondTheMemoryLimitAreAClearErrorNamingTheKey) {
+  // 3000 places, each observed: some 80 MB of maps, over a 40 MB limit.
+  std::string log =
+      "{\"format\":\"hsm.observations\",\"version\":1,\"labels\":[\"concentrating\","
+      "\"tired\",\"relaxed\",\"napping\",\"social\",\"neutral\"]}\n";
+  for (int i = 0; i < 9000; ++i)
+    log += "{\"t\":" + std::to_string(i * 10) + ",\"place\":\"p" + std::to_string(i % 3000) +
+           "\",\"evidence\":[{\"source\":\"S\",\"dist\":[0.5,0.1,0.1,0.1,0.1,0.1]}]}\n";
+  WriteFile(P("many.jsonl"), log);
+  WriteFile(P("limits.yaml"), "limits:\n  max_memory_mb: 40\n");
+  const RunResult r = Hsm({"map-replay", "--log", P("many.jsonl"), "--config", P("limits.yaml"),
+                           "--out", P("out"), "--quiet"});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("out of memory"), std::string::npos) << r;
+  EXPECT_NE(r.err.find("limits.max_memory_mb = 40; raise it under limits:"), std::string::npos)
+      << r;
+  EXPECT_FALSE(Exists(P("out")));  // nothing half-written
+  // The default limit (a share of this machine's memory) lets it through.
+  EXPECT_EQ(Hsm({"map-replay", "--log", P("many.jsonl"), "--out", P("out"), "--quiet"}).exit_code,
+            0);
+}
+
 TEST_F(Faults, AKilledResumedReplayRerunsToIdenticalOutputs) {
   Generate("d", 2, 9);
   // The first week's records, then a resumed replay of the two days after it.

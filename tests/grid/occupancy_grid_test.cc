@@ -12,6 +12,7 @@
 #include "common/test_util.h"
 #include "grid/grid_test_util.h"
 #include "hsm/core/error.h"
+#include "hsm/core/limits.h"
 #include "hsm/core/png.h"
 
 namespace hsm::grid {
@@ -21,6 +22,7 @@ using testing::FreeGrid;
 
 using testing::DataDir;
 using testing::TempDir;
+using testing::ThrowsWith;
 
 // Reads a *.expected.txt grid: comment lines, then rows, first row = bottom image row.
 std::vector<std::vector<int>> ReadExpected(const std::string& path) {
@@ -289,6 +291,28 @@ TEST(LoadOccupancyGrid, PgmWithTooFewBytesIsDataError) {
     EXPECT_NE(std::string(e.what()).find(pgm), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("16 data bytes"), std::string::npos) << e.what();
   }
+}
+
+TEST(LoadOccupancyGrid, AHugeHeaderIsRefusedBeforeItsPixelsAreAllocated) {
+  TempDir t;
+  const std::string yaml = t.Write("m.yaml", Yaml("m.pgm"));
+  // 100,000 x 100,000: beyond limits.max_image_pixels, which the message names.
+  t.Write("m.pgm", "P5\n100000 100000\n255\n" + std::string(1000, '\0'));
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { LoadOccupancyGrid(yaml); },
+                                    {"m.pgm", "100000 x 100000", "limits.max_image_pixels"}));
+  // Within a raised limit, a header the file cannot hold is refused from the file's size (taking
+  // 12 GB first would take a minute, or be killed).
+  const Limits saved = CurrentLimits();
+  Limits raised = saved;
+  raised.max_image_pixels = 4'000'000'000LL;
+  SetLimits(raised);
+  for (const char* magic : {"P5", "P2"}) {
+    t.Write("m.pgm", std::string(magic) + "\n40000 40000\n255\n" + std::string(1000, '0'));
+    EXPECT_TRUE(ThrowsWith<DataError>([&] { LoadOccupancyGrid(yaml); },
+                                      {"m.pgm", "1600000000 samples", "bytes after it"}))
+        << magic;
+  }
+  SetLimits(saved);
 }
 
 TEST(LoadOccupancyGrid, MalformedPgmsAreDataErrors) {

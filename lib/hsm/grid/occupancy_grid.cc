@@ -13,6 +13,7 @@
 #include "hsm/core/config.h"
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
+#include "hsm/core/limits.h"
 #include "hsm/core/png.h"
 
 namespace hsm::grid {
@@ -26,6 +27,13 @@ struct GreyImage {
 };
 
 constexpr long long kMaxCells = 1LL << 31;
+
+// A map image's size against limits.max_image_pixels, before its pixels are allocated.
+void CheckImageSize(const std::string& path, long long width, long long height) {
+  const long long max = CurrentLimits().max_image_pixels;
+  HSM_CHECK(width * height <= max, DataError, path, ": image too large (", width, " x ", height,
+            " pixels)", LimitHint("max_image_pixels", static_cast<double>(max)));
+}
 
 bool IsPnmSpace(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
@@ -99,11 +107,16 @@ GreyImage ReadPgm(const std::string& path) {
   const long long maxval = r.Number("maxval", 1'000'000);
   HSM_CHECK(img.width > 0 && img.height > 0, DataError, path, ": PGM: empty image (", img.width,
             " x ", img.height, ")");
-  HSM_CHECK(static_cast<long long>(img.width) * img.height < kMaxCells, DataError, path,
-            ": PGM: image too large (", img.width, " x ", img.height, ")");
+  CheckImageSize(path, img.width, img.height);
   HSM_CHECK(maxval >= 1 && maxval <= 65535, DataError, path, ": PGM: maxval ", maxval,
             " is not in 1..65535");
   const size_t n = static_cast<size_t>(img.width) * img.height;
+  // The file must hold the raster before any memory is taken for it: at least one byte a
+  // sample (binary) or two (a digit and a separator, plain).
+  const size_t raster_bytes = n * (binary ? (maxval < 256 ? 1 : 2) : 2) - (binary ? 0 : 1);
+  HSM_CHECK(bytes.size() - r.pos() >= raster_bytes, DataError, path, ": PGM: the header says ",
+            img.width, " x ", img.height, " (", n, " samples) but the file has only ",
+            bytes.size() - r.pos(), " bytes after it");
   img.value.resize(n);
   const double scale = 255.0 / static_cast<double>(maxval);
   auto put = [&](size_t i, long long sample) {
@@ -152,7 +165,7 @@ GreyImage ReadPngMap(const std::string& path) {
     std::vector<uint8_t> data;
   } m;
   DecodePng(bytes, /*bgr=*/true, path, [&](int w, int h, int c, int d, size_t* step) {
-    HSM_CHECK(static_cast<long long>(w) * h < kMaxCells, DataError, path, ": image too large");
+    CheckImageSize(path, w, h);
     m = {w, h, c, d, {}};
     *step = static_cast<size_t>(w) * c * (d / 8);
     m.data.resize(*step * h);

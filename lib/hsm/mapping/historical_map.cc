@@ -7,6 +7,7 @@
 
 #include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
+#include "hsm/core/limits.h"
 
 namespace hsm::mapping {
 
@@ -421,7 +422,11 @@ Json HistoricalMap::ToJson(const std::function<std::string(CellId)>& name, bool 
   std::vector<CellId> ids;
   for (const auto& kv : index_) ids.push_back(kv.first);
   std::sort(ids.begin(), ids.end());
+  size_t done = 0;
   for (CellId c : ids) {
+    if ((++done & 1023) == 0)
+      CheckMemory(internal::Concat("writing the ", q_.name(), " map (", done, " of ", ids.size(),
+                                   " places)"));
     const float* b = Find(c);
     if (packed && spectral_) {  // the whole block, float after float (little-endian)
       const auto* bytes = reinterpret_cast<const uint8_t*>(b);

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "hsm/core/error.h"
+#include "hsm/core/limits.h"
 #include "hsm/core/progress.h"
 #include "hsm/grid/ray.h"
 
@@ -140,6 +141,9 @@ void Replayer::Tick(double t, const std::string& file, long line) {
   stats_.last_t = t;
   ++stats_.records;
   mapper_->Advance(t);
+  if ((stats_.records & 4095) == 0)  // the maps grow with the places observed: a clear error
+    CheckMemory(internal::Concat("replaying ", Where(file, line), "with the maps of ",
+                                 mapper_->instant().size(), " places"));
 }
 
 void Replayer::Apply(const io::Observation& o, const std::string& file) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "hsm/core/file.h"
+#include "hsm/core/limits.h"
 #include "hsm/core/log.h"
 #include "hsm/core/progress.h"
 #include "hsm/core/version.h"
@@ -15,7 +16,9 @@
 namespace hsm::pipeline {
 
 Config LoadConfig(const RunOptions& r) {
-  return r.config.empty() ? Config() : Config::LoadFile(r.config);
+  Config c = r.config.empty() ? Config() : Config::LoadFile(r.config);
+  SetLimits(Limits::FromConfig(c));  // every command's config may hold a limits: section
+  return c;
 }
 
 std::string ConfigDir(const RunOptions& r) { return r.config.empty() ? "." : DirName(r.config); }

@@ -29,7 +29,8 @@ struct RunOptions {
   bool quiet = false;       // no progress or info messages (errors still print)
 };
 
-// The config file (an empty Config when none was given).
+// The config file (an empty Config when none was given); its limits: section (core/limits.h)
+// becomes the limits in force.
 Config LoadConfig(const RunOptions& r);
 // The folder that relative paths in the config file are read from ("." without a file).
 std::string ConfigDir(const RunOptions& r);

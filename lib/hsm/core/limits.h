@@ -1,0 +1,41 @@
+#pragma once
+// Resource limits. An input beyond a limit is refused with an error that names the limit and the
+// config key that raises it (the `limits:` section of any command's --config file), before the
+// memory is taken, instead of the process being killed for running out of memory.
+//
+//   limits:
+//     max_memory_mb: 8000        # resident memory of one hsm process; default 80 % of the
+//                                # machine's memory, or of its cgroup's (a Slurm job's) limit
+//     max_image_pixels: 268435456  # pixels of a map image (PGM, PNG); 2^28, 16384 x 16384
+#include <string>
+
+namespace hsm {
+
+class Config;
+
+struct Limits {
+  double max_memory_mb = 0;                // 0: DefaultMemoryLimitMb()
+  long long max_image_pixels = 1LL << 28;  // map images
+  // Reads the `limits:` section of `c` (strict keys); ConfigError on a bad value.
+  static Limits FromConfig(const Config& c);
+};
+
+// The limits in force (the defaults until SetLimits).
+const Limits& CurrentLimits();
+void SetLimits(const Limits& limits);
+// 80 % of the smaller of the machine's physical memory and the cgroup v2 memory.max of this
+// process, in MB.
+double DefaultMemoryLimitMb();
+// The memory limit in force, MB.
+double MemoryLimitMb();
+// This process' resident memory, MB (0 when /proc is not there).
+double ResidentMemoryMb();
+// Throws DataError when the resident memory exceeds the limit; `doing` says what hsm was doing
+// ("replaying out/log.jsonl: 10000 places") and goes into the message with the key that raises
+// the limit.
+void CheckMemory(const std::string& doing);
+// " (limits.KEY = VALUE; raise it under limits: in the --config file)": the tail of the error of
+// a limit that was hit.
+std::string LimitHint(const std::string& key, double value);
+
+}  // namespace hsm
