@@ -20,7 +20,11 @@ targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   for f in fuzz/*_fuzz.cc; do targets+=("$(basename "$f" _fuzz.cc)"); done
 fi
-ninja -C build-fuzz $(printf 'fuzz_%s ' "${targets[@]}") > /dev/null
+if ! ninja -C build-fuzz $(printf 'fuzz_%s ' "${targets[@]}") > build-fuzz/build.log 2>&1; then
+  echo "fuzz: building the targets failed (build-fuzz/build.log):"
+  grep -m10 -E 'error|FAILED' build-fuzz/build.log || tail -20 build-fuzz/build.log
+  exit 2
+fi
 
 # Real files to seed from, per target (the small ones: libFuzzer caps an input's length).
 seed_real() {

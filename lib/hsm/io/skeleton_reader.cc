@@ -25,6 +25,7 @@
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
 #include "hsm/core/json.h"
+#include "hsm/core/limits.h"
 #include "hsm/core/log.h"
 #include "hsm/io/text_lines.h"
 
@@ -115,6 +116,12 @@ void ReadWholeFile(const std::string& path, std::string* text) {
   ::close(fd);
   HSM_CHECK(ok, IoError, path, ": read error: ", std::strerror(err));
   text->resize(done);
+}
+
+// A sequence's frames are held in memory: a clear error when they outgrow limits.max_memory_mb.
+void CheckGrowth(const SkeletonSequence& seq, const std::string& path) {
+  if ((seq.frames.size() & 65535) == 0)
+    CheckMemory(internal::Concat("reading ", path, " (", seq.frames.size(), " frames so far)"));
 }
 
 void AddWarning(SkeletonReadStats* stats, const std::string& msg) {
@@ -301,6 +308,7 @@ SkeletonSequence ReadJointLines(const std::string& path, const std::string& text
         seq.frames.push_back(cur);
         seq.time_s.push_back(static_cast<double>(frame - first_kept) / fps);
         seq.frame_number.push_back(frame);
+        CheckGrowth(seq, path);
       } else {
         drops.Add(frame_line, frame);
       }
@@ -437,6 +445,7 @@ SkeletonSequence ReadCad60(const std::string& path, const std::string& text, dou
     seq.frames.push_back(sk);
     seq.time_s.push_back(static_cast<double>(number - first_kept) / fps);
     seq.frame_number.push_back(number);
+    CheckGrowth(seq, path);
   }
   drops.Finish(path, static_cast<long>(seq.frames.size()), total, "frame number",
                end_line ? "only an END line" : "empty file", stats);
@@ -634,6 +643,7 @@ std::vector<SkeletonSequence> ReadHsm(const std::string& path, const std::string
     tr.seq.frames.push_back(sk);
     tr.seq.time_s.push_back(t - tr.first_t);
     tr.seq.frame_number.push_back(frame);
+    CheckGrowth(tr.seq, path);
   }
   HSM_CHECK(header, DataError, Where(path), "no frames (empty file)");
   long kept = 0;
