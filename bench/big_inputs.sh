@@ -111,7 +111,7 @@ if want log; then
   for b in $sizes; do
     f="$dir/log-$b.jsonl"
     [ -f "$f" ] || python3 "$gen" log "$f" "$b"
-    row "observation log" "$(echo "$b / 1000000000" | bc -l | sed 's/0*$//;s/\.$//') GB" \
+    row "observation log" "$(python3 -c "print(f'{$b / 1e9:g} GB')")" \
       "$hsm" map-replay --log "$f" --out "$dir/o" --map-format binary --quiet
   done
 fi

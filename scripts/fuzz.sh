@@ -2,9 +2,10 @@
 # Coverage-guided fuzzing of hsm's readers with libFuzzer (Clang, ASan + UBSan): builds the
 # targets of fuzz/ in build-fuzz/ and runs each for SECONDS (default 20), from a corpus seeded
 # with fuzz/seeds/<target>/ and, where it has them, real files of $HSM_DATA (default
-# ../shared/data). A target's corpus grows in build-fuzz/corpus/<target>/ from run to run. A crash,
-# a sanitizer report or an exception other than hsm's own errors stops that target; its input
-# is written to build-fuzz/crash/<target>/ and the script exits 1 after the others have run.
+# ../shared/data), and with the format's tokens of fuzz/dicts/<target>.dict. A target's corpus
+# grows in build-fuzz/corpus/<target>/ from run to run. A crash, a sanitizer report or an
+# exception other than hsm's own errors stops that target; its input is written to
+# build-fuzz/crash/<target>/ and the script exits 1 after the others have run.
 #
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]      (targets: the fuzz/<name>_fuzz.cc names)
 set -euo pipefail
@@ -30,6 +31,7 @@ fi
 seed_real() {
   case "$1" in
     pcd) ls "$data"/objects/scenes/milk*.pcd 2> /dev/null || true ;;
+    mesh) ls "$data"/objects/meshes/gazebo/cardboard_box/meshes/*.dae 2> /dev/null || true ;;
   esac
 }
 
@@ -38,10 +40,18 @@ for t in "${targets[@]}"; do
   corpus=build-fuzz/corpus/$t crash=build-fuzz/crash/$t
   mkdir -p "$corpus" "$crash"
   cp -n fuzz/seeds/"$t"/* "$corpus"/ 2> /dev/null || true
-  for f in $(seed_real "$t"); do cp -n "$f" "$corpus"/; done
+  for f in $(seed_real "$t"); do
+    if [ "$t" = mesh ]; then  # the mesh target's first byte picks the format: 1 is COLLADA
+      [ -f "$corpus/$(basename "$f")" ] || { printf '\001'; cat "$f"; } > "$corpus/$(basename "$f")"
+    else
+      cp -n "$f" "$corpus"/
+    fi
+  done
   log=build-fuzz/$t.log
-  if build-fuzz/fuzz_"$t" "$corpus" -max_total_time="$seconds" -artifact_prefix="$crash/" \
-      -print_final_stats=1 > "$log" 2>&1; then
+  dict=()
+  [ -f fuzz/dicts/"$t".dict ] && dict=(-dict=fuzz/dicts/"$t".dict)
+  if build-fuzz/fuzz_"$t" "$corpus" "${dict[@]}" -max_total_time="$seconds" \
+      -artifact_prefix="$crash/" -print_final_stats=1 > "$log" 2>&1; then
     execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo ?)
     cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo ?)
     printf 'fuzz %-16s ok: %s runs in %s s, coverage %s edges, corpus %s inputs\n' "$t" "$execs" \

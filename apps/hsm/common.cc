@@ -1,6 +1,7 @@
 #include "common.h"
 
 #include "hsm/core/file.h"
+#include "hsm/core/log.h"
 
 namespace hsm::app {
 
@@ -36,6 +37,7 @@ void RunInOutputFolder(CLI::App* cmd, const pipeline::RunOptions* f, std::functi
     std::string name = cmd->get_name();
     for (const CLI::App* p = cmd->get_parent(); p && p->get_parent(); p = p->get_parent())
       name = p->get_name() + " " + name;
+    SetQuiet(f->quiet);  // before the lock, which may say what it tidied
     const FolderLock lock(f->out, "hsm " + name);
     run();
   });

@@ -206,8 +206,8 @@ FolderLock::FolderLock(std::string folder, const std::string& holder)
       throw IoError(folder_ + ": cannot lock " + path_ + ": " + std::strerror(err));
     }
     // The holder before us removes the file as it lets go: then lock the file now at the path.
-    struct stat held {
-    }, at{};
+    struct stat held = {};
+    struct stat at = {};
     if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &at) == 0 && held.st_dev == at.st_dev &&
         held.st_ino == at.st_ino)
       break;

@@ -28,10 +28,10 @@ int CheckJsonFormat(const Json& j, const std::string& kind, int max_version,
             "\"");
   HSM_CHECK(j.contains("version") && j["version"].is_number_integer(), DataError, path,
             ": no integer \"version\" key");
-  const int v = j["version"].get<int>();
-  HSM_CHECK(v >= 1 && v <= max_version, DataError, path, ": version ", v,
+  const double v = j["version"].get<double>();  // any integer, however large, compares
+  HSM_CHECK(v >= 1 && v <= max_version, DataError, path, ": version ", j["version"].dump(),
             " is not supported (this hsm reads up to ", max_version, ")");
-  return v;
+  return static_cast<int>(v);
 }
 
 void WriteJsonFile(const std::string& path, const Json& j, bool pretty) {

@@ -142,8 +142,8 @@ void Replayer::Tick(double t, const std::string& file, long line) {
   ++stats_.records;
   mapper_->Advance(t);
   if ((stats_.records & 4095) == 0)  // the maps grow with the places observed: a clear error
-    CheckMemory(internal::Concat("replaying ", Where(file, line), "with the maps of ",
-                                 mapper_->instant().size(), " places"));
+    CheckMemory(internal::Concat("replaying ", file, " (record ", stats_.records, ", maps of ",
+                                 mapper_->instant().size(), " places)"));
 }
 
 void Replayer::Apply(const io::Observation& o, const std::string& file) {
