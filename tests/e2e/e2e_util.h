@@ -228,19 +228,25 @@ class HsmTest : public ::testing::Test {
     ASSERT_EQ(r.exit_code, 0) << r;
   }
 
-  // A grid-mode replay of P(data)/observations.jsonl with configs/office-demo.yaml into P(out).
+  // The arguments of a grid-mode replay of P(data)/observations.jsonl (a generated office) with
+  // configs/office-demo.yaml into P(out).
+  std::vector<std::string> GridReplayArgs(const std::string& data, const std::string& out) const {
+    return {"map-replay",
+            "--log",
+            P(data + "/observations.jsonl"),
+            "--map",
+            P(data + "/office.yaml"),
+            "--config",
+            SourceDir() + "/configs/office-demo.yaml",
+            "--out",
+            P(out),
+            "--quiet"};
+  }
+
+  // Runs that replay (GridReplayArgs) with `extra` arguments; a failure is fatal for the test.
   void ReplayGrid(const std::string& data, const std::string& out,
                   const std::vector<std::string>& extra = {}) const {
-    std::vector<std::string> args = {"map-replay",
-                                     "--log",
-                                     P(data + "/observations.jsonl"),
-                                     "--map",
-                                     P(data + "/office.yaml"),
-                                     "--config",
-                                     SourceDir() + "/configs/office-demo.yaml",
-                                     "--out",
-                                     P(out),
-                                     "--quiet"};
+    std::vector<std::string> args = GridReplayArgs(data, out);
     args.insert(args.end(), extra.begin(), extra.end());
     const RunResult r = Hsm(args);
     ASSERT_EQ(r.exit_code, 0) << r;

@@ -18,19 +18,6 @@ namespace {
 
 class Faults : public HsmTest {
  protected:
-  // A generated office and the arguments of a grid replay of it into P(out).
-  std::vector<std::string> GridReplayArgs(const std::string& data, const std::string& out) const {
-    return {"map-replay",
-            "--log",
-            P(data + "/observations.jsonl"),
-            "--map",
-            P(data + "/office.yaml"),
-            "--config",
-            SourceDir() + "/configs/office-demo.yaml",
-            "--out",
-            P(out),
-            "--quiet"};
-  }
   // Names of AtomicFileWriter temporaries and lock files below `dir`.
   std::vector<std::string> Leftovers(const std::string& dir) const {
     std::vector<std::string> v;

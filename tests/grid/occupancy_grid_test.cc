@@ -309,7 +309,7 @@ TEST(LoadOccupancyGrid, AHugeHeaderIsRefusedBeforeItsPixelsAreAllocated) {
   for (const char* magic : {"P5", "P2"}) {
     t.Write("m.pgm", std::string(magic) + "\n40000 40000\n255\n" + std::string(1000, '0'));
     EXPECT_TRUE(ThrowsWith<DataError>([&] { LoadOccupancyGrid(yaml); },
-                                      {"m.pgm", "1600000000 samples", "bytes after it"}))
+                                      {"m.pgm", "40000 x 40000", "but the file has only"}))
         << magic;
   }
   SetLimits(saved);

@@ -111,26 +111,15 @@ GreyImage ReadPgm(const std::string& path) {
   HSM_CHECK(maxval >= 1 && maxval <= 65535, DataError, path, ": PGM: maxval ", maxval,
             " is not in 1..65535");
   const size_t n = static_cast<size_t>(img.width) * img.height;
-  // The file must hold the raster before any memory is taken for it: at least one byte a
-  // sample (binary) or two (a digit and a separator, plain).
-  const size_t raster_bytes = n * (binary ? (maxval < 256 ? 1 : 2) : 2) - (binary ? 0 : 1);
-  HSM_CHECK(bytes.size() - r.pos() >= raster_bytes, DataError, path, ": PGM: the header says ",
-            img.width, " x ", img.height, " (", n, " samples) but the file has only ",
-            bytes.size() - r.pos(), " bytes after it");
-  img.value.resize(n);
-  const double scale = 255.0 / static_cast<double>(maxval);
-  auto put = [&](size_t i, long long sample) {
-    HSM_CHECK(sample <= maxval, DataError, path, ": PGM: sample ", i, " (row ", i / img.width,
-              ", column ", i % img.width, ") is ", sample, ", above maxval ", maxval);
-    img.value[i] = maxval == 255 ? static_cast<double>(sample) : sample * scale;
-  };
+  // The file must hold the raster before any memory is taken for it.
+  size_t raster_at = 0;
+  const size_t bps = maxval < 256 ? 1 : 2;  // bytes per sample of a binary raster (big-endian)
   if (binary) {
     // Exactly one whitespace byte separates maxval from the raster.
     size_t pos = r.pos();
     HSM_CHECK(pos < bytes.size() && IsPnmSpace(bytes[pos]), DataError, path,
               ": PGM: expected one whitespace byte after maxval");
-    ++pos;
-    const size_t bps = maxval < 256 ? 1 : 2;  // bytes per sample (big-endian when 2)
+    raster_at = ++pos;
     const size_t need = n * bps;
     const size_t have = bytes.size() - pos;
     HSM_CHECK(have >= need, DataError, path, ": PGM: the header says ", img.width, " x ",
@@ -139,7 +128,20 @@ GreyImage ReadPgm(const std::string& path) {
     HSM_CHECK(have == need, DataError, path, ": PGM: the header says ", img.width, " x ",
               img.height, " with maxval ", maxval, " (", need, " data bytes) but the file has ",
               have - need, " extra bytes after the raster");
-    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data() + pos);
+  } else {  // a plain sample takes a digit and a separator
+    HSM_CHECK(bytes.size() - r.pos() >= 2 * n - 1, DataError, path, ": PGM: the header says ",
+              img.width, " x ", img.height, " (", n, " samples) but the file has only ",
+              bytes.size() - r.pos(), " bytes after it");
+  }
+  img.value.resize(n);
+  const double scale = 255.0 / static_cast<double>(maxval);
+  auto put = [&](size_t i, long long sample) {
+    HSM_CHECK(sample <= maxval, DataError, path, ": PGM: sample ", i, " (row ", i / img.width,
+              ", column ", i % img.width, ") is ", sample, ", above maxval ", maxval);
+    img.value[i] = maxval == 255 ? static_cast<double>(sample) : sample * scale;
+  };
+  if (binary) {
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data() + raster_at);
     for (size_t i = 0; i < n; ++i) {
       const long long sample = bps == 1 ? data[i] : (data[2 * i] << 8) | data[2 * i + 1];
       put(i, sample);
