@@ -35,6 +35,8 @@ seed_real() {
   esac
 }
 
+# Leaks inside third-party libraries (assimp) are not findings: fuzz/lsan.supp names them.
+export LSAN_OPTIONS="suppressions=$(pwd)/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 failed=()
 for t in "${targets[@]}"; do
   corpus=build-fuzz/corpus/$t crash=build-fuzz/crash/$t

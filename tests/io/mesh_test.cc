@@ -62,6 +62,18 @@ TEST(Mesh, BadFilesAreErrorsNamingThem) {
   const std::string empty = tmp.path() + "/empty.obj";
   hsm::testing::WriteText(empty, "v 0 0 0\nv 1 0 0\n");
   EXPECT_THROW(ReadMesh(empty), DataError);
+  // Formats other than OBJ and COLLADA are refused before assimp sees them (its PLY reader can
+  // loop without end on a malformed file).
+  const std::string ply = tmp.path() + "/tri.PLY";
+  hsm::testing::WriteText(ply, "ply\nformat ascii 1.0\nelement vertex 3\n");
+  try {
+    ReadMesh(ply);
+    FAIL();
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("reads OBJ (.obj) and COLLADA (.dae) meshes, not '.ply'"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace mesh_test

@@ -1,6 +1,7 @@
 #include "hsm/io/mesh.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -73,6 +74,13 @@ std::string FindTexture(const fs::path& mesh, const std::string& name) {
 
 Mesh ReadMesh(const std::string& path, const MeshReadOptions& o) {
   HSM_CHECK(fs::is_regular_file(path), IoError, path, ": no such mesh file");
+  // Only the formats hsm's mesh sets use, and fuzzed: assimp 5.2's PLY reader, for one, loops
+  // without end on some malformed files.
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  HSM_CHECK(ext == ".obj" || ext == ".dae", DataError, path,
+            ": hsm reads OBJ (.obj) and COLLADA (.dae) meshes, not '", ext,
+            "' files; convert it to one of them (e.g. with assimp export)");
   const MeshPlugin& p = Plugin();
   char err[512] = {};
   void* raw = p.open(path.c_str(), o.ignore_up_axis ? 1 : 0, err, sizeof err);

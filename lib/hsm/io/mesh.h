@@ -1,5 +1,5 @@
 #pragma once
-// Triangle meshes (OBJ, COLLADA and the other formats assimp reads), through libhsm_mesh.so
+// Triangle meshes (OBJ and COLLADA; other extensions are refused), through libhsm_mesh.so
 // (plugin/mesh_assimp.cc; loaded on first use, so no other program pays for assimp).
 //
 // Vertices in metres: COLLADA's <unit meter> is applied (1, 0.001, 0.0254 in the Gazebo models);
@@ -30,7 +30,8 @@ struct MeshReadOptions {
   bool ignore_up_axis = true;
 };
 
-// DataError naming the file when assimp cannot read it or it has no triangle; IoError when the
+// DataError naming the file when it is not .obj or .dae, when assimp cannot read it or when it
+// has no triangle; IoError when the
 // file does not exist or libhsm_mesh.so cannot be loaded.
 Mesh ReadMesh(const std::string& path, const MeshReadOptions& o = {});
 
