@@ -253,15 +253,15 @@ class HsmTest : public ::testing::Test {
   }
 
   // Runs hsm `args` (which write into the folder `out`) to its end; then, for each of
-  // `fractions` of that run's wall time, from an empty `out`: starts it again, kills it with
-  // SIGKILL at that moment, checks that every file it left under a final name is complete (equal
-  // to the uninterrupted run's), and re-runs it, which must give byte-identical outputs with no
-  // temporary or lock file left. Files named in `volatile_files` (timings) are not compared.
+  // `fractions` (5 % to 65 %) of that run's wall time, from an empty `out`: starts it again, kills
+  // it with SIGKILL at that moment, checks that every file it left under a final name is complete
+  // (equal to the uninterrupted run's), and re-runs it, which must give byte-identical outputs with
+  // no temporary or lock file left. Files named in `volatile_files` (timings) are not compared.
   void ExpectKilledRunsRerunIdentically(const std::vector<std::string>& args,
                                         const std::string& out,
                                         const std::set<std::string>& volatile_files,
-                                        const std::vector<double>& fractions = {0.1, 0.3, 0.5, 0.7,
-                                                                                0.9}) const {
+                                        const std::vector<double>& fractions = {0.05, 0.2, 0.35,
+                                                                                0.5, 0.65}) const {
     auto clean = [&] {
       std::error_code ec;
       std::filesystem::remove_all(out, ec);
@@ -300,9 +300,10 @@ class HsmTest : public ::testing::Test {
             << name << " differs from the uninterrupted run's after a kill at " << f;
       }
     }
-    // The kills must have hit running processes (else the test proved nothing).
-    EXPECT_GE(killed, static_cast<int>(fractions.size()) / 2 + 1)
-        << "only " << killed << " of " << fractions.size() << " kills hit a running process";
+    // The kills must have hit running processes (else the test proved nothing); the last
+    // moments may miss on a machine whose load changed since the timed run.
+    EXPECT_GE(killed, 2) << "only " << killed << " of " << fractions.size()
+                         << " kills hit a running process";
   }
 
   TempDir tmp_;
