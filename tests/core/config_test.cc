@@ -189,6 +189,16 @@ TEST(Config, TextThatIsNotUtf8IsAConfigErrorNamingTheLine) {
       {"x.yaml:2: not valid UTF-8 (byte 24)"}));
 }
 
+TEST(Config, EscapesThatDecodeToBytesOutsideUtf8AreConfigErrors) {
+  // yaml-cpp decodes "\N" (next line) and "\_" (no-break space) to the single bytes 0x85 and
+  // 0xa0, which are not UTF-8: refused (in keys too) instead of failing later in a JSON file.
+  for (const char* text : {"mapping:\n  labels: [\"a\\N\", b]\n", "x: \"\\_\"\n", "\"k\\N\": 1\n"})
+    EXPECT_TRUE(ThrowsWith<ConfigError>([&] { Config::Parse(text, "x.yaml"); },
+                                        {"x.yaml:", "not valid UTF-8 text"}))
+        << text;
+  EXPECT_NO_THROW(Config::Parse("x: \"\\xe9t\\u00e9\"\n", "x.yaml"));  // é, é: fine
+}
+
 }  // namespace
 }  // namespace hsm
 

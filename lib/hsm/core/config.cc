@@ -38,11 +38,16 @@ Config Config::Parse(const std::string& text, const std::string& source) {
 
 void Config::CheckKeys(const YAML::Node& n, const std::string& source) {
   // Every reader takes a map's keys as names: a list or map as a key (YAML's "? " form) is
-  // refused here once, with its line, instead of in each reader.
-  if (n.IsMap()) {
+  // refused here once, with its line, instead of in each reader. Every scalar must be UTF-8 once
+  // YAML's escapes are decoded ("\xff" in a quoted string is not): names end up in JSON files.
+  if (n.IsScalar()) {
+    HSM_CHECK(IsValidUtf8(n.Scalar()), ConfigError, source, ":", n.Mark().line + 1,
+              ": a value that is not valid UTF-8 text once its escapes are decoded");
+  } else if (n.IsMap()) {
     for (const auto& kv : n) {
       HSM_CHECK(kv.first.IsScalar(), ConfigError, source, ":", kv.first.Mark().line + 1,
                 ": a key must be a plain name, not a list or a map");
+      CheckKeys(kv.first, source);
       CheckKeys(kv.second, source);
     }
   } else if (n.IsSequence()) {

@@ -57,7 +57,7 @@ int EncodeRaw(const PixelView& v, bool bgr, std::string* out, ErrorState* err) {
     std::snprintf(err->message, sizeof err->message, "cannot create a libpng info struct");
     return 1;
   }
-  std::vector<png_bytep>* rows = nullptr;
+  std::vector<png_bytep>* volatile rows = nullptr;  // set after setjmp: see DecodeRaw
   WriteSink sink{out};
   if (setjmp(png_jmpbuf(png))) {
     delete rows;
@@ -122,7 +122,9 @@ int DecodeRaw(std::string_view bytes, bool bgr, long long max_pixels, const Pixe
     std::snprintf(err->message, sizeof err->message, "cannot create a libpng info struct");
     return 1;
   }
-  std::vector<png_bytep>* rows = nullptr;
+  // volatile: set after setjmp, so a longjmp back must see its value from memory, not a stale
+  // register (else the row pointers leak on a corrupt image; found by the png fuzz target).
+  std::vector<png_bytep>* volatile rows = nullptr;
   ReadSource src{reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), 0};
   if (setjmp(png_jmpbuf(png))) {
     delete rows;

@@ -1,0 +1,2 @@
+mapping:
+  labels: ["a\N", b]
