@@ -19,7 +19,13 @@ CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWit
   -DHSM_FUZZ=ON -DHSM_BUILD_TESTS=OFF -DHSM_BUILD_BENCH=OFF -DHSM_FAST_BUILD=OFF > /dev/null
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  for f in fuzz/*_fuzz.cc; do targets+=("$(basename "$f" _fuzz.cc)"); done
+  # Every target, but those with an open finding that hsm cannot fix yet (fuzz/open-findings:
+  # "target: why"), which are named here and run only when asked for by name.
+  for f in fuzz/*_fuzz.cc; do
+    t=$(basename "$f" _fuzz.cc)
+    why=$(grep -s "^$t:" fuzz/open-findings | cut -d: -f2- || true)
+    if [ -n "$why" ]; then echo "fuzz $t skipped, an open finding:$why"; else targets+=("$t"); fi
+  done
 fi
 if ! ninja -C build-fuzz $(printf 'fuzz_%s ' "${targets[@]}") > build-fuzz/build.log 2>&1; then
   echo "fuzz: building the targets failed (build-fuzz/build.log):"
@@ -54,13 +60,13 @@ for t in "${targets[@]}"; do
   [ -f fuzz/dicts/"$t".dict ] && dict=(-dict=fuzz/dicts/"$t".dict)
   if build-fuzz/fuzz_"$t" "$corpus" "${dict[@]}" -max_total_time="$seconds" \
       -artifact_prefix="$crash/" -print_final_stats=1 > "$log" 2>&1; then
-    execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo ?)
-    cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo ?)
+    execs=$(grep -ao 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo ?)
+    cov=$(grep -ao 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo ?)
     printf 'fuzz %-16s ok: %s runs in %s s, coverage %s edges, corpus %s inputs\n' "$t" "$execs" \
       "$seconds" "$cov" "$(ls "$corpus" | wc -l)"
   else
     printf 'fuzz %-16s FAILED: see %s and %s\n' "$t" "$log" "$crash"
-    grep -m3 -E 'ERROR|SUMMARY|terminate|what\(\)' "$log" || true
+    grep -a -m3 -E 'ERROR|SUMMARY|terminate|what\(\)' "$log" || true
     failed+=("$t")
   fi
 done
