@@ -66,14 +66,8 @@ TEST(Mesh, BadFilesAreErrorsNamingThem) {
   // loop without end on a malformed file).
   const std::string ply = tmp.path() + "/tri.PLY";
   hsm::testing::WriteText(ply, "ply\nformat ascii 1.0\nelement vertex 3\n");
-  try {
-    ReadMesh(ply);
-    FAIL();
-  } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find("reads OBJ (.obj) and COLLADA (.dae) meshes, not '.ply'"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
+      [&] { ReadMesh(ply); }, {ply, "reads OBJ (.obj) and COLLADA (.dae) meshes, not '.ply'"}));
 }
 
 }  // namespace mesh_test
