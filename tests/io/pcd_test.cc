@@ -190,6 +190,23 @@ TEST(Pcd, BadFilesNameTheProblem) {
         },
         {"huge.pcd", "1000000000000"}))
         << data;
+  // An rgb or label that is no 32-bit integer (beyond uint32, not finite) is refused rather
+  // than cast; a signed field's negative rgb keeps its bits.
+  const std::string h3 =
+      "FIELDS x y z rgb label\nSIZE 4 4 4 4 4\nTYPE F F F I U\nWIDTH 1\nHEIGHT 1\nDATA ascii\n";
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { ParsePcd(h3 + "0 0 1 25511111111 0\n", "f.pcd"); },
+                                    {"f.pcd", "point 0 field rgb", "not a 32-bit integer"}));
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { ParsePcd(h3 + "0 0 1 0 nan\n", "f.pcd"); }, {"field label"}));
+  EXPECT_TRUE(
+      ThrowsWith<DataError>([&] { ParsePcd(h3 + "0 0 1 0 -1e300\n", "f.pcd"); }, {"field label"}));
+  EXPECT_EQ(ParsePcd(h3 + "0 0 1 -1 7\n", "f.pcd").rgb[0], 0xffffffu);
+  const std::string h8 =
+      "FIELDS x y z label\nSIZE 4 4 4 8\nTYPE F F F U\nWIDTH 1\nHEIGHT 1\nDATA binary\n";
+  const float xyz[3] = {0, 0, 1};
+  EXPECT_TRUE(ThrowsWith<DataError>(
+      [&] { ParsePcd(h8 + Bytes(xyz) + Bytes(uint64_t{1} << 40), "f.pcd"); }, {"field label"}));
+  EXPECT_EQ(ParsePcd(h8 + Bytes(xyz) + Bytes(uint64_t{9}), "f.pcd").label[0], 9u);
 }
 
 // The mOSD learn scenes (counts in $HSM_DATA/objects/README.md): binary_compressed, organised

@@ -54,6 +54,16 @@ double Value(const Field& f, const char* p) {
   }
 }
 
+// A field value that must be a 32-bit unsigned integer (rgb packed as a number, a label).
+// Anything else (not finite, negative beyond int32, beyond uint32) is bad data: casting it
+// would be undefined behaviour. A negative value of a signed field keeps its bits, as PCL's
+// int32 rgb does.
+uint32_t ToUint32(double x, const std::string& name, size_t point, const std::string& field) {
+  HSM_CHECK(std::isfinite(x) && x >= -2147483648.0 && x < 4294967296.0, DataError, name, ": point ",
+            point, " field ", field, ": ", x, " is not a 32-bit integer");
+  return x < 0 ? static_cast<uint32_t>(static_cast<int32_t>(x)) : static_cast<uint32_t>(x);
+}
+
 uint32_t Bits32(const char* p) {
   uint32_t v;
   std::memcpy(&v, p, 4);
@@ -241,10 +251,10 @@ PointCloud ParsePcd(const std::string& bytes, const std::string& name) {
               std::memcpy(&b, &fv, 4);
               c.rgb[i] = b & 0xffffffu;
             } else {
-              c.rgb[i] = static_cast<uint32_t>(x) & 0xffffffu;
+              c.rgb[i] = ToUint32(x, name, i, f.name) & 0xffffffu;
             }
           }
-          if (fi_i == ilabel) c.label[i] = static_cast<uint32_t>(x);
+          if (fi_i == ilabel) c.label[i] = ToUint32(x, name, i, f.name);
         }
       }
     }
@@ -279,7 +289,8 @@ PointCloud ParsePcd(const std::string& bytes, const std::string& name) {
     c.xyz[3 * i + 1] = static_cast<float>(Value(fields[iy], at(iy, i)));
     c.xyz[3 * i + 2] = static_cast<float>(Value(fields[iz], at(iz, i)));
     if (irgb >= 0) c.rgb[i] = Bits32(at(irgb, i)) & 0xffffffu;
-    if (ilabel >= 0) c.label[i] = static_cast<uint32_t>(Value(fields[ilabel], at(ilabel, i)));
+    if (ilabel >= 0)
+      c.label[i] = ToUint32(Value(fields[ilabel], at(ilabel, i)), name, i, fields[ilabel].name);
   }
   return c;
 }
