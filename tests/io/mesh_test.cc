@@ -9,6 +9,7 @@
 #include "common/mesh_files.h"
 #include "common/test_util.h"
 #include "hsm/core/error.h"
+#include "hsm/core/file.h"
 
 namespace hsm::io {
 namespace mesh_test {
@@ -68,6 +69,35 @@ TEST(Mesh, BadFilesAreErrorsNamingThem) {
   hsm::testing::WriteText(ply, "ply\nformat ascii 1.0\nelement vertex 3\n");
   EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
       [&] { ReadMesh(ply); }, {ply, "reads OBJ (.obj) and COLLADA (.dae) meshes, not '.ply'"}));
+}
+
+// What assimp's COLLADA reader cannot be given (an index list that is not numbers, a count no
+// file of that size could hold) is refused before assimp reads it, naming the file and line;
+// the same files written cleanly, with spaces in the tags, still read.
+TEST(Mesh, ColladaTextAssimpWouldLoopOnIsRefused) {
+  hsm::testing::TempDir tmp;
+  const std::string p = tmp.path() + "/tri.dae";
+  hsm::testing::WriteTriangleDae(p);
+  const std::string good = ReadTextFile(p);
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    t.replace(t.find(from), from.size(), to);
+    hsm::testing::WriteText(p, t);
+    return p;
+  };
+  for (const char* list : {"0 1$2", "0 1&#32;2", "0 1<!-- x -->2", "0 1 2<![CDATA[ ]]>"}) {
+    EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
+        [&] { ReadMesh(with("0 1 2", list)); },
+        {p + ":11", "a <p> index list holds", "only integers and white space"}))
+        << list;
+  }
+  EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
+      [&] { ReadMesh(with("count=\"9\"", "count=\"4000000000\"")); },
+      {p + ":6", "count 4000000000 is more than the file's"}));
+  EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
+      [&] { ReadMesh(with("count=\"3\"", "count=\"184467440737095516160\"")); },
+      {p + ":7", "count 18446744073709551616"}));
+  EXPECT_EQ(ReadMesh(with("<p>0 1 2</p>", "<p >0\t1 2\r\n</p >")).triangles.size(), 1u);
 }
 
 }  // namespace mesh_test

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "hsm/core/error.h"
+#include "hsm/core/file.h"
 #include "hsm/core/plugin.h"
 #include "hsm/io/image.h"
 
@@ -70,6 +71,51 @@ std::string FindTexture(const fs::path& mesh, const std::string& name) {
   return "";
 }
 
+// What assimp 5.2's COLLADA reader cannot be given, checked on the file's text before it is:
+//  - a <p> index list holding anything but integers and white space: the reader stops
+//    advancing at the first other character (a '$', an entity, a comment) and appends zeros
+//    until memory runs out;
+//  - a count attribute beyond the file's size: arrays are reserved and zero-filled to the
+//    count before their values are read, so a corrupted count asks for gigabytes. Each counted
+//    item takes at least one character of the file, so no true count is larger.
+// Both are refused, naming the line; a file that passes is no different for assimp.
+void CheckColladaText(const std::string& text, const std::string& path) {
+  const auto line_of = [&](size_t at) {
+    return 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+  };
+  const auto is_space = [](char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f';
+  };
+  for (size_t at = text.find("count=\""); at != std::string::npos;
+       at = text.find("count=\"", at + 1)) {
+    if (at > 0 && (std::isalnum(static_cast<unsigned char>(text[at - 1])) || text[at - 1] == '_'))
+      continue;  // another attribute whose name ends in "count"
+    size_t v = at + 7, digits = 0;
+    uint64_t n = 0;
+    while (v < text.size() && std::isdigit(static_cast<unsigned char>(text[v])) && digits < 20)
+      n = 10 * n + static_cast<uint64_t>(text[v++] - '0'), ++digits;
+    HSM_CHECK(n <= text.size() && digits < 20, DataError, path, ":", line_of(at), ": count ",
+              text.substr(at + 7, std::min<size_t>(digits, 20)), " is more than the file's ",
+              text.size(), " bytes could hold");
+  }
+  for (size_t at = text.find("<p"); at != std::string::npos; at = text.find("<p", at + 1)) {
+    const size_t after = at + 2;
+    if (after >= text.size() || !(text[after] == '>' || is_space(text[after]))) continue;
+    const size_t close = text.find('>', after);
+    if (close == std::string::npos || text[close - 1] == '/') continue;  // <p/>: no list
+    size_t k = close + 1;
+    while (k < text.size() && (std::isdigit(static_cast<unsigned char>(text[k])) ||
+                               text[k] == '-' || text[k] == '+' || is_space(text[k])))
+      ++k;
+    size_t end = k + 3;
+    while (end < text.size() && is_space(text[end])) ++end;
+    HSM_CHECK(text.compare(k, 3, "</p") == 0 && end < text.size() && text[end] == '>', DataError,
+              path, ":", line_of(k), ": a <p> index list holds '",
+              text.substr(k, std::min<size_t>(8, text.size() - k)),
+              "', where only integers and white space can be read");
+  }
+}
+
 }  // namespace
 
 Mesh ReadMesh(const std::string& path, const MeshReadOptions& o) {
@@ -81,6 +127,7 @@ Mesh ReadMesh(const std::string& path, const MeshReadOptions& o) {
   HSM_CHECK(ext == ".obj" || ext == ".dae", DataError, path,
             ": hsm reads OBJ (.obj) and COLLADA (.dae) meshes, not '", ext,
             "' files; convert it to one of them (e.g. with assimp export)");
+  if (ext == ".dae") CheckColladaText(ReadTextFile(path), path);
   const MeshPlugin& p = Plugin();
   char err[512] = {};
   void* raw = p.open(path.c_str(), o.ignore_up_axis ? 1 : 0, err, sizeof err);

@@ -30,9 +30,10 @@ struct MeshReadOptions {
   bool ignore_up_axis = true;
 };
 
-// DataError naming the file when it is not .obj or .dae, when assimp cannot read it or when it
-// has no triangle; IoError when the
-// file does not exist or libhsm_mesh.so cannot be loaded.
+// DataError naming the file when it is not .obj or .dae, when a COLLADA file holds what assimp
+// 5.2 would loop on (an index list that is not numbers, a count beyond the file's size), when
+// assimp cannot read it or when it has no triangle; IoError when the file does not exist or
+// libhsm_mesh.so cannot be loaded.
 Mesh ReadMesh(const std::string& path, const MeshReadOptions& o = {});
 
 }  // namespace hsm::io
