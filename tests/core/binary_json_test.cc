@@ -72,6 +72,46 @@ TEST(BinaryJson, DamagedFilesAreErrorsNamingTheFile) {
   EXPECT_THROW(DecodeBinaryJson(flipped, "m"), DataError);
 }
 
+// Written in pieces, a document larger than every buffer (its CBOR, its blobs, the compressed
+// stream) is the same bytes in a file as in memory, deflated as zlib's one-shot compress2 would,
+// and comes back exactly.
+TEST(BinaryJson, StreamedFilesMatchTheEncodingOfLargeDocuments) {
+  Json j = Sample();
+  for (int i = 0; i < 3000; ++i) {
+    std::vector<uint8_t> block(1500);
+    for (size_t k = 0; k < block.size(); ++k) block[k] = static_cast<uint8_t>((k * 31 + i) >> 3);
+    j["places"][internal::Concat("p", i)] = {{"day", Json::binary(block)}, {"n", i * 0.5}};
+  }
+  const std::string b = EncodeBinaryJson(j);
+  EXPECT_GT(b.size(), 1u << 17);  // past the compressor's buffer
+  EXPECT_EQ(DecodeBinaryJson(b, "x"), j);
+  const testing::TempDir dir;
+  WriteBinaryJsonFile(dir.File("m.hsmb"), j);
+  EXPECT_EQ(ReadTextFile(dir.File("m.hsmb")), b);
+  // The payload is what compress2 makes of the decoded bytes at the same level.
+  const uint64_t raw_size = [&] {
+    uint64_t v = 0;
+    for (int i = 0; i < 8; ++i)
+      v |= static_cast<uint64_t>(static_cast<unsigned char>(b[16 + i])) << (8 * i);
+    return v;
+  }();
+  EXPECT_GT(raw_size, 4u << 20);  // and the CBOR and blobs past the stream's
+  std::string raw(raw_size, '\0');
+  uLongf got = static_cast<uLongf>(raw_size);
+  ASSERT_EQ(
+      uncompress(reinterpret_cast<Bytef*>(raw.data()), &got,
+                 reinterpret_cast<const Bytef*>(b.data() + 32), static_cast<uLong>(b.size() - 32)),
+      Z_OK);
+  uLongf size = compressBound(static_cast<uLong>(raw.size()));
+  std::string once(size, '\0');
+  ASSERT_EQ(compress2(reinterpret_cast<Bytef*>(once.data()), &size,
+                      reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()),
+                      Z_BEST_SPEED),
+            Z_OK);
+  once.resize(size);
+  EXPECT_EQ(b.substr(32), once);
+}
+
 // Files of container version 1 (the CBOR alone, deflated, byte strings in place) read as before.
 TEST(BinaryJson, VersionOneContainersStillRead) {
   const Json j = Sample();

@@ -66,6 +66,25 @@ TEST(AtomicWriteFile, MissingFolderIsAnIoError) {
   EXPECT_TRUE(dir.List().empty());
 }
 
+TEST(AtomicFileWriter, WriteAtOverwritesWhatWasWrittenOnly) {
+  TempDir dir;
+  const std::string path = dir.File("h.bin");
+  AtomicFileWriter w(path);
+  w.Write("0000");
+  w.Write(std::string(3u << 20, 'x'));  // past the writer's buffer: some of it is on disk
+  w.Write("tail");
+  w.WriteAt(0, "head");
+  w.WriteAt((3u << 20) + 4, "TAIL");  // still in the buffer
+  EXPECT_TRUE(
+      ThrowsWith<IoError>([&] { w.WriteAt((3u << 20) + 6, "long"); }, {path, "not written yet"}));
+  w.Close();
+  const std::string got = ReadTextFile(path);
+  ASSERT_EQ(got.size(), (3u << 20) + 8);
+  EXPECT_EQ(got.substr(0, 4), "head");
+  EXPECT_EQ(got.find_first_not_of('x', 4), (3u << 20) + 4);
+  EXPECT_EQ(got.substr((3u << 20) + 4), "TAIL");
+}
+
 TEST(IsAtomicTempName, RecognisesTheWritersTemporaries) {
   long pid = 0;
   EXPECT_TRUE(IsAtomicTempName("maps.json.tmp.1234", &pid));
@@ -226,6 +245,23 @@ TEST(JsonFiles, WriteAndReadBack) {
   EXPECT_EQ(ReadJsonFile(dir.File("a.json"))["values"][0].get<double>(), 0.1);  // exact
   const std::string compact = ReadTextFile(dir.File("b.json"));
   EXPECT_EQ(compact, j.dump() + "\n");
+  EXPECT_EQ(dir.List(), (std::vector<std::string>{"a.json", "b.json"}));
+}
+
+// The file is streamed as it is made; it holds exactly what dump() would give, also when the
+// document is larger than every buffer, and a document that cannot be written (a string that is
+// not UTF-8) leaves no file and no temporary.
+TEST(JsonFiles, StreamedFilesAreTheDumpAndFailuresLeaveNothing) {
+  TempDir dir;
+  Json j = JsonHeader("test", 1);
+  for (int i = 0; i < 40000; ++i) j["cells"][internal::Concat("place_", i)] = {i * 0.25, "✓", i};
+  WriteJsonFile(dir.File("a.json"), j, true);
+  WriteJsonFile(dir.File("b.json"), j, false);
+  EXPECT_GT(ReadTextFile(dir.File("b.json")).size(), 1u << 20);  // past the writer's buffer
+  EXPECT_EQ(ReadTextFile(dir.File("a.json")), j.dump(1) + "\n");
+  EXPECT_EQ(ReadTextFile(dir.File("b.json")), j.dump() + "\n");
+  j["cells"]["place_39999"] = std::string("\xff");
+  EXPECT_THROW(WriteJsonFile(dir.File("c.json"), j), Json::type_error);
   EXPECT_EQ(dir.List(), (std::vector<std::string>{"a.json", "b.json"}));
 }
 

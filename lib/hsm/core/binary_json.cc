@@ -4,7 +4,9 @@
 
 #include <cstdint>
 #include <limits>
+#include <vector>
 
+#include "hsm/core/chunk_stream.h"
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
 
@@ -43,17 +45,108 @@ uint32_t Crc32(std::string_view b) {
 constexpr size_t kBlobMin = 64;
 constexpr uint64_t kBlobTag = 0x48534d42;  // "HSMB"
 
-void MoveBlobsOut(Json* j, std::string* blobs) {
+// Takes the blobs out of `j` (moved, not copied) into `blobs`, in document order.
+void MoveBlobsOut(Json* j, std::vector<std::vector<uint8_t>>* blobs) {
   if (j->is_binary()) {
     auto& b = j->get_binary();
     if (b.size() < kBlobMin || b.has_subtype()) return;
-    blobs->append(reinterpret_cast<const char*>(b.data()), b.size());
     std::string size;
     PutLe(b.size(), 8, &size);
+    blobs->emplace_back(std::move(static_cast<std::vector<uint8_t>&>(b)));
     *j = Json::binary(std::vector<uint8_t>(size.begin(), size.end()), kBlobTag);
   } else if (j->is_structured()) {
     for (auto& v : *j) MoveBlobsOut(&v, blobs);
   }
+}
+
+// zlib's deflate at Z_BEST_SPEED, fed in pieces; its output goes to `out` as it is made, with
+// the CRC and size of what went out kept for the header.
+class Deflater {
+ public:
+  explicit Deflater(ChunkStream::Sink out) : out_(std::move(out)), buf_(1 << 16) {
+    HSM_CHECK(deflateInit(&z_, Z_BEST_SPEED) == Z_OK, IoError, "binary JSON: deflate failed");
+    crc_ = crc32(0L, Z_NULL, 0);
+  }
+  ~Deflater() { deflateEnd(&z_); }
+  Deflater(const Deflater&) = delete;
+  Deflater& operator=(const Deflater&) = delete;
+  void Put(std::string_view in) { Run(in, Z_NO_FLUSH); }
+  void Finish() { Run({}, Z_FINISH); }
+  uint32_t crc() const { return static_cast<uint32_t>(crc_); }
+  uint64_t out_bytes() const { return out_bytes_; }
+
+ private:
+  void Run(std::string_view in, int flush) {
+    // zlib takes uInt lengths: feed it in pieces.
+    size_t at = 0;
+    do {
+      const uInt n = static_cast<uInt>(std::min<size_t>(in.size() - at, 1u << 30));
+      z_.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data() + at));
+      z_.avail_in = n;
+      at += n;
+      const int f = at == in.size() ? flush : Z_NO_FLUSH;
+      int rc;
+      do {
+        z_.next_out = reinterpret_cast<Bytef*>(buf_.data());
+        z_.avail_out = static_cast<uInt>(buf_.size());
+        rc = deflate(&z_, f);
+        HSM_CHECK(rc != Z_STREAM_ERROR, IoError, "binary JSON: deflate failed (zlib error ", rc,
+                  ")");
+        const size_t made = buf_.size() - z_.avail_out;
+        if (made > 0) {
+          crc_ = crc32(crc_, reinterpret_cast<const Bytef*>(buf_.data()), static_cast<uInt>(made));
+          out_bytes_ += made;
+          out_(std::string_view(buf_.data(), made));
+        }
+      } while (z_.avail_out == 0 || (f == Z_FINISH && rc != Z_STREAM_END));
+    } while (at < in.size());
+  }
+  ChunkStream::Sink out_;
+  std::vector<char> buf_;
+  z_stream z_{};
+  uLong crc_ = 0;
+  uint64_t out_bytes_ = 0;
+};
+
+std::string Header(uint32_t crc, uint64_t raw, uint64_t payload) {
+  std::string h(kMagic, sizeof kMagic);
+  PutLe(kBinaryJsonVersion, 4, &h);
+  PutLe(crc, 4, &h);
+  PutLe(raw, 8, &h);
+  PutLe(payload, 8, &h);
+  return h;
+}
+
+// The binary document of `doc`, made in pieces: `out` gets the header (its checksum and payload
+// size still zero) and then the payload as it is deflated; `header` gets the finished header
+// at the end. Memory beyond `doc` itself stays at a few buffers however large it is: the CBOR
+// is made twice, once to count its bytes (the payload starts with its size) and once into the
+// compressor.
+void StreamBinaryJson(Json doc, const ChunkStream::Sink& out, const ChunkStream::Sink& header) {
+  std::vector<std::vector<uint8_t>> blobs;
+  MoveBlobsOut(&doc, &blobs);
+  uint64_t cbor_size = 0;
+  {
+    ChunkStream count([&](std::string_view piece) { cbor_size += piece.size(); });
+    Json::to_cbor(doc, count);
+    count.Drain();
+  }
+  uint64_t raw = 8 + cbor_size;
+  for (const auto& b : blobs) raw += b.size();
+  out(Header(0, raw, 0));
+  Deflater z(out);
+  std::string size;
+  PutLe(cbor_size, 8, &size);
+  z.Put(size);
+  {
+    ChunkStream cbor([&](std::string_view piece) { z.Put(piece); });
+    Json::to_cbor(doc, cbor);
+    cbor.Drain();
+  }
+  for (const auto& b : blobs)
+    z.Put(std::string_view(reinterpret_cast<const char*>(b.data()), b.size()));
+  z.Finish();
+  header(Header(z.crc(), raw, z.out_bytes()));
 }
 
 void MoveBlobsIn(Json* j, std::string_view blobs, size_t* at, const std::string& name) {
@@ -80,27 +173,10 @@ bool IsBinaryJson(std::string_view bytes) {
 }
 
 std::string EncodeBinaryJson(const Json& j) {
-  Json doc = j;
-  std::string blobs;
-  MoveBlobsOut(&doc, &blobs);
-  const std::vector<uint8_t> cbor = Json::to_cbor(doc);
-  std::string raw;  // the CBOR's size, the CBOR, the blobs
-  PutLe(cbor.size(), 8, &raw);
-  raw.append(reinterpret_cast<const char*>(cbor.data()), cbor.size());
-  raw += blobs;
-  uLongf size = compressBound(static_cast<uLong>(raw.size()));
-  std::string payload(size, '\0');
-  const int rc = compress2(reinterpret_cast<Bytef*>(payload.data()), &size,
-                           reinterpret_cast<const Bytef*>(raw.data()),
-                           static_cast<uLong>(raw.size()), Z_BEST_SPEED);
-  HSM_CHECK(rc == Z_OK, IoError, "binary JSON: deflate failed (zlib error ", rc, ")");
-  payload.resize(size);
-  std::string out(kMagic, sizeof kMagic);
-  PutLe(kBinaryJsonVersion, 4, &out);
-  PutLe(Crc32(payload), 4, &out);
-  PutLe(raw.size(), 8, &out);
-  PutLe(payload.size(), 8, &out);
-  out += payload;
+  std::string out;
+  StreamBinaryJson(
+      j, [&](std::string_view piece) { out += piece; },
+      [&](std::string_view h) { out.replace(0, h.size(), h); });
   return out;
 }
 
@@ -147,8 +223,12 @@ Json DecodeBinaryJson(std::string_view b, const std::string& name) {
   }
 }
 
-void WriteBinaryJsonFile(const std::string& path, const Json& j) {
-  AtomicWriteFile(path, EncodeBinaryJson(j));
+void WriteBinaryJsonFile(const std::string& path, Json j) {
+  AtomicFileWriter w(path);
+  StreamBinaryJson(
+      std::move(j), [&](std::string_view piece) { w.Write(piece); },
+      [&](std::string_view h) { w.WriteAt(0, h); });
+  w.Close();
 }
 
 Json ReadJsonOrBinaryFile(const std::string& path) {

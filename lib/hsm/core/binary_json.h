@@ -32,8 +32,10 @@ std::string EncodeBinaryJson(const Json& j);
 // a payload that does not inflate or decode.
 Json DecodeBinaryJson(std::string_view bytes, const std::string& name);
 
-// Written atomically; IoError on failure.
-void WriteBinaryJsonFile(const std::string& path, const Json& j);
+// Written atomically; IoError on failure. Streamed: beyond the document (taken by value, so a
+// temporary is moved in, its byte strings moved out rather than copied), memory stays at a few
+// buffers however large the file.
+void WriteBinaryJsonFile(const std::string& path, Json j);
 // A JSON or a binary JSON file, told apart by the magic (IoError when unreadable, DataError
 // when malformed).
 Json ReadJsonOrBinaryFile(const std::string& path);

@@ -100,6 +100,25 @@ void AtomicFileWriter::WriteAll(std::string_view data) {
     }
     done += static_cast<size_t>(n);
   }
+  written_ += data.size();
+}
+
+void AtomicFileWriter::WriteAt(size_t offset, std::string_view data) {
+  HSM_CHECK(fd_ >= 0, IoError, path_, ": write after Close()");
+  HSM_CHECK(offset + data.size() <= written_ + buf_.size(), IoError, path_,
+            ": overwriting bytes not written yet");
+  WriteAll(buf_);
+  buf_.clear();
+  size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t n =
+        ::pwrite(fd_, data.data() + done, data.size() - done, static_cast<off_t>(offset + done));
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      Fail("write");
+    }
+    done += static_cast<size_t>(n);
+  }
 }
 
 void AtomicFileWriter::Write(std::string_view data) {

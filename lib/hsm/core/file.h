@@ -26,6 +26,9 @@ class AtomicFileWriter {
   AtomicFileWriter(const AtomicFileWriter&) = delete;
   AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
   void Write(std::string_view data);
+  // Overwrites bytes already written, from `offset` (a header whose checksum and sizes are
+  // known only at the end); `offset + data.size()` must not pass what was written.
+  void WriteAt(size_t offset, std::string_view data);
   void Close();
   const std::string& path() const { return path_; }
   bool closed() const { return fd_ < 0; }
@@ -34,6 +37,7 @@ class AtomicFileWriter {
   void WriteAll(std::string_view data);
   [[noreturn]] void Fail(const std::string& what);
   std::string path_, tmp_, buf_;
+  size_t written_ = 0;  // bytes passed to write(2)
   int fd_ = -1;
 };
 // Sole use of an output folder while a run writes into it: an advisory lock (flock) on

@@ -1,5 +1,6 @@
 #include "hsm/core/json.h"
 
+#include "hsm/core/chunk_stream.h"
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
 #include "hsm/core/version.h"
@@ -35,9 +36,14 @@ int CheckJsonFormat(const Json& j, const std::string& kind, int max_version,
 }
 
 void WriteJsonFile(const std::string& path, const Json& j, bool pretty) {
-  std::string s = pretty ? j.dump(1) : j.dump();
-  s += '\n';
-  AtomicWriteFile(path, s);
+  // Streamed: the text goes to the file as it is made (the bytes j.dump(1) or j.dump() gives),
+  // so a large document (maps of 100,000 places) never exists twice in memory.
+  AtomicFileWriter w(path);
+  ChunkStream os([&](std::string_view piece) { w.Write(piece); });
+  if (pretty) os.width(1);
+  os << j << '\n';
+  os.Drain();
+  w.Close();
 }
 
 Json ParseJsonLine(std::string_view line, const std::string& where) {
