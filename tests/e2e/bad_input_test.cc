@@ -210,9 +210,9 @@ TEST_F(BadInput, TheGoodRecordsAloneReplay) {
 namespace hsm::e2e {
 namespace fuzz_regressions {
 
-// Every input a fuzzer once crashed a reader with (fuzz/regressions/<reader>/, scripts/fuzz.sh)
-// is now a clean error through the command that reads that format: exit code 1, a message
-// naming the file, no crash.
+// Every input a fuzzer once crashed a reader with (fuzz/regressions/<reader>/, scripts/fuzz.sh;
+// a file, or for meshes a folder of them) is now a clean error through the command that reads that
+// format: exit code 1, a message naming the file, no crash.
 TEST(FuzzRegressions, EveryCrashingInputIsACleanError) {
   const std::filesystem::path root = SourceDir() + "/fuzz/regressions";
   ASSERT_TRUE(std::filesystem::is_directory(root));
@@ -224,6 +224,8 @@ TEST(FuzzRegressions, EveryCrashingInputIsACleanError) {
   const std::map<std::string, Reader> command = {
       {"map_file", {{"map-query"}, 1}},
       {"pcd", {{"extract", "objects"}, 1}},
+      // A mesh set: a folder per input, holding a category folder with the mesh.
+      {"mesh", {{"train", "objects", "--meshes"}, 1}},
       {"observation_log", {{"map-replay", "--log"}, 1}},
       {"mapping_config", {{"generate", "office", "--config"}, 2}},
       {"occupancy_map",
