@@ -10,6 +10,7 @@
 #include "common/test_util.h"
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
+#include "hsm/core/limits.h"
 
 namespace hsm::io {
 namespace mesh_test {
@@ -98,6 +99,50 @@ TEST(Mesh, ColladaTextAssimpWouldLoopOnIsRefused) {
       [&] { ReadMesh(with("count=\"3\"", "count=\"184467440737095516160\"")); },
       {p + ":7", "count 18446744073709551616"}));
   EXPECT_EQ(ReadMesh(with("<p>0 1 2</p>", "<p >0\t1 2\r\n</p >")).triangles.size(), 1u);
+}
+
+// Files on which assimp 5.2 crashes, loops or runs out of memory, past the text checks: each is
+// an error naming the file and the limit, and the test process lives on.
+TEST(Mesh, WhatAssimpCrashesOrLoopsOnIsAnErrorNotTheEndOfTheProcess) {
+  hsm::testing::TempDir tmp;
+  const std::string p = tmp.path() + "/tri.dae";
+  hsm::testing::WriteTriangleDae(p);
+  const std::string good = ReadTextFile(p);
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    t.replace(t.find(from), from.size(), to);
+    hsm::testing::WriteText(p, t);
+    return p;
+  };
+  const Limits before = CurrentLimits();
+  Limits l = before;
+  l.max_mesh_seconds = 1;
+  l.max_memory_mb = ResidentMemoryMb() + 300;
+  SetLimits(l);
+  // A node that instances itself: assimp recurses until its stack overflows.
+  EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
+      [&] {
+        ReadMesh(with("<instance_geometry url=\"#g\"/>",
+                      "<instance_geometry url=\"#g\"/><instance_node url=\"#n\"/>"));
+      },
+      {p, "assimp crashed reading it ("}));
+  // A controller that is its own source: assimp follows it without end.
+  EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
+      [&] {
+        ReadMesh(with("<library_visual_scenes>",
+                      "<library_controllers><controller id=\"c\"><skin source=\"#c\"/>"
+                      "</controller></library_controllers><library_visual_scenes>"));
+      },
+      {p, "assimp took more than 1 s", "limits.max_mesh_seconds = 1"}));
+  // An index list that is not numbers, behind a '>' in an attribute the text check takes for
+  // the tag's end: zeros appended until the memory left runs out.
+  l.max_mesh_seconds = 120;
+  SetLimits(l);
+  EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
+      [&] { ReadMesh(with("<p>0 1 2</p>", "<p sid=\"/>\">0 1$2</p>")); },
+      {p, "assimp", "memory", "limits.max_memory_mb"}));
+  SetLimits(before);
+  EXPECT_EQ(ReadMesh(with("<p>0 1 2</p>", "<p>0 1 2</p>")).triangles.size(), 1u);
 }
 
 }  // namespace mesh_test

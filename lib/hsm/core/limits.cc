@@ -44,6 +44,9 @@ Limits Limits::FromConfig(const Config& c) {
   const Config s = c.Child("limits");
   s.Get("max_memory_mb", &l.max_memory_mb);
   s.Get("max_image_pixels", &l.max_image_pixels);
+  s.Get("max_mesh_seconds", &l.max_mesh_seconds);
+  HSM_CHECK(l.max_mesh_seconds >= 0, ConfigError, s.Where("max_mesh_seconds"),
+            "must be >= 0 (0: 60 s + 10 s per MB of the mesh file)");
   HSM_CHECK(l.max_memory_mb >= 0, ConfigError, s.Where("max_memory_mb"),
             "must be >= 0 (0: 80 % of this machine's memory)");
   HSM_CHECK(l.max_image_pixels >= 1, ConfigError, s.Where("max_image_pixels"), "must be >= 1");

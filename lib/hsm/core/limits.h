@@ -7,6 +7,7 @@
 //     max_memory_mb: 8000        # resident memory of one hsm process; default 80 % of the
 //                                # machine's memory, or of its cgroup's (a Slurm job's) limit
 //     max_image_pixels: 268435456  # pixels of a map image (PGM, PNG); 2^28, 16384 x 16384
+//     max_mesh_seconds: 0        # reading one mesh file; 0: 60 s + 10 s per MB of the file
 #include <string>
 
 namespace hsm {
@@ -16,6 +17,7 @@ class Config;
 struct Limits {
   double max_memory_mb = 0;                // 0: DefaultMemoryLimitMb()
   long long max_image_pixels = 1LL << 28;  // map images
+  double max_mesh_seconds = 0;             // 0: 60 s + 10 s per MB of the mesh file
   // Reads the `limits:` section of `c` (strict keys); ConfigError on a bad value.
   static Limits FromConfig(const Config& c);
 };

@@ -1,14 +1,26 @@
 #include "hsm/io/mesh.h"
 
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <string_view>
 
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
+#include "hsm/core/limits.h"
 #include "hsm/core/plugin.h"
 #include "hsm/io/image.h"
 
@@ -78,7 +90,9 @@ std::string FindTexture(const fs::path& mesh, const std::string& name) {
 //  - a count attribute beyond the file's size: arrays are reserved and zero-filled to the
 //    count before their values are read, so a corrupted count asks for gigabytes. Each counted
 //    item takes at least one character of the file, so no true count is larger.
-// Both are refused, naming the line; a file that passes is no different for assimp.
+// Both are refused, naming the line; a file that passes is no different for assimp. This scan
+// of the text only gives the common corruptions a precise message: what it misses (a '>' in an
+// attribute, a count in another spelling) is stopped by the watched child process below.
 void CheckColladaText(const std::string& text, const std::string& path) {
   const auto line_of = [&](size_t at) {
     return 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
@@ -116,6 +130,211 @@ void CheckColladaText(const std::string& text, const std::string& path) {
   }
 }
 
+// What the plugin gives for a mesh file: per vertex xyz, uv and rgb (3, 2, 3 floats) and its
+// material; 3 vertex indices per triangle; per material its texture path ("" none).
+struct Loaded {
+  std::vector<float> xyz, uv, rgb;
+  std::vector<int> material, tri;
+  std::vector<std::string> textures;
+};
+
+// Serialised for the pipe: a status byte (0 read, 1 an error message follows), then the arrays
+// each as a 64-bit count and its elements, then the textures as a count and (length, bytes).
+template <typename T>
+void PutArray(const std::vector<T>& v, std::string* out) {
+  const uint64_t n = v.size();
+  out->append(reinterpret_cast<const char*>(&n), sizeof n);
+  out->append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+
+template <typename T>
+bool GetArray(std::string_view* in, std::vector<T>* v) {
+  uint64_t n = 0;
+  if (in->size() < sizeof n) return false;
+  std::memcpy(&n, in->data(), sizeof n);
+  in->remove_prefix(sizeof n);
+  if (n > in->size() / sizeof(T)) return false;
+  v->resize(n);
+  std::memcpy(v->data(), in->data(), n * sizeof(T));
+  in->remove_prefix(n * sizeof(T));
+  return true;
+}
+
+// In the child: the plugin's reading of the file, serialised.
+std::string LoadForPipe(const MeshPlugin& p, const std::string& path, bool ignore_up_axis) {
+  char err[512] = {};
+  void* raw = p.open(path.c_str(), ignore_up_axis ? 1 : 0, err, sizeof err);
+  // assimp's importer turns a bad_alloc into its error string; the plugin's own says so too.
+  if (!raw && (std::string(err) == "out of memory" || std::string(err) == "std::bad_alloc"))
+    return std::string(1, '\1') + "assimp ran out of the memory left to it reading the file" +
+           LimitHint("max_memory_mb", std::round(MemoryLimitMb()));
+  if (!raw) return std::string(1, '\1') + "not a mesh assimp can read: " + err;
+  const std::unique_ptr<void, MeshPlugin::Close> h(raw, p.close);
+  long nv = 0, nt = 0, nm = 0;
+  p.counts(h.get(), &nv, &nt, &nm);
+  Loaded l;
+  l.xyz.resize(3 * static_cast<size_t>(nv));
+  l.uv.resize(2 * static_cast<size_t>(nv));
+  l.rgb.resize(3 * static_cast<size_t>(nv));
+  l.material.resize(static_cast<size_t>(nv));
+  l.tri.resize(3 * static_cast<size_t>(nt));
+  p.copy(h.get(), l.xyz.data(), l.uv.data(), l.rgb.data(), l.material.data(), l.tri.data());
+  std::string out(1, '\0');
+  PutArray(l.xyz, &out);
+  PutArray(l.uv, &out);
+  PutArray(l.rgb, &out);
+  PutArray(l.material, &out);
+  PutArray(l.tri, &out);
+  PutArray(std::vector<uint64_t>{static_cast<uint64_t>(nm)}, &out);
+  for (long k = 0; k < nm; ++k) {
+    const long len = p.texture(h.get(), k, nullptr, 0);
+    std::vector<char> buf(static_cast<size_t>(std::max(0L, len)) + 1, '\0');
+    p.texture(h.get(), k, buf.data(), buf.size());
+    PutArray(std::vector<char>(buf.begin(), buf.end() - 1), &out);
+  }
+  return out;
+}
+
+// Whether this build runs under AddressSanitizer, whose shadow memory an address-space limit
+// would leave no room for.
+constexpr bool kAddressSanitizer =
+#if defined(__SANITIZE_ADDRESS__)
+    true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    true;
+#else
+    false;
+#endif
+#else
+    false;
+#endif
+
+// Field `field` of /proc/<pid>/statm (0 the address space, 1 resident memory), MB; 0 when unread.
+double StatmMb(const std::string& pid, int field) {
+  std::FILE* f = std::fopen(("/proc/" + pid + "/statm").c_str(), "r");
+  if (!f) return 0;
+  long v[2] = {0, 0};
+  const int n = std::fscanf(f, "%ld %ld", &v[0], &v[1]);
+  std::fclose(f);
+  return n == 2 ? static_cast<double>(v[field]) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / 1e6
+                : 0;
+}
+
+// assimp reads the file in a child process that this one watches, so that nothing assimp does
+// with a malformed file harms the command: the child is killed when its memory passes what the
+// memory limit leaves (limits.max_memory_mb less this process' own) or when it takes longer than
+// limits.max_mesh_seconds, and a crash (assimp 5.2 overflows its stack on a node that instances
+// itself, loops without end on a controller that is its own source) is an error naming the
+// file. A clean read comes back through a pipe.
+Loaded LoadIsolated(const std::string& path, bool ignore_up_axis) {
+  const MeshPlugin& p = Plugin();  // loaded here, before the fork: the child loads nothing
+  const double budget_mb = std::max(256.0, MemoryLimitMb() - ResidentMemoryMb());
+  std::error_code ec;
+  const double file_mb = static_cast<double>(fs::file_size(path, ec)) / 1e6;
+  const double max_s = CurrentLimits().max_mesh_seconds > 0 ? CurrentLimits().max_mesh_seconds
+                                                            : 60 + 10 * (ec ? 0 : file_mb);
+  int fds[2];
+  HSM_CHECK(::pipe2(fds, O_CLOEXEC) == 0, IoError, path,
+            ": cannot start the mesh reader: ", std::strerror(errno));
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    const std::string err = std::strerror(errno);
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw IoError(path + ": cannot start the mesh reader: " + err);
+  }
+  if (pid == 0) {  // the child: read, write the result, leave without running any destructor
+    ::close(fds[0]);
+    if (!kAddressSanitizer) {  // a hard bound behind the watch: what is mapped now + the budget
+      const rlim_t bytes = static_cast<rlim_t>((StatmMb("self", 0) + budget_mb) * 1e6);
+      const rlimit r{bytes, bytes};
+      ::setrlimit(RLIMIT_AS, &r);
+    }
+    std::string out;
+    try {
+      out = LoadForPipe(p, path, ignore_up_axis);
+    } catch (const std::bad_alloc&) {
+      out = std::string(1, '\1') + "assimp ran out of the memory left to it reading the file" +
+            LimitHint("max_memory_mb", std::round(MemoryLimitMb()));
+    } catch (const std::exception& e) {
+      out = std::string(1, '\1') + e.what();
+    } catch (...) {
+      out = std::string(1, '\1') + "unknown error";
+    }
+    for (size_t done = 0; done < out.size();) {
+      const ssize_t n = ::write(fds[1], out.data() + done, out.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) ::_exit(3);
+      done += static_cast<size_t>(n);
+    }
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string got;
+  std::string why;  // set when the child was killed
+  const auto start = std::chrono::steady_clock::now();
+  char buf[1 << 16];
+  for (;;) {
+    pollfd pfd{fds[0], POLLIN, 0};
+    const int ready = ::poll(&pfd, 1, 10);
+    if (ready > 0) {
+      const ssize_t n = ::read(fds[0], buf, sizeof buf);
+      if (n > 0) {
+        got.append(buf, static_cast<size_t>(n));
+        continue;
+      }
+      if (n == 0) break;  // the child closed the pipe: done, or dead
+      if (errno != EINTR && errno != EAGAIN) break;
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double mb = StatmMb(std::to_string(pid), 1);
+    if (mb > budget_mb) {
+      why = internal::Concat("assimp used more than ", std::lround(budget_mb),
+                             " MB reading it, what the memory limit leaves",
+                             LimitHint("max_memory_mb", std::round(MemoryLimitMb())));
+    } else if (seconds > max_s) {
+      why = internal::Concat("assimp took more than ", std::lround(max_s), " s reading it",
+                             LimitHint("max_mesh_seconds", std::round(max_s)));
+    }
+    if (!why.empty()) {
+      ::kill(pid, SIGKILL);
+      break;
+    }
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  HSM_CHECK(why.empty(), DataError, path, ": ", why);
+  HSM_CHECK(!WIFSIGNALED(status), DataError, path, ": assimp crashed reading it (signal ",
+            WTERMSIG(status), ", ", strsignal(WTERMSIG(status)), ")");
+  // Under a sanitizer a crash is reported and ends in an exit code.
+  HSM_CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0 && !got.empty(), DataError, path,
+            ": assimp crashed reading it (exit code ", WIFEXITED(status) ? WEXITSTATUS(status) : -1,
+            ")");
+  HSM_CHECK(got[0] == '\0', DataError, path, ": ", got.substr(1));
+  Loaded l;
+  std::string_view in(got);
+  in.remove_prefix(1);
+  std::vector<uint64_t> nm;
+  bool ok = GetArray(&in, &l.xyz) && GetArray(&in, &l.uv) && GetArray(&in, &l.rgb) &&
+            GetArray(&in, &l.material) && GetArray(&in, &l.tri) && GetArray(&in, &nm) &&
+            nm.size() == 1 && nm[0] <= in.size();
+  for (uint64_t k = 0; ok && k < nm[0]; ++k) {
+    std::vector<char> t;
+    ok = GetArray(&in, &t);
+    l.textures.emplace_back(t.begin(), t.end());
+  }
+  const size_t nv = l.material.size();
+  ok = ok && in.empty() && l.xyz.size() == 3 * nv && l.uv.size() == 2 * nv &&
+       l.rgb.size() == 3 * nv && l.tri.size() % 3 == 0;
+  HSM_CHECK(ok, DataError, path, ": the mesh reader's answer is malformed");
+  return l;
+}
+
 }  // namespace
 
 Mesh ReadMesh(const std::string& path, const MeshReadOptions& o) {
@@ -128,25 +347,11 @@ Mesh ReadMesh(const std::string& path, const MeshReadOptions& o) {
             ": hsm reads OBJ (.obj) and COLLADA (.dae) meshes, not '", ext,
             "' files; convert it to one of them (e.g. with assimp export)");
   if (ext == ".dae") CheckColladaText(ReadTextFile(path), path);
-  const MeshPlugin& p = Plugin();
-  char err[512] = {};
-  void* raw = p.open(path.c_str(), o.ignore_up_axis ? 1 : 0, err, sizeof err);
-  HSM_CHECK(raw, DataError, path, ": not a mesh assimp can read: ", err);
-  // Closed however this function leaves (an allocation below may throw).
-  const std::unique_ptr<void, MeshPlugin::Close> h(raw, p.close);
-  long nv = 0, nt = 0, nm = 0;
-  p.counts(h.get(), &nv, &nt, &nm);
-  std::vector<float> xyz(3 * static_cast<size_t>(nv)), uv(2 * static_cast<size_t>(nv)),
-      rgb(3 * static_cast<size_t>(nv));
-  std::vector<int> material(static_cast<size_t>(nv)), tri(3 * static_cast<size_t>(nt));
-  p.copy(h.get(), xyz.data(), uv.data(), rgb.data(), material.data(), tri.data());
-  std::vector<std::string> textures;
-  for (long k = 0; k < nm; ++k) {
-    const long len = p.texture(h.get(), k, nullptr, 0);
-    std::vector<char> buf(static_cast<size_t>(std::max(0L, len)) + 1, '\0');
-    p.texture(h.get(), k, buf.data(), buf.size());
-    textures.emplace_back(buf.data());
-  }
+  const Loaded l = LoadIsolated(path, o.ignore_up_axis);
+  const long nv = static_cast<long>(l.xyz.size() / 3), nt = static_cast<long>(l.tri.size() / 3);
+  const std::vector<float>&xyz = l.xyz, &uv = l.uv, &rgb = l.rgb;
+  const std::vector<int>&tri = l.tri, &material = l.material;
+  const std::vector<std::string>& textures = l.textures;
   HSM_CHECK(nt > 0, DataError, path, ": the mesh has no triangle");
 
   Mesh m;

@@ -30,9 +30,14 @@ struct MeshReadOptions {
   bool ignore_up_axis = true;
 };
 
+// assimp reads the file in a child process that hsm watches: past the memory that
+// limits.max_memory_mb leaves or limits.max_mesh_seconds (default 60 s + 10 s per MB) it is
+// stopped, and a crash inside assimp is an error, so no mesh file can take the command down.
+//
 // DataError naming the file when it is not .obj or .dae, when a COLLADA file holds what assimp
-// 5.2 would loop on (an index list that is not numbers, a count beyond the file's size), when
-// assimp cannot read it or when it has no triangle; IoError when the file does not exist or
+// 5.2 is known to run out of memory on (an index list that is not numbers, a count beyond the
+// file's size; named with its line), when assimp cannot read it, runs out of its limits or
+// crashes, or when the mesh has no triangle; IoError when the file does not exist or
 // libhsm_mesh.so cannot be loaded.
 Mesh ReadMesh(const std::string& path, const MeshReadOptions& o = {});
 

@@ -18,6 +18,7 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,9 @@ __attribute__((visibility("default"))) void* hsm_mesh_open(const char* path, int
       }
     }
     return out.release();
+  } catch (const std::bad_alloc&) {
+    Message(err, err_len, "out of memory");
+    return nullptr;
   } catch (const std::exception& e) {
     Message(err, err_len, e.what());
     return nullptr;
