@@ -1,0 +1,20 @@
+# The full manifest: every data set of $HSM_DATA (default ../shared/data) that hsm's stages
+# run on, plus generated offices. Paths of data sets are relative to `data`, configs and
+# mappings relative to the repository. Keys per kind: docs/workflow.md.
+out: out/workflow
+threads: 2
+offices:
+  - {name: office-4p-s1, people: 4, days: 28, seed: 1}
+  - {name: office-8p-s2, people: 8, days: 28, seed: 2}
+timelines:
+  - {name: aruba, path: timelines/aruba}
+skeletons:
+  - {name: florence, path: skeletons/florence, format: florence,
+     mapping: datasets/florence/office-contexts.yaml}
+  - {name: kard, path: skeletons/kard, format: kard, mapping: datasets/kard/office-contexts.yaml}
+groups:
+  - {name: f-formation, path: groups}
+worlds:
+  - {name: willow, world: configs/worlds/willow/world.yaml,
+     config: configs/simulate-large-office.yaml, days: 7}
+  - {name: drawn-office, world: configs/worlds/drawn-office/world.yaml, days: 7}
