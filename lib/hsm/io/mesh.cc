@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -238,6 +239,7 @@ Loaded LoadIsolated(const std::string& path, bool ignore_up_axis) {
   HSM_CHECK(::pipe2(fds, O_CLOEXEC) == 0, IoError, path,
             ": cannot start the mesh reader: ", std::strerror(errno));
   std::fflush(nullptr);
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     const std::string err = std::strerror(errno);
@@ -247,6 +249,12 @@ Loaded LoadIsolated(const std::string& path, bool ignore_up_axis) {
   }
   if (pid == 0) {  // the child: read, write the result, leave without running any destructor
     ::close(fds[0]);
+    // Never outlives the command (it shares its output folder's lock), nor loops unwatched.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(4);
+    const rlim_t cpu = static_cast<rlim_t>(max_s) + 5;
+    const rlimit c{cpu, cpu};
+    ::setrlimit(RLIMIT_CPU, &c);
     if (!kAddressSanitizer) {  // a hard bound behind the watch: what is mapped now + the budget
       const rlim_t bytes = static_cast<rlim_t>((StatmMb("self", 0) + budget_mb) * 1e6);
       const rlimit r{bytes, bytes};
