@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "e2e/e2e_util.h"
@@ -87,22 +88,19 @@ TEST_F(Workflow, RunsTheManifestAndRedoesOnlyWhatChanged) {
 TEST_F(Workflow, ABadManifestIsRefusedNamingTheEntry) {
   if (!HaveSnakemake()) GTEST_SKIP() << "no snakemake on PATH (scripts/setup.sh installs it)";
   const std::string manifest = P("bad.yaml");
-  {
-    std::ofstream f(manifest);
-    f << "out: " << P("out") << "\ntimelines:\n  - {name: aruba, path: x, clasifiers: [0.2]}\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"timelines:\n  - {name: aruba, path: x, clasifiers: [0.2]}\n",
+       "timelines[0]: unknown key(s) ['clasifiers']"},
+      {"skeletons:\n  - {name: k, path: skeletons/kard}\n",
+       "skeletons[0]: missing ['format', 'mapping']"},
+      {"worlds:\n  - {name: a/b, world: w.yaml}\n", "worlds[0]: name 'a/b' has a '/'"},
+      {"lab: x\n", "unknown key 'lab'"}};
+  for (const auto& [text, message] : cases) {
+    std::ofstream(manifest) << "out: " << P("out") << "\n" << text;
+    const RunResult r = Snakemake(manifest, {"-n"});
+    EXPECT_NE(r.exit_code, 0) << r;
+    EXPECT_NE((r.out + r.err).find(message), std::string::npos) << message << "\n" << r;
   }
-  const RunResult r = Snakemake(manifest, {"-n"});
-  EXPECT_NE(r.exit_code, 0) << r;
-  EXPECT_NE((r.out + r.err).find("timelines[0]: unknown key(s) ['clasifiers']"), std::string::npos)
-      << r;
-  {
-    std::ofstream f(manifest);
-    f << "out: " << P("out") << "\nskeletons:\n  - {name: k, path: skeletons/kard}\n";
-  }
-  const RunResult m = Snakemake(manifest, {"-n"});
-  EXPECT_NE(m.exit_code, 0) << m;
-  EXPECT_NE((m.out + m.err).find("skeletons[0]: missing ['format', 'mapping']"), std::string::npos)
-      << m;
 }
 
 }  // namespace workflow_test

@@ -72,48 +72,53 @@ TEST(Mesh, BadFilesAreErrorsNamingThem) {
       [&] { ReadMesh(ply); }, {ply, "reads OBJ (.obj) and COLLADA (.dae) meshes, not '.ply'"}));
 }
 
+// The one-triangle COLLADA file (WriteTriangleDae), written again with a piece of its text
+// replaced.
+class DaeVariants {
+ public:
+  DaeVariants() : path_(tmp_.path() + "/tri.dae") {
+    hsm::testing::WriteTriangleDae(path_);
+    good_ = ReadTextFile(path_);
+  }
+  const std::string& path() const { return path_; }
+  const std::string& With(const std::string& from, const std::string& to) const {
+    std::string t = good_;
+    t.replace(t.find(from), from.size(), to);
+    hsm::testing::WriteText(path_, t);
+    return path_;
+  }
+
+ private:
+  hsm::testing::TempDir tmp_;
+  std::string path_, good_;
+};
+
 // What assimp's COLLADA reader cannot be given (an index list that is not numbers, a count no
 // file of that size could hold) is refused before assimp reads it, naming the file and line;
 // the same files written cleanly, with spaces in the tags, still read.
 TEST(Mesh, ColladaTextAssimpWouldLoopOnIsRefused) {
-  hsm::testing::TempDir tmp;
-  const std::string p = tmp.path() + "/tri.dae";
-  hsm::testing::WriteTriangleDae(p);
-  const std::string good = ReadTextFile(p);
-  const auto with = [&](const std::string& from, const std::string& to) {
-    std::string t = good;
-    t.replace(t.find(from), from.size(), to);
-    hsm::testing::WriteText(p, t);
-    return p;
-  };
+  const DaeVariants dae;
+  const std::string& p = dae.path();
   for (const char* list : {"0 1$2", "0 1&#32;2", "0 1<!-- x -->2", "0 1 2<![CDATA[ ]]>"}) {
     EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
-        [&] { ReadMesh(with("0 1 2", list)); },
+        [&] { ReadMesh(dae.With("0 1 2", list)); },
         {p + ":11", "a <p> index list holds", "only integers and white space"}))
         << list;
   }
   EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
-      [&] { ReadMesh(with("count=\"9\"", "count=\"4000000000\"")); },
+      [&] { ReadMesh(dae.With("count=\"9\"", "count=\"4000000000\"")); },
       {p + ":6", "count 4000000000 is more than the file's"}));
   EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
-      [&] { ReadMesh(with("count=\"3\"", "count=\"184467440737095516160\"")); },
+      [&] { ReadMesh(dae.With("count=\"3\"", "count=\"184467440737095516160\"")); },
       {p + ":7", "count 18446744073709551616"}));
-  EXPECT_EQ(ReadMesh(with("<p>0 1 2</p>", "<p >0\t1 2\r\n</p >")).triangles.size(), 1u);
+  EXPECT_EQ(ReadMesh(dae.With("<p>0 1 2</p>", "<p >0\t1 2\r\n</p >")).triangles.size(), 1u);
 }
 
 // Files on which assimp 5.2 crashes, loops or runs out of memory, past the text checks: each is
 // an error naming the file and the limit, and the test process lives on.
 TEST(Mesh, WhatAssimpCrashesOrLoopsOnIsAnErrorNotTheEndOfTheProcess) {
-  hsm::testing::TempDir tmp;
-  const std::string p = tmp.path() + "/tri.dae";
-  hsm::testing::WriteTriangleDae(p);
-  const std::string good = ReadTextFile(p);
-  const auto with = [&](const std::string& from, const std::string& to) {
-    std::string t = good;
-    t.replace(t.find(from), from.size(), to);
-    hsm::testing::WriteText(p, t);
-    return p;
-  };
+  const DaeVariants dae;
+  const std::string& p = dae.path();
   const Limits before = CurrentLimits();
   Limits l = before;
   l.max_mesh_seconds = 1;
@@ -122,16 +127,16 @@ TEST(Mesh, WhatAssimpCrashesOrLoopsOnIsAnErrorNotTheEndOfTheProcess) {
   // A node that instances itself: assimp recurses until its stack overflows.
   EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
       [&] {
-        ReadMesh(with("<instance_geometry url=\"#g\"/>",
-                      "<instance_geometry url=\"#g\"/><instance_node url=\"#n\"/>"));
+        ReadMesh(dae.With("<instance_geometry url=\"#g\"/>",
+                          "<instance_geometry url=\"#g\"/><instance_node url=\"#n\"/>"));
       },
       {p, "assimp crashed reading it ("}));
   // A controller that is its own source: assimp follows it without end.
   EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
       [&] {
-        ReadMesh(with("<library_visual_scenes>",
-                      "<library_controllers><controller id=\"c\"><skin source=\"#c\"/>"
-                      "</controller></library_controllers><library_visual_scenes>"));
+        ReadMesh(dae.With("<library_visual_scenes>",
+                          "<library_controllers><controller id=\"c\"><skin source=\"#c\"/>"
+                          "</controller></library_controllers><library_visual_scenes>"));
       },
       {p, "assimp took more than 1 s", "limits.max_mesh_seconds = 1"}));
   // An index list that is not numbers, behind a '>' in an attribute the text check takes for
@@ -139,10 +144,10 @@ TEST(Mesh, WhatAssimpCrashesOrLoopsOnIsAnErrorNotTheEndOfTheProcess) {
   l.max_mesh_seconds = 120;
   SetLimits(l);
   EXPECT_TRUE(hsm::testing::ThrowsWith<DataError>(
-      [&] { ReadMesh(with("<p>0 1 2</p>", "<p sid=\"/>\">0 1$2</p>")); },
+      [&] { ReadMesh(dae.With("<p>0 1 2</p>", "<p sid=\"/>\">0 1$2</p>")); },
       {p, "assimp", "memory", "limits.max_memory_mb"}));
   SetLimits(before);
-  EXPECT_EQ(ReadMesh(with("<p>0 1 2</p>", "<p>0 1 2</p>")).triangles.size(), 1u);
+  EXPECT_EQ(ReadMesh(dae.With("<p>0 1 2</p>", "<p>0 1 2</p>")).triangles.size(), 1u);
 }
 
 }  // namespace mesh_test
