@@ -2,12 +2,19 @@
 // of set it runs without real data (a generated office, a recorded timeline, a simulated world)
 // goes through its stages into the report; the stages' outputs are those of the hsm commands
 // run by hand; a re-run does nothing, and a changed parameter redoes only the jobs that depend
-// on it. Needs Debian's snakemake (scripts/setup.sh installs it).
+// on it; the shipped Slurm profile, on a one-node Slurm started for the test, gives the same
+// outputs. Needs Debian's snakemake, slurm-wlm and munge (scripts/setup.sh installs them).
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -28,9 +35,10 @@ class Workflow : public HsmTest {
     args.insert(args.end(), extra.begin(), extra.end());
     return RunProgram("snakemake", args, P(""));
   }
-  void WriteManifest(const std::string& path, int world_days) {
+  // `out` is the output folder as the manifest names it (relative: below the working folder).
+  void WriteManifest(const std::string& path, int world_days, const std::string& out = "") {
     std::ofstream f(path);
-    f << "hsm: " << HSM_BINARY << "\nout: " << P("out") << "\nthreads: 2\n"
+    f << "hsm: " << HSM_BINARY << "\nout: " << (out.empty() ? P("out") : out) << "\nthreads: 2\n"
       << "offices:\n  - {name: small, people: 2, days: 7, seed: 3, classifiers: [0.8]}\n"
       << "timelines:\n  - {name: p1, path: " << P("recorded/timelines/p1")
       << ", classifiers: [0.2, matrix]}\n"
@@ -83,6 +91,130 @@ TEST_F(Workflow, RunsTheManifestAndRedoesOnlyWhatChanged) {
   EXPECT_NE(jobs.find("report"), std::string::npos) << jobs;
   for (const char* untouched : {"generate_office", "eval_office", "eval_timeline", "replay_"})
     EXPECT_EQ(jobs.find(untouched), std::string::npos) << untouched << "\n" << jobs;
+}
+
+// A one-node Slurm cluster on this machine, in a scratch folder: munged, slurmctld and slurmd
+// with a config of their own (no accounting database), stopped at the end. `why_not` says why
+// it could not start (not root, a program missing, the node never idle).
+class OneNodeSlurm {
+ public:
+  explicit OneNodeSlurm(const std::string& dir) : dir_(dir) {
+    if (::geteuid() != 0) {
+      why_not_ = "the daemons must run as root";
+      return;
+    }
+    for (const char* program : {"munged", "slurmctld", "slurmd", "sbatch", "sinfo"}) {
+      if (std::system(("command -v " + std::string(program) + " > /dev/null 2>&1").c_str()) != 0) {
+        why_not_ = std::string(program) + " is not installed (apt install slurm-wlm munge)";
+        return;
+      }
+    }
+    std::filesystem::create_directories(dir_ + "/state");
+    std::filesystem::create_directories(dir_ + "/spool");
+    {
+      std::ofstream key(dir_ + "/munge.key", std::ios::binary);
+      std::ifstream random("/dev/urandom", std::ios::binary);
+      std::string bytes(1024, '\0');
+      random.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+      key << bytes;
+    }
+    std::filesystem::permissions(dir_ + "/munge.key", std::filesystem::perms::owner_read);
+    long mem_kb = 0;
+    {
+      std::ifstream meminfo("/proc/meminfo");
+      std::string name;
+      meminfo >> name >> mem_kb;  // MemTotal
+    }
+    const int port = 20000 + static_cast<int>(::getpid() % 20000) * 2;
+    std::ofstream(conf()) << "ClusterName=hsmtest\nSlurmctldHost=localhost\nSlurmUser=root\n"
+                          << "SlurmdUser=root\nAuthType=auth/munge\nCredType=cred/munge\n"
+                          << "AuthInfo=socket=" << dir_ << "/munge.socket\n"
+                          << "StateSaveLocation=" << dir_ << "/state\n"
+                          << "SlurmdSpoolDir=" << dir_ << "/spool\n"
+                          << "SlurmctldPidFile=" << dir_ << "/slurmctld.pid\n"
+                          << "SlurmdPidFile=" << dir_ << "/slurmd.pid\n"
+                          << "SlurmctldLogFile=" << dir_ << "/slurmctld.log\n"
+                          << "SlurmdLogFile=" << dir_ << "/slurmd.log\n"
+                          << "SlurmctldPort=" << port << "\nSlurmdPort=" << port + 1 << "\n"
+                          << "ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none\n"
+                          << "SelectType=select/cons_tres\nSelectTypeParameters=CR_Core_Memory\n"
+                          << "JobAcctGatherType=jobacct_gather/none\n"
+                          << "AccountingStorageType=accounting_storage/none\nMpiDefault=none\n"
+                          << "ReturnToService=2\nNodeName=localhost CPUs="
+                          << std::thread::hardware_concurrency()
+                          << " RealMemory=" << mem_kb / 1024 * 9 / 10 << " State=UNKNOWN\n"
+                          << "PartitionName=debug Nodes=localhost Default=YES MaxTime=INFINITE "
+                          << "State=UP\n";
+    const std::vector<std::vector<std::string>> daemons = {
+        {"munged", "--key-file=" + dir_ + "/munge.key", "--socket=" + dir_ + "/munge.socket",
+         "--pid-file=" + dir_ + "/munged.pid", "--log-file=" + dir_ + "/munged.log",
+         "--seed-file=" + dir_ + "/munge.seed", "-f"},
+        {"slurmctld", "-c", "-i"},
+        {"slurmd", "-N", "localhost"}};
+    for (const auto& d : daemons) {
+      const RunResult r = RunProgram(d[0], {d.begin() + 1, d.end()}, dir_, env());
+      if (r.exit_code != 0) {
+        why_not_ = d[0] + " did not start: " + r.err;
+        return;
+      }
+    }
+    for (int i = 0; i < 60; ++i) {  // the node idle within 30 s
+      const RunResult r = RunProgram("sinfo", {"-h", "-o", "%t"}, dir_, env());
+      if (r.out.rfind("idle", 0) == 0) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
+    why_not_ = "the node did not become idle in 30 s (" + dir_ + "/slurmd.log)";
+  }
+  ~OneNodeSlurm() {  // stopped in turn, each waited for (up to 10 s) before the next
+    for (const char* pid_file : {"slurmd.pid", "slurmctld.pid", "munged.pid"}) {
+      std::ifstream f(dir_ + "/" + pid_file);
+      pid_t pid = 0;
+      if (!(f >> pid) || pid <= 0 || ::kill(pid, SIGTERM) != 0) continue;
+      for (int i = 0; i < 100 && ::kill(pid, 0) == 0; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  const std::string& why_not() const { return why_not_; }
+  std::vector<std::string> env() const { return {"SLURM_CONF=" + conf()}; }
+
+ private:
+  std::string conf() const { return dir_ + "/slurm.conf"; }
+  std::string dir_, why_not_;
+};
+
+// The small manifest through the shipped Slurm profile gives the local run's outputs, byte for
+// byte (timings aside); where a one-node Slurm cannot start here, the test says why and skips.
+TEST_F(Workflow, TheSlurmProfileGivesTheLocalRunsOutputs) {
+  if (!HaveSnakemake()) GTEST_SKIP() << "no snakemake on PATH (scripts/setup.sh installs it)";
+  const OneNodeSlurm slurm(P("slurm"));
+  if (!slurm.why_not().empty()) GTEST_SKIP() << "no one-node Slurm here: " << slurm.why_not();
+  ASSERT_EQ(Hsm({"generate", "office", "--people", "2", "--days", "7", "--seed", "5", "--quiet",
+                 "--out", P("recorded")})
+                .exit_code,
+            0);
+  std::map<std::string, std::map<std::string, std::string>> outputs;
+  for (const std::string run : {"local", "cluster"}) {
+    std::filesystem::create_directories(P(run));
+    WriteManifest(P(run + "/manifest.yaml"), 1, "out");
+    std::vector<std::string> args = {"--snakefile",
+                                     SourceDir() + "/workflow/Snakefile",
+                                     "--configfile",
+                                     P(run + "/manifest.yaml"),
+                                     "--directory",
+                                     P(run),
+                                     "-q"};
+    if (run == "local") {
+      args.insert(args.end(), {"--cores", "2"});
+    } else {
+      args.insert(args.end(), {"--profile", SourceDir() + "/workflow/profiles/slurm"});
+    }
+    const RunResult r = RunProgram("snakemake", args, P(""), slurm.env());
+    ASSERT_EQ(r.exit_code, 0) << r;
+    outputs[run] = FolderFiles(P(run + "/out"), {"timing.json"});
+  }
+  EXPECT_GE(outputs["local"].size(), 20u);
+  EXPECT_EQ(outputs["local"], outputs["cluster"]);
+  EXPECT_TRUE(std::filesystem::is_directory(P("cluster/slurm-logs")));
 }
 
 TEST_F(Workflow, ABadManifestIsRefusedNamingTheEntry) {
