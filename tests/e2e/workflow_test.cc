@@ -217,6 +217,46 @@ TEST_F(Workflow, TheSlurmProfileGivesTheLocalRunsOutputs) {
   EXPECT_TRUE(std::filesystem::is_directory(P("cluster/slurm-logs")));
 }
 
+// scripts/nightly.sh: exit 0 while every figure holds against the baselines blessed from a run,
+// 3 naming the figure once a parameter is made worse (the simulated robot's entropy threshold,
+// which keeps it passive), and a history line per night.
+TEST_F(Workflow, NightlyExitsThreeNamingTheFigureAWorseParameterRegresses) {
+  if (!HaveSnakemake()) GTEST_SKIP() << "no snakemake on PATH (scripts/setup.sh installs it)";
+  const std::string config = P("simulate.yaml"), manifest = P("nightly.yaml");
+  const std::string good = ReadFile(SourceDir() + "/configs/simulate-large-office.yaml");
+  std::ofstream(config) << good;
+  std::ofstream(manifest) << "hsm: " << HSM_BINARY << "\nout: " << P("out") << "\n"
+                          << "worlds:\n  - {name: drawn, world: "
+                          << "configs/worlds/drawn-office/world.yaml, config: " << config
+                          << ", days: 1}\n";
+  const std::string nightly = SourceDir() + "/scripts/nightly.sh";
+  const RunResult first = RunProgram("bash", {nightly, manifest}, P(""));
+  ASSERT_EQ(first.exit_code, 0) << first;
+  EXPECT_NE(first.out.find("no baselines"), std::string::npos) << first;
+  const RunResult bless =
+      RunProgram("python3",
+                 {SourceDir() + "/workflow/scripts/report.py", "--bless",
+                  P("out/report/figures.json"), "--write-baselines", P("baselines.yaml")},
+                 P(""));
+  ASSERT_EQ(bless.exit_code, 0) << bless;
+  std::ofstream(manifest, std::ios::app) << "baselines: " << P("baselines.yaml") << "\n";
+  const RunResult holds = RunProgram("bash", {nightly, manifest}, P(""));
+  EXPECT_EQ(holds.exit_code, 0) << holds;
+  EXPECT_NE(holds.out.find("3 compared, 0 regressed"), std::string::npos) << holds;
+
+  std::string worse = good;
+  worse.replace(worse.find("entropy_threshold: 1.7"), 22, "entropy_threshold: 0.01");
+  std::ofstream(config) << worse;
+  const RunResult regressed = RunProgram("bash", {nightly, manifest}, P(""));
+  EXPECT_EQ(regressed.exit_code, 3) << regressed;
+  EXPECT_NE(regressed.out.find("regressed: worlds/drawn/hsm ratio to oracle"), std::string::npos)
+      << regressed;
+  EXPECT_EQ(ReadLines(P("out/history.jsonl")).size(), 3u);
+  const Json figures = ReadJson(P("out/report/figures.json"));
+  EXPECT_EQ(figures["baselines"]["regressed"], Json::array({"worlds/drawn/hsm ratio to oracle"}));
+  EXPECT_NE(ReadFile(P("out/report/report.md")).find("| regressed |"), std::string::npos);
+}
+
 TEST_F(Workflow, ABadManifestIsRefusedNamingTheEntry) {
   if (!HaveSnakemake()) GTEST_SKIP() << "no snakemake on PATH (scripts/setup.sh installs it)";
   const std::string manifest = P("bad.yaml");
