@@ -145,7 +145,7 @@ template <typename T>
 void PutArray(const std::vector<T>& v, std::string* out) {
   const uint64_t n = v.size();
   out->append(reinterpret_cast<const char*>(&n), sizeof n);
-  out->append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  if (!v.empty()) out->append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
 }
 
 template <typename T>
@@ -156,7 +156,7 @@ bool GetArray(std::string_view* in, std::vector<T>* v) {
   in->remove_prefix(sizeof n);
   if (n > in->size() / sizeof(T)) return false;
   v->resize(n);
-  std::memcpy(v->data(), in->data(), n * sizeof(T));
+  if (n > 0) std::memcpy(v->data(), in->data(), n * sizeof(T));  // data() may be null when empty
   in->remove_prefix(n * sizeof(T));
   return true;
 }
