@@ -27,6 +27,10 @@ bool HaveSnakemake() { return std::system("snakemake --version > /dev/null 2>&1"
 
 class Workflow : public HsmTest {
  protected:
+  void SetUp() override {
+    HsmTest::SetUp();
+    if (!HaveSnakemake()) GTEST_SKIP() << "no snakemake on PATH (scripts/setup.sh installs it)";
+  }
   RunResult Snakemake(const std::string& manifest, const std::vector<std::string>& extra = {}) {
     std::vector<std::string> args = {"--snakefile",  SourceDir() + "/workflow/Snakefile",
                                      "--configfile", manifest,
@@ -48,7 +52,6 @@ class Workflow : public HsmTest {
 };
 
 TEST_F(Workflow, RunsTheManifestAndRedoesOnlyWhatChanged) {
-  if (!HaveSnakemake()) GTEST_SKIP() << "no snakemake on PATH (scripts/setup.sh installs it)";
   // A "recorded" timeline: one of a generated office's, read as a data set of its own.
   ASSERT_EQ(Hsm({"generate", "office", "--people", "2", "--days", "7", "--seed", "5", "--quiet",
                  "--out", P("recorded")})
@@ -185,7 +188,6 @@ class OneNodeSlurm {
 // The small manifest through the shipped Slurm profile gives the local run's outputs, byte for
 // byte (timings aside); where a one-node Slurm cannot start here, the test says why and skips.
 TEST_F(Workflow, TheSlurmProfileGivesTheLocalRunsOutputs) {
-  if (!HaveSnakemake()) GTEST_SKIP() << "no snakemake on PATH (scripts/setup.sh installs it)";
   const OneNodeSlurm slurm(P("slurm"));
   if (!slurm.why_not().empty()) GTEST_SKIP() << "no one-node Slurm here: " << slurm.why_not();
   ASSERT_EQ(Hsm({"generate", "office", "--people", "2", "--days", "7", "--seed", "5", "--quiet",
@@ -221,7 +223,6 @@ TEST_F(Workflow, TheSlurmProfileGivesTheLocalRunsOutputs) {
 // 3 naming the figure once a parameter is made worse (the simulated robot's entropy threshold,
 // which keeps it passive), and a history line per night.
 TEST_F(Workflow, NightlyExitsThreeNamingTheFigureAWorseParameterRegresses) {
-  if (!HaveSnakemake()) GTEST_SKIP() << "no snakemake on PATH (scripts/setup.sh installs it)";
   const std::string config = P("simulate.yaml"), manifest = P("nightly.yaml");
   const std::string good = ReadFile(SourceDir() + "/configs/simulate-large-office.yaml");
   std::ofstream(config) << good;
@@ -258,7 +259,6 @@ TEST_F(Workflow, NightlyExitsThreeNamingTheFigureAWorseParameterRegresses) {
 }
 
 TEST_F(Workflow, ABadManifestIsRefusedNamingTheEntry) {
-  if (!HaveSnakemake()) GTEST_SKIP() << "no snakemake on PATH (scripts/setup.sh installs it)";
   const std::string manifest = P("bad.yaml");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"timelines:\n  - {name: aruba, path: x, clasifiers: [0.2]}\n",

@@ -28,15 +28,15 @@ uint64_t GetLe(std::string_view b, size_t at, int bytes) {
   return v;
 }
 
-uint32_t Crc32(std::string_view b) {
-  uLong crc = crc32(0L, Z_NULL, 0);
+// zlib's CRC-32 of `b`, continuing `crc` (of the bytes before it).
+uLong Crc32(std::string_view b, uLong crc = crc32(0L, Z_NULL, 0)) {
   // zlib takes uInt lengths: feed it in pieces.
   for (size_t at = 0; at < b.size();) {
     const uInt n = static_cast<uInt>(std::min<size_t>(b.size() - at, 1u << 30));
     crc = crc32(crc, reinterpret_cast<const Bytef*>(b.data() + at), n);
     at += n;
   }
-  return static_cast<uint32_t>(crc);
+  return crc;
 }
 
 // Version 2: byte strings of kBlobMin bytes or more are stored after the CBOR, in document
@@ -65,7 +65,6 @@ class Deflater {
  public:
   explicit Deflater(ChunkStream::Sink out) : out_(std::move(out)), buf_(1 << 16) {
     HSM_CHECK(deflateInit(&z_, Z_BEST_SPEED) == Z_OK, IoError, "binary JSON: deflate failed");
-    crc_ = crc32(0L, Z_NULL, 0);
   }
   ~Deflater() { deflateEnd(&z_); }
   Deflater(const Deflater&) = delete;
@@ -94,7 +93,7 @@ class Deflater {
                   ")");
         const size_t made = buf_.size() - z_.avail_out;
         if (made > 0) {
-          crc_ = crc32(crc_, reinterpret_cast<const Bytef*>(buf_.data()), static_cast<uInt>(made));
+          crc_ = Crc32(std::string_view(buf_.data(), made), crc_);
           out_bytes_ += made;
           out_(std::string_view(buf_.data(), made));
         }
@@ -104,7 +103,7 @@ class Deflater {
   ChunkStream::Sink out_;
   std::vector<char> buf_;
   z_stream z_{};
-  uLong crc_ = 0;
+  uLong crc_ = Crc32({});
   uint64_t out_bytes_ = 0;
 };
 

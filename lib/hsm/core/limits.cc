@@ -70,15 +70,24 @@ double MemoryLimitMb() {
   return set > 0 ? set : DefaultMemoryLimitMb();
 }
 
-double ResidentMemoryMb() {
-  std::FILE* f = std::fopen("/proc/self/statm", "r");
+namespace {
+
+// Field `field` of /proc/<pid>/statm (0 the address space, 1 resident memory), MB.
+double StatmMb(int pid, int field) {
+  const std::string path = pid > 0 ? "/proc/" + std::to_string(pid) + "/statm" : "/proc/self/statm";
+  std::FILE* f = std::fopen(path.c_str(), "r");
   if (!f) return 0;
-  long size = 0, resident = 0;
-  const int n = std::fscanf(f, "%ld %ld", &size, &resident);
+  long v[2] = {0, 0};
+  const int n = std::fscanf(f, "%ld %ld", &v[0], &v[1]);
   std::fclose(f);
-  return n == 2 ? static_cast<double>(resident) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / 1e6
+  return n == 2 ? static_cast<double>(v[field]) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / 1e6
                 : 0;
 }
+
+}  // namespace
+
+double ResidentMemoryMb(int pid) { return StatmMb(pid, 1); }
+double AddressSpaceMb(int pid) { return StatmMb(pid, 0); }
 
 std::string LimitHint(const std::string& key, double value) {
   return internal::Concat(" (limits.", key, " = ", value,

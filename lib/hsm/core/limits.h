@@ -30,8 +30,10 @@ void SetLimits(const Limits& limits);
 double DefaultMemoryLimitMb();
 // The memory limit in force, MB.
 double MemoryLimitMb();
-// This process' resident memory, MB (0 when /proc is not there).
-double ResidentMemoryMb();
+// The resident memory and the address space of a process (0: this one), MB, from
+// /proc/<pid>/statm (0 when it cannot be read).
+double ResidentMemoryMb(int pid = 0);
+double AddressSpaceMb(int pid = 0);
 // Throws DataError when the resident memory exceeds the limit; `doing` says what hsm was doing
 // ("replaying out/log.jsonl: 10000 places") and goes into the message with the key that raises
 // the limit.

@@ -211,17 +211,6 @@ constexpr bool kAddressSanitizer =
     false;
 #endif
 
-// Field `field` of /proc/<pid>/statm (0 the address space, 1 resident memory), MB; 0 when unread.
-double StatmMb(const std::string& pid, int field) {
-  std::FILE* f = std::fopen(("/proc/" + pid + "/statm").c_str(), "r");
-  if (!f) return 0;
-  long v[2] = {0, 0};
-  const int n = std::fscanf(f, "%ld %ld", &v[0], &v[1]);
-  std::fclose(f);
-  return n == 2 ? static_cast<double>(v[field]) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / 1e6
-                : 0;
-}
-
 // assimp reads the file in a child process that this one watches, so that nothing assimp does
 // with a malformed file harms the command: the child is killed when its memory passes what the
 // memory limit leaves (limits.max_memory_mb less this process' own) or when it takes longer than
@@ -256,7 +245,7 @@ Loaded LoadIsolated(const std::string& path, bool ignore_up_axis) {
     const rlimit c{cpu, cpu};
     ::setrlimit(RLIMIT_CPU, &c);
     if (!kAddressSanitizer) {  // a hard bound behind the watch: what is mapped now + the budget
-      const rlim_t bytes = static_cast<rlim_t>((StatmMb("self", 0) + budget_mb) * 1e6);
+      const rlim_t bytes = static_cast<rlim_t>((AddressSpaceMb() + budget_mb) * 1e6);
       const rlimit r{bytes, bytes};
       ::setrlimit(RLIMIT_AS, &r);
     }
@@ -298,7 +287,7 @@ Loaded LoadIsolated(const std::string& path, bool ignore_up_axis) {
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double mb = StatmMb(std::to_string(pid), 1);
+    const double mb = ResidentMemoryMb(pid);
     if (mb > budget_mb) {
       why = internal::Concat("assimp used more than ", std::lround(budget_mb),
                              " MB reading it, what the memory limit leaves",
