@@ -50,6 +50,7 @@ void RegisterEval(CLI::App& app) {
   RunInOutputFolder(t, &f->run, [f] { RunEvalTimeline(*f); });
   RegisterEvalGroups(eval);
   RegisterEvalPosture(eval);
+  RegisterEvalCompare(eval);
 }
 
 }  // namespace hsm::app

@@ -62,4 +62,9 @@ void AddMapFormatFlag(CLI::App* cmd, std::string* format) {
       ->capture_default_str();
 }
 
+int& ExitStatus() {
+  static int status = 0;
+  return status;
+}
+
 }  // namespace hsm::app

@@ -28,6 +28,10 @@ void RunInOutputFolder(CLI::App* cmd, const pipeline::RunOptions* f, std::functi
 // --map-format json|binary: the maps' file format (maps.json or maps.hsmb).
 void AddMapFormatFlag(CLI::App* cmd, std::string* format);
 
+// The exit status of a command that finished without an error (0 unless it sets another, as
+// `eval compare` does for a regression); main() returns it.
+int& ExitStatus();
+
 // Each cmd_<name>.cc defines one of these; main.cc calls them all.
 void RegisterMapReplay(CLI::App& app);
 void RegisterMapQuery(CLI::App& app);
@@ -54,5 +58,7 @@ void RegisterTrainObjects(CLI::App* train);
 void RegisterEvalGroups(CLI::App* eval);
 // The `eval posture` subcommand (cmd_eval_posture.cc), added by RegisterEval.
 void RegisterEvalPosture(CLI::App* eval);
+// The `eval compare` subcommand (cmd_eval_compare.cc), added by RegisterEval.
+void RegisterEvalCompare(CLI::App* eval);
 
 }  // namespace hsm::app

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
       "  hsm map-replay --timeline $HSM_DATA/timelines/aruba --out out/aruba\n"
       "  hsm map-query out/aruba/maps.json --place Living_Room --time 'day 3 14:00'\n"
       "  hsm eval timeline $HSM_DATA/timelines/aruba --out out/ecai\n"
-      "Exit codes: 0 ok, 1 data or runtime error, 2 usage or config error."};
+      "Exit codes: 0 ok, 1 data or runtime error, 2 usage or config error, 3 a figure regressed\n"
+      "(eval compare)."};
   app.set_version_flag("--version", std::string("hsm ") + hsm::VersionString());
   app.require_subcommand(1);
   hsm::app::RegisterExtract(app);
@@ -49,5 +50,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hsm: error: %s\n", e.what());
     return hsm::kExitData;
   }
-  return 0;
+  return hsm::app::ExitStatus();
 }

@@ -7,7 +7,9 @@
 
 namespace hsm {
 
-enum ExitCode : int { kExitOk = 0, kExitData = 1, kExitUsage = 2 };
+// kExitRegressed: a comparison of figures found one that regressed (hsm eval compare), as the
+// nightly evaluation script exits too.
+enum ExitCode : int { kExitOk = 0, kExitData = 1, kExitUsage = 2, kExitRegressed = 3 };
 
 class Error : public std::runtime_error {
  public:
