@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The nightly evaluation, for cron: runs the workflow (workflow/Snakefile) on a manifest,
-# compares every figure with the baselines and appends it to the history, and prints a short
-# summary. Quiet otherwise: Snakemake's log goes to <out>/nightly.log.
+# compares every figure with the baselines, appends it to the history, writes the dashboard
+# (<out>/report/index.html and report.md) and prints a short summary. Quiet otherwise:
+# Snakemake's log goes to <out>/nightly.log.
 #
 # Usage: scripts/nightly.sh [MANIFEST] [snakemake options...]
 #   MANIFEST   default workflow/manifest.yaml (whose baselines are bench/baselines.yaml); the
@@ -18,7 +19,7 @@ command -v snakemake > /dev/null || { echo "nightly: needs snakemake (scripts/se
 out=$(python3 -c 'import sys, yaml; print((yaml.safe_load(open(sys.argv[1])) or {}).get("out") or "out/workflow")' "$manifest") || exit 2
 baselines=$(python3 -c 'import sys, yaml; print((yaml.safe_load(open(sys.argv[1])) or {}).get("baselines") or "")' "$manifest") || exit 2
 # The shipped manifest's figures have their baselines in the repository; another manifest
-# names its own (write them from a run with workflow/scripts/report.py --write-baselines).
+# names its own (write them from a run with `hsm eval compare RUN RUN --bless FILE`).
 if [ -z "$baselines" ] && [ "$(realpath "$manifest")" = "$(realpath workflow/manifest.yaml)" ]; then
   baselines=bench/baselines.yaml
 fi
@@ -38,7 +39,7 @@ if ! snakemake --snakefile workflow/Snakefile --configfile "$manifest" --cores "
   grep -v "^Select jobs" "$log" | tail -20 >&2
   exit 1
 fi
-python3 - "$out/report/figures.json" "$(( $(date +%s) - start ))" <<'PY'
+python3 - "$out/report/figures.json" "$(( $(date +%s) - start ))" "$out/report/index.html" <<'PY'
 import json, sys
 doc = json.load(open(sys.argv[1]))
 b = doc.get("baselines", {})
@@ -46,7 +47,7 @@ bad = b.get("regressed", []) + b.get("missing", [])
 against = (f"against {b['file']}: {b['compared']} compared, {len(b['regressed'])} regressed, "
            f"{len(b['improved'])} improved, {len(b['missing'])} missing" if b else "no baselines")
 print(f"nightly: {len(doc['figures'])} figures, hsm {', '.join(doc['hsm_versions'])}, "
-      f"{sys.argv[2]} s; {against}")
+      f"{sys.argv[2]} s; {against}; dashboard {sys.argv[3]}")
 for name in b.get("regressed", []):
     print(f"  regressed: {name} = {doc['figures'][name]:.4f}")
 for name in b.get("missing", []):

@@ -18,3 +18,11 @@ worlds:
   - {name: willow, world: configs/worlds/willow/world.yaml,
      config: configs/simulate-large-office.yaml, days: 7}
   - {name: drawn-office, world: configs/worlds/drawn-office/world.yaml, days: 7}
+benchmarks:
+  # Speed-ups of hsm's algorithms over their naive baselines, timed in the same run.
+  - {name: sparse-fusion, program: mapping_bench, baseline: BM_NaiveDenseFuse,
+     benchmark: BM_Fuse/mode:0}
+  - {name: line-cover, program: line_cover_bench, baseline: BM_NaiveExact/layout:0/n:12,
+     benchmark: BM_MinLineCover/layout:0/n:12}
+  - {name: service-planner, program: planner_bench, baseline: BM_Dfs/10/6,
+     benchmark: BM_BranchAndBound/10/6}

@@ -3,7 +3,8 @@
 // goes through its stages into the report; the stages' outputs are those of the hsm commands
 // run by hand; a re-run does nothing, and a changed parameter redoes only the jobs that depend
 // on it; the shipped Slurm profile, on a one-node Slurm started for the test, gives the same
-// outputs. Needs Debian's snakemake, slurm-wlm and munge (scripts/setup.sh installs them).
+// outputs; the dashboard loads in a headless browser. Needs Debian's snakemake, slurm-wlm, munge
+// and chromium (scripts/setup.sh installs them).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -40,7 +41,9 @@ class Workflow : public HsmTest {
     return RunProgram("snakemake", args, P(""));
   }
   // `out` is the output folder as the manifest names it (relative: below the working folder).
-  void WriteManifest(const std::string& path, int world_days, const std::string& out = "") {
+  // With `benchmark`, a speed-up of a benchmark program too (its timings differ between runs).
+  void WriteManifest(const std::string& path, int world_days, const std::string& out = "",
+                     bool benchmark = false) {
     std::ofstream f(path);
     f << "hsm: " << HSM_BINARY << "\nout: " << (out.empty() ? P("out") : out) << "\nthreads: 2\n"
       << "offices:\n  - {name: small, people: 2, days: 7, seed: 3, classifiers: [0.8]}\n"
@@ -48,6 +51,10 @@ class Workflow : public HsmTest {
       << ", classifiers: [0.2, matrix]}\n"
       << "worlds:\n  - {name: drawn, world: configs/worlds/drawn-office/world.yaml, days: "
       << world_days << "}\n";
+    if (benchmark)
+      f << "benchmarks:\n  - {name: cover, program: line_cover_bench, baseline: "
+        << "BM_NaiveExact/layout:0/n:8, benchmark: BM_MinLineCover/layout:0/n:8, "
+        << "repetitions: 1}\n";
   }
 };
 
@@ -58,7 +65,7 @@ TEST_F(Workflow, RunsTheManifestAndRedoesOnlyWhatChanged) {
                 .exit_code,
             0);
   const std::string manifest = P("manifest.yaml");
-  WriteManifest(manifest, 1);
+  WriteManifest(manifest, 1, "", /*benchmark=*/true);
   const RunResult r = Snakemake(manifest, {"-q"});
   ASSERT_EQ(r.exit_code, 0) << r;
 
@@ -72,7 +79,22 @@ TEST_F(Workflow, RunsTheManifestAndRedoesOnlyWhatChanged) {
     const double v = figures["figures"][name].get<double>();
     EXPECT_TRUE(v >= 0 && v <= 1.5) << name << " = " << v;
   }
-  EXPECT_NE(ReadFile(P("out/report/report.md")).find("## timelines/p1: eval"), std::string::npos);
+  // The speed-up of the exact line cover over the naive search, both timed in this run.
+  const std::string speed_up =
+      "benchmarks/cover/BM_MinLineCover/layout:0/n:8 over BM_NaiveExact/layout:0/n:8 speed-up";
+  ASSERT_TRUE(figures["figures"].contains(speed_up)) << figures.dump(1);
+  EXPECT_GT(figures["figures"][speed_up].get<double>(), 1.0);
+  // The dashboard: every figure in a table with its trend, each set's pictures beside it.
+  const std::string md = ReadFile(P("out/report/report.md"));
+  EXPECT_NE(md.find("### eval (timeline-report.json"), std::string::npos) << md;
+  EXPECT_NE(md.find("![offices/small/grid/maps.png](../offices/small/grid/maps.png)"),
+            std::string::npos)
+      << md;
+  const std::string page = ReadFile(P("out/report/index.html"));
+  for (const char* part : {"<h2 id=\"timelines-p1\">timelines/p1</h2>", "<svg class=\"trend\"",
+                           "src=\"../offices/small/grid/maps.png\"",
+                           "src=\"../worlds/drawn/simulate/snapshots/", "replay mean log-loss"})
+    EXPECT_NE(page.find(part), std::string::npos) << part;
 
   // A stage's outputs are those of its hsm command run by hand.
   ASSERT_EQ(Hsm({"eval", "timeline", P("recorded/timelines/p1"), "--classifiers", "0.2,matrix",
@@ -197,7 +219,7 @@ TEST_F(Workflow, TheSlurmProfileGivesTheLocalRunsOutputs) {
   std::map<std::string, std::map<std::string, std::string>> outputs;
   for (const std::string run : {"local", "cluster"}) {
     std::filesystem::create_directories(P(run));
-    WriteManifest(P(run + "/manifest.yaml"), 1, "out");
+    WriteManifest(P(run + "/manifest.yaml"), 1, "out");  // no benchmark: its times differ
     std::vector<std::string> args = {"--snakefile",
                                      SourceDir() + "/workflow/Snakefile",
                                      "--configfile",
@@ -212,7 +234,8 @@ TEST_F(Workflow, TheSlurmProfileGivesTheLocalRunsOutputs) {
     }
     const RunResult r = RunProgram("snakemake", args, P(""), slurm.env());
     ASSERT_EQ(r.exit_code, 0) << r;
-    outputs[run] = FolderFiles(P(run + "/out"), {"timing.json"});
+    // Wall times, and the report pages that say when they were written, differ.
+    outputs[run] = FolderFiles(P(run + "/out"), {"timing.json", "index.html", "report.md"});
   }
   EXPECT_GE(outputs["local"].size(), 20u);
   EXPECT_EQ(outputs["local"], outputs["cluster"]);
@@ -235,10 +258,7 @@ TEST_F(Workflow, NightlyExitsThreeNamingTheFigureAWorseParameterRegresses) {
   ASSERT_EQ(first.exit_code, 0) << first;
   EXPECT_NE(first.out.find("no baselines"), std::string::npos) << first;
   const RunResult bless =
-      RunProgram("python3",
-                 {SourceDir() + "/workflow/scripts/report.py", "--bless",
-                  P("out/report/figures.json"), "--write-baselines", P("baselines.yaml")},
-                 P(""));
+      Hsm({"eval", "compare", P("out"), P("out"), "--bless", P("baselines.yaml")});
   ASSERT_EQ(bless.exit_code, 0) << bless;
   std::ofstream(manifest, std::ios::app) << "baselines: " << P("baselines.yaml") << "\n";
   const RunResult holds = RunProgram("bash", {nightly, manifest}, P(""));
@@ -256,6 +276,43 @@ TEST_F(Workflow, NightlyExitsThreeNamingTheFigureAWorseParameterRegresses) {
   const Json figures = ReadJson(P("out/report/figures.json"));
   EXPECT_EQ(figures["baselines"]["regressed"], Json::array({"worlds/drawn/hsm ratio to oracle"}));
   EXPECT_NE(ReadFile(P("out/report/report.md")).find("| regressed |"), std::string::npos);
+  EXPECT_NE(ReadFile(P("out/report/index.html")).find("<tr class=\"regressed\">"),
+            std::string::npos);
+
+  // The same judgement by hand: the baselines against the worsened run.
+  const RunResult compare = Hsm({"eval", "compare", P("baselines.yaml"), P("out")});
+  EXPECT_EQ(compare.exit_code, 3) << compare;
+  EXPECT_NE(compare.out.find("| worlds/drawn/hsm ratio to oracle |"), std::string::npos) << compare;
+  EXPECT_NE(compare.out.find("1 regressed"), std::string::npos) << compare;
+}
+
+bool HaveChromium() { return std::system("command -v chromium > /dev/null 2>&1") == 0; }
+
+// The dashboard in a real (headless) browser: no console error, no picture it names missing,
+// and a screenshot written beside it; a page with a broken picture and a console.error fails
+// the same check.
+TEST_F(Workflow, TheDashboardLoadsInAHeadlessBrowserWithoutAConsoleError) {
+  if (!HaveChromium()) GTEST_SKIP() << "no chromium on PATH (scripts/setup.sh installs it)";
+  const std::string manifest = P("manifest.yaml");
+  std::ofstream(manifest)
+      << "hsm: " << HSM_BINARY << "\nout: " << P("out") << "\n"
+      << "offices:\n  - {name: small, people: 2, days: 3, classifiers: [0.8]}\n";
+  const RunResult r = Snakemake(manifest, {"-q"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const std::string check = SourceDir() + "/scripts/check_dashboard.py";
+  const RunResult ok = RunProgram("python3", {check, P("out/report/index.html")}, P(""));
+  EXPECT_EQ(ok.exit_code, 0) << ok;
+  EXPECT_NE(ok.out.find("0 console errors"), std::string::npos) << ok;
+  ASSERT_TRUE(std::filesystem::exists(P("out/report/index.png")));
+  EXPECT_EQ(ReadFile(P("out/report/index.png")).substr(1, 3), "PNG");
+
+  std::ofstream(P("broken.html"))
+      << "<!doctype html><html><head><meta charset=\"utf-8\"><title>x</title></head><body>"
+      << "<img src=\"gone.png\"><script>console.error('drawn wrong')</script></body></html>";
+  const RunResult bad = RunProgram("python3", {check, P("broken.html")}, P(""));
+  EXPECT_EQ(bad.exit_code, 1) << bad;
+  EXPECT_NE(bad.out.find("console.error: drawn wrong"), std::string::npos) << bad;
+  EXPECT_NE(bad.out.find("gone.png"), std::string::npos) << bad;
 }
 
 TEST_F(Workflow, ABadManifestIsRefusedNamingTheEntry) {
