@@ -204,6 +204,21 @@ TEST_F(BadInput, TheGoodRecordsAloneReplay) {
   EXPECT_EQ(ReadJson(P("out/replay.json"))["stats"]["records"], 2);
 }
 
+TEST_F(BadInput, ComparedFiguresThatCannotBeReadAreDataErrorsNamingTheFile) {
+  WriteFile(P("run.json"), R"({"format": "hsm.figures", "version": 1, "figures": {"a": 0.5}})");
+  WriteFile(P("bad.yaml"), "figures:\n  a: {value: 0.5, better: up}\n");
+  ExpectFailure(Hsm({"eval", "compare", P("bad.yaml"), P("run.json")}), 1,
+                {"bad.yaml", "figures.'a'.better", "higher or lower"}, P("out"));
+  WriteFile(P("replay.json"), R"({"format": "hsm.replay", "version": 1})");
+  ExpectFailure(Hsm({"eval", "compare", P("run.json"), P("replay.json")}), 1,
+                {"replay.json", "hsm.figures"}, P("out"));
+  ExpectFailure(Hsm({"eval", "compare", P("run.json"), P("none.json")}), 2, {"none.json"}, P("out"),
+                /*hsm_prefix=*/false);
+  const RunResult same = Hsm({"eval", "compare", P("run.json"), P("run.json"), "--json"});
+  EXPECT_EQ(same.exit_code, 0) << same;
+  EXPECT_EQ(Json::parse(same.out)["counts"]["holds"], 1) << same;
+}
+
 }  // namespace
 }  // namespace hsm::e2e
 
