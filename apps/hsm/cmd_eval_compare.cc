@@ -1,5 +1,6 @@
 // hsm eval compare: two runs' headline figures side by side, and what regressed.
 #include "common.h"
+#include "hsm/core/log.h"
 #include "hsm/pipeline/eval_compare.h"
 
 namespace hsm::app {
@@ -32,7 +33,12 @@ void RegisterEvalCompare(CLI::App* eval) {
   c->add_option("--bless", f->bless,
                 "write NEW's figures as a baselines YAML to this file, each with the rule it was "
                 "judged by (OLD's tolerances kept)");
-  c->callback([f] { ExitStatus() = pipeline::RunEvalCompare(*f); });
+  static bool quiet = false;
+  c->add_flag("--quiet", quiet, "no info messages (errors still print)");
+  c->callback([f] {
+    SetQuiet(quiet);
+    ExitStatus() = pipeline::RunEvalCompare(*f);
+  });
 }
 
 }  // namespace hsm::app
