@@ -130,8 +130,9 @@ def svg_trend(values, baseline, tolerance_band, width=160, height=28):
         lo, hi = lo - 0.5 * max(abs(lo), 1e-3), hi + 0.5 * max(abs(hi), 1e-3)
     n = max(len(values) - 1, 1)
 
-    def xy(i, v):
-        return 2 + (width - 4) * i / n, height - 2 - (height - 4) * (v - lo) / (hi - lo)
+    def xy(i, v):  # a run alone is drawn at the right end, where the latest run is
+        x = 2 + (width - 4) * (i / n if len(values) > 1 else 1)
+        return x, height - 2 - (height - 4) * (v - lo) / (hi - lo)
 
     parts = [f'<svg class="trend" width="{width}" height="{height}" viewBox="0 0 {width} {height}"'
              ' xmlns="http://www.w3.org/2000/svg" role="img">']
@@ -175,6 +176,9 @@ h1 { font-size: 24px; margin-bottom: 4px; } h3 { font-size: 15px; margin: 18px 0
 table { border-collapse: collapse; width: 100%; margin: 8px 0 16px; }
 th, td { padding: 3px 8px; border-bottom: 1px solid #e6e9ee; text-align: left; vertical-align: middle; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
+table.figures { table-layout: fixed; } table.figures td:first-child { overflow-wrap: anywhere; }
+table.figures col.what { width: 44%; } table.figures col.n { width: 9%; }
+table.figures col.tol { width: 12%; } table.figures col.trend { width: 18%; }
 th { background: #f3f5f8; font-weight: 600; }
 tr.regressed td, tr.missing td { background: #fde7e4; }
 tr.improved td, tr.holds td { background: #f1f9f3; }
@@ -264,7 +268,9 @@ def render(doc, comparison, history, sections, pictures, out_dir, report_dir):
         md += [f"## {kind_name}", ""]
         for title, names in stages:
             h.append(f"<h3>{html.escape(title)}</h3>")
-            h.append("<table><tr><th>figure</th><th>this run</th><th>baseline</th>"
+            h.append('<table class="figures"><colgroup><col class="what"><col class="n">'
+                     '<col class="n"><col class="tol"><col class="trend"><col></colgroup>'
+                     "<tr><th>figure</th><th>this run</th><th>baseline</th>"
                      "<th>tolerance</th><th>trend</th><th></th></tr>")
             md += [f"### {title}", "", "| figure | this run | baseline | trend | |",
                    "| --- | ---: | ---: | --- | --- |"]
