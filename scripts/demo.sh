@@ -107,12 +107,11 @@ sed -n '/^| policy/,/^$/p' "$OUT.tmp/simulate-week/summary.md"
 
 if [ -d "$DATA/skeletons/kard" ]; then
   echo "== 9. RGB-D pipeline on sequences rendered from KARD's real skeleton motion"
-  printf 'camera:\n  height_m: 1.3\n' > "$OUT.tmp/camera.yaml"
   kard_seqs=a06_s01_e01_realworld,a06_s02_e01_realworld,a06_s03_e01_realworld
   kard_seqs=$kard_seqs,a16_s01_e01_realworld,a16_s02_e01_realworld,a16_s03_e01_realworld
   kard_seqs=$kard_seqs,a02_s01_e01_realworld,a02_s02_e01_realworld,a02_s03_e01_realworld
   $HSM render --skeletons "$DATA/skeletons/kard" --format kard --sequence "$kard_seqs" --views 8 \
-    --stride 30 --people 2 --config "$OUT.tmp/camera.yaml" --quiet \
+    --stride 30 --people 2 --config configs/render-demo.yaml --quiet \
     --out "$OUT.tmp/rgbd-render"
   $HSM train hog "$OUT.tmp/rgbd-render" --mapping datasets/kard/office-contexts.yaml \
     --threads "$threads" --title "KARD rendered (demo)" --out "$OUT.tmp/rgbd-hog"

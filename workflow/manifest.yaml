@@ -14,6 +14,16 @@ skeletons:
   - {name: kard, path: skeletons/kard, format: kard, mapping: datasets/kard/office-contexts.yaml}
 groups:
   - {name: f-formation, path: groups}
+renders:
+  # KARD's real skeleton motion rendered as Kinect-like RGB-D views (two people, furniture), as
+  # the demo does: HOG beside the skeleton classifier, detections scored against the masks.
+  - {name: kard, skeletons: skeletons/kard, format: kard, mapping: datasets/kard/office-contexts.yaml,
+     config: configs/render-demo.yaml,
+     sequences: [a06_s01_e01_realworld, a06_s02_e01_realworld, a06_s03_e01_realworld,
+                 a16_s01_e01_realworld, a16_s02_e01_realworld, a16_s03_e01_realworld,
+                 a02_s01_e01_realworld, a02_s02_e01_realworld, a02_s03_e01_realworld]}
+objects:
+  - {name: mosd, mosd: objects/mosd/learn, hold_out: 3}
 worlds:
   - {name: willow, world: configs/worlds/willow/world.yaml,
      config: configs/simulate-large-office.yaml, days: 7}

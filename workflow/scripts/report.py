@@ -3,7 +3,8 @@
 dashboard: report/index.html (static, nothing to download) and the same as report.md.
 
 Each input is an hsm report (timeline-report.json, replay.json, a skeleton report.json,
-fit-report.json, groups-eval.json, a simulation summary.json, a benchmark's speed-ups.json) at
+fit-report.json, groups-eval.json, a HOG report.json, an extract-rgbd summary.json, an object
+training report.json, a simulation summary.json, a benchmark's speed-ups.json) at
 <out>/<kind>/<set>/<stage>/<file>; its "format" key says how to read it. A figure is named
 "<kind>/<set>/<what>" and is a number; figures.json maps each name to its value. With
 --baselines, `hsm eval compare` judges every figure against the baselines (regressed, improved,
@@ -57,6 +58,22 @@ def simulation(j):
             yield f"{policy} ratio to oracle", p["ratio_to_oracle"]
 
 
+def rgbd_extract(j):
+    sc = j.get("score") or {}
+    for key, what in (("precision", "detection precision"), ("recall", "detection recall"),
+                      ("recall_in_range", "detection recall in range")):
+        if key in sc:
+            yield what, sc[key]
+    ev = j.get("evidence") or {}
+    if ev.get("scored"):  # the HOG model's evidence on the views it was trained on
+        yield "evidence accuracy on the training views", ev["accuracy"]
+
+
+def object_training(j):
+    for row in j["protocol"]["rows"]:
+        yield f"{row['feature']} pooled accuracy", row["pooled"]["accuracy"]
+
+
 def speed_ups(j):
     for name, r in j["speed_ups"].items():
         yield f"{name} speed-up", r["speed_up"]
@@ -66,6 +83,9 @@ READERS = {
     "hsm.timeline-report": timeline,
     "hsm.replay": replay,
     "hsm.skeleton-report": skeleton,
+    "hsm.hog-report": skeleton,  # the same protocols, with the HOG systems beside the skeleton's
+    "hsm.rgbd-extract": rgbd_extract,
+    "hsm.object-training-report": object_training,
     "hsm.fit-logistic-report": fit_logistic,
     "hsm.groups-eval": groups_eval,
     "hsm.simulation": simulation,
