@@ -323,6 +323,10 @@ TEST_F(Workflow, ABadManifestIsRefusedNamingTheEntry) {
       {"skeletons:\n  - {name: k, path: skeletons/kard}\n",
        "skeletons[0]: missing ['format', 'mapping']"},
       {"worlds:\n  - {name: a/b, world: w.yaml}\n", "worlds[0]: name 'a/b' has a '/'"},
+      {"renders:\n  - {name: k, skeletons: skeletons/kard}\n",
+       "renders[0]: missing ['format', 'mapping', 'sequences']"},
+      {"benchmarks:\n  - {name: b, program: mapping_bench, baseline: BM_A}\n",
+       "benchmarks[0]: missing ['benchmark']"},
       {"lab: x\n", "unknown key 'lab'"}};
   for (const auto& [text, message] : cases) {
     std::ofstream(manifest) << "out: " << P("out") << "\n" << text;
