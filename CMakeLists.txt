@@ -217,7 +217,7 @@ if(HSM_FUZZ)
     get_filename_component(name ${src} NAME_WE)
     string(REGEX REPLACE "_fuzz$" "" name ${name})
     add_executable(fuzz_${name} EXCLUDE_FROM_ALL ${src})
-    target_link_libraries(fuzz_${name} PRIVATE hsm_sim)  # every reader up to the world files
+    target_link_libraries(fuzz_${name} PRIVATE hsm_eval)  # every reader, up to the figures files
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     add_dependencies(fuzz_all fuzz_${name})
   endforeach()

@@ -248,7 +248,9 @@ TEST(FuzzRegressions, EveryCrashingInputIsACleanError) {
         1}},
       // The model is read before the features (any file will do).
       {"skeleton_model",
-       {{"classify", SourceDir() + "/README.md", "--place", "desk", "--model"}, 1}}};
+       {{"classify", SourceDir() + "/README.md", "--place", "desk", "--model"}, 1}},
+      // Baselines or figures compared with the shipped baselines.
+      {"figures", {{"eval", "compare", SourceDir() + "/bench/baselines.yaml"}, 1}}};
   TempDir tmp;
   int inputs = 0;
   for (const auto& dir : std::filesystem::directory_iterator(root)) {
@@ -259,6 +261,7 @@ TEST(FuzzRegressions, EveryCrashingInputIsACleanError) {
       args.push_back(f.path().string());
       args.insert(args.end(), {"--out", tmp.path() + "/out-" + std::to_string(inputs), "--quiet"});
       if (reader == "map_file") args.resize(2);  // map-query prints, writes nothing
+      if (reader == "figures") args.resize(4);   // so does eval compare
       const RunResult r = RunHsm(args, tmp.path());
       EXPECT_EQ(r.exit_code, command.at(reader).exit_code) << r;
       EXPECT_NE(r.err.find(f.path().filename().string()), std::string::npos) << r;

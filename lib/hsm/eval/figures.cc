@@ -29,6 +29,8 @@ std::string Number(double v) {
 }
 
 void AddFigure(FigureSet* set, std::set<std::string>* seen, Figure f) {
+  if (!IsValidUtf8(f.name))  // a YAML file's names go into JSON (the comparison, the history)
+    throw DataError(set->path + ": a figure's name is not valid UTF-8");
   if (!std::isfinite(f.value))
     throw DataError(set->path + ": figure '" + f.name + "' is not a finite number");
   if (!seen->insert(f.name).second)

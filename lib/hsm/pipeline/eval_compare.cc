@@ -14,7 +14,11 @@ int RunEvalCompare(const EvalCompareOptions& o) {
   const eval::FigureSet new_set = eval::ReadFigureSet(o.new_run);
   const auto rows = eval::CompareFigureSets(old_set, new_set);
   if (o.json)
-    std::fputs((eval::FigureComparisonToJson(old_set, new_set, rows).dump(1) + "\n").c_str(),
+    // A path given on the command line need not be UTF-8: replaced, not an exception.
+    std::fputs((eval::FigureComparisonToJson(old_set, new_set, rows)
+                    .dump(1, ' ', false, Json::error_handler_t::replace) +
+                "\n")
+                   .c_str(),
                stdout);
   else
     std::fputs(eval::FigureComparisonToText(old_set, new_set, rows, o.all).c_str(), stdout);
