@@ -16,7 +16,8 @@ cluster-cancel: scancel
 jobs: 50
 latency-wait: 60
 # Memory (MB) and time (minutes) per job: the defaults, then the rules that need more (the
-# figures of docs/performance.md with room to spare).
+# figures of docs/performance.md with room to spare). train_objects and train_hog took 140 MB
+# and 60 MB at most on the shipped sets, the speed-up jobs are single programs: the defaults.
 default-resources:
   - mem_mb=2000
   - runtime=60
