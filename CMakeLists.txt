@@ -144,6 +144,37 @@ set_target_properties(hsm_mesh PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRE
                                           CXX_VISIBILITY_PRESET hidden)
 add_dependencies(hsm_io hsm_mesh)
 
+# libhsm_rosbag.so: ROS 1 bags read by Debian's rosbag_storage (librosbag-dev) and the
+# sensor_msgs message headers (libsensor-msgs-dev), loaded by io/rosbag.cc only when a bag is read
+# (rosbag, boost and the ROS serialisation libraries would otherwise load at every start). Found
+# without the packages' CMake configs: Debian's chain into ament/catkin scripts that need Python
+# modules of a ROS installation. rosbag's headers include pluginlib's, which Debian installs in
+# ROS 2's nested layout (/usr/include/<package>/<package>/...). hsm_rosbag_deps is for the plugin
+# and the tests' bag writer; libhsm_io never links it.
+find_path(ROSBAG_INCLUDE_DIR NAMES rosbag/bag.h REQUIRED)
+find_path(SENSOR_MSGS_INCLUDE_DIR NAMES sensor_msgs/Image.h REQUIRED)
+add_library(hsm_rosbag_deps INTERFACE)
+foreach(header pluginlib/class_loader.hpp class_loader/multi_library_class_loader.hpp
+       rcpputils/shared_library.hpp rcutils/shared_library.h
+       ament_index_cpp/get_package_prefix.hpp)
+  string(REGEX REPLACE "/.*" "" nested ${header})
+  find_path(ROSBAG_NESTED_${nested} NAMES ${header} PATH_SUFFIXES ${nested} REQUIRED)
+  target_include_directories(hsm_rosbag_deps SYSTEM INTERFACE ${ROSBAG_NESTED_${nested}})
+endforeach()
+target_include_directories(hsm_rosbag_deps SYSTEM INTERFACE ${ROSBAG_INCLUDE_DIR}
+                                                            ${SENSOR_MSGS_INCLUDE_DIR})
+foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
+  find_library(ROSBAG_LIB_${lib} NAMES ${lib} REQUIRED)
+  target_link_libraries(hsm_rosbag_deps INTERFACE ${ROSBAG_LIB_${lib}})
+endforeach()
+add_library(hsm_rosbag MODULE ${L}/io/plugin/rosbag_ros.cc)
+target_include_directories(hsm_rosbag PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/lib)
+target_link_libraries(hsm_rosbag PRIVATE hsm_rosbag_deps)
+# C++17: the ROS 1 message headers use std::allocator<void>::rebind, which C++20 removed.
+set_target_properties(hsm_rosbag PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                                            CXX_VISIBILITY_PRESET hidden CXX_STANDARD 17)
+add_dependencies(hsm_io hsm_rosbag)
+
 file(GLOB HSM_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/hsm/*.cc)
 add_executable(hsm ${HSM_CMD_SOURCES})
 target_link_libraries(hsm PRIVATE hsm::pipeline CLI11::CLI11)
@@ -166,6 +197,11 @@ if(HSM_BUILD_TESTS)
            ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME docs_self_test
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_docs.py --self-test)
+  # The tests' ROS bag writer: rosbag and the ROS message headers, which need C++17.
+  add_library(hsm_test_bag_writer STATIC ${CMAKE_CURRENT_SOURCE_DIR}/tests/common/bag_writer.cc)
+  target_include_directories(hsm_test_bag_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_link_libraries(hsm_test_bag_writer PUBLIC opencv_core PRIVATE hsm_rosbag_deps)
+  set_target_properties(hsm_test_bag_writer PROPERTIES CXX_STANDARD 17)
   # One test binary per module, linking only that module (and those below it); test code is
   # compiled at -O1 (the libraries it tests keep the build type's optimisation).
   foreach(mod ${HSM_LAYERS} e2e)
@@ -187,6 +223,10 @@ if(HSM_BUILD_TESTS)
         HSM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" HSM_BINARY="$<TARGET_FILE:hsm>")
       if(mod STREQUAL "e2e")
         add_dependencies(test_e2e hsm)
+      endif()
+      if(mod STREQUAL "io" OR mod STREQUAL "e2e")
+        # The bag tests write their bags with rosbag itself (tests/common/bag_writer.h).
+        target_link_libraries(test_${mod} PRIVATE hsm_test_bag_writer)
       endif()
       if(mod STREQUAL "io")
         # The PNG codec's test compares it with OpenCV's image codecs.

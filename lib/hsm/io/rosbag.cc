@@ -1,0 +1,199 @@
+#include "hsm/io/rosbag.h"
+
+#include <cmath>
+#include <cstring>
+#include <opencv2/imgproc.hpp>
+
+#include "hsm/core/error.h"
+#include "hsm/core/file.h"
+#include "hsm/core/plugin.h"
+#include "hsm/io/plugin/rosbag_abi.h"
+
+namespace hsm::io {
+namespace {
+
+struct BagPlugin {
+  using Open = void* (*)(const char*, char*, size_t);
+  using Close = void (*)(void*);
+  using TopicCount = long (*)(void*);
+  using Topic = int (*)(void*, long, HsmBagTopic*);
+  using Stamp = int (*)(void*, long, long, double*, char*, size_t);
+  using Image = int (*)(void*, long, long, HsmBagImage*, char*, size_t);
+  using CameraInfo = int (*)(void*, long, long, HsmBagCameraInfo*, char*, size_t);
+  Open open;
+  Close close;
+  TopicCount topic_count;
+  Topic topic;
+  Stamp stamp;
+  Image image;
+  CameraInfo camera_info;
+};
+
+const BagPlugin& LoadBagPlugin() {
+  static const BagPlugin p = [] {
+    const PluginLibrary lib =
+        OpenPlugin("libhsm_rosbag.so", "hsm_rosbag_version", HSM_ROSBAG_INTERFACE, "ROS bags");
+    return BagPlugin{PluginFunction<BagPlugin::Open>(lib, "hsm_rosbag_open"),
+                     PluginFunction<BagPlugin::Close>(lib, "hsm_rosbag_close"),
+                     PluginFunction<BagPlugin::TopicCount>(lib, "hsm_rosbag_topic_count"),
+                     PluginFunction<BagPlugin::Topic>(lib, "hsm_rosbag_topic"),
+                     PluginFunction<BagPlugin::Stamp>(lib, "hsm_rosbag_stamp"),
+                     PluginFunction<BagPlugin::Image>(lib, "hsm_rosbag_image"),
+                     PluginFunction<BagPlugin::CameraInfo>(lib, "hsm_rosbag_camera_info")};
+  }();
+  return p;
+}
+
+// The image's rows as a matrix of `type`, after checking that step and size fit; `where` names
+// the message.
+cv::Mat BagRows(const HsmBagImage& im, int type, const std::string& where) {
+  const size_t pixel = CV_ELEM_SIZE(type);
+  HSM_CHECK(im.width > 0 && im.height > 0 && im.width <= 16384 && im.height <= 16384, DataError,
+            where, im.width, "x", im.height, " image (expected 1..16384 a side)");
+  HSM_CHECK(im.step >= im.width * pixel, DataError, where, "step ", im.step, " bytes is less than ",
+            im.width, " pixels of ", pixel, " bytes (", im.encoding, ")");
+  HSM_CHECK(im.size == static_cast<size_t>(im.step) * im.height, DataError, where, im.size,
+            " data bytes, expected step ", im.step, " x height ", im.height);
+  HSM_CHECK(pixel == 1 || im.is_bigendian == 0, DataError, where, "a big-endian ", im.encoding,
+            " image (only little-endian multi-byte pixels are read)");
+  // The plugin's buffer is overwritten by the next read: clone.
+  return cv::Mat(static_cast<int>(im.height), static_cast<int>(im.width), type,
+                 const_cast<uint8_t*>(im.data), im.step)
+      .clone();
+}
+
+}  // namespace
+
+std::shared_ptr<RosBag> RosBag::Open(const std::string& path) {
+  HSM_CHECK(FileExists(path), IoError, path, ": no such file");
+  const BagPlugin& p = LoadBagPlugin();
+  std::shared_ptr<RosBag> b(new RosBag());
+  b->path_ = path;
+  char err[1024] = "";
+  b->handle_ = p.open(path.c_str(), err, sizeof err);
+  HSM_CHECK(b->handle_ != nullptr, DataError, path, ": not a readable ROS 1 bag (", err,
+            "; a truncated or never closed bag has no index)");
+  const long n = p.topic_count(b->handle_);
+  for (long k = 0; k < n; ++k) {
+    HsmBagTopic t{};
+    if (p.topic(b->handle_, k, &t) != 0) continue;
+    b->topics_.push_back({t.name, t.type, t.messages});
+  }
+  return b;
+}
+
+RosBag::~RosBag() {
+  if (handle_) LoadBagPlugin().close(handle_);
+}
+
+const BagTopic* RosBag::Find(const std::string& topic) const {
+  for (const BagTopic& t : topics_)
+    if (t.name == topic) return &t;
+  return nullptr;
+}
+
+std::string RosBag::TopicList() const {
+  std::string s;
+  for (const BagTopic& t : topics_)
+    s += internal::Concat(s.empty() ? "" : ", ", t.name, " (", t.type, ", ", t.messages,
+                          t.messages == 1 ? " message)" : " messages)");
+  return s.empty() ? "none" : s;
+}
+
+const BagTopic& RosBag::Require(const std::string& topic, const std::string& type,
+                                const std::string& role) const {
+  const BagTopic* t = Find(topic);
+  HSM_CHECK(t != nullptr, DataError, path_, ": no topic ", topic, " (", role, "); the bag has ",
+            TopicList());
+  HSM_CHECK(t->type == type, DataError, path_, ": topic ", topic, " (", role, ") is ", t->type,
+            ", expected ", type);
+  return *t;
+}
+
+long RosBag::IndexOf(const BagTopic& topic) const { return &topic - topics_.data(); }
+
+std::string RosBag::Where(const BagTopic& topic, long i) const {
+  return internal::Concat(path_, ": topic ", topic.name, " message ", i, ": ");
+}
+
+double RosBag::Stamp(const BagTopic& topic, long i) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  char err[1024] = "";
+  double t = 0;
+  HSM_CHECK(LoadBagPlugin().stamp(handle_, IndexOf(topic), i, &t, err, sizeof err) == 0, DataError,
+            Where(topic, i), err);
+  return t;
+}
+
+BagCameraInfo RosBag::CameraInfo(const BagTopic& topic, long i) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  char err[1024] = "";
+  HsmBagCameraInfo c{};
+  HSM_CHECK(LoadBagPlugin().camera_info(handle_, IndexOf(topic), i, &c, err, sizeof err) == 0,
+            DataError, Where(topic, i), err);
+  BagCameraInfo out;
+  out.stamp = c.stamp;
+  out.width = static_cast<int>(c.width);
+  out.height = static_cast<int>(c.height);
+  out.fx = c.k[0];
+  out.fy = c.k[4];
+  out.cx = c.k[2];
+  out.cy = c.k[5];
+  return out;
+}
+
+BagImage RosBag::Depth(const BagTopic& topic, long i) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  char err[1024] = "";
+  HsmBagImage im{};
+  const std::string where = Where(topic, i);
+  HSM_CHECK(LoadBagPlugin().image(handle_, IndexOf(topic), i, &im, err, sizeof err) == 0, DataError,
+            where, err);
+  BagImage out;
+  out.stamp = im.stamp;
+  out.encoding = im.encoding;
+  if (out.encoding == "16UC1" || out.encoding == "mono16") {
+    BagRows(im, CV_16UC1, where).convertTo(out.mat, CV_32F, 1.0 / 1000);
+  } else if (out.encoding == "32FC1") {
+    out.mat = BagRows(im, CV_32FC1, where);
+    for (int y = 0; y < out.mat.rows; ++y) {
+      float* row = out.mat.ptr<float>(y);
+      for (int x = 0; x < out.mat.cols; ++x)
+        if (!(std::isfinite(row[x]) && row[x] > 0)) row[x] = 0;
+    }
+  } else {
+    throw DataError(where + "depth encoding '" + out.encoding +
+                    "' (expected 16UC1 or mono16 millimetres, or 32FC1 metres)");
+  }
+  return out;
+}
+
+BagImage RosBag::Colour(const BagTopic& topic, long i) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  char err[1024] = "";
+  HsmBagImage im{};
+  const std::string where = Where(topic, i);
+  HSM_CHECK(LoadBagPlugin().image(handle_, IndexOf(topic), i, &im, err, sizeof err) == 0, DataError,
+            where, err);
+  BagImage out;
+  out.stamp = im.stamp;
+  out.encoding = im.encoding;
+  const std::string& e = out.encoding;
+  if (e == "bgr8") {
+    out.mat = BagRows(im, CV_8UC3, where);
+  } else if (e == "rgb8") {
+    cv::cvtColor(BagRows(im, CV_8UC3, where), out.mat, cv::COLOR_RGB2BGR);
+  } else if (e == "bgra8") {
+    cv::cvtColor(BagRows(im, CV_8UC4, where), out.mat, cv::COLOR_BGRA2BGR);
+  } else if (e == "rgba8") {
+    cv::cvtColor(BagRows(im, CV_8UC4, where), out.mat, cv::COLOR_RGBA2BGR);
+  } else if (e == "mono8") {
+    cv::cvtColor(BagRows(im, CV_8UC1, where), out.mat, cv::COLOR_GRAY2BGR);
+  } else {
+    throw DataError(where + "colour encoding '" + e +
+                    "' (expected rgb8, bgr8, rgba8, bgra8 or mono8)");
+  }
+  return out;
+}
+
+}  // namespace hsm::io
