@@ -140,6 +140,46 @@ cv::Mat ReadFrameImage(const std::string& path, const std::string& what) {
 
 }  // namespace
 
+namespace {
+
+// TUM's associate.py: candidate (rgb, depth) pairs within the window (both sorted, a sliding
+// window keeps this O(n log n + pairs)), taken greedily by increasing difference, each at most
+// once; the pairs (indices into the two lists) in rgb time order.
+std::vector<std::pair<size_t, size_t>> AssociateStamps(const std::vector<double>& rgb,
+                                                       const std::vector<double>& depth, double w) {
+  std::vector<size_t> ri(rgb.size()), di(depth.size());
+  for (size_t i = 0; i < ri.size(); ++i) ri[i] = i;
+  for (size_t i = 0; i < di.size(); ++i) di[i] = i;
+  std::sort(ri.begin(), ri.end(), [&](size_t a, size_t b) { return rgb[a] < rgb[b]; });
+  std::sort(di.begin(), di.end(), [&](size_t a, size_t b) { return depth[a] < depth[b]; });
+  struct Pair {
+    double diff;
+    size_t r, d;
+  };
+  std::vector<Pair> pairs;
+  size_t lo = 0;
+  for (size_t r : ri) {
+    while (lo < di.size() && depth[di[lo]] < rgb[r] - w) ++lo;
+    for (size_t k = lo; k < di.size() && depth[di[k]] <= rgb[r] + w; ++k)
+      pairs.push_back({std::abs(rgb[r] - depth[di[k]]), r, di[k]});
+  }
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
+    return a.diff != b.diff ? a.diff < b.diff : (a.r != b.r ? a.r < b.r : a.d < b.d);
+  });
+  std::vector<char> r_used(rgb.size(), 0), d_used(depth.size(), 0);
+  std::vector<std::pair<size_t, size_t>> out;
+  for (const Pair& p : pairs) {
+    if (r_used[p.r] || d_used[p.d]) continue;
+    r_used[p.r] = d_used[p.d] = 1;
+    out.emplace_back(p.r, p.d);
+  }
+  std::sort(out.begin(), out.end(),
+            [&](const auto& a, const auto& b) { return rgb[a.first] < rgb[b.first]; });
+  return out;
+}
+
+}  // namespace
+
 RgbdSequence OpenRgbdSequence(const std::string& dir, const CameraConfig& camera) {
   camera.Check();
   RgbdSequence seq;
@@ -149,36 +189,12 @@ RgbdSequence OpenRgbdSequence(const std::string& dir, const CameraConfig& camera
   const std::vector<Entry> depth = ReadList(JoinPath(dir, "depth.txt"));
   seq.rgb_listed = static_cast<int>(rgb.size());
   seq.depth_listed = static_cast<int>(depth.size());
-  // Candidate pairs within the window (both lists sorted, a sliding window keeps this
-  // O(n log n + pairs)), then greedy by increasing difference, as associate.py does.
-  std::vector<size_t> ri(rgb.size()), di(depth.size());
-  for (size_t i = 0; i < ri.size(); ++i) ri[i] = i;
-  for (size_t i = 0; i < di.size(); ++i) di[i] = i;
-  std::sort(ri.begin(), ri.end(), [&](size_t a, size_t b) { return rgb[a].t < rgb[b].t; });
-  std::sort(di.begin(), di.end(), [&](size_t a, size_t b) { return depth[a].t < depth[b].t; });
-  struct Pair {
-    double diff;
-    size_t r, d;
-  };
-  std::vector<Pair> pairs;
-  size_t lo = 0;
+  std::vector<double> rt, dt;
+  for (const Entry& e : rgb) rt.push_back(e.t);
+  for (const Entry& e : depth) dt.push_back(e.t);
   const double w = camera.max_difference_s;
-  for (size_t r : ri) {
-    while (lo < di.size() && depth[di[lo]].t < rgb[r].t - w) ++lo;
-    for (size_t k = lo; k < di.size() && depth[di[k]].t <= rgb[r].t + w; ++k)
-      pairs.push_back({std::abs(rgb[r].t - depth[di[k]].t), r, di[k]});
-  }
-  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
-    return a.diff != b.diff ? a.diff < b.diff : (a.r != b.r ? a.r < b.r : a.d < b.d);
-  });
-  std::vector<char> r_used(rgb.size(), 0), d_used(depth.size(), 0);
-  for (const Pair& p : pairs) {
-    if (r_used[p.r] || d_used[p.d]) continue;
-    r_used[p.r] = d_used[p.d] = 1;
-    seq.frames.push_back({rgb[p.r].t, depth[p.d].t, rgb[p.r].file, depth[p.d].file});
-  }
-  std::sort(seq.frames.begin(), seq.frames.end(),
-            [](const RgbdFrame& a, const RgbdFrame& b) { return a.t_rgb < b.t_rgb; });
+  for (const auto& [r, d] : AssociateStamps(rt, dt, w))
+    seq.frames.push_back({rgb[r].t, depth[d].t, rgb[r].file, depth[d].file});
   seq.rgb_unmatched = seq.rgb_listed - static_cast<int>(seq.frames.size());
   seq.depth_unmatched = seq.depth_listed - static_cast<int>(seq.frames.size());
   HSM_CHECK(!seq.frames.empty(), DataError, dir, ": no rgb / depth pair within ", w,
@@ -186,9 +202,141 @@ RgbdSequence OpenRgbdSequence(const std::string& dir, const CameraConfig& camera
   return seq;
 }
 
+std::string SiblingCameraInfoTopic(const std::string& image_topic) {
+  const size_t slash = image_topic.rfind('/');
+  return slash == std::string::npos ? "camera_info"
+                                    : image_topic.substr(0, slash + 1) + "camera_info";
+}
+
+namespace {
+
+// The header stamps of a topic's messages; a zero (unset) stamp or one repeated within the topic
+// is a DataError naming both messages. `*out_of_order`: messages whose stamp is below an earlier
+// message's (they are taken in stamp order all the same).
+std::vector<double> TopicStamps(const RosBag& bag, const BagTopic& topic, long* out_of_order) {
+  std::vector<double> t;
+  std::map<double, long> seen;
+  double latest = -1;
+  *out_of_order = 0;
+  for (long i = 0; i < topic.messages; ++i) {
+    const double s = bag.Stamp(topic, i);
+    HSM_CHECK(s > 0, DataError, bag.path(), ": topic ", topic.name, " message ", i,
+              ": header stamp 0 (unset; frames are associated by their header stamps)");
+    auto [it, fresh] = seen.emplace(s, i);
+    HSM_CHECK(fresh, DataError, bag.path(), ": topic ", topic.name, " message ", i,
+              ": header stamp ", s, " repeats message ", it->second);
+    if (s < latest) ++*out_of_order;
+    latest = std::max(latest, s);
+    t.push_back(s);
+  }
+  return t;
+}
+
+}  // namespace
+
+RgbdSequence OpenRgbdBag(const std::string& path, const RgbdBagTopics& topics,
+                         const CameraConfig& camera) {
+  camera.Check();
+  HSM_CHECK(!topics.depth.empty() && !topics.rgb.empty(), UsageError, path,
+            ": a bag needs a depth topic and a colour topic");
+  RgbdSequence seq;
+  seq.dir = path;
+  seq.camera = camera;
+  seq.bag = RosBag::Open(path);
+  const RosBag& bag = *seq.bag;
+  seq.depth_topic = &bag.Require(topics.depth, "sensor_msgs/Image", "depth topic");
+  seq.rgb_topic = &bag.Require(topics.rgb, "sensor_msgs/Image", "colour topic");
+  // The intrinsics: the camera info topic's first message, else the config's.
+  const std::string info =
+      topics.camera_info.empty() ? SiblingCameraInfoTopic(topics.depth) : topics.camera_info;
+  const BagTopic* ci = nullptr;
+  if (info != "none" && (!topics.camera_info.empty() || bag.Find(info) != nullptr))
+    ci = &bag.Require(info, "sensor_msgs/CameraInfo", "camera info topic");
+  if (ci != nullptr) {
+    HSM_CHECK(ci->messages > 0, DataError, path, ": topic ", info, " has no message");
+    const BagCameraInfo k = bag.CameraInfo(*ci, 0);
+    const std::string where = internal::Concat(path, ": topic ", info, " message 0: ");
+    HSM_CHECK(std::isfinite(k.fx) && k.fx > 0 && std::isfinite(k.fy) && k.fy > 0, DataError, where,
+              "no focal length (K[0] ", k.fx, ", K[4] ", k.fy,
+              ": an uncalibrated camera?); --camera-info-topic none takes the config's camera:");
+    HSM_CHECK(k.width > 0 && k.height > 0, DataError, where, "image size ", k.width, "x", k.height);
+    HSM_CHECK(std::isfinite(k.cx) && std::isfinite(k.cy), DataError, where,
+              "principal point is not finite");
+    seq.camera.fx = k.fx;
+    seq.camera.fy = k.fy;
+    seq.camera.cx = k.cx;
+    seq.camera.cy = k.cy;
+    seq.camera.width = k.width;
+    seq.camera.height = k.height;
+    seq.camera.Check();
+  } else {
+    seq.warnings.push_back(internal::Concat(
+        path, ": ",
+        info == "none" ? std::string("--camera-info-topic none") : "no camera info topic " + info,
+        ": the intrinsics are the config's camera: values (fx ", camera.fx, ", fy ", camera.fy,
+        ", cx ", camera.cx, ", cy ", camera.cy, ", ", camera.width, "x", camera.height, ")"));
+  }
+  long rgb_late = 0, depth_late = 0;
+  const std::vector<double> rt = TopicStamps(bag, *seq.rgb_topic, &rgb_late);
+  const std::vector<double> dt = TopicStamps(bag, *seq.depth_topic, &depth_late);
+  const std::pair<long, const BagTopic*> late[] = {{rgb_late, seq.rgb_topic},
+                                                   {depth_late, seq.depth_topic}};
+  for (const auto& [n, topic] : late)
+    if (n > 0)
+      seq.warnings.push_back(internal::Concat(path, ": topic ", topic->name, ": ", n,
+                                              " message(s) recorded out of header-stamp order, "
+                                              "taken in stamp order"));
+  seq.rgb_listed = static_cast<int>(rt.size());
+  seq.depth_listed = static_cast<int>(dt.size());
+  const double w = camera.max_difference_s;
+  for (const auto& [r, d] : AssociateStamps(rt, dt, w)) {
+    RgbdFrame f;
+    f.t_rgb = rt[r];
+    f.t_depth = dt[d];
+    f.rgb_message = static_cast<long>(r);
+    f.depth_message = static_cast<long>(d);
+    seq.frames.push_back(f);
+  }
+  seq.rgb_unmatched = seq.rgb_listed - static_cast<int>(seq.frames.size());
+  seq.depth_unmatched = seq.depth_listed - static_cast<int>(seq.frames.size());
+  HSM_CHECK(!seq.frames.empty(), DataError, path, ": no colour / depth pair within ", w,
+            " s (topic ", seq.rgb_topic->name, " has ", seq.rgb_listed, " messages, ",
+            seq.depth_topic->name, " ", seq.depth_listed, ")");
+  return seq;
+}
+
+namespace {
+
+// A bag's frame i: the two messages decoded, checked as a folder's frame is.
+RgbdImages LoadBagFrame(const RgbdSequence& seq, size_t i) {
+  const RgbdFrame& f = seq.frames[i];
+  const std::string name = seq.dir + ": " + f.Name(i) + ": ";
+  const CameraConfig& cam = seq.camera;
+  RgbdImages out;
+  BagImage rgb = seq.bag->Colour(*seq.rgb_topic, f.rgb_message);
+  BagImage depth = seq.bag->Depth(*seq.depth_topic, f.depth_message);
+  const std::string rgb_where =
+      internal::Concat("topic ", seq.rgb_topic->name, " message ", f.rgb_message);
+  const std::string depth_where =
+      internal::Concat("topic ", seq.depth_topic->name, " message ", f.depth_message);
+  HSM_CHECK(rgb.mat.size() == depth.mat.size(), DataError, name, rgb_where, " is ", rgb.mat.cols,
+            "x", rgb.mat.rows, ", ", depth_where, " ", depth.mat.cols, "x", depth.mat.rows);
+  HSM_CHECK(rgb.mat.cols == cam.width && rgb.mat.rows == cam.height, DataError, name, rgb_where,
+            ": images are ", rgb.mat.cols, "x", rgb.mat.rows, ", the camera says ", cam.width, "x",
+            cam.height);
+  out.valid_depth = cv::countNonZero(depth.mat);
+  HSM_CHECK(out.valid_depth > 0, DataError, name, depth_where, ": no valid depth pixel");
+  out.depth_m = std::move(depth.mat);
+  out.rgb = std::move(rgb.mat);
+  return out;
+}
+
+}  // namespace
+
 RgbdImages LoadRgbdFrame(const RgbdSequence& seq, size_t i) {
   HSM_CHECK(i < seq.frames.size(), DataError, seq.dir, ": frame ", i, " out of range (",
             seq.frames.size(), " frames)");
+  if (seq.bag) return LoadBagFrame(seq, i);
   const RgbdFrame& f = seq.frames[i];
   const std::string name = seq.dir + ": " + f.Name(i) + ": ";
   const CameraConfig& cam = seq.camera;
@@ -242,6 +390,7 @@ FrameScan ForEachRgbdFrame(const RgbdSequence& seq, bool skip_bad,
 }
 
 std::optional<cv::Mat> LoadRenderMask(const RgbdSequence& seq, size_t i, cv::Size size) {
+  if (seq.bag) return std::nullopt;  // masks are the renderer's, beside a folder
   char stamp[64];
   std::snprintf(stamp, sizeof stamp, "%.6f", seq.frames[i].t_rgb);
   const std::string path = JoinPath(seq.dir, std::string("mask/").append(stamp).append(".png"));

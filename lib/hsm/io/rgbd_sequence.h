@@ -12,9 +12,14 @@
 // taken greedily by increasing time difference, each image at most once; frames are then in
 // rgb time order.
 //
+// A ROS 1 bag is the other source of the same frames (OpenRgbdBag): the depth and colour
+// sensor_msgs/Image topics' messages take the place of the two lists, their header stamps the
+// place of the timestamps, with the same association.
+//
 // The camera: pinhole intrinsics, the depth scale and the camera's pose above the floor (height
 // of the optical centre, pitch down and roll) for back-projecting depth to floor coordinates.
 #include <functional>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
@@ -23,6 +28,7 @@
 #include "hsm/core/config.h"
 #include "hsm/core/json.h"
 #include "hsm/io/pcd.h"
+#include "hsm/io/rosbag.h"
 
 namespace hsm::io {
 
@@ -47,18 +53,24 @@ void ReadCameraConfig(const Config& c, CameraConfig* out);
 CameraConfig CameraConfigOfSequence(const std::string& dir, const CameraConfig& fallback = {});
 
 struct RgbdFrame {
-  double t_rgb = 0, t_depth = 0;     // seconds
-  std::string rgb_path, depth_path;  // as listed, relative to the sequence folder
+  double t_rgb = 0, t_depth = 0;              // seconds
+  std::string rgb_path, depth_path;           // as listed, relative to the sequence folder
+  long rgb_message = -1, depth_message = -1;  // a bag's: the messages' indices in their topics
   // "frame 12 (t 1305031102.175304)": how errors name the frame.
   std::string Name(size_t index) const;
 };
 
 struct RgbdSequence {
-  std::string dir;
+  std::string dir;  // the folder, or the bag file
   CameraConfig camera;
   std::vector<RgbdFrame> frames;         // associated, in rgb time order
-  int rgb_listed = 0, depth_listed = 0;  // entries in rgb.txt / depth.txt
+  int rgb_listed = 0, depth_listed = 0;  // entries in rgb.txt / depth.txt (a bag's messages)
   int rgb_unmatched = 0, depth_unmatched = 0;
+  // A bag's: the bag and its image topics (null for a folder).
+  std::shared_ptr<const RosBag> bag;
+  const BagTopic* rgb_topic = nullptr;
+  const BagTopic* depth_topic = nullptr;
+  std::vector<std::string> warnings;  // what the caller should tell (e.g. no camera info)
 };
 
 // Reads and associates rgb.txt and depth.txt. IoError for a missing list; DataError naming file
@@ -66,6 +78,29 @@ struct RgbdSequence {
 // empty or absolute file name) or timestamps repeated within one list. No frames associated is a
 // DataError too (the lists are empty or never within max_difference_s of each other).
 RgbdSequence OpenRgbdSequence(const std::string& dir, const CameraConfig& camera);
+
+// The topics of a bag's RGB-D sequence.
+struct RgbdBagTopics {
+  std::string depth, rgb;  // sensor_msgs/Image
+  // sensor_msgs/CameraInfo; "" = the depth topic's sibling camera_info (its last path element
+  // replaced: /camera/depth/image_raw -> /camera/depth/camera_info), "none" = none
+  std::string camera_info;
+};
+// The camera_info topic beside an image topic.
+std::string SiblingCameraInfoTopic(const std::string& image_topic);
+
+// A bag's RGB-D sequence: the depth and colour topics' messages associated by their header
+// stamps as the lists of a folder are (so messages recorded out of stamp order are taken in
+// stamp order; a stamp repeated within a topic, or a zero stamp, is a DataError naming topic and
+// messages). The intrinsics and image size come from the first message of the camera info
+// topic; when the bag has no such topic (or it is "none") they are `camera`'s, with a warning
+// in `warnings`; a camera info topic named explicitly must exist. The pose above the floor,
+// max_difference_s and depth_scale (unused: a bag's encodings give the units) are `camera`'s.
+// IoError for a missing file; DataError naming the bag for an unreadable bag, a missing topic
+// (listing the bag's topics and types), a topic of another type, a camera info message without
+// focal lengths, no frame associated.
+RgbdSequence OpenRgbdBag(const std::string& path, const RgbdBagTopics& topics,
+                         const CameraConfig& camera);
 
 struct RgbdImages {
   cv::Mat rgb;          // CV_8UC3, BGR, camera.height x camera.width
@@ -75,7 +110,8 @@ struct RgbdImages {
 
 // Loads frame `i`. DataError naming the frame and file: a missing or undecodable file, a depth
 // PNG that is not 16-bit single channel (e.g. 8-bit), rgb and depth of different sizes or not the
-// camera's size, a frame with no valid depth pixel.
+// camera's size, a frame with no valid depth pixel. A bag's frame: the same checks, naming the
+// bag, frame, topic and message index (an unreadable message, an encoding of rosbag.h's list).
 RgbdImages LoadRgbdFrame(const RgbdSequence& seq, size_t i);
 
 // A frame as an organised cloud in the camera's optical frame (x right, y down, z forward,
