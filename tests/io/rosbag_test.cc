@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "common/bag_writer.h"
@@ -267,6 +269,26 @@ TEST(RosBag, TruncatedBagIsADataErrorNamingTheFile) {
   EXPECT_TRUE(ThrowsWith<DataError>([&] { RosBag::Open(text); }, {text, "not a readable"}));
   EXPECT_TRUE(
       ThrowsWith<IoError>([&] { RosBag::Open(tmp.File("none.bag")); }, {"none.bag: no such file"}));
+}
+
+TEST(RosBag, AnIndexThatCrashesRosbagIsADataErrorNotACrash) {
+  // An index entry whose offset points far beyond its chunk: rosbag 1.15 reads out of bounds
+  // (SIGSEGV). The entry is the last copy of depth message 1's time (100 s, 1e8 ns) in the file,
+  // in the index data records after the chunk; the offset follows it.
+  TempDir tmp;
+  const std::string path = WriteBag(tmp, 4);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const uint32_t when[2] = {100, 100000000};
+  const size_t at = bytes.rfind(std::string(reinterpret_cast<const char*>(when), 8));
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 11] = static_cast<char>(0xbc);
+  tmp.Write("a.bag", bytes);
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { OpenRgbdBag(path, BagTopics(), BagConfig()); },
+                                    {path, "rosbag crashed reading it (signal 11"}));
 }
 
 TEST(RosBag, MissingTopicListsTheBagsTopics) {

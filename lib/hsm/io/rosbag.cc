@@ -1,7 +1,17 @@
 #include "hsm/io/rosbag.h"
 
+#include <fcntl.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <opencv2/imgproc.hpp>
 
 #include "hsm/core/error.h"
@@ -62,11 +72,110 @@ cv::Mat BagRows(const HsmBagImage& im, int type, const std::string& where) {
       .clone();
 }
 
+// Reads every image and camera info message of the bag as the reader will: "" when all read,
+// else what failed ("topic /x message 3: ...").
+std::string ReadEveryMessage(const BagPlugin& p, const std::string& path) {
+  char err[1024] = "";
+  void* h = p.open(path.c_str(), err, sizeof err);
+  if (!h) return std::string("\1") + err;
+  std::string out;
+  const long n = p.topic_count(h);
+  for (long k = 0; k < n && out.empty(); ++k) {
+    HsmBagTopic t{};
+    if (p.topic(h, k, &t) != 0) continue;
+    const std::string type = t.type;
+    if (type != "sensor_msgs/Image" && type != "sensor_msgs/CameraInfo") continue;
+    for (long i = 0; i < t.messages && out.empty(); ++i) {
+      double stamp = 0;
+      HsmBagImage im{};
+      HsmBagCameraInfo ci{};
+      const int rc = p.stamp(h, k, i, &stamp, err, sizeof err) != 0 ? -1
+                     : type == "sensor_msgs/Image" ? p.image(h, k, i, &im, err, sizeof err)
+                                                   : p.camera_info(h, k, i, &ci, err, sizeof err);
+      if (rc != 0) out = internal::Concat("topic ", t.name, " message ", i, ": ", err);
+    }
+  }
+  p.close(h);
+  return out;
+}
+
+// rosbag 1.15 can crash or loop without end on a corrupt bag (a flipped byte in a chunk or index
+// record; found by flipping bytes of small bags), so the bag is read once in a child process
+// first, as io/mesh.cc does with assimp: a crash or a CPU time past 60 s + 1 s per 10 MB is a
+// DataError naming the file, a message rosbag refuses one naming the topic and message index.
+// After a clean read the reads of this process are the same ones and safe. The cost: the image
+// topics are read twice.
+void CheckInChild(const BagPlugin& p, const std::string& path) {
+  std::error_code ec;
+  const double mb = static_cast<double>(std::filesystem::file_size(path, ec)) / 1e6;
+  const rlim_t cpu = static_cast<rlim_t>(60 + (ec ? 0 : mb / 10));
+  int fds[2];
+  HSM_CHECK(::pipe2(fds, O_CLOEXEC) == 0, IoError, path,
+            ": cannot start the bag check: ", std::strerror(errno));
+  std::fflush(nullptr);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    const std::string err = std::strerror(errno);
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw IoError(path + ": cannot start the bag check: " + err);
+  }
+  if (pid == 0) {  // the child: read, tell what failed, leave without running any destructor
+    ::close(fds[0]);
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(4);
+    const rlimit c{cpu, cpu};
+    ::setrlimit(RLIMIT_CPU, &c);
+    std::string out;
+    try {
+      out = ReadEveryMessage(p, path);
+    } catch (...) {
+      out = "unknown error";
+    }
+    for (size_t done = 0; done < out.size();) {
+      const ssize_t n = ::write(fds[1], out.data() + done, out.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) ::_exit(3);
+      done += static_cast<size_t>(n);
+    }
+    ::_exit(out.empty() ? 0 : 1);
+  }
+  ::close(fds[1]);
+  std::string got;
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buf, sizeof buf);
+    if (n > 0) {
+      got.append(buf, static_cast<size_t>(n));
+    } else if (n == 0 || errno != EINTR) {
+      break;
+    }
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  HSM_CHECK(!(WIFSIGNALED(status) && (WTERMSIG(status) == SIGXCPU || WTERMSIG(status) == SIGKILL)),
+            DataError, path, ": rosbag did not finish reading it in ", cpu,
+            " s of CPU time (a corrupt bag?)");
+  HSM_CHECK(!WIFSIGNALED(status), DataError, path, ": rosbag crashed reading it (signal ",
+            WTERMSIG(status), ", ", strsignal(WTERMSIG(status)), "): a corrupt bag");
+  HSM_CHECK(WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 1), DataError,
+            path, ": rosbag crashed reading it (exit code ",
+            WIFEXITED(status) ? WEXITSTATUS(status) : -1, ")");
+  if (!got.empty() && got[0] == '\1')
+    throw DataError(path + ": not a readable ROS 1 bag (" + got.substr(1) +
+                    "; a truncated or never closed bag has no index)");
+  HSM_CHECK(got.empty(), DataError, path, ": ", got);
+}
+
 }  // namespace
 
 std::shared_ptr<RosBag> RosBag::Open(const std::string& path) {
   HSM_CHECK(FileExists(path), IoError, path, ": no such file");
-  const BagPlugin& p = LoadBagPlugin();
+  const BagPlugin& p = LoadBagPlugin();  // loaded here, before the fork: the child loads nothing
+  CheckInChild(p, path);
   std::shared_ptr<RosBag> b(new RosBag());
   b->path_ = path;
   char err[1024] = "";

@@ -39,8 +39,11 @@ struct BagImage {
 
 class RosBag {
  public:
-  // Opens a bag. IoError when the file does not exist or the plugin cannot be loaded; DataError
-  // naming the file when rosbag cannot read it (not a bag, truncated, never closed, corrupt).
+  // Opens a bag, after reading all its image and camera info messages once in a child process
+  // (rosbag can crash or hang on a corrupt bag; rosbag.cc says more). IoError when the file does
+  // not exist or the plugin cannot be loaded; DataError naming the file when rosbag cannot read
+  // it (not a bag, truncated, never closed, corrupt: crashed or took too long), and the topic and
+  // message index when one message cannot be read.
   static std::shared_ptr<RosBag> Open(const std::string& path);
   ~RosBag();
   RosBag(const RosBag&) = delete;
