@@ -13,7 +13,15 @@ void RegisterExtractRgbd(CLI::App* extract) {
       "Detect and track people in TUM RGB-D sequences by depth (thesis §4.1.2.2).\n"
       "Each input is a sequence folder (rgb.txt, depth.txt, rgb/, depth/) or a folder holding\n"
       "several (e.g. the output of hsm render). The camera comes from --config camera:, else\n"
-      "the sequence's camera.yaml, else Kinect v1 defaults. --config may also hold\n"
+      "the sequence's camera.yaml, else Kinect v1 defaults.\n\n"
+      "A ROS 1 bag is read with --bag, --depth-topic and --rgb-topic (sensor_msgs/Image; depth\n"
+      "16UC1 millimetres or 32FC1 metres, colour rgb8, bgr8, rgba8, bgra8 or mono8), its frames\n"
+      "paired by header stamp as a folder's (messages out of stamp order are taken in stamp\n"
+      "order). The intrinsics come from the first sensor_msgs/CameraInfo of\n"
+      "--camera-info-topic (default: the depth topic's sibling camera_info); when the bag has\n"
+      "none, from --config camera: (or the defaults) with a warning. The pose above the floor\n"
+      "(height_m, pitch_deg, roll_deg) and max_difference_s always come from --config camera:.\n\n"
+      "--config may also hold\n"
       "detection: (depth_cut_m, floor_cut_m, scan_top_m, scan_bottom_m, slice_m,\n"
       "min_slice_points, epsilon_m, neighbour_m, neighbour_px, min_body_points, merge_radius_m,\n"
       "limb_radius_m, limb_max_share, skin_ratio_min, decimate),\n"
@@ -33,10 +41,21 @@ void RegisterExtractRgbd(CLI::App* extract) {
       "Example:\n"
       "  hsm render --skeletons $HSM_DATA/skeletons/kard --format kard --people 2 --out r\n"
       "  hsm extract rgbd r --out out/detections\n"
+      "  hsm extract rgbd --bag office.bag --depth-topic /camera/depth/image_raw\n"
+      "      --rgb-topic /camera/rgb/image_color --config robot.yaml --out out/bag\n"
       "  hsm extract rgbd r --model out/hog-kard/model.json --mapping\n"
       "      datasets/kard/office-contexts.yaml --place desk1 --out out/rgbd-evidence");
   AddCommonFlags(c, &f->run, "out/extract-rgbd", kConfigFlag);
-  c->add_option("inputs", f->inputs, "sequence folders")->required();
+  c->add_option("inputs", f->inputs, "sequence folders (or none with --bag)");
+  c->add_option("--bag", f->bag, "a ROS 1 bag: one more sequence, from its image topics")
+      ->check(CLI::ExistingFile);
+  c->add_option("--depth-topic", f->topics.depth,
+                "the bag's depth sensor_msgs/Image topic (16UC1 mm or 32FC1 m)");
+  c->add_option("--rgb-topic", f->topics.rgb,
+                "the bag's colour sensor_msgs/Image topic (rgb8, bgr8, rgba8, bgra8, mono8)");
+  c->add_option("--camera-info-topic", f->topics.camera_info,
+                "the bag's sensor_msgs/CameraInfo topic (default: the depth topic's sibling "
+                "camera_info; `none`: the config's camera: intrinsics)");
   c->add_flag("--skip-bad", f->skip_bad, "skip and count bad frames instead of stopping");
   c->add_option("--model", f->model, "HOG model of hsm train hog: write context evidence")
       ->check(CLI::ExistingFile);

@@ -198,9 +198,18 @@ void RunExtractRgbd(const ExtractRgbdOptions& f) {
   }
   o.skip_bad = f.skip_bad;
   o.Check();
+  HSM_CHECK(!f.inputs.empty() || !f.bag.empty(), UsageError,
+            "no input: give sequence folders, or --bag with --depth-topic and --rgb-topic");
+  HSM_CHECK(f.bag.empty() || (!f.topics.depth.empty() && !f.topics.rgb.empty()), UsageError,
+            "--bag needs --depth-topic and --rgb-topic (sensor_msgs/Image topics of the bag)");
+  HSM_CHECK(!f.bag.empty() ||
+                (f.topics.depth.empty() && f.topics.rgb.empty() && f.topics.camera_info.empty()),
+            UsageError, "--depth-topic, --rgb-topic and --camera-info-topic need --bag");
+  // The sequences: the folders', then the bag (its path is its name in the outputs).
   std::vector<std::string> dirs;
   for (const auto& in : f.inputs)
     for (const auto& d : SequenceDirs(in)) dirs.push_back(d);
+  if (!f.bag.empty()) dirs.push_back(f.bag);
 
   MakeDirs(f.run.out);
   std::string lines;
@@ -220,9 +229,14 @@ void RunExtractRgbd(const ExtractRgbdOptions& f) {
   Progress bar("extract rgbd", f.run.quiet ? 0 : static_cast<long long>(dirs.size()));
   for (size_t k = 0; k < dirs.size(); ++k) {
     const std::string& d = dirs[k];
-    // The camera: --config's camera: section, else the sequence's camera.yaml, else defaults.
-    const io::CameraConfig cam = camera_given ? fallback : io::CameraConfigOfSequence(d, fallback);
-    const io::RgbdSequence seq = io::OpenRgbdSequence(d, cam);
+    const bool is_bag = !f.bag.empty() && k + 1 == dirs.size();
+    // The camera: --config's camera: section, else the sequence's camera.yaml, else defaults (a
+    // bag: its camera info's intrinsics, the rest from --config or the defaults).
+    const io::RgbdSequence seq =
+        is_bag ? io::OpenRgbdBag(d, f.topics, fallback)
+               : io::OpenRgbdSequence(
+                     d, camera_given ? fallback : io::CameraConfigOfSequence(d, fallback));
+    for (const std::string& w : seq.warnings) LogWarning(w);
     const RgbdSequenceResult r = ExtractRgbdSequence(seq, o);
     for (Json rec : r.frames) {
       rec["sequence"] = d;
@@ -243,7 +257,7 @@ void RunExtractRgbd(const ExtractRgbdOptions& f) {
     }
     if (model) {
       // Evidence: each detection's P(context); smoothed per track over the trailing window.
-      const std::map<int, std::string> truth = f.mapping.empty()
+      const std::map<int, std::string> truth = f.mapping.empty() || is_bag
                                                    ? std::map<int, std::string>{}
                                                    : TruthContexts(d, f.mapping, model->labels);
       const int contexts = model->labels.size();
@@ -287,6 +301,10 @@ void RunExtractRgbd(const ExtractRgbdOptions& f) {
         {"depth_unmatched", seq.depth_unmatched},
         {"tracks", r.tracks},
         {"detect_ms_per_frame", r.scan.loaded > 0 ? 1000 * r.detect_seconds / r.scan.loaded : 0.0}};
+    if (is_bag) {
+      pj["camera"] = seq.camera.ToJson();  // the intrinsics as taken from the bag (or config)
+      pj["warnings"] = seq.warnings;
+    }
     if (r.score) {
       pj["score"] = r.score->ToJson();
       any_score = true;
@@ -348,6 +366,10 @@ void RunExtractRgbd(const ExtractRgbdOptions& f) {
           ".\n";
   AtomicWriteFile(JoinPath(f.run.out, "summary.md"), md);
   WriteProvenance(f.run.out, {{"inputs", f.inputs},
+                              {"bag", f.bag},
+                              {"depth_topic", f.topics.depth},
+                              {"rgb_topic", f.topics.rgb},
+                              {"camera_info_topic", f.topics.camera_info},
                               {"skip_bad", f.skip_bad},
                               {"model", f.model},
                               {"place", f.place},

@@ -56,9 +56,13 @@ RgbdSequenceResult ExtractRgbdSequence(const io::RgbdSequence& seq, const RgbdSe
 struct ExtractRgbdOptions {
   RunOptions run;                   // the common flags the command takes
   std::vector<std::string> inputs;  // <inputs>: sequence folders
-  bool skip_bad = false;            // --skip-bad: skip and count bad frames instead of stopping
-  std::string model;                // --model: HOG model of hsm train hog: write context evidence
-  std::string place = "rgbd";       // --place: the evidence records' place
+  // --bag: a ROS 1 bag, one more sequence after the folders' (io::OpenRgbdBag), with its
+  // --depth-topic, --rgb-topic and --camera-info-topic
+  std::string bag;
+  io::RgbdBagTopics topics;
+  bool skip_bad = false;       // --skip-bad: skip and count bad frames instead of stopping
+  std::string model;           // --model: HOG model of hsm train hog: write context evidence
+  std::string place = "rgbd";  // --place: the evidence records' place
   // --mapping: activity -> context mapping: ground truth of the evidence from the renderer's
   // skeleton.jsonl
   std::string mapping;
