@@ -10,7 +10,7 @@ void RegisterExtractRgbd(CLI::App* extract) {
   auto* f = &flags;
   CLI::App* c = AddCommand(
       extract, "rgbd",
-      "Detect and track people in TUM RGB-D sequences by depth (thesis §4.1.2.2).\n"
+      "Detect and track people in TUM RGB-D sequences or ROS 1 bags by depth (thesis §4.1.2.2).\n"
       "Each input is a sequence folder (rgb.txt, depth.txt, rgb/, depth/) or a folder holding\n"
       "several (e.g. the output of hsm render). The camera comes from --config camera:, else\n"
       "the sequence's camera.yaml, else Kinect v1 defaults.\n\n"

@@ -31,7 +31,7 @@ TEST_F(Startup, LoadsNeitherImageCodecsNorObjdetect) {
   for (const std::string& lib : libs)
     for (const char* heavy :
          {"libopencv_imgcodecs", "libopencv_objdetect", "libopencv_dnn", "libprotobuf", "libgdal",
-          "libavcodec", "libpcl_", "libboost", "libassimp"})
+          "libavcodec", "libpcl_", "libboost", "libassimp", "librosbag", "libroscpp", "librostime"})
       EXPECT_EQ(lib.find(heavy), std::string::npos) << lib << " is loaded at start:\n" << r.out;
   EXPECT_LT(libs.size(), 40u) << r.out;  // 149 when OpenCV's codecs were linked
 }
@@ -79,6 +79,25 @@ TEST_F(Startup, PlanesWithoutTheirLibraryIsAClearError) {
       bin, {"extract", "objects", P("flat.pcd"), "--out", P("out2"), "--quiet"}, tmp_.path(),
       {"HSM_PLUGIN_DIR=" + std::filesystem::path(HSM_BINARY).parent_path().string()});
   EXPECT_EQ(ok.exit_code, 0) << ok;
+}
+
+TEST_F(Startup, BagsWithoutTheirLibraryIsAClearError) {
+  // A copy of the binary in a folder with libhsm_hog.so (extract rgbd loads it first) but
+  // without libhsm_rosbag.so (rosbag), and no HSM_PLUGIN_DIR.
+  const std::string bin = P("bin/hsm");
+  std::filesystem::create_directories(P("bin"));
+  std::filesystem::copy_file(HSM_BINARY, bin);
+  std::filesystem::permissions(bin, std::filesystem::perms::owner_all);
+  std::filesystem::copy_file(std::filesystem::path(HSM_BINARY).parent_path() / "libhsm_hog.so",
+                             P("bin/libhsm_hog.so"));
+  WriteFile(P("x.bag"), "#ROSBAG V2.0\n");
+  const RunResult r = RunProgram(bin,
+                                 {"extract", "rgbd", "--bag", P("x.bag"), "--depth-topic", "/d",
+                                  "--rgb-topic", "/c", "--out", P("out"), "--quiet"},
+                                 tmp_.path(), {"HSM_PLUGIN_DIR=" + P("nowhere")});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("ROS bags need libhsm_rosbag.so"), std::string::npos) << r;
+  EXPECT_NE(r.err.find(P("bin") + "/libhsm_rosbag.so"), std::string::npos) << r;
 }
 
 }  // namespace
