@@ -151,13 +151,16 @@ TEST(RosBag, ColourEncodings) {
     w.Image(kRgbTopic, 1, "rgba8", rgba);
     w.Image(kRgbTopic, 2, "bgra8", bgra);
     w.Image(kRgbTopic, 3, "mono8", mono);
-    for (int k = 1; k <= 3; ++k) w.Image(kDepthTopic, k, "16UC1", BagDepthMm(0));
+    // is_bigendian says nothing about 8-bit samples.
+    w.Image(kRgbTopic, 4, "rgb8", BagRgb(1), -1, /*big_endian=*/true);
+    for (int k = 1; k <= 4; ++k) w.Image(kDepthTopic, k, "16UC1", BagDepthMm(0));
   }
   const RgbdSequence seq = OpenRgbdBag(path, BagTopics(), BagConfig());
-  ASSERT_EQ(seq.frames.size(), 3u);
+  ASSERT_EQ(seq.frames.size(), 4u);
   EXPECT_EQ(LoadRgbdFrame(seq, 0).rgb.at<cv::Vec3b>(1, 1), cv::Vec3b(rgb[2], rgb[1], rgb[0]));
   EXPECT_EQ(LoadRgbdFrame(seq, 1).rgb.at<cv::Vec3b>(1, 1), cv::Vec3b(rgb[2], rgb[1], rgb[0]));
   EXPECT_EQ(LoadRgbdFrame(seq, 2).rgb.at<cv::Vec3b>(1, 1), cv::Vec3b(77, 77, 77));
+  EXPECT_EQ(LoadRgbdFrame(seq, 3).rgb.at<cv::Vec3b>(2, 3), cv::Vec3b(40, 60, 60));
 }
 
 TEST(RosBag, NoCameraInfoTakesTheConfigsCameraWithAWarning) {

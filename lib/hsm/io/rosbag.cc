@@ -64,8 +64,8 @@ cv::Mat BagRows(const HsmBagImage& im, int type, const std::string& where) {
             im.width, " pixels of ", pixel, " bytes (", im.encoding, ")");
   HSM_CHECK(im.size == static_cast<size_t>(im.step) * im.height, DataError, where, im.size,
             " data bytes, expected step ", im.step, " x height ", im.height);
-  HSM_CHECK(pixel == 1 || im.is_bigendian == 0, DataError, where, "a big-endian ", im.encoding,
-            " image (only little-endian multi-byte pixels are read)");
+  HSM_CHECK(CV_ELEM_SIZE1(type) == 1 || im.is_bigendian == 0, DataError, where, "a big-endian ",
+            im.encoding, " image (only little-endian 16- and 32-bit samples are read)");
   // The plugin's buffer is overwritten by the next read: clone.
   return cv::Mat(static_cast<int>(im.height), static_cast<int>(im.width), type,
                  const_cast<uint8_t*>(im.data), im.step)

@@ -8,9 +8,9 @@
 //   depth  16UC1 (mono16): millimetres, depth_m = value / 1000, 0 = none;
 //          32FC1: metres, NaN, inf and <= 0 = none (0 in depth_m)
 //   colour rgb8, bgr8, rgba8, bgra8, mono8 -> CV_8UC3 BGR
-// Any other encoding, a big-endian 16- or 32-bit image, or a step / data size that does not fit
-// the width, height and encoding is a DataError naming the bag, topic, message index and what
-// was found.
+// Any other encoding, a big-endian 16- or 32-bit image (the flag means nothing for 8-bit ones), or
+// a step / data size that does not fit the width, height and encoding is a DataError naming the
+// bag, topic, message index and what was found.
 #include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
