@@ -4,6 +4,7 @@
 // topic, a wrong type and no camera info.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
