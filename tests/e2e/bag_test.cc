@@ -4,6 +4,7 @@
 // topic, a wrong type and no camera info.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -215,6 +216,21 @@ TEST(BagExtractRgbd, ErrorsAndWarningsOfTheCommand) {
   r = RunBag(cut, {"--out", tmp.path() + "/o_cut"}, tmp.path());
   EXPECT_EQ(r.exit_code, 1) << r;
   EXPECT_NE(r.err.find(cut + ": not a readable ROS 1 bag"), std::string::npos) << r;
+  // A corrupt record header at the end (the last copy of the first frame's stamp, 1000 s 0 ns,
+  // is in the chunk's info record): the reason, and none of rosbag's own log lines.
+  std::string bytes = ReadFile(good);
+  const uint32_t first[2] = {1000, 0};
+  const size_t at = bytes.rfind(std::string(reinterpret_cast<const char*>(first), 8));
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 11] = static_cast<char>(0xbc);
+  const std::string bad = tmp.path() + "/bad.bag";
+  WriteFile(bad, bytes);
+  r = RunBag(bad, {"--out", tmp.path() + "/o_bad"}, tmp.path());
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find(bad + ": not a readable ROS 1 bag (Error reading CHUNK_INFO"),
+            std::string::npos)
+      << r;
+  EXPECT_EQ(r.err.find("TCPROS"), std::string::npos) << r;
   // Flags: --bag without its topics, topics without --bag, no input at all.
   r = RunHsm({"extract", "rgbd", "--bag", good, "--out", tmp.path() + "/o_f"}, tmp.path());
   EXPECT_EQ(r.exit_code, 2) << r;

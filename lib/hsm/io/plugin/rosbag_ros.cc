@@ -5,6 +5,7 @@
 // Every exception rosbag throws (rosbag::BagException and its subclasses for unreadable,
 // truncated or unindexed files; ros::serialization errors for a message shorter than its type)
 // is caught here and returned as a message.
+#include <console_bridge/console.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -83,6 +84,9 @@ __attribute__((visibility("default"))) int hsm_rosbag_version() { return HSM_ROS
 // Opens a bag and indexes its messages per topic; a handle, or null (message in err).
 __attribute__((visibility("default"))) void* hsm_rosbag_open(const char* path, char* err,
                                                              size_t err_len) {
+  // rosbag's libraries log what they refuse through console_bridge to stderr ("Error: Received
+  // an invalid TCPROS header..."); the reason comes back in err, named with the file, instead.
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   std::unique_ptr<OpenBag> b;
   const int rc = Guarded(err, err_len, [&] {
     b = std::make_unique<OpenBag>();
