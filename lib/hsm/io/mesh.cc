@@ -1,19 +1,9 @@
 #include "hsm/io/mesh.h"
 
-#include <fcntl.h>
-#include <poll.h>
-#include <sys/prctl.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -23,6 +13,7 @@
 #include "hsm/core/file.h"
 #include "hsm/core/limits.h"
 #include "hsm/core/plugin.h"
+#include "hsm/core/watched_child.h"
 #include "hsm/io/image.h"
 
 namespace hsm::io {
@@ -167,9 +158,8 @@ std::string LoadForPipe(const MeshPlugin& p, const std::string& path, bool ignor
   void* raw = p.open(path.c_str(), ignore_up_axis ? 1 : 0, err, sizeof err);
   // assimp's importer turns a bad_alloc into its error string; the plugin's own says so too.
   if (!raw && (std::string(err) == "out of memory" || std::string(err) == "std::bad_alloc"))
-    return std::string(1, '\1') + "assimp ran out of the memory left to it reading the file" +
-           LimitHint("max_memory_mb", std::round(MemoryLimitMb()));
-  if (!raw) return std::string(1, '\1') + "not a mesh assimp can read: " + err;
+    throw std::bad_alloc();
+  if (!raw) throw DataError(std::string("not a mesh assimp can read: ") + err);
   const std::unique_ptr<void, MeshPlugin::Close> h(raw, p.close);
   long nv = 0, nt = 0, nm = 0;
   p.counts(h.get(), &nv, &nt, &nm);
@@ -180,7 +170,7 @@ std::string LoadForPipe(const MeshPlugin& p, const std::string& path, bool ignor
   l.material.resize(static_cast<size_t>(nv));
   l.tri.resize(3 * static_cast<size_t>(nt));
   p.copy(h.get(), l.xyz.data(), l.uv.data(), l.rgb.data(), l.material.data(), l.tri.data());
-  std::string out(1, '\0');
+  std::string out;
   PutArray(l.xyz, &out);
   PutArray(l.uv, &out);
   PutArray(l.rgb, &out);
@@ -196,126 +186,35 @@ std::string LoadForPipe(const MeshPlugin& p, const std::string& path, bool ignor
   return out;
 }
 
-// Whether this build runs under AddressSanitizer, whose shadow memory an address-space limit
-// would leave no room for.
-constexpr bool kAddressSanitizer =
-#if defined(__SANITIZE_ADDRESS__)
-    true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-    true;
-#else
-    false;
-#endif
-#else
-    false;
-#endif
-
-// assimp reads the file in a child process that this one watches, so that nothing assimp does
-// with a malformed file harms the command: the child is killed when its memory passes what the
-// memory limit leaves (limits.max_memory_mb less this process' own) or when it takes longer than
-// limits.max_mesh_seconds, and a crash (assimp 5.2 overflows its stack on a node that instances
-// itself, loops without end on a controller that is its own source) is an error naming the
-// file. A clean read comes back through a pipe.
+// assimp reads the file in a child process that this one watches (core/watched_child.h), so
+// that nothing assimp does with a malformed file harms the command: the child is killed when its
+// memory passes what the memory limit leaves (limits.max_memory_mb less this process' own) or
+// when it takes longer than limits.max_mesh_seconds, and a crash (assimp 5.2 overflows its stack
+// on a node that instances itself, loops without end on a controller that is its own source) is
+// an error naming the file. A clean read comes back through a pipe.
 Loaded LoadIsolated(const std::string& path, bool ignore_up_axis) {
   const MeshPlugin& p = Plugin();  // loaded here, before the fork: the child loads nothing
-  const double budget_mb = std::max(256.0, MemoryLimitMb() - ResidentMemoryMb());
+  WatchedChildLimits limits;
+  limits.memory_mb = std::max(256.0, MemoryLimitMb() - ResidentMemoryMb());
   std::error_code ec;
   const double file_mb = static_cast<double>(fs::file_size(path, ec)) / 1e6;
-  const double max_s = CurrentLimits().max_mesh_seconds > 0 ? CurrentLimits().max_mesh_seconds
-                                                            : 60 + 10 * (ec ? 0 : file_mb);
-  int fds[2];
-  HSM_CHECK(::pipe2(fds, O_CLOEXEC) == 0, IoError, path,
-            ": cannot start the mesh reader: ", std::strerror(errno));
-  std::fflush(nullptr);
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    const std::string err = std::strerror(errno);
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw IoError(path + ": cannot start the mesh reader: " + err);
-  }
-  if (pid == 0) {  // the child: read, write the result, leave without running any destructor
-    ::close(fds[0]);
-    // Never outlives the command (it shares its output folder's lock), nor loops unwatched.
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(4);
-    const rlim_t cpu = static_cast<rlim_t>(max_s) + 5;
-    const rlimit c{cpu, cpu};
-    ::setrlimit(RLIMIT_CPU, &c);
-    if (!kAddressSanitizer) {  // a hard bound behind the watch: what is mapped now + the budget
-      const rlim_t bytes = static_cast<rlim_t>((AddressSpaceMb() + budget_mb) * 1e6);
-      const rlimit r{bytes, bytes};
-      ::setrlimit(RLIMIT_AS, &r);
-    }
-    std::string out;
-    try {
-      out = LoadForPipe(p, path, ignore_up_axis);
-    } catch (const std::bad_alloc&) {
-      out = std::string(1, '\1') + "assimp ran out of the memory left to it reading the file" +
-            LimitHint("max_memory_mb", std::round(MemoryLimitMb()));
-    } catch (const std::exception& e) {
-      out = std::string(1, '\1') + e.what();
-    } catch (...) {
-      out = std::string(1, '\1') + "unknown error";
-    }
-    for (size_t done = 0; done < out.size();) {
-      const ssize_t n = ::write(fds[1], out.data() + done, out.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) ::_exit(3);
-      done += static_cast<size_t>(n);
-    }
-    ::_exit(0);
-  }
-  ::close(fds[1]);
-  std::string got;
-  std::string why;  // set when the child was killed
-  const auto start = std::chrono::steady_clock::now();
-  char buf[1 << 16];
-  for (;;) {
-    pollfd pfd{fds[0], POLLIN, 0};
-    const int ready = ::poll(&pfd, 1, 10);
-    if (ready > 0) {
-      const ssize_t n = ::read(fds[0], buf, sizeof buf);
-      if (n > 0) {
-        got.append(buf, static_cast<size_t>(n));
-        continue;
-      }
-      if (n == 0) break;  // the child closed the pipe: done, or dead
-      if (errno != EINTR && errno != EAGAIN) break;
-    }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double mb = ResidentMemoryMb(pid);
-    if (mb > budget_mb) {
-      why = internal::Concat("assimp used more than ", std::lround(budget_mb),
-                             " MB reading it, what the memory limit leaves",
-                             LimitHint("max_memory_mb", std::round(MemoryLimitMb())));
-    } else if (seconds > max_s) {
-      why = internal::Concat("assimp took more than ", std::lround(max_s), " s reading it",
-                             LimitHint("max_mesh_seconds", std::round(max_s)));
-    }
-    if (!why.empty()) {
-      ::kill(pid, SIGKILL);
-      break;
-    }
-  }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  HSM_CHECK(why.empty(), DataError, path, ": ", why);
-  HSM_CHECK(!WIFSIGNALED(status), DataError, path, ": assimp crashed reading it (signal ",
-            WTERMSIG(status), ", ", strsignal(WTERMSIG(status)), ")");
-  // Under a sanitizer a crash is reported and ends in an exit code.
-  HSM_CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0 && !got.empty(), DataError, path,
-            ": assimp crashed reading it (exit code ", WIFEXITED(status) ? WEXITSTATUS(status) : -1,
-            ")");
-  HSM_CHECK(got[0] == '\0', DataError, path, ": ", got.substr(1));
+  limits.seconds = CurrentLimits().max_mesh_seconds > 0 ? CurrentLimits().max_mesh_seconds
+                                                        : 60 + 10 * (ec ? 0 : file_mb);
+  const WatchedChildResult r =
+      RunInWatchedChild([&] { return LoadForPipe(p, path, ignore_up_axis); }, limits, path);
+  const std::string memory_hint = LimitHint("max_memory_mb", std::round(MemoryLimitMb()));
+  HSM_CHECK(!r.over_memory, DataError, path, ": assimp used more than ",
+            std::lround(limits.memory_mb), " MB reading it, what the memory limit leaves",
+            memory_hint);
+  HSM_CHECK(!r.over_time, DataError, path, ": assimp took more than ", std::lround(limits.seconds),
+            " s reading it", LimitHint("max_mesh_seconds", std::round(limits.seconds)));
+  HSM_CHECK(!r.out_of_memory, DataError, path,
+            ": assimp ran out of the memory left to it reading the file", memory_hint);
+  HSM_CHECK(!r.threw, DataError, path, ": ", r.exception);
+  HSM_CHECK(r.ok(), DataError, path, ": assimp crashed reading it (", r.Crash(), ")");
+  const std::string& got = r.output;
   Loaded l;
   std::string_view in(got);
-  in.remove_prefix(1);
   std::vector<uint64_t> nm;
   bool ok = GetArray(&in, &l.xyz) && GetArray(&in, &l.uv) && GetArray(&in, &l.rgb) &&
             GetArray(&in, &l.material) && GetArray(&in, &l.tri) && GetArray(&in, &nm) &&

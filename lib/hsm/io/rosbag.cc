@@ -1,14 +1,7 @@
 #include "hsm/io/rosbag.h"
 
-#include <fcntl.h>
-#include <sys/prctl.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
+#include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -16,7 +9,9 @@
 
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
+#include "hsm/core/limits.h"
 #include "hsm/core/plugin.h"
+#include "hsm/core/watched_child.h"
 #include "hsm/io/plugin/rosbag_abi.h"
 
 namespace hsm::io {
@@ -101,69 +96,30 @@ std::string ReadEveryMessage(const BagPlugin& p, const std::string& path) {
 
 // rosbag 1.15 can crash or loop without end on a corrupt bag (a flipped byte in a chunk or index
 // record; found by flipping bytes of small bags), so the bag is read once in a child process
-// first, as io/mesh.cc does with assimp: a crash or a CPU time past 60 s + 1 s per 10 MB is a
-// DataError naming the file, a message rosbag refuses one naming the topic and message index.
-// After a clean read the reads of this process are the same ones and safe. The cost: the image
-// topics are read twice.
+// first, watched as io/mesh.cc's assimp is (core/watched_child.h): a crash, a time past 60 s +
+// 1 s per 10 MB or memory past what limits.max_memory_mb leaves is a DataError naming the file,
+// a message rosbag refuses one naming the topic and message index. After a clean read the
+// reads of this process are the same ones and safe. The cost: the image topics are read twice.
 void CheckInChild(const BagPlugin& p, const std::string& path) {
   std::error_code ec;
   const double mb = static_cast<double>(std::filesystem::file_size(path, ec)) / 1e6;
-  const rlim_t cpu = static_cast<rlim_t>(60 + (ec ? 0 : mb / 10));
-  int fds[2];
-  HSM_CHECK(::pipe2(fds, O_CLOEXEC) == 0, IoError, path,
-            ": cannot start the bag check: ", std::strerror(errno));
-  std::fflush(nullptr);
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    const std::string err = std::strerror(errno);
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw IoError(path + ": cannot start the bag check: " + err);
-  }
-  if (pid == 0) {  // the child: read, tell what failed, leave without running any destructor
-    ::close(fds[0]);
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(4);
-    const rlimit c{cpu, cpu};
-    ::setrlimit(RLIMIT_CPU, &c);
-    std::string out;
-    try {
-      out = ReadEveryMessage(p, path);
-    } catch (...) {
-      out = "unknown error";
-    }
-    for (size_t done = 0; done < out.size();) {
-      const ssize_t n = ::write(fds[1], out.data() + done, out.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) ::_exit(3);
-      done += static_cast<size_t>(n);
-    }
-    ::_exit(out.empty() ? 0 : 1);
-  }
-  ::close(fds[1]);
-  std::string got;
-  char buf[4096];
-  for (;;) {
-    const ssize_t n = ::read(fds[0], buf, sizeof buf);
-    if (n > 0) {
-      got.append(buf, static_cast<size_t>(n));
-    } else if (n == 0 || errno != EINTR) {
-      break;
-    }
-  }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  HSM_CHECK(!(WIFSIGNALED(status) && (WTERMSIG(status) == SIGXCPU || WTERMSIG(status) == SIGKILL)),
-            DataError, path, ": rosbag did not finish reading it in ", cpu,
-            " s of CPU time (a corrupt bag?)");
-  HSM_CHECK(!WIFSIGNALED(status), DataError, path, ": rosbag crashed reading it (signal ",
-            WTERMSIG(status), ", ", strsignal(WTERMSIG(status)), "): a corrupt bag");
-  HSM_CHECK(WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 1), DataError,
-            path, ": rosbag crashed reading it (exit code ",
-            WIFEXITED(status) ? WEXITSTATUS(status) : -1, ")");
+  WatchedChildLimits limits;
+  limits.seconds = 60 + (ec ? 0 : mb / 10);
+  limits.memory_mb = std::max(256.0, MemoryLimitMb() - ResidentMemoryMb());
+  const WatchedChildResult r =
+      RunInWatchedChild([&] { return ReadEveryMessage(p, path); }, limits, path);
+  const std::string memory_hint = LimitHint("max_memory_mb", std::round(MemoryLimitMb()));
+  HSM_CHECK(!r.over_time, DataError, path, ": rosbag did not finish reading it in ",
+            std::lround(limits.seconds), " s (a corrupt bag?)");
+  HSM_CHECK(!r.over_memory, DataError, path, ": rosbag used more than ",
+            std::lround(limits.memory_mb), " MB reading it, what the memory limit leaves",
+            memory_hint);
+  HSM_CHECK(!r.out_of_memory, DataError, path,
+            ": rosbag ran out of the memory left to it reading it", memory_hint);
+  HSM_CHECK(!r.threw, DataError, path, ": ", r.exception);
+  HSM_CHECK(r.ok(), DataError, path, ": rosbag crashed reading it (", r.Crash(),
+            "): a corrupt bag");
+  const std::string& got = r.output;
   if (!got.empty() && got[0] == '\1')
     throw DataError(path + ": not a readable ROS 1 bag (" + got.substr(1) +
                     "; a truncated or never closed bag has no index)");
