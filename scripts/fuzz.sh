@@ -56,11 +56,15 @@ for t in "${targets[@]}"; do
     fi
   done
   log=build-fuzz/$t.log
-  dict=()
-  [ -f fuzz/dicts/"$t".dict ] && dict=(-dict=fuzz/dicts/"$t".dict)
-  if build-fuzz/fuzz_"$t" "$corpus" "${dict[@]}" -max_total_time="$seconds" \
+  opts=()
+  [ -f fuzz/dicts/"$t".dict ] && opts=(-dict=fuzz/dicts/"$t".dict)
+  # Meshes and bags are read in a forked child that hsm watches (core/watched_child.h); the
+  # child inherits libFuzzer's malloc limit, which would report a large allocation of assimp or
+  # rosbag there as the fuzzer's own out-of-memory. hsm's watch bounds the child instead.
+  case "$t" in mesh | rosbag) opts+=(-rss_limit_mb=0) ;; esac
+  if build-fuzz/fuzz_"$t" "$corpus" "${opts[@]}" -max_total_time="$seconds" \
       -artifact_prefix="$crash/" -print_final_stats=1 > "$log" 2>&1; then
-    execs=$(grep -ao 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo ?)
+    execs=$(grep -ao 'stat::number_of_executed_units: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo ?)
     cov=$(grep -ao 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo ?)
     printf 'fuzz %-16s ok: %s runs in %s s, coverage %s edges, corpus %s inputs\n' "$t" "$execs" \
       "$seconds" "$cov" "$(ls "$corpus" | wc -l)"
