@@ -1,9 +1,9 @@
-# hsm baselines: the figures of out/report/figures.json (hsm 8b6e223-dirty), written by `hsm eval compare --bless`;
+# hsm baselines: the figures of out/workflow/report/figures.json (hsm 007ec70), written by `hsm eval compare --bless`;
 # each figure with the tolerance it may move by, in its worse direction, before it counts as regressed.
 figures:
-  benchmarks/line-cover/BM_MinLineCover/layout:0/n:12 over BM_NaiveExact/layout:0/n:12 speed-up: {value: 24.5137997, relative_tolerance: 0.25, better: higher}
-  benchmarks/service-planner/BM_BranchAndBound/10/6 over BM_Dfs/10/6 speed-up: {value: 42.0995514, relative_tolerance: 0.25, better: higher}
-  benchmarks/sparse-fusion/BM_Fuse/mode:0 over BM_NaiveDenseFuse speed-up: {value: 1.50966681, relative_tolerance: 0.25, better: higher}
+  benchmarks/line-cover/BM_MinLineCover/layout:0/n:12 over BM_NaiveExact/layout:0/n:12 speed-up: {value: 24.2485251, relative_tolerance: 0.25, better: higher}
+  benchmarks/service-planner/BM_BranchAndBound/10/6 over BM_Dfs/10/6 speed-up: {value: 43.1528354, relative_tolerance: 0.25, better: higher}
+  benchmarks/sparse-fusion/BM_Fuse/mode:0 over BM_NaiveDenseFuse speed-up: {value: 1.49624027, relative_tolerance: 0.25, better: higher}
   groups/f-formation/H.maxprox held-out accuracy: {value: 0.711328976, tolerance: 0.005, better: higher}
   groups/f-formation/H.maxprox held-out mean log-likelihood: {value: -0.545835764, tolerance: 0.005458, better: higher}
   groups/f-formation/H.mprox held-out accuracy: {value: 0.711328976, tolerance: 0.005, better: higher}
@@ -18,6 +18,13 @@ figures:
   groups/f-formation/ospace held-out F1 T=2/3: {value: 0.761861726, tolerance: 0.005, better: higher}
   groups/f-formation/proximity held-out F1 T=1: {value: 0.418703507, tolerance: 0.005, better: higher}
   groups/f-formation/proximity held-out F1 T=2/3: {value: 0.640807651, tolerance: 0.005, better: higher}
+  objects/mosd/Depth HSSL pooled accuracy: {value: 0.951219512, tolerance: 0.005, better: higher}
+  objects/mosd/HSSD + Depth HSSL pooled accuracy: {value: 1, tolerance: 0.005, better: higher}
+  objects/mosd/HSSD + Intensity + Depth HSSL pooled accuracy: {value: 1, tolerance: 0.005, better: higher}
+  objects/mosd/HSSD pooled accuracy: {value: 1, tolerance: 0.005, better: higher}
+  objects/mosd/Intensity + Depth HSSL pooled accuracy: {value: 0.93902439, tolerance: 0.005, better: higher}
+  objects/mosd/Intensity HSSL pooled accuracy: {value: 0.847560976, tolerance: 0.005, better: higher}
+  objects/mosd/VFH pooled accuracy: {value: 0.975609756, tolerance: 0.005, better: higher}
   offices/office-4p-s1/pooled accuracy, classifier 0.2, T: {value: 0.643750579, tolerance: 0.005, better: higher}
   offices/office-4p-s1/pooled accuracy, classifier 0.2, auto: {value: 0.911331419, tolerance: 0.005, better: higher}
   offices/office-4p-s1/pooled accuracy, classifier 0.2, candidate spectral x1: {value: 0.890762531, tolerance: 0.005, better: higher}
@@ -90,6 +97,20 @@ figures:
   offices/office-8p-s2/pooled accuracy, classifier 0.8, none: {value: 0.805238354, tolerance: 0.005, better: higher}
   offices/office-8p-s2/replay accuracy: {value: 0.841489229, tolerance: 0.005, better: higher}
   offices/office-8p-s2/replay mean log-loss: {value: 0.451721541, tolerance: 0.005, better: lower}
+  renders/kard/detection precision: {value: 0.982683983, tolerance: 0.005, better: higher}
+  renders/kard/detection recall: {value: 0.982683983, tolerance: 0.005, better: higher}
+  renders/kard/detection recall in range: {value: 0.986928105, tolerance: 0.005, better: higher}
+  renders/kard/evidence accuracy on the training views: {value: 0.86784141, tolerance: 0.005, better: higher}
+  renders/kard/lfo accuracy, hog: {value: 0.734722222, tolerance: 0.005, better: higher}
+  renders/kard/lfo accuracy, hog-flat: {value: 0.779166667, tolerance: 0.005, better: higher}
+  renders/kard/lfo accuracy, joint: {value: 0.783333333, tolerance: 0.005, better: higher}
+  renders/kard/lfo accuracy, majority: {value: 0.375, tolerance: 0.005, better: higher}
+  renders/kard/lfo accuracy, posture: {value: 0.783333333, tolerance: 0.005, better: higher}
+  renders/kard/lopo accuracy, hog: {value: 0.38718663, tolerance: 0.005, better: higher}
+  renders/kard/lopo accuracy, hog-flat: {value: 0.381615599, tolerance: 0.005, better: higher}
+  renders/kard/lopo accuracy, joint: {value: 0.331476323, tolerance: 0.005, better: higher}
+  renders/kard/lopo accuracy, majority: {value: 0.378830084, tolerance: 0.005, better: higher}
+  renders/kard/lopo accuracy, posture: {value: 0.331476323, tolerance: 0.005, better: higher}
   skeletons/florence/lfo accuracy, joint: {value: 0.884008097, tolerance: 0.005, better: higher}
   skeletons/florence/lfo accuracy, majority: {value: 0.690283401, tolerance: 0.005, better: higher}
   skeletons/florence/lfo accuracy, posture: {value: 0.884008097, tolerance: 0.005, better: higher}
