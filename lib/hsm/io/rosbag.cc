@@ -207,8 +207,8 @@ BagCameraInfo RosBag::CameraInfo(const BagTopic& topic, long i) const {
   return out;
 }
 
-BagImage RosBag::Depth(const BagTopic& topic, long i) const {
-  std::lock_guard<std::mutex> lock(mutex_);
+BagImage RosBag::ReadImage(const BagTopic& topic, long i, const ImageDecoder& decode) const {
+  std::lock_guard<std::mutex> lock(mutex_);  // the plugin's buffer holds the image until decoded
   char err[1024] = "";
   HsmBagImage im{};
   const std::string where = Where(topic, i);
@@ -217,48 +217,47 @@ BagImage RosBag::Depth(const BagTopic& topic, long i) const {
   BagImage out;
   out.stamp = im.stamp;
   out.encoding = im.encoding;
-  if (out.encoding == "16UC1" || out.encoding == "mono16") {
-    BagRows(im, CV_16UC1, where).convertTo(out.mat, CV_32F, 1.0 / 1000);
-  } else if (out.encoding == "32FC1") {
-    out.mat = BagRows(im, CV_32FC1, where);
-    for (int y = 0; y < out.mat.rows; ++y) {
-      float* row = out.mat.ptr<float>(y);
-      for (int x = 0; x < out.mat.cols; ++x)
-        if (!(std::isfinite(row[x]) && row[x] > 0)) row[x] = 0;
-    }
-  } else {
-    throw DataError(where + "depth encoding '" + out.encoding +
-                    "' (expected 16UC1 or mono16 millimetres, or 32FC1 metres)");
-  }
+  decode(im, where, &out);
   return out;
 }
 
+BagImage RosBag::Depth(const BagTopic& topic, long i) const {
+  return ReadImage(topic, i, [](const HsmBagImage& im, const std::string& where, BagImage* out) {
+    const std::string& e = out->encoding;
+    if (e == "16UC1" || e == "mono16") {
+      BagRows(im, CV_16UC1, where).convertTo(out->mat, CV_32F, 1.0 / 1000);
+    } else if (e == "32FC1") {
+      out->mat = BagRows(im, CV_32FC1, where);
+      for (int y = 0; y < out->mat.rows; ++y) {
+        float* row = out->mat.ptr<float>(y);
+        for (int x = 0; x < out->mat.cols; ++x)
+          if (!(std::isfinite(row[x]) && row[x] > 0)) row[x] = 0;
+      }
+    } else {
+      throw DataError(where + "depth encoding '" + e +
+                      "' (expected 16UC1 or mono16 millimetres, or 32FC1 metres)");
+    }
+  });
+}
+
 BagImage RosBag::Colour(const BagTopic& topic, long i) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  char err[1024] = "";
-  HsmBagImage im{};
-  const std::string where = Where(topic, i);
-  HSM_CHECK(LoadBagPlugin().image(handle_, IndexOf(topic), i, &im, err, sizeof err) == 0, DataError,
-            where, err);
-  BagImage out;
-  out.stamp = im.stamp;
-  out.encoding = im.encoding;
-  const std::string& e = out.encoding;
-  if (e == "bgr8") {
-    out.mat = BagRows(im, CV_8UC3, where);
-  } else if (e == "rgb8") {
-    cv::cvtColor(BagRows(im, CV_8UC3, where), out.mat, cv::COLOR_RGB2BGR);
-  } else if (e == "bgra8") {
-    cv::cvtColor(BagRows(im, CV_8UC4, where), out.mat, cv::COLOR_BGRA2BGR);
-  } else if (e == "rgba8") {
-    cv::cvtColor(BagRows(im, CV_8UC4, where), out.mat, cv::COLOR_RGBA2BGR);
-  } else if (e == "mono8") {
-    cv::cvtColor(BagRows(im, CV_8UC1, where), out.mat, cv::COLOR_GRAY2BGR);
-  } else {
-    throw DataError(where + "colour encoding '" + e +
-                    "' (expected rgb8, bgr8, rgba8, bgra8 or mono8)");
-  }
-  return out;
+  return ReadImage(topic, i, [](const HsmBagImage& im, const std::string& where, BagImage* out) {
+    const std::string& e = out->encoding;
+    if (e == "bgr8") {
+      out->mat = BagRows(im, CV_8UC3, where);
+    } else if (e == "rgb8") {
+      cv::cvtColor(BagRows(im, CV_8UC3, where), out->mat, cv::COLOR_RGB2BGR);
+    } else if (e == "bgra8") {
+      cv::cvtColor(BagRows(im, CV_8UC4, where), out->mat, cv::COLOR_BGRA2BGR);
+    } else if (e == "rgba8") {
+      cv::cvtColor(BagRows(im, CV_8UC4, where), out->mat, cv::COLOR_RGBA2BGR);
+    } else if (e == "mono8") {
+      cv::cvtColor(BagRows(im, CV_8UC1, where), out->mat, cv::COLOR_GRAY2BGR);
+    } else {
+      throw DataError(where + "colour encoding '" + e +
+                      "' (expected rgb8, bgr8, rgba8, bgra8 or mono8)");
+    }
+  });
 }
 
 }  // namespace hsm::io

@@ -11,11 +11,14 @@
 // Any other encoding, a big-endian 16- or 32-bit image (the flag means nothing for 8-bit ones), or
 // a step / data size that does not fit the width, height and encoding is a DataError naming the
 // bag, topic, message index and what was found.
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
+
+struct HsmBagImage;  // io/plugin/rosbag_abi.h
 
 namespace hsm::io {
 
@@ -71,6 +74,11 @@ class RosBag {
   // "<bag>: topic /x message 3: "
   std::string Where(const BagTopic& topic, long i) const;
   long IndexOf(const BagTopic& topic) const;
+  // Message i of an image topic, its stamp and encoding filled and its pixels decoded by
+  // `decode` (from the plugin's buffer, under the lock; `where` prefixes its errors).
+  using ImageDecoder =
+      std::function<void(const HsmBagImage& im, const std::string& where, BagImage* out)>;
+  BagImage ReadImage(const BagTopic& topic, long i, const ImageDecoder& decode) const;
   std::string path_;
   void* handle_ = nullptr;
   std::vector<BagTopic> topics_;
