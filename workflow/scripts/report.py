@@ -247,10 +247,12 @@ def render(doc, comparison, history, sections, pictures, out_dir, report_dir):
          f"<title>hsm evaluation {html.escape(now)}</title><style>{STYLE}</style></head><body>",
          "<h1>hsm evaluation</h1>",
          f'<p class="meta">{html.escape(now)} · hsm {html.escape(versions)} · {len(figures)} '
-         f"figures from {len(sections)} reports · {len(runs)} runs in the history</p>",
+         f"figures from {len(sections)} reports · {len(runs)} run{'' if len(runs) == 1 else 's'} "
+         "in the history</p>",
          f'<p class="summary {"bad" if bad else "ok"}">{html.escape(summary)}</p>']
     md = ["# hsm evaluation", "", f"{now} · hsm {versions} · {len(figures)} figures from "
-          f"{len(sections)} reports · {len(runs)} runs in the history", "", f"**{summary}**", ""]
+          f"{len(sections)} reports · {len(runs)} run{'' if len(runs) == 1 else 's'} in the "
+          "history", "", f"**{summary}**", ""]
     problems = [r for r in rows.values() if r["change"] in ("regressed", "missing")]
     if problems:
         h.append("<h2>Regressed or missing</h2><table><tr><th>figure</th><th>baseline</th>"
@@ -275,7 +277,9 @@ def render(doc, comparison, history, sections, pictures, out_dir, report_dir):
     for kind_name, stages in sets.items():
         names = [n for _, ns in stages for n in ns]
         nbad = sum(status(n) in ("regressed", "missing") for n in names)
-        st = "regressed" if nbad else ("holds" if any(n in rows for n in names) else "none")
+        judged = any(status(n) in ("holds", "improved") for n in names)
+        st = "regressed" if nbad else ("holds" if judged else ("new" if names and all(
+            status(n) == "new" for n in names) else "none"))
         anchor = html.escape(kind_name.replace("/", "-"))
         h.append(f'<tr class="{st}"><td><a href="#{anchor}">{html.escape(kind_name)}</a></td>'
                  f'<td class="num">{len(names)}</td><td class="num">{nbad}</td>'
