@@ -10,12 +10,14 @@
 
 #include "hsm/core/config.h"
 #include "hsm/core/file.h"
+#include "hsm/io/rgbd_sequence.h"
 #include "hsm/mapping/mapping_options.h"
 #include "hsm/perception/group_detection.h"
 #include "hsm/perception/human_evidence.h"
 #include "hsm/pipeline/skeleton_config.h"
 #include "hsm/planning/behaviour_table.h"
 #include "hsm/planning/planner.h"
+#include "hsm/sim/rgbd_render.h"
 #include "hsm/sim/simulator.h"
 
 namespace hsm {
@@ -42,6 +44,11 @@ mapping::MappingOptions ReadRepoConfig(const std::string& path) {
   planning::ReadPlannerOptions(c.Child("planner"));
   sim::SimulateOptions so;
   sim::ReadSimulateOptions(c.Child("simulate"), &so);
+  io::CameraConfig camera;  // hsm render's and extract rgbd's sections
+  io::ReadCameraConfig(c.Child("camera"), &camera);
+  sim::BodyShape body;
+  sim::DepthSensor sensor;
+  sim::ReadRenderOptions(c.Child("render"), &body, &sensor);
   c.Finish();
   return o;
 }
