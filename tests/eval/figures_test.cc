@@ -123,6 +123,8 @@ TEST(Figures, BadFilesAreErrorsNamingFileAndFigure) {
   bad_yaml("figures:\n  a: {value: 1, tolerance: 1, relative_tolerance: 1}\n", {"not both"});
   bad_yaml("figures: [unclosed\n", {"bad.yaml", "not valid YAML"});
   bad_yaml("figures:\n  a\xff: {value: 1}\n", {"bad.yaml", "not valid UTF-8"});  // a raw byte
+  bad_yaml("figures:\n  ? {a: 1}\n  : {value: 1}\n", {"bad.yaml", "name is a map"});
+  bad_yaml("figures:\n  a: {? [x]\n     : 1, value: 1}\n", {"figures.'a'", "not a string"});
   const std::string wrong = tmp.Write("w.json", R"({"format": "hsm.replay", "version": 1})");
   EXPECT_TRUE(ThrowsWith<DataError>([&] { ReadFigureSet(wrong); }, {"w.json", "hsm.figures"}));
   const std::string text = tmp.Write("t.json", FiguresJson(R"("a": "high")"));

@@ -55,6 +55,9 @@ FigureSet ReadBaselines(const std::string& path) {
                     "better}");
   std::set<std::string> seen;
   for (const auto& kv : figures) {
+    if (!kv.first.IsScalar())  // YAML allows a map or a list as a key
+      throw DataError(path + ": figures: a figure's name is a " +
+                      (kv.first.IsMap() ? "map" : "list") + ", not a string");
     const std::string name = kv.first.as<std::string>();
     const std::string where = path + ": figures.'" + name + "'";
     const YAML::Node& e = kv.second;
@@ -63,6 +66,7 @@ FigureSet ReadBaselines(const std::string& path) {
     Figure f{name, 0, FigureRule{}};
     bool has_abs = false, has_rel = false;
     for (const auto& key : e) {
+      if (!key.first.IsScalar()) throw DataError(where + ": a key that is not a string");
       const std::string k = key.first.as<std::string>();
       try {
         if (k == "value") {
