@@ -415,8 +415,12 @@ std::vector<SkeletonFeatures> SequenceFeatures(const geometry::SkeletonSequence&
   }
   // Speed of the torso over a trailing window, between frames whose torso is confident (a lost
   // torso's guessed position would fake a jump). The first window of a track, which has no
-  // past of its full length, uses the span [first frame, first frame + window] instead.
-  const double w = opt.speed_window_s;
+  // past of its full length, uses the span [first frame, first frame + window] instead. A frame
+  // exactly one window back is inside: within 1 us, so that the same recording gives the same
+  // windows whatever its clock's origin and resolution (at 30 Hz a 0.5 s window ends on a frame,
+  // and i / 30 - (i - 15) / 30 is 0.5 only to a rounding, differently for a file's frame times
+  // and a bag's nanosecond stamps).
+  const double w = opt.speed_window_s + 1e-6;
   std::vector<size_t> idx;
   for (size_t i = 0; i < n; ++i)
     if (seq.frames[i].Confidence(Joint::kTorso) >= opt.min_confidence) idx.push_back(i);
