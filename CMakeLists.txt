@@ -145,7 +145,7 @@ set_target_properties(hsm_mesh PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRE
 add_dependencies(hsm_io hsm_mesh)
 
 # libhsm_rosbag.so: ROS 1 bags read by Debian's rosbag_storage (librosbag-dev) and the
-# sensor_msgs message headers (libsensor-msgs-dev), loaded by io/rosbag.cc only when a bag is read
+# sensor_msgs and tf2_msgs message headers (libsensor-msgs-dev, libtf2-msgs-dev), loaded by io/rosbag.cc only when a bag is read
 # (rosbag, boost and the ROS serialisation libraries would otherwise load at every start). Found
 # without the packages' CMake configs: Debian's chain into ament/catkin scripts that need Python
 # modules of a ROS installation. rosbag's headers include pluginlib's, which Debian installs in
@@ -153,6 +153,7 @@ add_dependencies(hsm_io hsm_mesh)
 # and the tests' bag writer; libhsm_io never links it.
 find_path(ROSBAG_INCLUDE_DIR NAMES rosbag/bag.h REQUIRED)
 find_path(SENSOR_MSGS_INCLUDE_DIR NAMES sensor_msgs/Image.h REQUIRED)
+find_path(TF2_MSGS_INCLUDE_DIR NAMES tf2_msgs/TFMessage.h REQUIRED)
 add_library(hsm_rosbag_deps INTERFACE)
 foreach(header pluginlib/class_loader.hpp class_loader/multi_library_class_loader.hpp
        rcpputils/shared_library.hpp rcutils/shared_library.h
@@ -162,7 +163,8 @@ foreach(header pluginlib/class_loader.hpp class_loader/multi_library_class_loade
   target_include_directories(hsm_rosbag_deps SYSTEM INTERFACE ${ROSBAG_NESTED_${nested}})
 endforeach()
 target_include_directories(hsm_rosbag_deps SYSTEM INTERFACE ${ROSBAG_INCLUDE_DIR}
-                                                            ${SENSOR_MSGS_INCLUDE_DIR})
+                                                            ${SENSOR_MSGS_INCLUDE_DIR}
+                                                            ${TF2_MSGS_INCLUDE_DIR})
 foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
   find_library(ROSBAG_LIB_${lib} NAMES ${lib} REQUIRED)
   target_link_libraries(hsm_rosbag_deps INTERFACE ${ROSBAG_LIB_${lib}})

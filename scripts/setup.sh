@@ -7,8 +7,8 @@ PKGS=(
   nlohmann-json3-dev libyaml-cpp-dev libeigen3-dev libcli11-dev
   libopencv-dev libsvm-dev libsvm-tools liblinear-dev
   libpng-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev python3 time
-  libpcl-dev libassimp-dev librosbag-dev libsensor-msgs-dev clang libclang-rt-14-dev
-  snakemake slurm-wlm munge chromium
+  libpcl-dev libassimp-dev librosbag-dev libsensor-msgs-dev libtf2-msgs-dev
+  clang libclang-rt-14-dev snakemake slurm-wlm munge chromium
 )
 missing=()
 for p in "${PKGS[@]}"; do

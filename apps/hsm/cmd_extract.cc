@@ -23,15 +23,19 @@ void RegisterExtract(CLI::App& app) {
       "frames, invalid frames, the 'up' used) and the effective config.\n\n"
       "Formats: kard, florence, utkinect (file names carry person and activity), cad60\n"
       "(original CSV layout; needs --labels file,person,activity) and hsm (skeleton JSON\n"
-      "Lines). A frame with NaN/infinite coordinates is dropped and counted; a frame with\n"
+      "Lines) and rosbag (a ROS 1 bag's skeleton tracker joints on /tf, e.g. openni_tracker's\n"
+      "head_1 ... right_foot_1: one sequence per user; --labels names person and activity per\n"
+      "bag). A frame with NaN/infinite coordinates is dropped and counted; a frame with\n"
       "unconfident joints is kept but marked invalid (train and classify skip it).\n\n"
       "Examples:\n"
       "  hsm extract skeleton $HSM_DATA/skeletons/kard --format kard --out out/kard\n"
       "  hsm extract skeleton ~/CAD-60 --format cad60 --labels ~/CAD-60/labels.csv --out "
-      "out/cad60");
+      "out/cad60\n"
+      "  hsm extract skeleton ~/bags --format rosbag --labels ~/bags/labels.csv --out out/bags");
   AddCommonFlags(c, &f->run, "out/extract-skeleton", kConfigFlag);
   c->add_option("data", f->data, "data set folder (or one file)")->required();
-  c->add_option("--format", f->format, "kard, florence, utkinect, cad60 or hsm")->required();
+  c->add_option("--format", f->format, "kard, florence, utkinect, cad60, hsm or rosbag")
+      ->required();
   c->add_option("--labels", f->labels,
                 "CSV 'file,person,activity' (required for cad60; overrides file names)")
       ->check(CLI::ExistingFile);

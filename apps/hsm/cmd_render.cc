@@ -32,7 +32,8 @@ void RegisterRender(CLI::App& app) {
       "      --sequence a01_s01_e01_realworld --views 240 --max-frames 1 --out out/turn");
   AddCommonFlags(c, &f->run, "out/render", kConfigFlag | kSeedFlag);
   c->add_option("--skeletons", f->skeletons, "skeleton data set folder or file")->required();
-  c->add_option("--format", f->format, "cad60 | kard | florence | utkinect | hsm")->required();
+  c->add_option("--format", f->format, "cad60 | kard | florence | utkinect | hsm | rosbag")
+      ->required();
   c->add_option("--labels", f->labels, "labels CSV (file,person,activity), e.g. for CAD-60");
   c->add_option("--sequence", f->sequence,
                 "sequence ids, comma-separated (default: the first --max-sequences)");

@@ -3,6 +3,48 @@
 #include <rosbag/bag.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <tf2_msgs/TFMessage.h>
+
+// ROS 1's older tf/tfMessage: tf2_msgs/TFMessage's fields and md5 under another type name, as
+// bags recorded with the tf package (openni_tracker's) hold it.
+namespace hsm::testing {
+struct Tf1Message {
+  tf2_msgs::TFMessage m;
+};
+}  // namespace hsm::testing
+namespace ros::message_traits {
+template <>
+struct MD5Sum<hsm::testing::Tf1Message> {
+  static const char* value() { return MD5Sum<tf2_msgs::TFMessage>::value(); }
+  static const char* value(const hsm::testing::Tf1Message&) { return value(); }
+};
+template <>
+struct DataType<hsm::testing::Tf1Message> {
+  static const char* value() { return "tf/tfMessage"; }
+  static const char* value(const hsm::testing::Tf1Message&) { return value(); }
+};
+template <>
+struct Definition<hsm::testing::Tf1Message> {
+  static const char* value() { return Definition<tf2_msgs::TFMessage>::value(); }
+  static const char* value(const hsm::testing::Tf1Message&) { return value(); }
+};
+}  // namespace ros::message_traits
+namespace ros::serialization {
+template <>
+struct Serializer<hsm::testing::Tf1Message> {
+  template <typename Stream>
+  inline static void write(Stream& s, const hsm::testing::Tf1Message& t) {
+    s.next(t.m);
+  }
+  template <typename Stream>
+  inline static void read(Stream& s, hsm::testing::Tf1Message& t) {
+    s.next(t.m);
+  }
+  inline static uint32_t serializedLength(const hsm::testing::Tf1Message& t) {
+    return serializationLength(t.m);
+  }
+};
+}  // namespace ros::serialization
 
 namespace hsm::testing {
 
@@ -50,6 +92,26 @@ void BagWriter::CameraInfo(const std::string& topic, double stamp, int width, in
   ci.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   ci.P = {fx, 0, cx, 0, 0, fy, cy, 0, 0, 0, 1, 0};
   impl_->bag.write(topic, RosTime(stamp), ci);
+}
+
+void BagWriter::Transforms(const std::string& topic, double record_t,
+                           const std::vector<Transform>& ts, bool tf1_type) {
+  tf2_msgs::TFMessage m;
+  for (const Transform& t : ts) {
+    geometry_msgs::TransformStamped g;
+    g.header.stamp = RosTime(t.stamp);
+    g.header.frame_id = t.parent;
+    g.child_frame_id = t.child;
+    g.transform.translation.x = t.x;
+    g.transform.translation.y = t.y;
+    g.transform.translation.z = t.z;
+    g.transform.rotation.w = 1;
+    m.transforms.push_back(g);
+  }
+  if (tf1_type)
+    impl_->bag.write(topic, RosTime(record_t), Tf1Message{m});
+  else
+    impl_->bag.write(topic, RosTime(record_t), m);
 }
 
 void BagWriter::Close() {

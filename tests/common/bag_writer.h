@@ -5,6 +5,7 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 namespace hsm::testing {
 
@@ -21,6 +22,17 @@ class BagWriter {
   // A sensor_msgs/CameraInfo with K = fx 0 cx / 0 fy cy / 0 0 1.
   void CameraInfo(const std::string& topic, double stamp, int width, int height, double fx,
                   double fy, double cx, double cy);
+  // One transform of a tf2_msgs/TFMessage: header stamp and frame, child frame, translation
+  // (metres) and the identity rotation.
+  struct Transform {
+    double stamp = 0;
+    std::string parent, child;
+    double x = 0, y = 0, z = 0;
+  };
+  // A tf2_msgs/TFMessage (or, with `tf1_type`, the same fields as ROS 1's older tf/tfMessage)
+  // recorded at `record_t`.
+  void Transforms(const std::string& topic, double record_t, const std::vector<Transform>& ts,
+                  bool tf1_type = false);
   void Close();  // writes the index; the destructor closes too
 
  private:

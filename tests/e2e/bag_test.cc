@@ -1,11 +1,15 @@
 // hsm extract rgbd --bag end to end: a bag made (with rosbag itself) from a sequence rendered
 // from real KARD skeleton motion gives the same detections and features as the folder, with
 // 16UC1 (mm) and 32FC1 (m) depth; and the command's messages for a truncated bag, a missing
-// topic, a wrong type and no camera info.
+// topic, a wrong type and no camera info. And a bag's skeleton tracker transforms read by
+// hsm extract skeleton --format rosbag.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,6 +20,7 @@
 #include "e2e/e2e_util.h"
 #include "hsm/io/image.h"
 #include "hsm/io/rgbd_sequence.h"
+#include "hsm/io/skeleton_reader.h"
 
 namespace hsm::e2e {
 namespace {
@@ -242,6 +247,85 @@ TEST(BagExtractRgbd, ErrorsAndWarningsOfTheCommand) {
   r = RunHsm({"extract", "rgbd", "--out", tmp.path() + "/o_h"}, tmp.path());
   EXPECT_EQ(r.exit_code, 2) << r;
   EXPECT_NE(r.err.find("no input"), std::string::npos) << r;
+}
+
+// hsm extract skeleton --format rosbag: a real KARD recording put in a bag as openni_tracker
+// publishes a NITE skeleton (one /tf message per joint, child <joint>_1 in openni_depth_frame,
+// NITE's (X, Y, Z) mm as (Z, -X, Y) m, the joints of a frame 0.1 ms apart, stamps from 1000 s) and
+// a robot frame between them gives the same features as the file, with the labels CSV's person
+// and activity.
+TEST(BagExtractSkeleton, AKardRecordingInAnOpenniTrackerBagGivesTheFilesFeatures) {
+  const std::string file = kBagKard + "/a06_s01_e01_realworld.txt";
+  if (!Exists(file)) GTEST_SKIP() << file << " is not there";
+  TempDir tmp;
+  const auto seqs = io::ReadSkeletonFile(file, io::SkeletonFormat::kKard);
+  ASSERT_EQ(seqs.size(), 1u);
+  const geometry::SkeletonSequence& seq = seqs[0];
+  const std::string bag = tmp.path() + "/desk.bag";
+  {
+    hsm::testing::BagWriter w(bag);
+    for (size_t i = 0; i < seq.frames.size(); ++i) {
+      for (int j = 0; j < geometry::kJointCount; ++j) {
+        const double stamp = kBagShift + seq.time_s[i] + 1e-4 * j;
+        const Eigen::Vector3d& p = seq.frames[i].position_mm[j];
+        const std::string child =
+            std::string(geometry::JointName(static_cast<geometry::Joint>(j))) + "_1";
+        w.Transforms(
+            "/tf", stamp,
+            {{stamp, "openni_depth_frame", child, p.z() / 1000, -p.x() / 1000, p.y() / 1000}});
+      }
+      if (i % 10 == 0) w.Transforms("/tf", kBagShift + seq.time_s[i], {{1, "map", "base_link"}});
+    }
+  }
+  WriteFile(tmp.path() + "/labels.csv", "file,person,activity\ndesk.bag,s01,draw_x\n");
+  RunResult r =
+      RunHsm({"extract", "skeleton", file, "--format", "kard", "--out", tmp.path() + "/o_file"},
+             tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r;
+  r = RunHsm({"extract", "skeleton", bag, "--format", "rosbag", "--labels",
+              tmp.path() + "/labels.csv", "--out", tmp.path() + "/o_bag"},
+             tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const std::vector<std::string> want = ReadLines(tmp.path() + "/o_file/features.csv");
+  const std::vector<std::string> got = ReadLines(tmp.path() + "/o_bag/features.csv");
+  ASSERT_EQ(got.size(), want.size());
+  ASSERT_GT(got.size(), 100u);
+  EXPECT_EQ(got[0], want[0]);
+  auto split = [](const std::string& line) {
+    std::vector<std::string> v;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) v.push_back(f);
+    return v;
+  };
+  for (size_t i = 1; i < got.size(); ++i) {
+    const std::vector<std::string> g = split(got[i]), w = split(want[i]);
+    ASSERT_EQ(g.size(), w.size()) << got[i];
+    EXPECT_EQ(g[0], "desk_user1");
+    for (size_t c = 1; c < g.size(); ++c) {
+      char* end = nullptr;
+      const double a = std::strtod(g[c].c_str(), &end);
+      if (end == g[c].c_str() || *end != '\0') {  // person, activity, posture
+        EXPECT_EQ(g[c], w[c]) << "row " << i << " column " << c;
+        continue;
+      }
+      // time_s is the bag's own time: the stamps, kBagShift on.
+      const double b = std::strtod(w[c].c_str(), nullptr) + (c == 4 ? kBagShift : 0);
+      EXPECT_NEAR(a, b, 1e-6 * std::max(1.0, std::abs(b))) << "row " << i << " column " << c;
+    }
+  }
+  // A bag without skeleton frames says what it holds.
+  const std::string empty = tmp.path() + "/robot.bag";
+  {
+    hsm::testing::BagWriter w(empty);
+    w.Transforms("/tf", 1, {{1, "map", "base_link"}, {1, "base_link", "head_camera"}});
+  }
+  r = RunHsm({"extract", "skeleton", empty, "--format", "rosbag", "--out", tmp.path() + "/o_e"},
+             tmp.path());
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_NE(r.err.find("robot.bag: no skeleton joint frames in its transform topics"),
+            std::string::npos)
+      << r;
+  EXPECT_NE(r.err.find("child frames seen: base_link, head_camera"), std::string::npos) << r;
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ struct BagPlugin {
   using Stamp = int (*)(void*, long, long, double*, char*, size_t);
   using Image = int (*)(void*, long, long, HsmBagImage*, char*, size_t);
   using CameraInfo = int (*)(void*, long, long, HsmBagCameraInfo*, char*, size_t);
+  using Transforms = int (*)(void*, long, long, const HsmBagTransform**, size_t*, char*, size_t);
   Open open;
   Close close;
   TopicCount topic_count;
@@ -32,6 +33,7 @@ struct BagPlugin {
   Stamp stamp;
   Image image;
   CameraInfo camera_info;
+  Transforms transforms;
 };
 
 const BagPlugin& LoadBagPlugin() {
@@ -44,7 +46,8 @@ const BagPlugin& LoadBagPlugin() {
                      PluginFunction<BagPlugin::Topic>(lib, "hsm_rosbag_topic"),
                      PluginFunction<BagPlugin::Stamp>(lib, "hsm_rosbag_stamp"),
                      PluginFunction<BagPlugin::Image>(lib, "hsm_rosbag_image"),
-                     PluginFunction<BagPlugin::CameraInfo>(lib, "hsm_rosbag_camera_info")};
+                     PluginFunction<BagPlugin::CameraInfo>(lib, "hsm_rosbag_camera_info"),
+                     PluginFunction<BagPlugin::Transforms>(lib, "hsm_rosbag_transforms")};
   }();
   return p;
 }
@@ -67,8 +70,8 @@ cv::Mat BagRows(const HsmBagImage& im, int type, const std::string& where) {
       .clone();
 }
 
-// Reads every image and camera info message of the bag as the reader will: "" when all read,
-// else what failed ("topic /x message 3: ...").
+// Reads every image, camera info and transform message of the bag as the reader will: "" when all
+// read, else what failed ("topic /x message 3: ...").
 std::string ReadEveryMessage(const BagPlugin& p, const std::string& path) {
   char err[1024] = "";
   void* h = p.open(path.c_str(), err, sizeof err);
@@ -79,12 +82,16 @@ std::string ReadEveryMessage(const BagPlugin& p, const std::string& path) {
     HsmBagTopic t{};
     if (p.topic(h, k, &t) != 0) continue;
     const std::string type = t.type;
-    if (type != "sensor_msgs/Image" && type != "sensor_msgs/CameraInfo") continue;
+    const bool tf = IsTransformType(type);
+    if (type != "sensor_msgs/Image" && type != "sensor_msgs/CameraInfo" && !tf) continue;
     for (long i = 0; i < t.messages && out.empty(); ++i) {
       double stamp = 0;
       HsmBagImage im{};
       HsmBagCameraInfo ci{};
-      const int rc = p.stamp(h, k, i, &stamp, err, sizeof err) != 0 ? -1
+      const HsmBagTransform* ts = nullptr;
+      size_t n = 0;
+      const int rc = tf ? p.transforms(h, k, i, &ts, &n, err, sizeof err)
+                     : p.stamp(h, k, i, &stamp, err, sizeof err) != 0 ? -1
                      : type == "sensor_msgs/Image" ? p.image(h, k, i, &im, err, sizeof err)
                                                    : p.camera_info(h, k, i, &ci, err, sizeof err);
       if (rc != 0) out = internal::Concat("topic ", t.name, " message ", i, ": ", err);
@@ -127,6 +134,10 @@ void CheckInChild(const BagPlugin& p, const std::string& path) {
 }
 
 }  // namespace
+
+bool IsTransformType(const std::string& type) {
+  return type == "tf2_msgs/TFMessage" || type == "tf/tfMessage";
+}
 
 std::shared_ptr<RosBag> RosBag::Open(const std::string& path) {
   HSM_CHECK(FileExists(path), IoError, path, ": no such file");
@@ -258,6 +269,25 @@ BagImage RosBag::Colour(const BagTopic& topic, long i) const {
                       "' (expected rgb8, bgr8, rgba8, bgra8 or mono8)");
     }
   });
+}
+
+std::vector<BagTransform> RosBag::Transforms(const BagTopic& topic, long i) const {
+  std::lock_guard<std::mutex> lock(mutex_);  // the plugin's buffer holds them until copied
+  char err[1024] = "";
+  const HsmBagTransform* ts = nullptr;
+  size_t n = 0;
+  HSM_CHECK(LoadBagPlugin().transforms(handle_, IndexOf(topic), i, &ts, &n, err, sizeof err) == 0,
+            DataError, Where(topic, i), err);
+  std::vector<BagTransform> out(n);
+  for (size_t j = 0; j < n; ++j) {
+    BagTransform& t = out[j];
+    t.stamp = ts[j].stamp;
+    t.parent = ts[j].frame_id;
+    t.child = ts[j].child_frame_id;
+    for (int c = 0; c < 3; ++c) t.translation[c] = ts[j].translation[c];
+    for (int c = 0; c < 4; ++c) t.rotation[c] = ts[j].rotation[c];
+  }
+  return out;
 }
 
 }  // namespace hsm::io

@@ -11,6 +11,7 @@
 // Any other encoding, a big-endian 16- or 32-bit image (the flag means nothing for 8-bit ones), or
 // a step / data size that does not fit the width, height and encoding is a DataError naming the
 // bag, topic, message index and what was found.
+#include <array>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -40,13 +41,25 @@ struct BagImage {
   cv::Mat mat;  // CV_32FC1 metres for depth, CV_8UC3 BGR for colour
 };
 
+// One transform of a transform message: header stamp (seconds), parent and child frame,
+// translation (metres) and rotation (quaternion x, y, z, w).
+struct BagTransform {
+  double stamp = 0;
+  std::string parent, child;
+  std::array<double, 3> translation{};
+  std::array<double, 4> rotation{0, 0, 0, 1};
+};
+
+// True for the two names of the transform message: tf2_msgs/TFMessage and tf/tfMessage.
+bool IsTransformType(const std::string& type);
+
 class RosBag {
  public:
-  // Opens a bag, after reading all its image and camera info messages once in a child process
-  // (rosbag can crash or hang on a corrupt bag; rosbag.cc says more). IoError when the file does
-  // not exist or the plugin cannot be loaded; DataError naming the file when rosbag cannot read
-  // it (not a bag, truncated, never closed, corrupt: crashed or took too long), and the topic and
-  // message index when one message cannot be read.
+  // Opens a bag, after reading all its image, camera info and transform messages once in a child
+  // process (rosbag can crash or hang on a corrupt bag; rosbag.cc says more). IoError when the file
+  // does not exist or the plugin cannot be loaded; DataError naming the file when rosbag cannot
+  // read it (not a bag, truncated, never closed, corrupt: crashed or took too long), and the topic
+  // and message index when one message cannot be read.
   static std::shared_ptr<RosBag> Open(const std::string& path);
   ~RosBag();
   RosBag(const RosBag&) = delete;
@@ -68,6 +81,7 @@ class RosBag {
   BagCameraInfo CameraInfo(const BagTopic& topic, long i) const;
   BagImage Depth(const BagTopic& topic, long i) const;
   BagImage Colour(const BagTopic& topic, long i) const;
+  std::vector<BagTransform> Transforms(const BagTopic& topic, long i) const;
 
  private:
   RosBag() = default;

@@ -27,6 +27,7 @@
 #include "hsm/core/json.h"
 #include "hsm/core/limits.h"
 #include "hsm/core/log.h"
+#include "hsm/io/bag_skeletons.h"
 #include "hsm/io/text_lines.h"
 
 namespace hsm::io {
@@ -43,6 +44,7 @@ constexpr Format kFormats[] = {
     {SkeletonFormat::kFlorence, "florence", "aAA_sS_idN.txt"},
     {SkeletonFormat::kUtkinect, "utkinect", "aAA_sSS_eEE.txt"},
     {SkeletonFormat::kHsm, "hsm", "*.jsonl"},
+    {SkeletonFormat::kRosbag, "rosbag", "*.bag"},
 };
 const Format& FormatInfo(SkeletonFormat f) {
   for (const Format& x : kFormats)
@@ -782,6 +784,9 @@ NameLabels MatchName(std::string_view name, SkeletonFormat format) {
     case SkeletonFormat::kHsm:
       r.matches = name.size() > 6 && name.ends_with(".jsonl");
       return r;
+    case SkeletonFormat::kRosbag:
+      r.matches = name.size() > 4 && name.ends_with(".bag");
+      return r;
   }
   if (!r.matches) return NameLabels{};
   r.person = PersonName(s);
@@ -931,7 +936,7 @@ SkeletonFormat ParseSkeletonFormat(std::string_view name) {
   for (const Format& f : kFormats)
     if (f.name == name) return f.format;
   throw UsageError("unknown skeleton format '" + std::string(name) +
-                   "' (choices: cad60, kard, florence, utkinect, hsm)");
+                   "' (choices: cad60, kard, florence, utkinect, hsm, rosbag)");
 }
 
 std::string_view FormatName(SkeletonFormat f) { return FormatInfo(f).name; }
@@ -942,6 +947,7 @@ namespace {
 std::vector<SkeletonSequence> ReadFile(const std::string& path, SkeletonFormat format,
                                        const SkeletonReadOptions& opt, SkeletonReadStats* stats,
                                        std::string* buffer) {
+  if (format == SkeletonFormat::kRosbag) return ReadBagSkeletons(path, stats);
   const double fps = Fps(opt, path);
   ReadWholeFile(path, buffer);
   const std::string& text = *buffer;
@@ -961,6 +967,7 @@ std::vector<SkeletonSequence> ReadFile(const std::string& path, SkeletonFormat f
       out.push_back(ReadJointLines(path, text, kUtkinectLayout, fps, stats));
       break;
     case SkeletonFormat::kHsm:
+    case SkeletonFormat::kRosbag:
       break;
   }
   return out;
@@ -1055,10 +1062,11 @@ SkeletonDataset LoadSkeletonDataset(const std::string& path, SkeletonFormat form
       row = &it->second;
     }
     const NameLabels nl = MatchName(name, format);
-    if (!nl.matches && !row && format != SkeletonFormat::kHsm)
+    const bool tracks = format == SkeletonFormat::kHsm || format == SkeletonFormat::kRosbag;
+    if (!nl.matches && !row && !tracks)
       ds.stats.warnings.push_back(fpath + ": the name does not fit " + PatternText(format) +
                                   ": person and activity unknown");
-    if (nl.matches && !row && format != SkeletonFormat::kHsm && format != SkeletonFormat::kCad60)
+    if (nl.matches && !row && !tracks && format != SkeletonFormat::kCad60)
       HSM_CHECK(!nl.activity.empty(), DataError, Where(fpath), "activity number ",
                 nl.activity_number, " is not in the ", FormatName(format),
                 " table (give it in a labels CSV)");
@@ -1067,7 +1075,7 @@ SkeletonDataset LoadSkeletonDataset(const std::string& path, SkeletonFormat form
       if (row) {
         s.person = row->person;
         s.activity = row->activity;
-      } else if (nl.matches && format != SkeletonFormat::kHsm) {
+      } else if (nl.matches && !tracks) {
         s.person = nl.person;
         s.activity = nl.activity;
       }

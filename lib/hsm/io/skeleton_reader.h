@@ -1,10 +1,10 @@
 #pragma once
-// Readers of skeleton data sets (CAD-60, KARD, Florence 3D Actions, UTKinect-Action3D) and of
-// hsm's own skeleton log, all onto the one skeleton model of hsm/geometry/skeleton.h (15 NITE
-// joints, millimetres, sensor frame, anatomical left/right). Layouts: the READMEs of
-// ../shared/data/skeletons/.
+// Readers of skeleton data sets (CAD-60, KARD, Florence 3D Actions, UTKinect-Action3D), of
+// hsm's own skeleton log and of a ROS 1 bag's skeleton tracker transforms, all onto the one
+// skeleton model of hsm/geometry/skeleton.h (15 NITE joints, millimetres, sensor frame,
+// anatomical left/right). Layouts: the READMEs of ../shared/data/skeletons/.
 //
-// File formats (one file = one sequence, except hsm):
+// File formats (one file = one sequence, except hsm and rosbag):
 //   kCad60     one line per frame, comma separated, a comma after the last value allowed:
 //              frame number, then joints 1-11 as 9 orientation values, orientation confidence,
 //              x, y, z, position confidence (14 values), then joints 12-15 as x, y, z, position
@@ -26,6 +26,9 @@
 //   kUtkinect  20 lines per frame `x y z ` in metres (converted to mm), Kinect SDK order;
 //              HipCenter, the wrists and the ankles are not kept.
 //   kHsm       hsm skeleton JSON Lines (below); one sequence per track.
+//   kRosbag    a ROS 1 bag: a skeleton tracker's joints on its transform topics (/tf), one
+//              sequence per tracked user (io/bag_skeletons.h has the rules); times from the
+//              header stamps.
 // For the line-per-joint formats frame_number is the 0-based frame index in the file and
 // time_s = (frame_number - first kept frame_number) / fps; confidences are 1 (the files have
 // none).
@@ -68,16 +71,17 @@
 
 namespace hsm::io {
 
-enum class SkeletonFormat { kCad60, kKard, kFlorence, kUtkinect, kHsm };
+enum class SkeletonFormat { kCad60, kKard, kFlorence, kUtkinect, kHsm, kRosbag };
 
-// "cad60", "kard", "florence", "utkinect", "hsm"; UsageError listing the choices otherwise.
+// "cad60", "kard", "florence", "utkinect", "hsm", "rosbag"; UsageError listing the choices
+// otherwise.
 SkeletonFormat ParseSkeletonFormat(std::string_view name);
 std::string_view FormatName(SkeletonFormat f);
 
 struct SkeletonReadOptions {
   // Frames per second (> 0), or 0 = the format's default: 30 Hz for CAD-60, KARD, Florence and
   // UTKinect (for Florence and UTKinect the true rate is not recoverable from these files).
-  // Ignored for hsm logs (they carry "t"). Negative or non-finite: ConfigError.
+  // Ignored for hsm logs and bags (they carry their times). Negative or non-finite: ConfigError.
   double fps = 0;
 };
 
@@ -89,9 +93,9 @@ struct SkeletonReadStats {
 
 // Reads one file. For the line-per-joint formats and CAD-60 one file = one sequence (id = file
 // stem, source = path, person and activity empty); an hsm log may hold several tracks -> one
-// sequence per track id. Adds to *stats (frames, warnings); with stats == nullptr, warnings go
-// to LogWarning. Throws IoError (unreadable file), DataError (malformed content), ConfigError
-// (bad options).
+// sequence per track id, a bag one per tracked user. Adds to *stats (frames, warnings); with stats
+// == nullptr, warnings go to LogWarning. Throws IoError (unreadable file), DataError (malformed
+// content), ConfigError (bad options).
 std::vector<geometry::SkeletonSequence> ReadSkeletonFile(const std::string& path,
                                                          SkeletonFormat format,
                                                          const SkeletonReadOptions& opt = {},
@@ -111,6 +115,7 @@ struct SkeletonDataset {
 //   CAD-60    *.txt                       none: from CAD-60's activityLabel.txt files or a
 //                                         labels CSV (below)
 //   hsm       *.jsonl                     the records' "person" / "activity"
+//   rosbag    *.bag                       none (a labels CSV gives them per bag)
 // Persons are normalised to two digits ("s01" .. "s10"); activities are the data set's action
 // names in snake_case (KARD 14 "walk", 15 "phone_call", 16 "drink", 17 "sit_down"; Florence 02
 // "drink_from_bottle", 03 "answer_phone", 05 "tight_lace", 08 "read_watch"; UTKinect 05

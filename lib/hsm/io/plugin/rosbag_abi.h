@@ -6,7 +6,7 @@
 #include <stdint.h>
 
 // The interface version hsm_rosbag_version() returns; bumped when anything below changes.
-#define HSM_ROSBAG_INTERFACE 1
+#define HSM_ROSBAG_INTERFACE 2
 
 extern "C" {
 
@@ -34,6 +34,17 @@ struct HsmBagCameraInfo {
   double stamp;
   uint32_t width, height;
   double k[9];
+};
+
+// One geometry_msgs/TransformStamped of a tf2_msgs/TFMessage (or tf/tfMessage: the same fields):
+// the header's stamp and frame, the child frame and the transform. The strings point into the
+// plugin's handle and stay valid until the next call on that handle.
+struct HsmBagTransform {
+  double stamp;
+  const char* frame_id;
+  const char* child_frame_id;
+  double translation[3];  // x, y, z
+  double rotation[4];     // quaternion x, y, z, w
 };
 
 }  // extern "C"

@@ -10,6 +10,7 @@
 #include <rosbag/view.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <cstdio>
 #include <cstring>
@@ -34,6 +35,8 @@ struct OpenBag {
   std::vector<std::string> names, types;
   std::vector<std::vector<rosbag::MessageInstance>> messages;  // per topic
   sensor_msgs::Image image;  // the last image read (HsmBagImage::data points into it)
+  tf2_msgs::TFMessage tf;    // the last transform message read, and its transforms
+  std::vector<HsmBagTransform> transforms;
 };
 
 // Runs fn, turning any exception into a message and -1.
@@ -176,6 +179,30 @@ __attribute__((visibility("default"))) int hsm_rosbag_camera_info(void* h, long 
     out->width = ci->width;
     out->height = ci->height;
     for (int j = 0; j < 9; ++j) out->k[j] = ci->K[j];
+  });
+}
+
+// Message i of topic k as a tf2_msgs/TFMessage (tf/tfMessage has the same definition and md5):
+// *n transforms at *out.
+__attribute__((visibility("default"))) int hsm_rosbag_transforms(void* h, long k, long i,
+                                                                 const HsmBagTransform** out,
+                                                                 size_t* n, char* err,
+                                                                 size_t err_len) {
+  auto* b = static_cast<OpenBag*>(h);
+  return Guarded(err, err_len, [&] {
+    b->tf = *Instantiate<tf2_msgs::TFMessage>(At(*b, k, i), "tf2_msgs/TFMessage");
+    b->transforms.clear();
+    for (const geometry_msgs::TransformStamped& t : b->tf.transforms) {
+      const auto& v = t.transform.translation;
+      const auto& q = t.transform.rotation;
+      b->transforms.push_back({Seconds(t.header.stamp),
+                               t.header.frame_id.c_str(),
+                               t.child_frame_id.c_str(),
+                               {v.x, v.y, v.z},
+                               {q.x, q.y, q.z, q.w}});
+    }
+    *out = b->transforms.data();
+    *n = b->transforms.size();
   });
 }
 
