@@ -220,8 +220,10 @@ TEST(RgbdSequence, WriterRefusesTimeGoingBackAndWrongSizes) {
   RgbdSequenceWriter w(tmp.File("s"), Small());
   cv::Mat bgr, depth;
   Frame(0, Small(), &bgr, &depth);
-  w.Write(1.0, bgr, depth);
-  EXPECT_THROW(w.Write(1.0, bgr, depth), DataError);
+  w.Write(10.0, bgr, depth);
+  EXPECT_THROW(w.Write(10.0, bgr, depth), DataError);
+  EXPECT_THROW(w.Write(10.0000004, bgr, depth), DataError);  // the same file name
+  EXPECT_THROW(w.Write(9.5, bgr, depth), DataError);         // "9.500000" > "10.000000" as text
   EXPECT_THROW(w.Write(0.5, bgr, depth), DataError);
   EXPECT_THROW(w.Write(2.0, cv::Mat(10, 10, CV_8UC3), cv::Mat(10, 10, CV_32FC1)), DataError);
   EXPECT_EQ(w.frames(), 1);
@@ -229,7 +231,7 @@ TEST(RgbdSequence, WriterRefusesTimeGoingBackAndWrongSizes) {
   EXPECT_FALSE(std::ifstream(tmp.File("s/rgb.txt")).good());
   w.Close();
   EXPECT_TRUE(std::ifstream(tmp.File("s/rgb.txt")).good());
-  EXPECT_THROW(w.Write(3.0, bgr, depth), DataError);
+  EXPECT_THROW(w.Write(30.0, bgr, depth), DataError);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -439,7 +440,10 @@ std::string Stamp(double t) {
 void RgbdSequenceWriter::Write(double t, const cv::Mat& bgr, const cv::Mat& depth_m) {
   HSM_CHECK(!closed_, DataError, dir_, ": the writer is closed");
   HSM_CHECK(std::isfinite(t), DataError, dir_, ": timestamp ", t, " is not finite");
-  HSM_CHECK(times_.empty() || Stamp(t) > Stamp(times_.back()) || t > times_.back() + 1e-6,
+  // The files are named by the stamp to 1 us: the names' values must increase (compared as
+  // numbers: "10.000000" sorts before "9.500000" as text).
+  HSM_CHECK(times_.empty() || std::strtod(Stamp(t).c_str(), nullptr) >
+                                  std::strtod(Stamp(times_.back()).c_str(), nullptr),
             DataError, dir_, ": timestamp ", Stamp(t), " does not follow ", Stamp(times_.back()));
   HSM_CHECK(bgr.type() == CV_8UC3 || bgr.type() == CV_8UC1, DataError, dir_, ": frame at ",
             Stamp(t), ": colour must be CV_8UC3 or CV_8UC1");
