@@ -138,11 +138,11 @@ TEST(BagSkeletons, PrefixesAreAllowedAndOtherFramesIgnored) {
     EXPECT_FALSE(s.Add(robot, "/tf", 0)) << c;
   }
   for (int j = 0; j < kJointCount; ++j)
-    EXPECT_TRUE(
-        s.Add(OpenniJoint(j, 4, 0, 1, "openni_depth_frame", j % 2 ? "/" : "tracker/"), "/tf", 0));
+    EXPECT_TRUE(s.Add(
+        OpenniJoint(j, 4, 0, 1, "openni_depth_frame", j % 2 ? "/tracker/" : "tracker/"), "/tf", 0));
   const auto seqs = s.Finish(nullptr);
   ASSERT_EQ(seqs.size(), 1u);
-  EXPECT_EQ(seqs[0].id, "rec_user4");
+  EXPECT_EQ(seqs[0].id, "rec_tracker_user4");
   ExpectNite(seqs[0], 4);
 }
 
@@ -184,8 +184,60 @@ TEST(BagSkeletons, BadTransformsAreNamed) {
     TransformSkeletons s("rec.bag");
     for (int j = 0; j < 14; ++j) s.Add(OpenniJoint(j, 1, 0, 1), "/tf", 0);
     EXPECT_TRUE(ThrowsWith<DataError>([&] { s.Finish(nullptr); },
-                                      {"rec.bag", "no whole frame", "1 partial"}));
+                                      {"rec.bag", "no whole frame: 1 frames lack a joint"}));
   }
+  {
+    // Joint stamps spread over more than half the frame period split every frame.
+    TransformSkeletons s("rec.bag");
+    for (int k = 0; k < 4; ++k)
+      for (int j = 0; j < kJointCount; ++j)
+        s.Add(OpenniJoint(j, 1, k, 10 + k / 30.0 + 0.003 * j), "/tf", k);
+    EXPECT_TRUE(ThrowsWith<DataError>(
+        [&] { s.Finish(nullptr); },
+        {"no whole frame", "by a stamp more than half the frame period", "frame period 0.033"}));
+  }
+  {
+    TransformSkeletons s("rec.bag");
+    EXPECT_TRUE(ThrowsWith<DataError>([&] { s.Add(OpenniJoint(0, 1, 0, 0), "/tf", 4); },
+                                      {"message 4", "head_1", "stamp 0", "unset"}));
+  }
+}
+
+TEST(BagSkeletons, TwoTrackersWithPrefixesAreTwoSetsOfTracks) {
+  TransformSkeletons s("rec.bag");
+  for (int k = 0; k < 2; ++k)
+    for (const std::string prefix : {"cam1/", "/cam2/"})
+      for (int j = 0; j < kJointCount; ++j)
+        s.Add(OpenniJoint(j, 1, k, 10 + k / 30.0, prefix + "openni_depth_frame", prefix), "/tf", k);
+  const auto seqs = s.Finish(nullptr);
+  ASSERT_EQ(seqs.size(), 2u);
+  EXPECT_EQ(seqs[0].id, "rec_cam1_user1");
+  EXPECT_EQ(seqs[1].id, "rec_cam2_user1");
+  ExpectNite(seqs[0], 1);
+  ExpectNite(seqs[1], 1);
+}
+
+TEST(BagSkeletons, AFrameSentTwiceIsKeptOnceAndAGapEndsASequence) {
+  TransformSkeletons s("rec.bag");
+  AddFrames(&s, {1}, 3);
+  AddFrames(&s, {1}, 3);       // the same frames again (a second topic, or a relay)
+  AddFrames(&s, {1}, 3, 105);  // 5 s later: tracking was lost and found again
+  SkeletonReadStats stats;
+  const auto seqs = s.Finish(&stats);
+  ASSERT_EQ(seqs.size(), 2u);
+  EXPECT_EQ(seqs[0].id, "rec_user1");
+  EXPECT_EQ(seqs[1].id, "rec_user1_part2");
+  ASSERT_EQ(seqs[0].frames.size(), 3u);
+  ASSERT_EQ(seqs[1].frames.size(), 3u);
+  ExpectNite(seqs[0], 1);
+  ExpectNite(seqs[1], 1);
+  EXPECT_DOUBLE_EQ(seqs[1].t0_s, 105);
+  EXPECT_EQ(stats.frames_read, 6);
+  EXPECT_EQ(stats.frames_dropped, 3);
+  ASSERT_EQ(stats.warnings.size(), 1u);
+  EXPECT_NE(stats.warnings[0].find("3 skeleton frames sent again with the same stamp"),
+            std::string::npos)
+      << stats.warnings[0];
 }
 
 // A bag as openni_tracker records it: one message per joint on /tf, with a robot frame between.

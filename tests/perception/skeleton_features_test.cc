@@ -351,6 +351,25 @@ TEST(SkeletonFeatures, SpeedOfTheTorsoOverTheWindow) {
   EXPECT_EQ(SequenceFeatures(Sequence({Upright()}, 30), kUp, opt)[0].speed_mm_s, 0);
 }
 
+TEST(SkeletonFeatures, SpeedWindowsDoNotDependOnTheClocksOrigin) {
+  // Accelerating, 30 frames/s: the 0.5 s window ends exactly on a frame, and the same times
+  // taken from a clock at 1.7e9 s (a ROS bag's stamps) differ from i / 30 by roundings.
+  std::vector<Skeleton> frames;
+  for (int i = 0; i < 90; ++i)
+    frames.push_back(
+        Transformed(Upright(), Eigen::Matrix3d::Identity(), {2.0 * i * i, 0, 2000}));
+  SkeletonSequence a = Sequence(frames, 30), b = a;
+  for (size_t i = 0; i < b.time_s.size(); ++i)
+    b.time_s[i] = (1.7e9 + static_cast<double>(i) / 30) - 1.7e9;
+  SkeletonFeatureOptions opt;
+  opt.speed_window_s = 0.5;
+  const auto fa = SequenceFeatures(a, kUp, opt), fb = SequenceFeatures(b, kUp, opt);
+  for (size_t i = 0; i < fa.size(); ++i)
+    EXPECT_NEAR(fa[i].speed_mm_s, fb[i].speed_mm_s, 1e-4 * fa[i].speed_mm_s) << "frame " << i;
+  // A frame exactly one window back is inside it: speed at frame 45 over frames 30..45.
+  EXPECT_NEAR(fa[45].speed_mm_s, 2.0 * (45 * 45 - 30 * 30) / 0.5, 1e-6);
+}
+
 TEST(SkeletonFeatures, LowConfidenceOrDegenerateFramesAreInvalid) {
   SkeletonFeatureOptions opt;
   Skeleton s = Upright();

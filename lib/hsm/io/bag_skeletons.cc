@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "hsm/core/error.h"
+#include "hsm/core/limits.h"
 #include "hsm/core/log.h"
 
 namespace hsm::io {
@@ -25,12 +26,18 @@ namespace {
 struct JointOfUser {
   int joint = 0;
   int user = 0;
+  std::string_view prefix;  // the child frame's path before `<joint>_<N>`, without slashes
 };
 
 // `<joint>_<N>` as the last path component of a child frame, or nothing.
 std::optional<JointOfUser> ParseJointFrame(std::string_view child) {
+  std::string_view prefix;
   const size_t slash = child.rfind('/');
-  if (slash != std::string_view::npos) child.remove_prefix(slash + 1);
+  if (slash != std::string_view::npos) {
+    prefix = child.substr(0, slash);
+    child.remove_prefix(slash + 1);
+    while (!prefix.empty() && prefix.front() == '/') prefix.remove_prefix(1);
+  }
   const size_t us = child.rfind('_');
   if (us == std::string_view::npos || us + 1 >= child.size() || child.size() - us > 7)
     return std::nullopt;
@@ -41,7 +48,7 @@ std::optional<JointOfUser> ParseJointFrame(std::string_view child) {
   }
   const std::string_view name = child.substr(0, us);
   for (int j = 0; j < kJointCount; ++j)
-    if (geometry::JointName(static_cast<Joint>(j)) == name) return JointOfUser{j, user};
+    if (geometry::JointName(static_cast<Joint>(j)) == name) return JointOfUser{j, user, prefix};
   return std::nullopt;
 }
 
@@ -65,20 +72,23 @@ struct TransformSkeletons::Track {
     long message;  // of the topic
   };
   int user = 0;
+  std::string prefix;  // a tf_prefix: one tracker of several
   std::string parent;
   bool optical = false;
-  std::vector<JointSample> samples;  // in the bag's order
+  std::vector<JointSample> samples;  // in the bag's order (freed once grouped)
   std::vector<Skeleton> frames;
   std::vector<double> stamps;
+  double period = 0;  // the tracker's frame period (0: not measured)
 };
 
 TransformSkeletons::TransformSkeletons(std::string path) : path_(std::move(path)) {}
 TransformSkeletons::~TransformSkeletons() = default;
 
-TransformSkeletons::Track& TransformSkeletons::TrackOf(int user, const std::string& parent,
+TransformSkeletons::Track& TransformSkeletons::TrackOf(int user, std::string_view prefix,
+                                                       const std::string& parent,
                                                        const std::string& topic, long message) {
   for (Track& t : tracks_) {
-    if (t.user != user) continue;
+    if (t.user != user || t.prefix != prefix) continue;
     HSM_CHECK(t.parent == parent, DataError, Where(topic, message), ": user ", user,
               "'s joints are in frame '", parent, "', the track's earlier ones in '", t.parent,
               "' (every joint of a track must have one parent frame)");
@@ -86,6 +96,7 @@ TransformSkeletons::Track& TransformSkeletons::TrackOf(int user, const std::stri
   }
   Track& t = tracks_.emplace_back();
   t.user = user;
+  t.prefix = prefix;
   t.parent = parent;
   t.optical = IsOpticalFrame(parent);
   return t;
@@ -106,9 +117,13 @@ bool TransformSkeletons::Add(const BagTransform& tf, const std::string& topic, l
   for (double v : tf.translation)
     HSM_CHECK(std::isfinite(v), DataError, Where(topic, message), ": joint frame '", tf.child,
               "' has a non-finite translation");
-  HSM_CHECK(std::isfinite(tf.stamp), DataError, Where(topic, message), ": joint frame '", tf.child,
-            "' has a non-finite stamp");
-  Track& t = TrackOf(j->user, tf.parent, topic, message);
+  HSM_CHECK(std::isfinite(tf.stamp) && tf.stamp > 0, DataError, Where(topic, message),
+            ": joint frame '", tf.child, "' has stamp ", tf.stamp,
+            " (a zero stamp is unset: the tracker's frames have no time)");
+  Track& t = TrackOf(j->user, j->prefix, tf.parent, topic, message);
+  if ((++samples_ & 65535) == 0)
+    CheckMemory(
+        internal::Concat("reading the skeletons of ", path_, " (", samples_, " joints so far)"));
   const auto it = std::find(topics_.begin(), topics_.end(), topic);  // a bag has a few
   const int k = static_cast<int>(it - topics_.begin());
   if (it == topics_.end()) topics_.push_back(topic);
@@ -137,8 +152,9 @@ void TransformSkeletons::GroupFrames(Track* t) {
       if (st[i] > st[i - 1]) d.push_back(st[i] - st[i - 1]);
     if (!d.empty()) periods.push_back(Median(std::move(d)));
   }
+  t->period = periods.empty() ? 0 : Median(periods);
   const double half_period =
-      periods.empty() ? std::numeric_limits<double>::infinity() : Median(periods) / 2;
+      periods.empty() ? std::numeric_limits<double>::infinity() : t->period / 2;
 
   std::array<bool, kJointCount> have{};
   int joints = 0;
@@ -156,7 +172,13 @@ void TransformSkeletons::GroupFrames(Track* t) {
     joints = 0;
   };
   for (const auto& s : t->samples) {
-    if (joints > 0 && (have[s.joint] || std::abs(s.stamp - t0) > half_period)) end_frame();
+    if (joints > 0 && have[s.joint]) {
+      ++split_by_repeat_;
+      end_frame();
+    } else if (joints > 0 && std::abs(s.stamp - t0) > half_period) {
+      ++split_by_time_;
+      end_frame();
+    }
     if (joints == 0) {
       t0 = s.stamp;
       first = &s;
@@ -167,6 +189,13 @@ void TransformSkeletons::GroupFrames(Track* t) {
     ++joints;
   }
   end_frame();
+  std::vector<Track::JointSample>().swap(t->samples);
+}
+
+std::string TransformSkeletons::PeriodText() const {
+  for (const Track& t : tracks_)
+    if (t.period > 0) return internal::Concat("; frame period ", t.period, " s");
+  return "";
 }
 
 std::vector<SkeletonSequence> TransformSkeletons::Finish(SkeletonReadStats* stats) {
@@ -182,45 +211,73 @@ std::vector<SkeletonSequence> TransformSkeletons::Finish(SkeletonReadStats* stat
   }
   const std::string stem = std::filesystem::path(path_).stem().string();
   std::vector<SkeletonSequence> out;
-  long kept = 0;
+  long kept = 0, duplicates = 0;
   for (Track& t : tracks_) {
     if (t.frames.empty()) continue;
     std::vector<size_t> order(t.frames.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](size_t a, size_t b) { return t.stamps[a] < t.stamps[b]; });
-    SkeletonSequence& s = out.emplace_back();
-    s.id = stem + "_user" + std::to_string(t.user);
-    s.source = path_;
-    s.t0_s = t.stamps[order.front()];
+    std::string id = stem + "_";
+    for (char c : t.prefix) id += c == '/' ? '_' : c;
+    if (!t.prefix.empty()) id += '_';
+    id += "user" + std::to_string(t.user);
+    // A gap of more than a second and ten frame periods ends a sequence: tracking was lost, and
+    // the tracker may give the user number to the next person it finds.
+    const double max_gap = std::max(1.0, 10 * t.period);
+    SkeletonSequence* s = nullptr;
+    int part = 0;
+    double previous = 0;
     for (size_t k : order) {
-      s.frames.push_back(t.frames[k]);
-      s.time_s.push_back(t.stamps[k] - s.t0_s);
-      s.frame_number.push_back(static_cast<long>(k));
+      const double stamp = t.stamps[k];
+      if (s && stamp == previous) {  // the same frame again (sent twice)
+        ++duplicates;
+        continue;
+      }
+      if (!s || stamp - previous > max_gap) {
+        s = &out.emplace_back();
+        s->id = ++part == 1 ? id : id + "_part" + std::to_string(part);
+        s->source = path_;
+        s->t0_s = stamp;
+      }
+      s->frames.push_back(std::move(t.frames[k]));
+      s->time_s.push_back(stamp - s->t0_s);
+      s->frame_number.push_back(static_cast<long>(k));
+      previous = stamp;
+      ++kept;
     }
-    kept += static_cast<long>(s.frames.size());
+    std::vector<Skeleton>().swap(t.frames);
   }
-  HSM_CHECK(!out.empty(), DataError, path_, ": its skeleton joint frames make no whole frame (",
-            dropped_, " partial frames: every frame lacks one of the 15 joints)");
-  if (dropped_ > 0) {
-    const std::string w = internal::Concat(
-        path_, ": ", dropped_, " partial skeleton frame", dropped_ == 1 ? "" : "s",
-        " dropped (a joint missing before the tracker's next frame; the first from ",
-        first_dropped_, ")");
+  HSM_CHECK(!out.empty(), DataError, path_,
+            ": its skeleton joint frames make no whole frame: ", dropped_, " frames lack a joint (",
+            split_by_repeat_, " ended by a joint that came again, ", split_by_time_,
+            " by a stamp more than half the frame period from the frame's first", PeriodText(),
+            ")");
+  auto warn = [&](const std::string& w) {
     if (stats)
       stats->warnings.push_back(w);
     else
       LogWarning(w);
-  }
+  };
+  if (dropped_ > 0)
+    warn(internal::Concat(path_, ": ", dropped_, " partial skeleton frame",
+                          dropped_ == 1 ? "" : "s",
+                          " dropped (a joint missing before the tracker's next frame; the first "
+                          "from ",
+                          first_dropped_, ")"));
+  if (duplicates > 0)
+    warn(internal::Concat(path_, ": ", duplicates, " skeleton frame", duplicates == 1 ? "" : "s",
+                          " sent again with the same stamp (a second transform topic, or the "
+                          "tracker repeating itself) kept once"));
   if (stats) {
     stats->frames_read += kept;
-    stats->frames_dropped += dropped_;
+    stats->frames_dropped += dropped_ + duplicates;
   }
   return out;
 }
 
 std::vector<SkeletonSequence> ReadBagSkeletons(const std::string& path, SkeletonReadStats* stats) {
-  const std::shared_ptr<RosBag> bag = RosBag::Open(path);
+  const std::shared_ptr<RosBag> bag = RosBag::Open(path, BagMessages::kTransforms);
   TransformSkeletons skeletons(path);
   bool any_topic = false;
   for (const BagTopic& topic : bag->topics()) {

@@ -6,11 +6,14 @@
 // the tracker of CAD-60's recordings) sends one transform per joint per frame on /tf, parent the
 // camera's frame (`openni_depth_frame` by default), child `<joint>_<user>` (head_1, neck_1,
 // torso_1, left_shoulder_1, ..., right_foot_1: the 15 joints of the model, by their names in it).
-// Read from every topic of type tf2_msgs/TFMessage or tf/tfMessage:
-//   * joints: transforms whose child frame's last path component is `<joint>_<N>` (a tf_prefix
-//     such as `tracker/head_1` or `/head_1` is allowed); every other transform (the robot's own
-//     frames, the camera's) is ignored;
-//   * tracks: one per user number N, in order of first appearance; id `<bag stem>_user<N>`,
+// Read from every topic of type tf2_msgs/TFMessage or tf/tfMessage (one topic after the other,
+// each in the bag's order; their messages are read once in a watched child first, as rosbag.h
+// says):
+//   * joints: transforms whose child frame's last path component is `<joint>_<N>`; what comes
+//     before it is a tf_prefix (`cam1/head_1`), one tracker of several; every other transform
+//     (the robot's own frames, the camera's) is ignored;
+//   * tracks: one per tracker and user number, in order of first appearance; id
+//     `<bag stem>_user<N>` (with a prefix `<bag stem>_<prefix>_user<N>`, slashes as `_`);
 //     person and activity unknown (a labels CSV gives them per bag);
 //   * frames: a user's joints in message order, a frame ending when a joint comes again or its
 //     stamp is more than half the tracker's frame period from the frame's first (the period: the
@@ -20,7 +23,12 @@
 //     began or ended within a frame, a joint not sent) is dropped, counted in
 //     SkeletonReadStats::frames_dropped with one warning per bag naming the first. A frame's time
 //     is its first joint's header stamp; frames are sorted by it (the bag's receive order may
-//     differ), frame_number = the frame's index in the bag's order;
+//     differ), frame_number = the frame's index in the bag's order. A frame whose stamp equals
+//     the previous one's (sent twice, or on a second transform topic) is kept once, the others
+//     counted as dropped with a warning. A stamp of 0 (unset) is a DataError;
+//   * sequences: a gap of more than 1 s and 10 frame periods ends a track's sequence (tracking
+//     was lost; the tracker may give the number to the next person); the next is
+//     `<id>_part2`, `<id>_part3`, ...;
 //   * axes: the parent frame decides them, by ROS's conventions (REP 103): an `*_optical_frame`
 //     has x right, y down, z forward; any other frame is a body frame, x forward, y left, z up.
 //     Positions become the coordinates NITE itself reports, and CAD-60's files hold (x to the
@@ -35,6 +43,7 @@
 // whole frame, is a DataError naming the bag and listing what it has (its topics, or the child
 // frames seen); a message rosbag cannot read names the topic and message index.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hsm/geometry/skeleton.h"
@@ -61,7 +70,9 @@ class TransformSkeletons {
 
  private:
   struct Track;
-  Track& TrackOf(int user, const std::string& parent, const std::string& topic, long message);
+  Track& TrackOf(int user, std::string_view prefix, const std::string& parent,
+                 const std::string& topic, long message);
+  std::string PeriodText() const;  // "; frame period 0.033 s", or "" when none was measured
   // Track t's joints grouped into frames (rule above); partial frames counted in dropped_.
   void GroupFrames(Track* t);
   std::string path_;
@@ -69,7 +80,7 @@ class TransformSkeletons {
   std::vector<Track> tracks_;
   std::vector<std::string> topics_;          // the topics seen, once each
   std::vector<std::string> other_children_;  // the first few non-joint child frames seen
-  long dropped_ = 0;
+  long dropped_ = 0, split_by_repeat_ = 0, split_by_time_ = 0, samples_ = 0;
   std::string first_dropped_;
 };
 

@@ -70,9 +70,9 @@ cv::Mat BagRows(const HsmBagImage& im, int type, const std::string& where) {
       .clone();
 }
 
-// Reads every image, camera info and transform message of the bag as the reader will: "" when all
-// read, else what failed ("topic /x message 3: ...").
-std::string ReadEveryMessage(const BagPlugin& p, const std::string& path) {
+// Reads every message of the bag that `reads` names (images and camera infos, or transforms) as
+// the reader will: "" when all read, else what failed ("topic /x message 3: ...").
+std::string ReadEveryMessage(const BagPlugin& p, const std::string& path, BagMessages reads) {
   char err[1024] = "";
   void* h = p.open(path.c_str(), err, sizeof err);
   if (!h) return std::string("\1") + err;
@@ -83,14 +83,15 @@ std::string ReadEveryMessage(const BagPlugin& p, const std::string& path) {
     if (p.topic(h, k, &t) != 0) continue;
     const std::string type = t.type;
     const bool tf = IsTransformType(type);
-    if (type != "sensor_msgs/Image" && type != "sensor_msgs/CameraInfo" && !tf) continue;
+    if (tf != (reads == BagMessages::kTransforms)) continue;
+    if (!tf && type != "sensor_msgs/Image" && type != "sensor_msgs/CameraInfo") continue;
     for (long i = 0; i < t.messages && out.empty(); ++i) {
       double stamp = 0;
       HsmBagImage im{};
       HsmBagCameraInfo ci{};
       const HsmBagTransform* ts = nullptr;
-      size_t n = 0;
-      const int rc = tf ? p.transforms(h, k, i, &ts, &n, err, sizeof err)
+      size_t count = 0;
+      const int rc = tf ? p.transforms(h, k, i, &ts, &count, err, sizeof err)
                      : p.stamp(h, k, i, &stamp, err, sizeof err) != 0 ? -1
                      : type == "sensor_msgs/Image" ? p.image(h, k, i, &im, err, sizeof err)
                                                    : p.camera_info(h, k, i, &ci, err, sizeof err);
@@ -107,14 +108,14 @@ std::string ReadEveryMessage(const BagPlugin& p, const std::string& path) {
 // 1 s per 10 MB or memory past what limits.max_memory_mb leaves is a DataError naming the file,
 // a message rosbag refuses one naming the topic and message index. After a clean read the
 // reads of this process are the same ones and safe. The cost: the image topics are read twice.
-void CheckInChild(const BagPlugin& p, const std::string& path) {
+void CheckInChild(const BagPlugin& p, const std::string& path, BagMessages reads) {
   std::error_code ec;
   const double mb = static_cast<double>(std::filesystem::file_size(path, ec)) / 1e6;
   WatchedChildLimits limits;
   limits.seconds = 60 + (ec ? 0 : mb / 10);
   limits.memory_mb = std::max(256.0, MemoryLimitMb() - ResidentMemoryMb());
   const WatchedChildResult r =
-      RunInWatchedChild([&] { return ReadEveryMessage(p, path); }, limits, path);
+      RunInWatchedChild([&] { return ReadEveryMessage(p, path, reads); }, limits, path);
   const std::string memory_hint = LimitHint("max_memory_mb", std::round(MemoryLimitMb()));
   HSM_CHECK(!r.over_time, DataError, path, ": rosbag did not finish reading it in ",
             std::lround(limits.seconds), " s (a corrupt bag?)");
@@ -139,10 +140,10 @@ bool IsTransformType(const std::string& type) {
   return type == "tf2_msgs/TFMessage" || type == "tf/tfMessage";
 }
 
-std::shared_ptr<RosBag> RosBag::Open(const std::string& path) {
+std::shared_ptr<RosBag> RosBag::Open(const std::string& path, BagMessages reads) {
   HSM_CHECK(FileExists(path), IoError, path, ": no such file");
   const BagPlugin& p = LoadBagPlugin();  // loaded here, before the fork: the child loads nothing
-  CheckInChild(p, path);
+  CheckInChild(p, path, reads);
   std::shared_ptr<RosBag> b(new RosBag());
   b->path_ = path;
   char err[1024] = "";

@@ -50,17 +50,22 @@ struct BagTransform {
   std::array<double, 4> rotation{0, 0, 0, 1};
 };
 
+// The messages a reader of the bag takes: the images and camera infos (an RGB-D sequence), or
+// the transforms (skeletons).
+enum class BagMessages { kImages, kTransforms };
+
 // True for the two names of the transform message: tf2_msgs/TFMessage and tf/tfMessage.
 bool IsTransformType(const std::string& type);
 
 class RosBag {
  public:
-  // Opens a bag, after reading all its image, camera info and transform messages once in a child
+  // Opens a bag, after reading every message of the kind `reads` names once in a child
   // process (rosbag can crash or hang on a corrupt bag; rosbag.cc says more). IoError when the file
   // does not exist or the plugin cannot be loaded; DataError naming the file when rosbag cannot
   // read it (not a bag, truncated, never closed, corrupt: crashed or took too long), and the topic
   // and message index when one message cannot be read.
-  static std::shared_ptr<RosBag> Open(const std::string& path);
+  static std::shared_ptr<RosBag> Open(const std::string& path,
+                                      BagMessages reads = BagMessages::kImages);
   ~RosBag();
   RosBag(const RosBag&) = delete;
   RosBag& operator=(const RosBag&) = delete;

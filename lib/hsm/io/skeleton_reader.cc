@@ -947,8 +947,8 @@ namespace {
 std::vector<SkeletonSequence> ReadFile(const std::string& path, SkeletonFormat format,
                                        const SkeletonReadOptions& opt, SkeletonReadStats* stats,
                                        std::string* buffer) {
+  const double fps = Fps(opt, path);  // (checked for every format, used by the line formats)
   if (format == SkeletonFormat::kRosbag) return ReadBagSkeletons(path, stats);
-  const double fps = Fps(opt, path);
   ReadWholeFile(path, buffer);
   const std::string& text = *buffer;
   if (format == SkeletonFormat::kHsm) return ReadHsm(path, text, stats);

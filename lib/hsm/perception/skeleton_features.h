@@ -25,7 +25,8 @@
 // Speed (eq. 2.13's |v|): displacement of the torso over a trailing window of
 // `speed_window_s` divided by the time it spans (mm/s), between frames whose torso is
 // confident; the frames of a track's first window, which have no full past, all use the span
-// from the first frame to one window later; a single-frame sequence has speed 0.
+// from the first frame to one window later; a single-frame sequence has speed 0. A frame one
+// window back (within 1 us) is inside the window, whatever rounding the frame times carry.
 //
 // "Up" is the sequence's vertical in the sensor frame: the data set's convention
 // (`up: hint`, y for every supported set) or estimated from the legs (`up: legs`, see
