@@ -51,6 +51,7 @@ void RegisterEval(CLI::App& app) {
   RegisterEvalGroups(eval);
   RegisterEvalPosture(eval);
   RegisterEvalCompare(eval);
+  RegisterEvalAnomalies(eval);
 }
 
 }  // namespace hsm::app

@@ -60,5 +60,6 @@ void RegisterEvalGroups(CLI::App* eval);
 void RegisterEvalPosture(CLI::App* eval);
 // The `eval compare` subcommand (cmd_eval_compare.cc), added by RegisterEval.
 void RegisterEvalCompare(CLI::App* eval);
+void RegisterEvalAnomalies(CLI::App* eval);
 
 }  // namespace hsm::app

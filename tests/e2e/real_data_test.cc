@@ -126,5 +126,45 @@ TEST_F(Aruba, MapReplayWithTheOfficeMappingHasTheSixOfficeContexts) {
   EXPECT_FALSE(Exists(P("X/maps.png")));
 }
 
+// hsm eval anomalies on aruba: planted context and absence anomalies stand out of the real
+// routine (ROC AUC >= 0.9); every output is written; a swapped day is reported, whatever it
+// scores (aruba's days differ little by weekday).
+TEST_F(Aruba, EvalAnomaliesFindsPlantedContextAndAbsence) {
+  const RunResult r = Hsm({"eval", "anomalies", dir_, "--threads", "2", "--out", P("A")});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json j = ReadJson(P("A/anomalies.json"));
+  EXPECT_EQ(j["format"], "hsm.anomaly-eval");
+  EXPECT_EQ(j["test_days"], 28);
+  ASSERT_EQ(j["kinds"].size(), 3u);
+  std::map<std::string, Json> kinds;
+  for (const Json& k : j["kinds"]) kinds[k["kind"]] = k;
+  for (const char* k : {"context", "absent"}) {
+    EXPECT_GE(kinds[k]["auc"].get<double>(), 0.9) << kinds[k].dump();
+    EXPECT_EQ(kinds[k]["units"], 28 * 12);
+    EXPECT_GE(kinds[k]["planted"].get<int>(), 10);
+    EXPECT_LE(kinds[k]["fpr"].get<double>(), 0.15);
+  }
+  EXPECT_EQ(kinds["swap"]["units"], 28);
+  EXPECT_TRUE(kinds["swap"]["auc"].is_number());
+  EXPECT_TRUE(StartsWith(ReadFile(P("A/roc.png")), kPngSignature));
+  const auto csv = ReadLines(P("A/anomalies.csv"));
+  EXPECT_EQ(csv[0], "kind,day,window,planted,score,minutes");
+  EXPECT_EQ(csv.size(), 1u + 28 * 12 * 2 + 28);
+  EXPECT_NE(ReadFile(P("A/anomalies.md")).find("| context | 336 |"), std::string::npos);
+}
+
+TEST_F(Aruba, EvalAnomaliesRefusesOptionsItCannotUse) {
+  RunResult r = Hsm({"eval", "anomalies", dir_, "--window-h", "5", "--out", P("B")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("--window-h must divide 24 hours"), std::string::npos) << r;
+  r = Hsm({"eval", "anomalies", dir_, "--test-days", "110", "--out", P("B")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("--test-days must be in 1 .. 105"), std::string::npos) << r;
+  r = Hsm({"eval", "anomalies", dir_, "--kinds", "context,party", "--out", P("B")});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_NE(r.err.find("unknown kind 'party'"), std::string::npos) << r;
+  EXPECT_FALSE(Exists(P("B/anomalies.json")));
+}
+
 }  // namespace
 }  // namespace hsm::e2e

@@ -445,4 +445,28 @@ void RenderDistributions(const std::vector<std::vector<double>>& values,
   io::WritePng(path, img);
 }
 
+void RenderRocCurves(const std::vector<std::vector<std::pair<double, double>>>& curves,
+                     const std::vector<std::string>& names, const std::vector<double>& aucs,
+                     const std::string& title, const std::string& path) {
+  HSM_CHECK(curves.size() == names.size() && names.size() == aucs.size(), ConfigError,
+            "ROC curves: ", curves.size(), " curves, ", names.size(), " names, ", aucs.size(),
+            " AUCs");
+  cv::Mat img(560, 720, CV_8UC3, kWhite);
+  const Plot plot{cv::Rect(80, 70, 400, 400), 0, 1};
+  cv::line(img, plot.At(0, 0), plot.At(1, 1), kFaint, 1, cv::LINE_AA);
+  for (size_t c = 0; c < curves.size(); ++c) {
+    std::vector<cv::Point> line;
+    for (const auto& [fpr, tpr] : curves[c]) line.push_back(plot.At(fpr, tpr));
+    const cv::Scalar colour = Bgr(ContextColour(static_cast<int>(c)));
+    if (line.size() >= 2) cv::polylines(img, line, false, colour, 2, cv::LINE_AA);
+    const int y = 80 + 24 * static_cast<int>(c);
+    cv::rectangle(img, cv::Rect(500, y, 14, 14), colour, cv::FILLED);
+    char auc[32];
+    std::snprintf(auc, sizeof auc, " (AUC %.3f)", aucs[c]);
+    Text(img, HersheyText(names[c]) + auc, {520, y + 12}, 0.5, kInk);
+  }
+  plot.Frame(img, title, "false-positive rate", "true-positive rate");
+  io::WritePng(path, img);
+}
+
 }  // namespace hsm::viz

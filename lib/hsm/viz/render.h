@@ -62,4 +62,11 @@ void RenderDistributions(const std::vector<std::vector<double>>& values,
                          const std::vector<std::string>& names, const std::string& title,
                          const std::string& xlabel, const std::string& path);
 
+// ROC curves (false-positive rate against true-positive rate), one per named curve in
+// ContextColour(i) with its AUC in the legend, and the diagonal of chance. Written atomically as
+// PNG.
+void RenderRocCurves(const std::vector<std::vector<std::pair<double, double>>>& curves,
+                     const std::vector<std::string>& names, const std::vector<double>& aucs,
+                     const std::string& title, const std::string& path);
+
 }  // namespace hsm::viz
