@@ -48,7 +48,7 @@ class Workflow : public HsmTest {
     f << "hsm: " << HSM_BINARY << "\nout: " << (out.empty() ? P("out") : out) << "\nthreads: 2\n"
       << "offices:\n  - {name: small, people: 2, days: 7, seed: 3, classifiers: [0.8]}\n"
       << "timelines:\n  - {name: p1, path: " << P("recorded/timelines/p1")
-      << ", classifiers: [0.2, matrix]}\n"
+      << ", classifiers: [0.2, matrix], anomaly_test_days: 2}\n"
       << "worlds:\n  - {name: drawn, world: configs/worlds/drawn-office/world.yaml, days: "
       << world_days << "}\n";
     if (benchmark)
@@ -60,7 +60,7 @@ class Workflow : public HsmTest {
 
 TEST_F(Workflow, RunsTheManifestAndRedoesOnlyWhatChanged) {
   // A "recorded" timeline: one of a generated office's, read as a data set of its own.
-  ASSERT_EQ(Hsm({"generate", "office", "--people", "2", "--days", "7", "--seed", "5", "--quiet",
+  ASSERT_EQ(Hsm({"generate", "office", "--people", "2", "--days", "9", "--seed", "5", "--quiet",
                  "--out", P("recorded")})
                 .exit_code,
             0);
@@ -74,7 +74,8 @@ TEST_F(Workflow, RunsTheManifestAndRedoesOnlyWhatChanged) {
   for (const char* name :
        {"offices/small/pooled accuracy, classifier 0.8, auto", "offices/small/replay accuracy",
         "timelines/p1/pooled accuracy, classifier matrix, auto",
-        "timelines/p1/replay mean log-loss", "worlds/drawn/no-history ratio to oracle"}) {
+        "timelines/p1/replay mean log-loss", "timelines/p1/context ROC AUC",
+        "worlds/drawn/no-history ratio to oracle"}) {
     ASSERT_TRUE(figures["figures"].contains(name)) << name << "\n" << figures.dump(1);
     const double v = figures["figures"][name].get<double>();
     EXPECT_TRUE(v >= 0 && v <= 1.5) << name << " = " << v;
@@ -212,7 +213,7 @@ class OneNodeSlurm {
 TEST_F(Workflow, TheSlurmProfileGivesTheLocalRunsOutputs) {
   const OneNodeSlurm slurm(P("slurm"));
   if (!slurm.why_not().empty()) GTEST_SKIP() << "no one-node Slurm here: " << slurm.why_not();
-  ASSERT_EQ(Hsm({"generate", "office", "--people", "2", "--days", "7", "--seed", "5", "--quiet",
+  ASSERT_EQ(Hsm({"generate", "office", "--people", "2", "--days", "9", "--seed", "5", "--quiet",
                  "--out", P("recorded")})
                 .exit_code,
             0);

@@ -74,6 +74,12 @@ def object_training(j):
         yield f"{row['feature']} pooled accuracy", row["pooled"]["accuracy"]
 
 
+def anomalies(j):
+    for k in j["kinds"]:
+        if "auc" in k:
+            yield f"{k['kind']} ROC AUC", k["auc"]
+
+
 def speed_ups(j):
     for name, r in j["speed_ups"].items():
         yield f"{name} speed-up", r["speed_up"]
@@ -90,11 +96,12 @@ READERS = {
     "hsm.groups-eval": groups_eval,
     "hsm.simulation": simulation,
     "hsm.speed-ups": speed_ups,
+    "hsm.anomaly-eval": anomalies,
 }
 
 # The pictures a stage folder may hold, shown in this order; of the simulator's daily snapshots
 # only the last day's.
-PICTURES = ("maps.png", "confusion-*.png", "reliability-*.png", "curves-*.png")
+PICTURES = ("maps.png", "confusion-*.png", "reliability-*.png", "curves-*.png", "roc.png")
 
 
 def stage_pictures(stage_dir):
