@@ -9,7 +9,7 @@
 #include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
 #include "hsm/core/time.h"
-#include "hsm/mapping/context_mapper.h"
+#include "hsm/eval/observed_maps.h"
 
 namespace hsm::eval {
 namespace {
@@ -37,38 +37,6 @@ int Label(const io::Timeline& tl, const io::LabelMapping* lm, long long m) {
 }
 
 int Draw(Rng& rng, int n) { return static_cast<int>(rng.Next() % static_cast<uint64_t>(n)); }
-
-// One set of maps over the replay: fuses the observed label as near-certain evidence (so that
-// model choice scores its candidates) and learns it.
-class Learner {
- public:
-  explicit Learner(const mapping::MappingOptions& o) : mapper_(o), k_(o.labels.size()) {
-    lik_.assign(k_, (1 - kEvidenceShare) / std::max(1, k_ - 1));
-    onehot_.assign(k_, 0.0);
-    prior_.assign(k_, 0.0);
-  }
-  // -ln P(label | cell, t) under the periodic priors, mixed with the uniform share.
-  double Surprisal(mapping::CellId cell, double t, int label) {
-    double p = 1.0 / k_;
-    if (mapper_.PeriodicPrior(cell, t, prior_)) p = prior_[label];
-    return -std::log((1 - kUniformShare) * p + kUniformShare / k_);
-  }
-  void Advance(double t) { mapper_.Advance(t); }
-  void Observe(mapping::CellId cell, double t, int label) {
-    lik_[label] = kEvidenceShare;
-    const mapping::LikelihoodTerm term{1.0, lik_};
-    mapper_.Fuse(cell, t, std::span<const mapping::LikelihoodTerm>(&term, 1));
-    lik_[label] = (1 - kEvidenceShare) / std::max(1, k_ - 1);
-    onehot_[label] = 1;
-    mapper_.Learn(cell, t, onehot_);
-    onehot_[label] = 0;
-  }
-
- private:
-  mapping::ContextMapper mapper_;
-  int k_;
-  std::vector<double> lik_, onehot_, prior_;
-};
 
 // The threshold that flags `false_alarm_rate` of the normal units among `units` (the
 // (1 - rate) quantile of their scores: flagged when score > threshold); +inf without normal units.
@@ -287,7 +255,7 @@ AnomalyKindResult RunAnomalyKind(const io::Timeline& tl, const io::LabelMapping*
       u.window = w;
       u.planted = sd >= calib && planted.planted[sd - calib] == w;
     }
-  Learner presence(o.presence), context(o.context);
+  ObservedMaps presence(o.presence), context(o.context);
   // Per scored day and window of window_h: the surprisal's sum and minutes.
   const int windows = static_cast<int>(std::lround(24 / o.window_h));
   const long long window_min = std::lround(o.window_h * 60);

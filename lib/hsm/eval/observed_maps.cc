@@ -1,0 +1,39 @@
+#include "hsm/eval/observed_maps.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hsm::eval {
+namespace {
+
+constexpr double kEvidenceShare = 0.98;  // the observed label's share of the fused likelihood
+constexpr double kUniformShare = 1e-3;   // of each probability, so that no surprisal is infinite
+
+}  // namespace
+
+ObservedMaps::ObservedMaps(const mapping::MappingOptions& o) : mapper_(o), k_(o.labels.size()) {
+  lik_.assign(k_, (1 - kEvidenceShare) / std::max(1, k_ - 1));
+  onehot_.assign(k_, 0.0);
+  prior_.assign(k_, 0.0);
+}
+
+void ObservedMaps::Observe(mapping::CellId cell, double t, int label) {
+  lik_[label] = kEvidenceShare;
+  const mapping::LikelihoodTerm term{1.0, lik_};
+  mapper_.Fuse(cell, t, std::span<const mapping::LikelihoodTerm>(&term, 1));
+  lik_[label] = (1 - kEvidenceShare) / std::max(1, k_ - 1);
+  onehot_[label] = 1;
+  mapper_.Learn(cell, t, onehot_);
+  onehot_[label] = 0;
+}
+
+void ObservedMaps::Predict(mapping::CellId cell, double t, std::span<double> out) const {
+  if (!mapper_.PeriodicPrior(cell, t, out)) std::fill(out.begin(), out.end(), 1.0 / k_);
+}
+
+double ObservedMaps::Surprisal(mapping::CellId cell, double t, int label) {
+  Predict(cell, t, prior_);
+  return -std::log((1 - kUniformShare) * prior_[label] + kUniformShare / k_);
+}
+
+}  // namespace hsm::eval
