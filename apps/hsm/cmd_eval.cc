@@ -52,6 +52,7 @@ void RegisterEval(CLI::App& app) {
   RegisterEvalPosture(eval);
   RegisterEvalCompare(eval);
   RegisterEvalAnomalies(eval);
+  RegisterEvalPresence(eval);
 }
 
 }  // namespace hsm::app

@@ -61,5 +61,6 @@ void RegisterEvalPosture(CLI::App* eval);
 // The `eval compare` subcommand (cmd_eval_compare.cc), added by RegisterEval.
 void RegisterEvalCompare(CLI::App* eval);
 void RegisterEvalAnomalies(CLI::App* eval);
+void RegisterEvalPresence(CLI::App* eval);
 
 }  // namespace hsm::app

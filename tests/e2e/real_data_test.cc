@@ -166,5 +166,28 @@ TEST_F(Aruba, EvalAnomaliesRefusesOptionsItCannotUse) {
   EXPECT_FALSE(Exists(P("B/anomalies.json")));
 }
 
+// hsm eval presence on aruba: a week ahead, hsm's presence map scores a lower Brier score than
+// the per-slot frequencies and is calibrated within 0.01; every output is written.
+TEST_F(Aruba, EvalPresenceBeatsPerSlotFrequencies) {
+  const RunResult r = Hsm({"eval", "presence", dir_, "--threads", "2", "--out", P("P")});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const Json j = ReadJson(P("P/presence.json"));
+  EXPECT_EQ(j["format"], "hsm.presence-eval");
+  EXPECT_EQ(j["test_weeks"], 14);
+  std::map<std::string, Json> m;
+  for (const Json& x : j["models"]) m[x["model"]] = x;
+  ASSERT_EQ(m.size(), 3u);
+  EXPECT_EQ(m["hsm"]["samples"], 14LL * 7 * 1440 * 10);
+  EXPECT_LT(m["hsm"]["brier"].get<double>(), m["frequency"]["brier"].get<double>());
+  EXPECT_LT(m["hsm"]["ece"].get<double>(), 0.01);
+  for (const char* model : {"hsm", "frequency", "fremen"})
+    EXPECT_TRUE(StartsWith(ReadFile(P(std::string("P/reliability-presence-") + model + ".png")),
+                           kPngSignature))
+        << model;
+  const RunResult bad = Hsm({"eval", "presence", dir_, "--first-test-week", "16", "--out", P("Q")});
+  EXPECT_EQ(bad.exit_code, 2) << bad;
+  EXPECT_NE(bad.err.find("--first-test-week must be in 1 .. 15"), std::string::npos) << bad;
+}
+
 }  // namespace
 }  // namespace hsm::e2e

@@ -144,6 +144,27 @@ TEST(FitEvidence, BadInputIsAClearError) {
   EXPECT_EQ(fit.params.intercept[2], MultinomialLogistic::kAbsentIntercept);
 }
 
+TEST(BinaryReliability, HandComputedBins) {
+  BinaryReliability b(4);
+  // p 0.1 (no), 0.2 (yes): bin 0, mean 0.15, frequency 0.5; p 0.9 twice (yes, yes) and exactly 1
+  // (no): bin 3, mean 2.8 / 3, frequency 2 / 3.
+  for (auto [p, y] : std::vector<std::pair<double, bool>>{
+           {0.1, false}, {0.2, true}, {0.9, true}, {0.9, true}, {1.0, false}})
+    b.Add(p, y);
+  const Reliability r = b.Result();
+  ASSERT_EQ(r.bins.size(), 4u);
+  EXPECT_EQ(r.samples, 5);
+  EXPECT_EQ(r.bins[0].count, 2);
+  EXPECT_NEAR(r.bins[0].mean_confidence, 0.15, 1e-12);
+  EXPECT_NEAR(r.bins[0].accuracy, 0.5, 1e-12);
+  EXPECT_EQ(r.bins[3].count, 3);
+  EXPECT_NEAR(r.bins[3].accuracy, 2.0 / 3, 1e-12);
+  EXPECT_NEAR(r.ece, 2.0 / 5 * 0.35 + 3.0 / 5 * std::abs(2.0 / 3 - 2.8 / 3), 1e-12);
+  EXPECT_NEAR(r.mce, 0.35, 1e-12);
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { b.Add(1.5, true); }, {"probability 1.5"}));
+  EXPECT_TRUE(ThrowsWith<DataError>([&] { BinaryReliability(0); }, {"at least one bin"}));
+}
+
 TEST(TopLabelReliability, HandComputedBins) {
   // Confidences 0.95 (right), 0.95 (wrong), 0.65 (right), 0.55 (right), exactly 1.0 (right).
   const Matrix p =

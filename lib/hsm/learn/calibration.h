@@ -34,4 +34,18 @@ struct Reliability {
 // or n_bins < 1.
 Reliability TopLabelReliability(const Matrix& probs, std::span<const int> truth, int n_bins = 10);
 
+// The reliability of binary predictions p = P(event), added one at a time: bins over p, each
+// bin's mean_confidence the mean p and its accuracy the event's observed frequency (ECE and MCE
+// as above). A p outside [0, 1] or not finite is a DataError; n_bins < 1 too.
+class BinaryReliability {
+ public:
+  explicit BinaryReliability(int n_bins = 10);
+  void Add(double p, bool event);
+  Reliability Result() const;
+
+ private:
+  std::vector<int64_t> count_;
+  std::vector<double> p_sum_, events_;
+};
+
 }  // namespace hsm::learn

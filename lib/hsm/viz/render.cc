@@ -332,7 +332,7 @@ void RenderConfusionMatrix(const learn::ConfusionMatrix& cm, const std::vector<s
 }
 
 void RenderReliabilityDiagram(const learn::Reliability& r, const std::string& title,
-                              const std::string& path) {
+                              const std::string& path, bool binary) {
   cv::Mat img(560, 620, CV_8UC3, kWhite);
   const Plot plot{cv::Rect(80, 70, 440, 400), 0.0, 1.0};
   const int n = static_cast<int>(r.bins.size());
@@ -351,12 +351,15 @@ void RenderReliabilityDiagram(const learn::Reliability& r, const std::string& ti
              Bgr(ContextColour(4)), 2, cv::LINE_AA);
   }
   cv::line(img, plot.At(0, 0), plot.At(1, 1), kNote, 1, cv::LINE_AA);  // perfect calibration
-  plot.Frame(img, title, "confidence (top class probability)", "accuracy");
+  plot.Frame(img, title, binary ? "predicted probability" : "confidence (top class probability)",
+             binary ? "observed frequency" : "accuracy");
   char buf[160];
   std::snprintf(buf, sizeof buf, "ECE %.3f   MCE %.3f   %lld samples", r.ece, r.mce,
                 static_cast<long long>(r.samples));
   Text(img, buf, {plot.area.x + 8, plot.area.y + 22}, 0.5, kInk);
-  Text(img, "bars: accuracy per bin (darker: more samples); red: mean confidence",
+  Text(img,
+       binary ? "bars: observed frequency per bin (darker: more samples); red: mean prediction"
+              : "bars: accuracy per bin (darker: more samples); red: mean confidence",
        {plot.area.x - 60, 545}, 0.42, kNote);
   io::WritePng(path, img);
 }

@@ -39,9 +39,11 @@ void RenderConfusionMatrix(const learn::ConfusionMatrix& cm, const std::vector<s
 
 // A reliability diagram (calibration): one bar per confidence bin at the bin's accuracy, shaded
 // by its sample count, the bin's mean confidence as a red line, the diagonal of perfect
-// calibration, and the ECE / MCE. Written atomically as PNG.
+// calibration, and the ECE / MCE. Written atomically as PNG. With `binary`, the table is of
+// binary predictions (learn::BinaryReliability) and the axes say so: predicted probability
+// against the observed frequency.
 void RenderReliabilityDiagram(const learn::Reliability& r, const std::string& title,
-                              const std::string& path);
+                              const std::string& path, bool binary = false);
 
 // A one-input logistic model's class probabilities against the evidence value over [x0, x1]
 // (thesis Fig. 2-2(c)), one coloured curve per class with a legend, and the samples as ticks
