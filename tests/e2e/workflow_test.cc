@@ -48,7 +48,7 @@ class Workflow : public HsmTest {
     f << "hsm: " << HSM_BINARY << "\nout: " << (out.empty() ? P("out") : out) << "\nthreads: 2\n"
       << "offices:\n  - {name: small, people: 2, days: 7, seed: 3, classifiers: [0.8]}\n"
       << "timelines:\n  - {name: p1, path: " << P("recorded/timelines/p1")
-      << ", classifiers: [0.2, matrix], anomaly_test_days: 2}\n"
+      << ", classifiers: [0.2, matrix], anomaly_test_days: 2, presence: false}\n"
       << "worlds:\n  - {name: drawn, world: configs/worlds/drawn-office/world.yaml, days: "
       << world_days << "}\n";
     if (benchmark)

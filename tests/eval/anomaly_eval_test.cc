@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "common/routine_timeline.h"
 #include "common/test_util.h"
-#include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
 
 namespace hsm::eval {
@@ -18,31 +18,7 @@ using hsm::testing::ThrowsWith;
 
 constexpr int kDay = io::Timeline::kMinutesPerDay;
 
-// `days` days (day 0 a Monday) of one office worker: on weekdays 9:00-12:00 and 13:00-17:00 at
-// the desk working, 12:00-13:00 in the kitchen eating, otherwise outside (no activity); weekends
-// outside. Each day starts up to 20 minutes late (seeded), so that days are alike, not equal.
-io::Timeline Office(int days) {
-  io::Timeline tl;
-  tl.activity_names = {"None", "work", "eat"};
-  tl.location_names = {"desk", "kitchen", "Outside"};
-  tl.none_activity = 0;
-  Rng rng(5);
-  for (int d = 0; d < days; ++d) {
-    const int late = static_cast<int>(rng.Next() % 21);
-    for (int m = 0; m < kDay; ++m) {
-      const int h = (m - late) / 60;
-      const bool weekday = d % 7 < 5;
-      int a = 0, l = 2;
-      if (weekday && m >= late && h >= 9 && h < 17) {
-        a = h == 12 ? 2 : 1;
-        l = h == 12 ? 1 : 0;
-      }
-      tl.activity.push_back(a);
-      tl.location.push_back(l);
-    }
-  }
-  return tl;
-}
+io::Timeline Office(int days) { return hsm::testing::OfficeRoutine(days); }
 
 AnomalyEvalOptions Options(const io::Timeline& tl, int test_days = 14) {
   AnomalyEvalOptions o;

@@ -33,6 +33,8 @@ TEST(Figures, DefaultRuleFollowsTheKindOfFigure) {
   EXPECT_FALSE(loss.higher_is_better);
   EXPECT_TRUE(loss.relative);
   EXPECT_NEAR(loss.Allowed(1.3), 0.013, 1e-12);
+  EXPECT_FALSE(
+      DefaultFigureRule("timelines/aruba/presence hsm Brier score", 0.05).higher_is_better);
   const FigureRule speed = DefaultFigureRule("benchmarks/rgbd/decimate 4 speed-up", 0.9);
   EXPECT_TRUE(speed.relative);
   EXPECT_NEAR(speed.Allowed(3.0), 0.75, 1e-12);

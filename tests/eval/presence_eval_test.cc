@@ -7,8 +7,8 @@
 
 #include <string>
 
+#include "common/routine_timeline.h"
 #include "common/test_util.h"
-#include "hsm/core/distribution.h"
 #include "hsm/core/error.h"
 
 namespace hsm::eval {
@@ -18,26 +18,7 @@ using hsm::testing::ThrowsWith;
 
 constexpr int kDay = io::Timeline::kMinutesPerDay;
 
-// Weekdays 9:00-17:00 at the desk (12:00-13:00 in the kitchen), otherwise and at weekends
-// outside; each day starts up to 20 minutes late (seeded).
-io::Timeline Routine(int days) {
-  io::Timeline tl;
-  tl.activity_names = {"None"};
-  tl.location_names = {"desk", "kitchen", "outside"};
-  tl.none_activity = 0;
-  Rng rng(3);
-  for (int d = 0; d < days; ++d) {
-    const int late = static_cast<int>(rng.Next() % 21);
-    for (int m = 0; m < kDay; ++m) {
-      const int h = (m - late) / 60;
-      int l = 2;
-      if (d % 7 < 5 && m >= late && h >= 9 && h < 17) l = h == 12 ? 1 : 0;
-      tl.activity.push_back(0);
-      tl.location.push_back(l);
-    }
-  }
-  return tl;
-}
+io::Timeline Routine(int days) { return hsm::testing::OfficeRoutine(days, 3); }
 
 TEST(PresenceEval, EveryModelLearnsTheRoutineAndTheSlotModelsBeatTwoComponents) {
   const io::Timeline tl = Routine(5 * 7 + 3);  // 5 whole weeks and 3 days (not scored)

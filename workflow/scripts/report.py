@@ -80,6 +80,12 @@ def anomalies(j):
             yield f"{k['kind']} ROC AUC", k["auc"]
 
 
+def presence(j):
+    for m in j["models"]:
+        yield f"presence {m['model']} Brier score", m["brier"]
+        yield f"presence {m['model']} log-loss", m["log_loss"]
+
+
 def speed_ups(j):
     for name, r in j["speed_ups"].items():
         yield f"{name} speed-up", r["speed_up"]
@@ -97,6 +103,7 @@ READERS = {
     "hsm.simulation": simulation,
     "hsm.speed-ups": speed_ups,
     "hsm.anomaly-eval": anomalies,
+    "hsm.presence-eval": presence,
 }
 
 # The pictures a stage folder may hold, shown in this order; of the simulator's daily snapshots

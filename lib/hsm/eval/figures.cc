@@ -130,7 +130,8 @@ double FigureRule::Allowed(double old_value) const {
 
 FigureRule DefaultFigureRule(const std::string& name, double value) {
   FigureRule r;
-  r.higher_is_better = name.find("log-loss") == std::string::npos;
+  r.higher_is_better =
+      name.find("log-loss") == std::string::npos && name.find("Brier") == std::string::npos;
   if (name.find("speed-up") != std::string::npos) {
     r.tolerance = 0.25;
     r.relative = true;

@@ -27,8 +27,8 @@ struct FigureRule {
 };
 
 // The rule a figure gets when no baseline gives one, from its name and value: lower is better
-// for a loss ("log-loss" in the name), higher otherwise; a speed-up ("speed-up" in the name,
-// a ratio of two timings of one run) may move by 25 % of its value, as timings on a shared
+// for a loss ("log-loss" or "Brier" in the name), higher otherwise; a speed-up ("speed-up" in the
+// name, a ratio of two timings of one run) may move by 25 % of its value, as timings on a shared
 // machine do; a figure in [0, 1] (an accuracy, an F1, a ratio to the oracle) by 0.005; any other
 // by 1 % of its size.
 FigureRule DefaultFigureRule(const std::string& name, double value);

@@ -40,13 +40,20 @@ void WriteProvenance(const std::string& out_dir, const Json& effective_config);
 std::string DataDir();
 
 // Runs `check` (an options struct's Check()) and reports its ConfigError as a UsageError: the
-// option came from a flag.
+// option came from a flag. With `as_flag`, the message's first word, the option's field name, is
+// given as the flag's ("test_days must ..." -> "--test-days must ...").
 template <typename F>
-void CheckAsUsage(F&& check) {
+void CheckAsUsage(F&& check, bool as_flag = false) {
   try {
     check();
   } catch (const ConfigError& e) {
-    throw UsageError(e.what());
+    std::string what = e.what();
+    if (as_flag) {
+      for (size_t i = 0; i < what.size() && what[i] != ' '; ++i)
+        if (what[i] == '_') what[i] = '-';
+      what = "--" + what;
+    }
+    throw UsageError(what);
   }
 }
 

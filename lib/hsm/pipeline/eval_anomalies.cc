@@ -42,15 +42,7 @@ void RunEvalAnomalies(const EvalAnomaliesOptions& f) {
   o.window_h = f.window_h;
   o.false_alarm_rate = f.false_alarm_rate;
   o.seed = f.run.seed;
-  try {
-    o.Check(tl);
-  } catch (const ConfigError& e) {
-    // The options are flags here: "--window-h must ...".
-    std::string what = e.what();
-    for (size_t i = 0; i < what.size() && what[i] != ' '; ++i)
-      if (what[i] == '_') what[i] = '-';
-    throw UsageError("--" + what);
-  }
+  CheckAsUsage([&] { o.Check(tl); }, /*as_flag=*/true);
   HSM_CHECK(!f.kinds.empty(), UsageError, "--kinds: give at least one of context, absent, swap");
   for (const std::string& k : f.kinds)
     HSM_CHECK(k == "context" || k == "absent" || k == "swap", UsageError, "--kinds: unknown kind '",

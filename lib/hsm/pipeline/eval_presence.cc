@@ -22,14 +22,7 @@ void RunEvalPresence(const EvalPresenceOptions& f) {
   cfg.Finish();
   o.first_test_week = f.first_test_week;
   o.fremen_order = f.fremen_order;
-  try {
-    o.Check(tl);
-  } catch (const ConfigError& e) {
-    std::string what = e.what();  // the options are flags here: "--first-test-week must ..."
-    for (size_t i = 0; i < what.size() && what[i] != ' '; ++i)
-      if (what[i] == '_') what[i] = '-';
-    throw UsageError("--" + what);
-  }
+  CheckAsUsage([&] { o.Check(tl); }, /*as_flag=*/true);
   const eval::PresenceEvalResult r = eval::RunPresenceEval(tl, o, f.run.threads);
 
   MakeDirs(f.run.out);
