@@ -1,9 +1,9 @@
-# hsm baselines: the figures of out/workflow/report/figures.json (hsm 007ec70), written by `hsm eval compare --bless`;
+# hsm baselines: the figures of out/workflow/report/figures.json (hsm 1da9ce5), written by `hsm eval compare --bless`;
 # each figure with the tolerance it may move by, in its worse direction, before it counts as regressed.
 figures:
-  benchmarks/line-cover/BM_MinLineCover/layout:0/n:12 over BM_NaiveExact/layout:0/n:12 speed-up: {value: 24.2485251, relative_tolerance: 0.25, better: higher}
-  benchmarks/service-planner/BM_BranchAndBound/10/6 over BM_Dfs/10/6 speed-up: {value: 43.1528354, relative_tolerance: 0.25, better: higher}
-  benchmarks/sparse-fusion/BM_Fuse/mode:0 over BM_NaiveDenseFuse speed-up: {value: 1.49624027, relative_tolerance: 0.25, better: higher}
+  benchmarks/line-cover/BM_MinLineCover/layout:0/n:12 over BM_NaiveExact/layout:0/n:12 speed-up: {value: 24.1915935, relative_tolerance: 0.25, better: higher}
+  benchmarks/service-planner/BM_BranchAndBound/10/6 over BM_Dfs/10/6 speed-up: {value: 41.4690488, relative_tolerance: 0.25, better: higher}
+  benchmarks/sparse-fusion/BM_Fuse/mode:0 over BM_NaiveDenseFuse speed-up: {value: 1.51074386, relative_tolerance: 0.25, better: higher}
   groups/f-formation/H.maxprox held-out accuracy: {value: 0.711328976, tolerance: 0.005, better: higher}
   groups/f-formation/H.maxprox held-out mean log-likelihood: {value: -0.545835764, tolerance: 0.005458, better: higher}
   groups/f-formation/H.mprox held-out accuracy: {value: 0.711328976, tolerance: 0.005, better: higher}
@@ -114,15 +114,17 @@ figures:
   skeletons/florence/lfo accuracy, joint: {value: 0.884008097, tolerance: 0.005, better: higher}
   skeletons/florence/lfo accuracy, majority: {value: 0.690283401, tolerance: 0.005, better: higher}
   skeletons/florence/lfo accuracy, posture: {value: 0.884008097, tolerance: 0.005, better: higher}
-  skeletons/florence/lopo accuracy, joint: {value: 0.778363047, tolerance: 0.005, better: higher}
+  skeletons/florence/lopo accuracy, joint: {value: 0.778768233, tolerance: 0.005, better: higher}
   skeletons/florence/lopo accuracy, majority: {value: 0.690032415, tolerance: 0.005, better: higher}
-  skeletons/florence/lopo accuracy, posture: {value: 0.778363047, tolerance: 0.005, better: higher}
-  skeletons/kard/lfo accuracy, joint: {value: 0.777759382, tolerance: 0.005, better: higher}
+  skeletons/florence/lopo accuracy, posture: {value: 0.778768233, tolerance: 0.005, better: higher}
+  skeletons/kard/lfo accuracy, joint: {value: 0.779483996, tolerance: 0.005, better: higher}
   skeletons/kard/lfo accuracy, majority: {value: 0.51669426, tolerance: 0.005, better: higher}
-  skeletons/kard/lfo accuracy, posture: {value: 0.777759382, tolerance: 0.005, better: higher}
-  skeletons/kard/lopo accuracy, joint: {value: 0.735209713, tolerance: 0.005, better: higher}
+  skeletons/kard/lfo accuracy, posture: {value: 0.779483996, tolerance: 0.005, better: higher}
+  skeletons/kard/lopo accuracy, joint: {value: 0.735292494, tolerance: 0.005, better: higher}
   skeletons/kard/lopo accuracy, majority: {value: 0.516749448, tolerance: 0.005, better: higher}
-  skeletons/kard/lopo accuracy, posture: {value: 0.735209713, tolerance: 0.005, better: higher}
+  skeletons/kard/lopo accuracy, posture: {value: 0.735292494, tolerance: 0.005, better: higher}
+  timelines/aruba/absent ROC AUC: {value: 0.995119787, tolerance: 0.005, better: higher}
+  timelines/aruba/context ROC AUC: {value: 0.994897959, tolerance: 0.005, better: higher}
   timelines/aruba/pooled accuracy, classifier 0.2, T: {value: 0.89526938, tolerance: 0.005, better: higher}
   timelines/aruba/pooled accuracy, classifier 0.2, auto: {value: 0.978285833, tolerance: 0.005, better: higher}
   timelines/aruba/pooled accuracy, classifier 0.2, candidate spectral x1: {value: 0.973080833, tolerance: 0.005, better: higher}
@@ -174,8 +176,15 @@ figures:
   timelines/aruba/pooled accuracy, classifier matrix, dirichlet day+week+T: {value: 0.984046158, tolerance: 0.005, better: higher}
   timelines/aruba/pooled accuracy, classifier matrix, dirichlet day+week+T-prior: {value: 0.995115018, tolerance: 0.005, better: higher}
   timelines/aruba/pooled accuracy, classifier matrix, none: {value: 0.87715071, tolerance: 0.005, better: higher}
+  timelines/aruba/presence fremen Brier score: {value: 0.0487829211, tolerance: 0.0005, better: lower}
+  timelines/aruba/presence fremen log-loss: {value: 0.174917691, tolerance: 0.002, better: lower}
+  timelines/aruba/presence frequency Brier score: {value: 0.0500384572, tolerance: 0.0005, better: lower}
+  timelines/aruba/presence frequency log-loss: {value: 0.184494439, tolerance: 0.002, better: lower}
+  timelines/aruba/presence hsm Brier score: {value: 0.0489238757, tolerance: 0.0005, better: lower}
+  timelines/aruba/presence hsm log-loss: {value: 0.175125028, tolerance: 0.002, better: lower}
   timelines/aruba/replay accuracy: {value: 0.991011257, tolerance: 0.005, better: higher}
   timelines/aruba/replay mean log-loss: {value: 0.0320386487, tolerance: 0.005, better: lower}
+  timelines/aruba/swap ROC AUC: {value: 0.545918367, tolerance: 0.005, better: higher}
   worlds/drawn-office/hsm ratio to oracle: {value: 0.118761343, tolerance: 0.005, better: higher}
   worlds/drawn-office/no-history ratio to oracle: {value: 0.966991833, tolerance: 0.005, better: higher}
   worlds/drawn-office/passive ratio to oracle: {value: 0.118761343, tolerance: 0.005, better: higher}
