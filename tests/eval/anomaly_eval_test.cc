@@ -108,6 +108,8 @@ TEST(AnomalyEval, FindsPlantedContextAndAbsenceInARoutine) {
     // Context and absence stand out of this routine; a swapped day is a weekend day at work or a
     // weekday away, all of whose hours are unusual.
     EXPECT_GT(r.auc, 0.9) << kind;
+    EXPECT_GT(r.baseline_auc, 0.5) << kind;
+    EXPECT_LE(r.baseline_auc, 1) << kind;
     EXPECT_GT(r.test_tpr, 0.5) << kind;
     EXPECT_LT(r.test_fpr, 0.25) << kind;
     EXPECT_EQ(r.roc.front().fpr, 0);

@@ -38,6 +38,47 @@ int Label(const io::Timeline& tl, const io::LabelMapping* lm, long long m) {
 
 int Draw(Rng& rng, int n) { return static_cast<int>(rng.Next() % static_cast<uint64_t>(n)); }
 
+// The baseline: per hour of the week (168 slots), the frequencies of the places and of each
+// place's activities among the minutes seen so far, half a count of prior each (Jeffreys), with
+// the same uniform share as the maps.
+class SlotFrequencies {
+ public:
+  SlotFrequencies(int places, int labels)
+      : places_(places),
+        labels_(labels),
+        place_(168 * places, 0.0),
+        slot_(168, 0.0),
+        label_(168 * places * labels, 0.0),
+        place_labelled_(168 * places, 0.0) {}
+  double Surprisal(long long m, int place, int label) const {
+    const size_t s = Slot(m);
+    double p = (place_[s * places_ + place] + 0.5) / (slot_[s] + 0.5 * places_);
+    double out = -std::log((1 - kShare) * p + kShare / places_);
+    if (label >= 0) {
+      const size_t sp = s * places_ + place;
+      p = (label_[sp * labels_ + label] + 0.5) / (place_labelled_[sp] + 0.5 * labels_);
+      out -= std::log((1 - kShare) * p + kShare / labels_);
+    }
+    return out;
+  }
+  void Observe(long long m, int place, int label) {
+    const size_t s = Slot(m);
+    place_[s * places_ + place] += 1;
+    slot_[s] += 1;
+    if (label >= 0) {
+      const size_t sp = s * places_ + place;
+      label_[sp * labels_ + label] += 1;
+      place_labelled_[sp] += 1;
+    }
+  }
+
+ private:
+  static constexpr double kShare = 1e-3;
+  static size_t Slot(long long m) { return static_cast<size_t>((m % (7LL * kDay)) / 60); }
+  size_t places_, labels_;
+  std::vector<double> place_, slot_, label_, place_labelled_;
+};
+
 // The threshold that flags `false_alarm_rate` of the normal units among `units` (the
 // (1 - rate) quantile of their scores: flagged when score > threshold); +inf without normal units.
 double NormalQuantile(const std::vector<const AnomalyUnit*>& units, double false_alarm_rate) {
@@ -256,10 +297,12 @@ AnomalyKindResult RunAnomalyKind(const io::Timeline& tl, const io::LabelMapping*
       u.planted = sd >= calib && planted.planted[sd - calib] == w;
     }
   ObservedMaps presence(o.presence), context(o.context);
+  SlotFrequencies baseline(o.presence.labels.size(), o.context.labels.size());
   // Per scored day and window of window_h: the surprisal's sum and minutes.
   const int windows = static_cast<int>(std::lround(24 / o.window_h));
   const long long window_min = std::lround(o.window_h * 60);
   std::vector<double> sum(static_cast<size_t>(scored_days) * windows, 0.0);
+  std::vector<double> base_sum(sum.size(), 0.0);
   std::vector<int> count(sum.size(), 0);
   const long long n = x.minutes();
   for (long long m = 0; m < n; ++m) {
@@ -275,10 +318,12 @@ AnomalyKindResult RunAnomalyKind(const io::Timeline& tl, const io::LabelMapping*
       double s = presence.Surprisal(0, t, place);
       if (label >= 0) s += context.Surprisal(place, t, label);
       sum[i] += s;
+      base_sum[i] += baseline.Surprisal(m, place, label);
       ++count[i];
     }
     presence.Observe(0, t, place);
     if (label >= 0) context.Observe(place, t, label);
+    baseline.Observe(m, place, label);
   }
   // A unit's score: the mean surprisal of its minutes.
   const int per_unit = windows / per_day;
@@ -286,13 +331,15 @@ AnomalyKindResult RunAnomalyKind(const io::Timeline& tl, const io::LabelMapping*
   std::vector<AnomalyUnit> calibration_units;
   for (AnomalyUnit& u : units) {
     const size_t sd = static_cast<size_t>(u.day - start);
-    double total = 0;
+    double total = 0, base_total = 0;
     for (int w = u.window * per_unit; w < (u.window + 1) * per_unit; ++w) {
       total += sum[sd * windows + w];
+      base_total += base_sum[sd * windows + w];
       u.minutes += count[sd * windows + w];
     }
     if (u.minutes == 0) continue;
     u.score = total / u.minutes;
+    u.baseline_score = base_total / u.minutes;
     (u.day < first ? calibration_units : r.units).push_back(u);
   }
   for (const AnomalyUnit& u : calibration_units) calibration.push_back(&u);
@@ -307,6 +354,9 @@ AnomalyKindResult RunAnomalyKind(const io::Timeline& tl, const io::LabelMapping*
   }
   r.auc = RocAuc(s, y);
   r.roc = RocCurve(s, y);
+  std::vector<double> base;
+  for (const AnomalyUnit& u : r.units) base.push_back(u.baseline_score);
+  r.baseline_auc = RocAuc(base, y);
   r.threshold = NormalQuantile(calibration, o.false_alarm_rate);
   Rates(test, r.threshold, &r.test_tpr, &r.test_fpr);
   return r;
@@ -323,6 +373,7 @@ Json AnomalyKindResult::ToJson() const {
   j["units"] = units.size();
   j["planted"] = planted;
   j["auc"] = auc;
+  j["baseline_auc"] = baseline_auc;
   j["threshold"] = std::isfinite(threshold) ? Json(threshold) : Json(nullptr);
   j["calibration_units"] = calibration_units;
   j["tpr"] = test_tpr;

@@ -14,6 +14,10 @@
 // scored better than its most unusual window's: on aruba 0.55 against 0.48, on two generated
 // office timelines 0.83 / 0.93 against 0.81 / 0.92).
 //
+// The baseline scores the same units by per-slot frequencies: per hour of the week, the share of
+// the past minutes at each place and of each place's activities (half a count of prior each),
+// learnt minute by minute as the maps are.
+//
 // Test units: the last `test_days` days, each in windows of `window_h` hours. Three kinds of
 // anomaly, each in a replay of its own, planted in a seeded random half of the test days (one
 // anomaly a day; a unit is anomalous when its minutes were changed):
@@ -57,8 +61,9 @@ struct AnomalyUnit {
   int day = 0;     // 0-based day of the timeline
   int window = 0;  // window within the day (0 for a day unit)
   bool planted = false;
-  double score = 0;  // mean surprisal of its minutes (nats)
-  int minutes = 0;   // minutes scored
+  double score = 0;           // mean surprisal of its minutes (nats)
+  double baseline_score = 0;  // the same under per-slot frequencies
+  int minutes = 0;            // minutes scored
 };
 
 struct RocPoint {
@@ -70,6 +75,7 @@ struct AnomalyKindResult {
   std::string skipped;  // why it was not scored ("" when it was)
   std::vector<AnomalyUnit> units;
   double auc = 0;
+  double baseline_auc = 0;            // of the per-slot frequencies' scores
   std::vector<RocPoint> roc;          // from (0, 0) to (1, 1)
   double threshold = 0;               // chosen on the calibration days' units
   long calibration_units = 0;         // how many

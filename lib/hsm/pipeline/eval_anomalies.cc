@@ -64,9 +64,11 @@ void RunEvalAnomalies(const EvalAnomaliesOptions& f) {
         results[i] = eval::RunAnomalyKind(tl, lm ? &*lm : nullptr, f.kinds[i], o);
         std::lock_guard<std::mutex> lock(mu);
         const auto& r = results[i];
-        LogInfo(r.skipped.empty() ? internal::Concat(r.kind, ": ROC AUC ", Fixed(r.auc), " over ",
-                                                     r.units.size(), " units")
-                                  : internal::Concat(r.kind, ": skipped: ", r.skipped));
+        LogInfo(r.skipped.empty()
+                    ? internal::Concat(r.kind, ": ROC AUC ", Fixed(r.auc),
+                                       " (per-slot frequencies ", Fixed(r.baseline_auc), ") over ",
+                                       r.units.size(), " units")
+                    : internal::Concat(r.kind, ": skipped: ", r.skipped));
       } catch (...) {
         std::lock_guard<std::mutex> lock(mu);
         if (!error) error = std::current_exception();
@@ -91,15 +93,15 @@ void RunEvalAnomalies(const EvalAnomaliesOptions& f) {
       Fixed(100 * o.false_alarm_rate, 1), " % of the units of the ", o.CalibrationDays(tl),
       " days before the test days (nothing planted there); its rates on the "
       "test units.\n\n");
-  md += "| kind | units | planted | ROC AUC | threshold | TPR | FPR |\n";
-  md += "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  md += "| kind | units | planted | ROC AUC | per-slot frequencies AUC | threshold | TPR | FPR |\n";
+  md += "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   std::vector<std::vector<std::pair<double, double>>> curves;
   std::vector<std::string> names;
   std::vector<double> aucs;
   for (const auto& r : results) {
     kinds.push_back(r.ToJson());
     if (!r.skipped.empty()) {
-      md += "| " + r.kind + " | skipped: " + r.skipped + " | | | | | |\n";
+      md += "| " + r.kind + " | skipped: " + r.skipped + " | | | | | | |\n";
       continue;
     }
     long planted = 0;
@@ -109,8 +111,8 @@ void RunEvalAnomalies(const EvalAnomaliesOptions& f) {
                               Fixed(u.score, 6), ",", u.minutes, "\n");
     }
     md += internal::Concat("| ", r.kind, " | ", r.units.size(), " | ", planted, " | ", Fixed(r.auc),
-                           " | ", Fixed(r.threshold), " | ", Fixed(r.test_tpr), " | ",
-                           Fixed(r.test_fpr), " |\n");
+                           " | ", Fixed(r.baseline_auc), " | ", Fixed(r.threshold), " | ",
+                           Fixed(r.test_tpr), " | ", Fixed(r.test_fpr), " |\n");
     std::vector<std::pair<double, double>> c;
     for (const auto& p : r.roc) c.emplace_back(p.fpr, p.tpr);
     curves.push_back(std::move(c));
