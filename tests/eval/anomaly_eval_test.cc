@@ -136,6 +136,10 @@ TEST(AnomalyEval, OptionsAndTimelinesItCannotUse) {
   EXPECT_EQ(OutsidePlace(tl), -1);
   EXPECT_EQ(RunAnomalyKind(tl, nullptr, "absent", o).skipped,
             "the timeline has no place named Outside");
+  for (int p : PlantAnomalies(tl, nullptr, "absent", o).planted) EXPECT_EQ(p, -1);
+  o.context.labels = LabelSet({"a", "b"});
+  EXPECT_TRUE(ThrowsWith<ConfigError>([&] { RunAnomalyKind(tl, nullptr, "context", o); },
+                                      {"context maps' labels"}));
 }
 
 }  // namespace

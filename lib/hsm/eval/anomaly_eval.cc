@@ -207,6 +207,7 @@ PlantedTimeline PlantAnomalies(const io::Timeline& tl, const io::LabelMapping* l
     if (!(tl.none_activity && a == *tl.none_activity) && (!lm || lm->index[a] >= 0))
       labelled.push_back(a);
   const int outside = OutsidePlace(tl);
+  if (which == 1 && (outside < 0 || !tl.none_activity)) return out;  // nowhere to be away
   const long long n = tl.minutes();
   for (int td : days) {
     const long long d0 = static_cast<long long>(first + td) * kDay;
@@ -281,6 +282,11 @@ AnomalyKindResult RunAnomalyKind(const io::Timeline& tl, const io::LabelMapping*
   }
   HSM_CHECK(o.presence.labels.size() == static_cast<int>(tl.location_names.size()), ConfigError,
             "the presence map's labels must be the timeline's places");
+  HSM_CHECK(
+      o.context.labels.size() == (lm ? lm->to.size() : static_cast<int>(tl.activity_names.size())),
+      ConfigError,
+      "the context maps' labels must be the timeline's activities (or the "
+      "label mapping's targets)");
   const PlantedTimeline planted = PlantAnomalies(tl, lm, kind, o);
   const io::Timeline& x = planted.timeline;
   const int first = tl.days() - o.test_days;

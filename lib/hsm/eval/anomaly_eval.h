@@ -91,7 +91,8 @@ std::vector<RocPoint> RocCurve(const std::vector<double>& scores,
                                const std::vector<bool>& positive);
 
 // The timeline with `kind`'s anomalies planted (rules above) and which units were changed: per
-// test day, -1 when none was planted that day, else the window (0 for swap).
+// test day, -1 when none was planted that day, else the window (0 for swap). Nothing is planted
+// for `absent` in a timeline without an outside place or a None activity.
 struct PlantedTimeline {
   io::Timeline timeline;
   std::vector<int> planted;  // per test day
