@@ -24,7 +24,7 @@ TEST(PresenceEval, EveryModelLearnsTheRoutineAndTheSlotModelsBeatTwoComponents) 
   const io::Timeline tl = Routine(5 * 7 + 3);  // 5 whole weeks and 3 days (not scored)
   PresenceEvalOptions o;
   o.presence.labels = LabelSet(tl.location_names);
-  const PresenceEvalResult r = RunPresenceEval(tl, o, 2);
+  const PresenceEvalResult r = RunPresenceEval(tl, o);
   EXPECT_EQ(r.test_weeks, 3);
   ASSERT_EQ(r.models.size(), 3u);
   // A constant guess at each place's share scores about 0.12 here.

@@ -15,8 +15,6 @@ namespace hsm::eval {
 namespace {
 
 constexpr int kDay = io::Timeline::kMinutesPerDay;
-constexpr double kUniformShare = 1e-3;   // of each probability, so that no surprisal is infinite
-constexpr double kEvidenceShare = 0.98;  // the observed label's share of the fused likelihood
 
 // The least share of a unit's minutes an anomaly must change to be planted there.
 constexpr double kMinChangedShareWindow = 0.25, kMinChangedShareDay = 0.1;
@@ -37,47 +35,6 @@ int Label(const io::Timeline& tl, const io::LabelMapping* lm, long long m) {
 }
 
 int Draw(Rng& rng, int n) { return static_cast<int>(rng.Next() % static_cast<uint64_t>(n)); }
-
-// The baseline: per hour of the week (168 slots), the frequencies of the places and of each
-// place's activities among the minutes seen so far, half a count of prior each (Jeffreys), with
-// the same uniform share as the maps.
-class SlotFrequencies {
- public:
-  SlotFrequencies(int places, int labels)
-      : places_(places),
-        labels_(labels),
-        place_(168 * places, 0.0),
-        slot_(168, 0.0),
-        label_(168 * places * labels, 0.0),
-        place_labelled_(168 * places, 0.0) {}
-  double Surprisal(long long m, int place, int label) const {
-    const size_t s = Slot(m);
-    double p = (place_[s * places_ + place] + 0.5) / (slot_[s] + 0.5 * places_);
-    double out = -std::log((1 - kShare) * p + kShare / places_);
-    if (label >= 0) {
-      const size_t sp = s * places_ + place;
-      p = (label_[sp * labels_ + label] + 0.5) / (place_labelled_[sp] + 0.5 * labels_);
-      out -= std::log((1 - kShare) * p + kShare / labels_);
-    }
-    return out;
-  }
-  void Observe(long long m, int place, int label) {
-    const size_t s = Slot(m);
-    place_[s * places_ + place] += 1;
-    slot_[s] += 1;
-    if (label >= 0) {
-      const size_t sp = s * places_ + place;
-      label_[sp * labels_ + label] += 1;
-      place_labelled_[sp] += 1;
-    }
-  }
-
- private:
-  static constexpr double kShare = 1e-3;
-  static size_t Slot(long long m) { return static_cast<size_t>((m % (7LL * kDay)) / 60); }
-  size_t places_, labels_;
-  std::vector<double> place_, slot_, label_, place_labelled_;
-};
 
 // The threshold that flags `false_alarm_rate` of the normal units among `units` (the
 // (1 - rate) quantile of their scores: flagged when score > threshold); +inf without normal units.
@@ -303,7 +260,9 @@ AnomalyKindResult RunAnomalyKind(const io::Timeline& tl, const io::LabelMapping*
       u.planted = sd >= calib && planted.planted[sd - calib] == w;
     }
   ObservedMaps presence(o.presence), context(o.context);
-  SlotFrequencies baseline(o.presence.labels.size(), o.context.labels.size());
+  // The baseline: per-slot frequencies of the places and of each place's activities.
+  SlotFrequencies base_presence(1, o.presence.labels.size()),
+      base_context(o.presence.labels.size(), o.context.labels.size());
   // Per scored day and window of window_h: the surprisal's sum and minutes.
   const int windows = static_cast<int>(std::lround(24 / o.window_h));
   const long long window_min = std::lround(o.window_h * 60);
@@ -324,12 +283,14 @@ AnomalyKindResult RunAnomalyKind(const io::Timeline& tl, const io::LabelMapping*
       double s = presence.Surprisal(0, t, place);
       if (label >= 0) s += context.Surprisal(place, t, label);
       sum[i] += s;
-      base_sum[i] += baseline.Surprisal(m, place, label);
+      base_sum[i] += base_presence.Surprisal(0, t, place);
+      if (label >= 0) base_sum[i] += base_context.Surprisal(place, t, label);
       ++count[i];
     }
     presence.Observe(0, t, place);
     if (label >= 0) context.Observe(place, t, label);
-    baseline.Observe(m, place, label);
+    base_presence.Observe(0, t, place);
+    if (label >= 0) base_context.Observe(place, t, label);
   }
   // A unit's score: the mean surprisal of its minutes.
   const int per_unit = windows / per_day;

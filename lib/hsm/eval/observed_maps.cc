@@ -7,7 +7,7 @@ namespace hsm::eval {
 namespace {
 
 constexpr double kEvidenceShare = 0.98;  // the observed label's share of the fused likelihood
-constexpr double kUniformShare = 1e-3;   // of each probability, so that no surprisal is infinite
+constexpr int kSlotsPerWeek = 168;       // hours
 
 }  // namespace
 
@@ -34,6 +34,32 @@ void ObservedMaps::Predict(mapping::CellId cell, double t, std::span<double> out
 double ObservedMaps::Surprisal(mapping::CellId cell, double t, int label) {
   Predict(cell, t, prior_);
   return -std::log((1 - kUniformShare) * prior_[label] + kUniformShare / k_);
+}
+
+SlotFrequencies::SlotFrequencies(int cells, int k)
+    : cells_(cells),
+      k_(k),
+      counts_(static_cast<size_t>(kSlotsPerWeek) * cells * k, 0.0),
+      totals_(static_cast<size_t>(kSlotsPerWeek) * cells, 0.0) {}
+
+size_t SlotFrequencies::Index(int cell, double t) const {
+  const long long hour = static_cast<long long>(std::floor(t / 3600));
+  return static_cast<size_t>(hour % kSlotsPerWeek) * cells_ + cell;
+}
+
+void SlotFrequencies::Observe(int cell, double t, int label) {
+  const size_t i = Index(cell, t);
+  counts_[i * k_ + label] += 1;
+  totals_[i] += 1;
+}
+
+double SlotFrequencies::Probability(int cell, double t, int label) const {
+  const size_t i = Index(cell, t);
+  return (counts_[i * k_ + label] + 0.5) / (totals_[i] + 0.5 * k_);
+}
+
+double SlotFrequencies::Surprisal(int cell, double t, int label) const {
+  return -std::log((1 - kUniformShare) * Probability(cell, t, label) + kUniformShare / k_);
 }
 
 }  // namespace hsm::eval

@@ -3,7 +3,8 @@
 // timeline with perfect observations (routine anomalies, presence): each observation is fused as
 // near-certain evidence (so that model choice scores its candidates by how well they predicted
 // it) and learnt as a one-hot estimate; predictions are the maps' periodic priors (the routine
-// learnt so far, not the last minutes).
+// learnt so far, not the last minutes). SlotFrequencies is those evaluations' baseline, learnt
+// the same way.
 #include <span>
 #include <vector>
 
@@ -11,6 +12,10 @@
 #include "hsm/mapping/mapping_options.h"
 
 namespace hsm::eval {
+
+// The share of each probability given to the uniform distribution in surprisals, so that none
+// is infinite.
+inline constexpr double kUniformShare = 1e-3;
 
 class ObservedMaps {
  public:
@@ -28,6 +33,24 @@ class ObservedMaps {
   mapping::ContextMapper mapper_;
   int k_;
   std::vector<double> lik_, onehot_, prior_;
+};
+
+// Per-slot frequencies: per cell and hour of the week (168 slots from t = 0), the share of the
+// labels observed there so far, with half a count of prior per label (Jeffreys).
+class SlotFrequencies {
+ public:
+  SlotFrequencies(int cells, int k);
+  void Observe(int cell, double t, int label);
+  // (n_label + 0.5) / (n + 0.5 k) of the cell's slot at t.
+  double Probability(int cell, double t, int label) const;
+  // -ln of Probability mixed with kUniformShare of the uniform distribution.
+  double Surprisal(int cell, double t, int label) const;
+
+ private:
+  size_t Index(int cell, double t) const;  // of the (slot, cell) row
+  int cells_, k_;
+  std::vector<double> counts_,
+      totals_;  // [(slot * cells + cell) * k + label], [slot * cells + cell]
 };
 
 }  // namespace hsm::eval

@@ -3,10 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <exception>
-#include <mutex>
 #include <numbers>
-#include <thread>
 
 #include "hsm/core/error.h"
 #include "hsm/core/time.h"
@@ -51,24 +48,60 @@ struct Scorer {
   long long n = 0, week_n = 0;
 };
 
-// hsm's presence map for week w: learns every minute before it, then predicts the week (minute
-// by minute, every place: k values each).
-std::vector<double> HsmWeek(const io::Timeline& tl, const PresenceEvalOptions& o, int w) {
-  ObservedMaps maps(o.presence);
-  const long long start = w * kWeek;
-  for (long long m = 0; m < start; ++m) {
-    const double t = m * kSecondsPerMinute;
-    maps.Advance(t);
-    maps.Observe(0, t, tl.location[m]);
+// FreMEn of each place's binary state: the sums of its spectrum over the minutes learnt so far,
+// and the week ahead from the mean and the `order` strongest components.
+class Fremen {
+ public:
+  explicit Fremen(int places)
+      : places_(places),
+        omega_(kSlotsPerWeek),
+        a_(static_cast<size_t>(places) * kSlotsPerWeek),
+        b_(kSlotsPerWeek),
+        present_(places, 0.0) {
+    for (int i = 0; i < kSlotsPerWeek; ++i)
+      omega_[i] = 2 * std::numbers::pi * (i + 1) / kWeek;  // one week / (i + 1)
   }
-  maps.Advance(start * kSecondsPerMinute);  // commits the last slot visits
-  const int k = maps.k();
-  std::vector<double> p(static_cast<size_t>(kWeek) * k);
-  for (long long m = 0; m < kWeek; ++m)
-    maps.Predict(0, (start + m) * kSecondsPerMinute,
-                 std::span<double>(p.data() + m * k, static_cast<size_t>(k)));
-  return p;
-}
+  void Learn(long long m, int at) {
+    present_[at] += 1;
+    ++seen_;
+    for (int i = 0; i < kSlotsPerWeek; ++i) {
+      const std::complex<double> z = std::polar(1.0, -omega_[i] * static_cast<double>(m));
+      a_[static_cast<size_t>(at) * kSlotsPerWeek + i] += z;
+      b_[i] += z;
+    }
+  }
+  // p[(m - start) * places + c] for the week's minutes m from `start`.
+  void PredictWeek(long long start, int order, std::vector<double>* p) const {
+    for (int c = 0; c < places_; ++c) {
+      const double mu = present_[c] / static_cast<double>(seen_);
+      std::vector<std::pair<double, int>> strength(kSlotsPerWeek);
+      std::vector<std::complex<double>> gamma(kSlotsPerWeek);
+      for (int i = 0; i < kSlotsPerWeek; ++i) {
+        gamma[i] = (a_[static_cast<size_t>(c) * kSlotsPerWeek + i] - mu * b_[i]) /
+                   static_cast<double>(seen_);
+        strength[i] = {std::abs(gamma[i]), i};
+      }
+      std::partial_sort(strength.begin(), strength.begin() + order, strength.end(),
+                        [](const auto& x, const auto& y) { return x.first > y.first; });
+      for (long long m = 0; m < kWeek; ++m) {
+        double v = mu;
+        for (int j = 0; j < order; ++j) {
+          const int i = strength[j].second;
+          v += 2 * std::abs(gamma[i]) *
+               std::cos(omega_[i] * static_cast<double>(start + m) + std::arg(gamma[i]));
+        }
+        (*p)[static_cast<size_t>(m) * places_ + c] = v;
+      }
+    }
+  }
+
+ private:
+  int places_;
+  std::vector<double> omega_;
+  std::vector<std::complex<double>> a_, b_;  // [place * periods + i], [i]
+  std::vector<double> present_;
+  long long seen_ = 0;
+};
 
 }  // namespace
 
@@ -82,8 +115,7 @@ void PresenceEvalOptions::Check(const io::Timeline& tl) const {
   HSM_CHECK(bins >= 1, ConfigError, "bins must be >= 1, got ", bins);
 }
 
-PresenceEvalResult RunPresenceEval(const io::Timeline& tl, const PresenceEvalOptions& o,
-                                   int threads) {
+PresenceEvalResult RunPresenceEval(const io::Timeline& tl, const PresenceEvalOptions& o) {
   o.Check(tl);
   const int k = static_cast<int>(tl.location_names.size());
   HSM_CHECK(o.presence.labels.size() == k, ConfigError,
@@ -93,101 +125,42 @@ PresenceEvalResult RunPresenceEval(const io::Timeline& tl, const PresenceEvalOpt
   r.first_test_week = o.first_test_week;
   r.test_weeks = weeks - o.first_test_week;
 
-  // hsm: one replay per test week, `threads` at once.
-  std::vector<std::vector<double>> hsm(weeks);
-  {
-    std::mutex mu;
-    std::exception_ptr error;
-    int next = o.first_test_week;
-    auto worker = [&] {
-      for (;;) {
-        int w;
-        {
-          std::lock_guard<std::mutex> lock(mu);
-          if (error || next >= weeks) return;
-          w = next++;
-        }
-        try {
-          hsm[w] = HsmWeek(tl, o, w);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(mu);
-          if (!error) error = std::current_exception();
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int i = 0; i < std::clamp(threads, 1, r.test_weeks); ++i) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
-  }
-
-  // Per-slot frequencies and FreMEn, in one pass: each week predicted from the weeks before it,
-  // then learnt.
-  std::vector<double> slot_count(static_cast<size_t>(kSlotsPerWeek) * k, 0.0);
-  std::vector<double> slot_total(kSlotsPerWeek, 0.0);
-  const int periods = kSlotsPerWeek;  // one week / i, i = 1 .. 168
-  std::vector<double> omega(periods);
-  for (int i = 0; i < periods; ++i) omega[i] = 2 * std::numbers::pi * (i + 1) / kWeek;
-  std::vector<std::complex<double>> a(static_cast<size_t>(k) * periods), b(periods);
-  std::vector<double> present(k, 0.0);
-  long long seen = 0;
-
+  // One pass: each test week predicted whole by every model from the weeks before it, then
+  // learnt.
+  ObservedMaps maps(o.presence);
+  SlotFrequencies frequency(1, k);
+  Fremen fremen(k);
   Scorer s_hsm("hsm", o.bins), s_freq("frequency", o.bins), s_fremen("fremen", o.bins);
-  std::vector<double> fremen_p(static_cast<size_t>(kWeek) * k);
+  std::vector<double> hsm_p(static_cast<size_t>(kWeek) * k), fremen_p(hsm_p.size());
   for (int w = 0; w < weeks; ++w) {
     const long long start = w * kWeek;
     if (w >= o.first_test_week) {
-      // FreMEn's model of each place from the minutes so far.
-      for (int c = 0; c < k; ++c) {
-        const double mu = present[c] / static_cast<double>(seen);
-        std::vector<std::pair<double, int>> strength(periods);
-        std::vector<std::complex<double>> gamma(periods);
-        for (int i = 0; i < periods; ++i) {
-          gamma[i] =
-              (a[static_cast<size_t>(c) * periods + i] - mu * b[i]) / static_cast<double>(seen);
-          strength[i] = {std::abs(gamma[i]), i};
-        }
-        std::partial_sort(strength.begin(), strength.begin() + o.fremen_order, strength.end(),
-                          [](const auto& x, const auto& y) { return x.first > y.first; });
-        for (long long m = 0; m < kWeek; ++m) {
-          double p = mu;
-          for (int j = 0; j < o.fremen_order; ++j) {
-            const int i = strength[j].second;
-            p += 2 * std::abs(gamma[i]) *
-                 std::cos(omega[i] * static_cast<double>(start + m) + std::arg(gamma[i]));
-          }
-          fremen_p[static_cast<size_t>(m) * k + c] = p;
-        }
-      }
+      maps.Advance(start * kSecondsPerMinute);  // commits the last slot visits
+      for (long long m = 0; m < kWeek; ++m)
+        maps.Predict(0, (start + m) * kSecondsPerMinute,
+                     std::span<double>(hsm_p.data() + m * k, static_cast<size_t>(k)));
+      fremen.PredictWeek(start, o.fremen_order, &fremen_p);
       for (long long m = 0; m < kWeek; ++m) {
         const int at = tl.location[start + m];
-        const int slot = static_cast<int>(m / 60);
+        const double t = (start + m) * kSecondsPerMinute;
         for (int c = 0; c < k; ++c) {
           const bool y = at == c;
-          s_hsm.Add(hsm[w][static_cast<size_t>(m) * k + c], y);
-          s_freq.Add(
-              (slot_count[static_cast<size_t>(slot) * k + c] + 0.5) / (slot_total[slot] + 0.5 * k),
-              y);
+          s_hsm.Add(hsm_p[static_cast<size_t>(m) * k + c], y);
+          s_freq.Add(frequency.Probability(0, t, c), y);
           s_fremen.Add(fremen_p[static_cast<size_t>(m) * k + c], y);
         }
       }
       s_hsm.EndWeek();
       s_freq.EndWeek();
       s_fremen.EndWeek();
-      std::vector<double>().swap(hsm[w]);
     }
     for (long long m = start; m < start + kWeek; ++m) {  // learn the week
+      const double t = m * kSecondsPerMinute;
       const int at = tl.location[m];
-      const int slot = static_cast<int>((m - start) / 60);
-      slot_count[static_cast<size_t>(slot) * k + at] += 1;
-      slot_total[slot] += 1;
-      present[at] += 1;
-      ++seen;
-      for (int i = 0; i < periods; ++i) {
-        const std::complex<double> z = std::polar(1.0, -omega[i] * static_cast<double>(m));
-        a[static_cast<size_t>(at) * periods + i] += z;
-        b[i] += z;
-      }
+      maps.Advance(t);
+      maps.Observe(0, t, at);
+      frequency.Observe(0, t, at);
+      fremen.Learn(m, at);
     }
   }
   r.models = {s_hsm.Result(), s_freq.Result(), s_fremen.Result()};

@@ -49,8 +49,7 @@ struct PresenceEvalResult {
   Json ToJson() const;
 };
 
-// `threads` test weeks of the hsm model are replayed at once.
-PresenceEvalResult RunPresenceEval(const io::Timeline& tl, const PresenceEvalOptions& o,
-                                   int threads = 1);
+// One replay of the timeline: each test week is predicted by every model at its start.
+PresenceEvalResult RunPresenceEval(const io::Timeline& tl, const PresenceEvalOptions& o);
 
 }  // namespace hsm::eval

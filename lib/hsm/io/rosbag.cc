@@ -83,8 +83,10 @@ std::string ReadEveryMessage(const BagPlugin& p, const std::string& path, BagMes
     if (p.topic(h, k, &t) != 0) continue;
     const std::string type = t.type;
     const bool tf = IsTransformType(type);
-    if (tf != (reads == BagMessages::kTransforms)) continue;
-    if (!tf && type != "sensor_msgs/Image" && type != "sensor_msgs/CameraInfo") continue;
+    const bool wanted = reads == BagMessages::kTransforms
+                            ? tf
+                            : type == "sensor_msgs/Image" || type == "sensor_msgs/CameraInfo";
+    if (!wanted) continue;
     for (long i = 0; i < t.messages && out.empty(); ++i) {
       double stamp = 0;
       HsmBagImage im{};

@@ -1,16 +1,15 @@
 #include "hsm/pipeline/eval_anomalies.h"
 
 #include <cmath>
-#include <exception>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 #include "hsm/core/error.h"
 #include "hsm/core/file.h"
 #include "hsm/core/log.h"
 #include "hsm/eval/anomaly_eval.h"
 #include "hsm/io/timeline.h"
+#include "hsm/learn/parallel.h"
 #include "hsm/viz/render.h"
 
 namespace hsm::pipeline {
@@ -49,37 +48,15 @@ void RunEvalAnomalies(const EvalAnomaliesOptions& f) {
               k, "' (context, absent or swap)");
 
   std::vector<eval::AnomalyKindResult> results(f.kinds.size());
-  std::mutex mu;
-  std::exception_ptr error;
-  size_t next = 0;
-  auto worker = [&] {
-    for (;;) {
-      size_t i;
-      {
-        std::lock_guard<std::mutex> lock(mu);
-        if (error || next >= f.kinds.size()) return;
-        i = next++;
-      }
-      try {
-        results[i] = eval::RunAnomalyKind(tl, lm ? &*lm : nullptr, f.kinds[i], o);
-        std::lock_guard<std::mutex> lock(mu);
-        const auto& r = results[i];
-        LogInfo(r.skipped.empty()
-                    ? internal::Concat(r.kind, ": ROC AUC ", Fixed(r.auc),
-                                       " (per-slot frequencies ", Fixed(r.baseline_auc), ") over ",
-                                       r.units.size(), " units")
-                    : internal::Concat(r.kind, ": skipped: ", r.skipped));
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 0; i < std::clamp(f.run.threads, 1, static_cast<int>(f.kinds.size())); ++i)
-    pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  std::mutex log;
+  learn::ParallelFor(static_cast<int>(f.kinds.size()), f.run.threads, [&](int i) {
+    const auto& r = results[i] = eval::RunAnomalyKind(tl, lm ? &*lm : nullptr, f.kinds[i], o);
+    std::lock_guard<std::mutex> lock(log);
+    LogInfo(r.skipped.empty()
+                ? internal::Concat(r.kind, ": ROC AUC ", Fixed(r.auc), " (per-slot frequencies ",
+                                   Fixed(r.baseline_auc), ") over ", r.units.size(), " units")
+                : internal::Concat(r.kind, ": skipped: ", r.skipped));
+  });
 
   MakeDirs(f.run.out);
   Json kinds = Json::array();

@@ -23,7 +23,7 @@ void RunEvalPresence(const EvalPresenceOptions& f) {
   o.first_test_week = f.first_test_week;
   o.fremen_order = f.fremen_order;
   CheckAsUsage([&] { o.Check(tl); }, /*as_flag=*/true);
-  const eval::PresenceEvalResult r = eval::RunPresenceEval(tl, o, f.run.threads);
+  const eval::PresenceEvalResult r = eval::RunPresenceEval(tl, o);
 
   MakeDirs(f.run.out);
   Json report = JsonHeader("presence-eval", 1);
